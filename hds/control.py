@@ -1,0 +1,79 @@
+"""φ, the discrete event controller: ``u(t) = φ(γ(k), σ(k))`` (paper 1, section 2).
+
+The controller maps the current state and the desired event path to the continuous command that
+should trigger the next desired event τ_d(k+1). Subclass :class:`DiscreteEventController` and
+override :meth:`~DiscreteEventController.command`, or compose one :class:`TransitionPolicy` per
+transition in a :class:`PolicyTable` (replay of a demonstration, a DMP rollout, a force
+controller, …).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, ClassVar, Generic, TypeVar
+
+from hds.automaton import Transition
+from hds.errors import MappingContractError
+
+if TYPE_CHECKING:
+    from hds.runtime import RunContext
+
+ObservationT = TypeVar("ObservationT")
+CommandT = TypeVar("CommandT")
+
+
+class DiscreteEventController(ABC, Generic[ObservationT, CommandT]):
+    """φ: the command that drives the plant towards the next desired event."""
+
+    command_type: ClassVar[type | tuple[type, ...] | None] = None
+    """When set, every command the hook returns is checked to be of this type."""
+
+    def __call__(self, context: RunContext, observation: ObservationT) -> CommandT:
+        command = self.command(context, observation)
+        expected = self.command_type
+        if command is None or (expected is not None and not isinstance(command, expected)):
+            wanted = "a command" if expected is None else f"a {_type_names(expected)}"
+            raise MappingContractError(
+                f"{type(self).__name__}.command() must return {wanted}, not "
+                f"{type(command).__name__}"
+            )
+        return command
+
+    @abstractmethod
+    def command(self, context: RunContext, observation: ObservationT) -> CommandT:
+        """The hook: ``u(t)`` for ``context.state`` and ``context.plan``."""
+
+
+def _type_names(kinds: type | tuple[type, ...]) -> str:
+    kinds = kinds if isinstance(kinds, tuple) else (kinds,)
+    return " or ".join(kind.__name__ for kind in kinds)
+
+
+class TransitionPolicy(ABC, Generic[ObservationT, CommandT]):
+    """The motion that should trigger one transition i → j."""
+
+    @abstractmethod
+    def command(self, context: RunContext, observation: ObservationT) -> CommandT:
+        """The command for this control step; ``context`` holds the entry time and observation."""
+
+
+class PolicyTable(DiscreteEventController[ObservationT, CommandT]):
+    """φ as one policy per desired transition, chosen by τ_d(k+1) of the current plan."""
+
+    def __init__(
+        self,
+        policies: Mapping[Transition, TransitionPolicy[ObservationT, CommandT]],
+        *,
+        at_goal: TransitionPolicy[ObservationT, CommandT] | None = None,
+    ) -> None:
+        self.policies = dict(policies)
+        self.at_goal = at_goal
+
+    def command(self, context: RunContext, observation: ObservationT) -> CommandT:
+        desired = context.desired_event
+        policy = self.at_goal if desired is None else self.policies.get(desired)
+        if policy is None:
+            what = "the goal" if desired is None else f"transition {desired[0]} -> {desired[1]}"
+            raise MappingContractError(f"{type(self).__name__} has no policy for {what}")
+        return policy.command(context, observation)

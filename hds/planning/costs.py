@@ -1,0 +1,133 @@
+"""Cost terms of the event path planner ξ (paper 1, equation 1).
+
+``C_ij = W_N·Cn_ij + W_T·Ct_ij + W_R·Cr_ij + W_L·Cl_ij``: each term turns how transition τ_ij was
+demonstrated into a cost, and a disposition weighs the terms. A term is a subclass of
+:class:`CostTerm` that names itself in its class statement; naming it registers it, so a
+disposition can weigh it and ``hds plan`` prints it:
+
+>>> from hds.planning.costs import CostTerm, cost_term_names
+>>> class Constraint(CostTerm, name="constraint"):
+...     '''Prefer transitions that leave well-constrained states: Cc_ij = A_i.'''
+...     def cost(self, record, database):
+...         return float(record.source_dof)
+>>> "constraint" in cost_term_names()
+True
+>>> unregister_cost_term("constraint")
+
+Terms must return finite costs ≥ 0 (the planner checks).
+"""
+
+from __future__ import annotations
+
+import difflib
+from abc import ABC, abstractmethod
+from typing import TYPE_CHECKING, ClassVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hds.errors import UnknownNameError
+
+if TYPE_CHECKING:
+    from hds.planning.database import DemonstrationDatabase, TransitionRecord
+
+_REGISTRY: dict[str, type[CostTerm]] = {}
+
+
+class CostTerm(ABC):
+    """One performance measure turned into a cost for every demonstrated transition."""
+
+    name: ClassVar[str]
+
+    def __init_subclass__(cls, *, name: str | None = None, **kwargs: object) -> None:
+        super().__init_subclass__(**kwargs)
+        if name is None:  # an abstract intermediate class: not registered
+            return
+        if not name.isidentifier():
+            raise ValueError(f"cost term name {name!r} must be an identifier, like 'force'")
+        cls.name = name
+        _REGISTRY[name] = cls
+
+    @abstractmethod
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        """The cost of one demonstrated transition, finite and ≥ 0."""
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        """The cost of every transition, aligned with ``database.transitions``.
+
+        Override with a vectorised version when the database is large; the default calls
+        :meth:`cost` once per transition.
+        """
+        return np.fromiter(
+            (self.cost(record, database) for record in database.records()),
+            np.float64,
+            len(database),
+        )
+
+
+class CountTerm(CostTerm, name="count"):
+    """``Cn_ij = N_max − N_ij + 1``: the most demonstrated transition costs 1."""
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        return float(database.max_count - record.count + 1)
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        return (database.max_count - database.count + 1).astype(np.float64)
+
+
+class TimeTerm(CostTerm, name="time"):
+    """``Ct_ij = Tav_ij``: the mean demonstrated duration in seconds."""
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        return record.mean_duration_s
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        return database.mean_duration_s.astype(np.float64)
+
+
+class ReliabilityTerm(CostTerm, name="reliability"):
+    """``Cr_ij = A_i·S_i + 1``: dof of the source state times its out-degree, plus one."""
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        return float(record.reliability + 1)
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        return (database.reliability + 1).astype(np.float64)
+
+
+class LengthTerm(CostTerm, name="length"):
+    """``Cl_ij = L_ij = 1``: promotes short event paths."""
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        return float(record.length)
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        return np.ones(len(database), dtype=np.float64)
+
+
+def cost_term_names() -> list[str]:
+    """Registered term names, the paper's four first."""
+    return list(_REGISTRY)
+
+
+def cost_term(name: str) -> CostTerm:
+    """An instance of the registered term ``name``; unknown names get a suggestion."""
+    try:
+        return _REGISTRY[name]()
+    except KeyError:
+        raise UnknownNameError(unknown_term_message(name)) from None
+
+
+def unknown_term_message(name: str) -> str:
+    """``unknown cost term 'tme' (known: count, time, …); did you mean 'time'?``"""
+    known = cost_term_names()
+    message = f"unknown cost term {name!r} (known: {', '.join(known)})"
+    close = difflib.get_close_matches(name, known, n=1)
+    return message + (f"; did you mean {close[0]!r}?" if close else "")
+
+
+def unregister_cost_term(name: str) -> None:
+    """Remove a user term (the paper's four stay); for tests and interactive sessions."""
+    if name in ("count", "time", "reliability", "length"):
+        raise ValueError(f"the paper's cost term {name!r} cannot be removed")
+    _REGISTRY.pop(name, None)

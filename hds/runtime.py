@@ -1,0 +1,197 @@
+"""The hybrid dynamic system loop (paper 1, Figure 2): sense, monitor, (re)plan, command, step.
+
+:class:`HybridSystem` runs a :class:`Plant` with the four mappings: the process monitor (ψ, α)
+turns each observation into a discrete state, the planner ξ gives the desired event path σ(k),
+and the controller φ the command u(t). When an unexpected event happens the system replans from
+the state actually reached (or, with replanning switched off, ends the run with the reason). All
+run state lives in an explicit :class:`RunContext`, so any mapping can be tested by building a
+context by hand.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass, field
+from typing import Generic, TypeVar
+
+from hds.automaton import Automaton, StateId, Transition
+from hds.contacts import ContactFormation
+from hds.control import DiscreteEventController
+from hds.errors import NoPathError
+from hds.monitor import Event, ProcessMonitor
+from hds.planning.planner import EventPath, EventPathPlanner
+
+ObservationT = TypeVar("ObservationT")
+CommandT = TypeVar("CommandT")
+
+GOAL = "goal"
+UNEXPECTED_EVENT = "unexpected-event"
+UNKNOWN_FORMATION = "unknown-formation"
+NO_PATH = "no-path"
+TIMEOUT = "timeout"
+
+
+class Plant(ABC, Generic[ObservationT, CommandT]):
+    """The continuous system: robot, parts and sensors, simulated or real."""
+
+    @abstractmethod
+    def sense(self) -> ObservationT:
+        """The current observation x(t) (sensor channels, not the simulator's private state)."""
+
+    @abstractmethod
+    def command(self, command: CommandT) -> None:
+        """Apply u(t) until the next step."""
+
+    @abstractmethod
+    def step(self) -> float:
+        """Advance one control period; return the plant time in seconds."""
+
+    def fault(self) -> str | None:
+        """A failure the plant itself detected (for example ``"force-limit"``), else None."""
+        return None
+
+
+@dataclass(frozen=True)
+class TraceRecord:
+    """One control step: time, discrete state, event seen (if any), desired event, command."""
+
+    time_s: float
+    state: StateId
+    event: Event | None
+    desired: Transition | None
+    command: object
+
+
+@dataclass
+class RunContext:
+    """Everything a run knows at one instant; the mappings read it, the loop writes it."""
+
+    automaton: Automaton
+    goal: StateId
+    state: StateId
+    formation: ContactFormation
+    time_s: float = 0.0
+    plan: EventPath | None = None
+    state_entry_time_s: float = 0.0
+    state_entry_observation: object = None
+    visited: list[StateId] = field(default_factory=list)
+    trace: list[TraceRecord] = field(default_factory=list)
+    replans: int = 0
+
+    @classmethod
+    def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
+        """A context in ``start`` at time 0, before any observation."""
+        state = automaton.state(start)
+        return cls(automaton, automaton.state(goal).id, state.id, state.formation,
+                   visited=[state.id])
+
+    @property
+    def desired_event(self) -> Transition | None:
+        """τ_d(k+1), or None at the goal or without a plan."""
+        return None if self.plan is None else self.plan.next_event
+
+    def enter(self, state: StateId, observation: object) -> None:
+        """Record entry into ``state`` now, with the observation at entry."""
+        self.state = state
+        self.formation = self.automaton.state(state).formation
+        self.state_entry_time_s = self.time_s
+        self.state_entry_observation = observation
+        self.visited.append(state)
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """How a run ended: ``reason`` is ``"goal"`` on success, else the failure."""
+
+    success: bool
+    reason: str
+    time_s: float
+    context: RunContext
+
+    @property
+    def path(self) -> list[StateId]:
+        """The states visited, in order."""
+        return list(self.context.visited)
+
+
+class HybridSystem(Generic[ObservationT, CommandT]):
+    """The HDS loop over a plant with ψ/α (monitor), ξ (planner) and φ (controller)."""
+
+    def __init__(
+        self,
+        automaton: Automaton,
+        monitor: ProcessMonitor[ObservationT],
+        planner: EventPathPlanner,
+        controller: DiscreteEventController[ObservationT, CommandT],
+    ) -> None:
+        self.automaton = automaton
+        self.monitor = monitor
+        self.planner = planner
+        self.controller = controller
+
+    def run(
+        self,
+        plant: Plant[ObservationT, CommandT],
+        start: StateId,
+        goal: StateId,
+        *,
+        max_time_s: float,
+        replan: bool = True,
+    ) -> RunResult:
+        """Drive ``plant`` from ``start`` to ``goal``; never raises for a failed execution."""
+        context = RunContext.starting(self.automaton, start, goal)
+        observation = plant.sense()
+        context.state_entry_observation = observation
+        try:
+            context.plan = self.planner.plan(start, goal)
+        except NoPathError:
+            return RunResult(False, NO_PATH, context.time_s, context)
+        while True:
+            event, outcome = self._monitor(context, observation, replan)
+            if outcome is not None:
+                context.trace.append(
+                    TraceRecord(context.time_s, context.state, event, context.desired_event, None)
+                )
+                return RunResult(outcome == GOAL, outcome, context.time_s, context)
+            fault = plant.fault()
+            if fault is None and context.time_s >= max_time_s:
+                fault = TIMEOUT
+            if fault is not None:
+                return RunResult(False, fault, context.time_s, context)
+            command = self.controller(context, observation)
+            context.trace.append(
+                TraceRecord(context.time_s, context.state, event, context.desired_event, command)
+            )
+            plant.command(command)
+            context.time_s = plant.step()
+            observation = plant.sense()
+
+    def _monitor(
+        self, context: RunContext, observation: ObservationT, replan: bool
+    ) -> tuple[Event | None, str | None]:
+        """Update the context from one observation; the outcome when the run ends here."""
+        if context.state == context.goal:
+            return None, GOAL
+        report = self.monitor(observation, context)
+        if report is None:
+            return None, None
+        if report.state is None:
+            context.formation = report.event.formation
+            return report.event, UNKNOWN_FORMATION
+        context.enter(report.state, observation)
+        if report.state == context.goal:
+            context.plan = EventPath((report.state,))
+            return report.event, GOAL
+        if report.expected and context.plan is not None:
+            plan = context.plan
+            context.plan = EventPath(plan.states[1:], plan.steps[1:],
+                                     plan.cost - (plan.steps[0].cost if plan.steps else 0.0))
+            return report.event, None
+        if not replan:
+            return report.event, UNEXPECTED_EVENT
+        try:
+            context.plan = self.planner.plan(report.state, context.goal)
+        except NoPathError:
+            return report.event, NO_PATH
+        context.replans += 1
+        return report.event, None

@@ -1,0 +1,74 @@
+"""Reading task files: YAML → located plain data → :class:`TaskSpec`, with every problem reported."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+from pydantic import ValidationError
+
+from hds.errors import Diagnostic, TaskSpecError
+from hds.spec.diagnostics import diagnostics_from
+from hds.spec.models import TaskSpec
+from hds.spec.yaml_source import YamlDocument, format_loc, read_yaml
+
+MAX_FILE_BYTES = 64 * 1024 * 1024
+
+
+@dataclass(frozen=True)
+class TaskDocument:
+    """A validated task with the file it came from and its located warnings."""
+
+    spec: TaskSpec
+    file: str
+    warnings: tuple[Diagnostic, ...]
+    source: YamlDocument
+
+
+def parse_task(text: str, file: str = "<string>") -> TaskDocument:
+    """Validate task-language text; raise :class:`TaskSpecError` listing every problem."""
+    document = read_yaml(text, file)
+    if not isinstance(document.data, dict):
+        raise TaskSpecError(
+            [Diagnostic(file, 1, 1, "", "a task file is a mapping of fields starting with "
+                        f"'hds: 1', not a {type(document.data).__name__}")]
+        )
+    try:
+        spec = TaskSpec.model_validate(document.data)
+    except ValidationError as error:
+        raise TaskSpecError(diagnostics_from(error, document, TaskSpec)) from None
+    warnings = []
+    for loc, message in spec.warnings():
+        mark = document.mark_for(loc)
+        warnings.append(
+            Diagnostic(file, mark.line, mark.column, format_loc(loc), message, "warning")
+        )
+    return TaskDocument(spec, file, tuple(warnings), document)
+
+
+def read_task_document(path: str | os.PathLike[str]) -> TaskDocument:
+    """Read and validate a task file (see :func:`parse_task`)."""
+    file = os.fspath(path)
+    try:
+        size = Path(file).stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise TaskSpecError([Diagnostic(file, 0, 0, "", f"the file is {size} bytes; task "
+                                            f"files are limited to {MAX_FILE_BYTES} bytes")])
+        text = Path(file).read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise TaskSpecError([Diagnostic(file, 0, 0, "", "no such file")]) from None
+    except IsADirectoryError:
+        raise TaskSpecError([Diagnostic(file, 0, 0, "", "is a directory, not a task file")]) from None
+    except UnicodeDecodeError as error:
+        raise TaskSpecError(
+            [Diagnostic(file, 0, 0, "", f"not UTF-8 text (byte {error.start}); save it as UTF-8")]
+        ) from None
+    except OSError as error:
+        raise TaskSpecError([Diagnostic(file, 0, 0, "", f"cannot read: {error.strerror}")]) from None
+    return parse_task(text, file)
+
+
+def read_task(path: str | os.PathLike[str]) -> TaskSpec:
+    """Read a task file and return its validated :class:`TaskSpec`."""
+    return read_task_document(path).spec

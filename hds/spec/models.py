@@ -1,0 +1,349 @@
+"""The task language, version 1 (DESIGN §3), as strict pydantic models.
+
+A task declares the automaton of contact formations (states with their dof ``A_i``, and arcs), its
+default start and goal, demonstrated state paths with durations, and named dispositions (weights
+of the planner's cost terms). Structure is checked field by field; cross-references (a transition
+naming an undeclared state, a demonstrated step that is not an arc, …) are checked by field
+validators that report the exact location of each problem, so one pass reports every problem in
+every section whose own structure is sound.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable, Mapping
+from typing import Annotated, Literal
+
+import networkx as nx
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    PlainValidator,
+    Strict,
+    ValidationError,
+    ValidationInfo,
+    WithJsonSchema,
+    field_validator,
+    model_validator,
+)
+from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from hds.contacts import ContactFormation
+from hds.planning.costs import cost_term_names, unknown_term_message
+
+LANGUAGE_VERSION = 1
+
+
+def _describe(value: object) -> str:
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if value is None:
+        return "null"
+    return f"{type(value).__name__} {value!r}"
+
+
+def check_state_id(value: object) -> int | str:
+    """A state id is an integer or a non-empty string, never a boolean or null."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        return value
+    if isinstance(value, str) and value.strip():
+        return value
+    raise PydanticCustomError(
+        "state_id",
+        "expected a state id (an integer or a non-empty string), not {what}",
+        {"what": _describe(value)},
+    )
+
+
+def check_feature(value: object) -> str:
+    """A contact feature label (``a``, ``7``); integers become strings."""
+    if isinstance(value, int) and not isinstance(value, bool):
+        return str(value)
+    if isinstance(value, str) and value.strip():
+        return value
+    raise PydanticCustomError(
+        "feature",
+        "expected a feature label (a letter or number such as a or 7), not {what}",
+        {"what": _describe(value)},
+    )
+
+
+_ID_SCHEMA = {"anyOf": [{"type": "integer"}, {"type": "string", "minLength": 1}]}
+StateId = Annotated[int | str, PlainValidator(check_state_id), WithJsonSchema(_ID_SCHEMA)]
+Feature = Annotated[
+    str,
+    PlainValidator(check_feature),
+    WithJsonSchema({"anyOf": [{"type": "string", "minLength": 1}, {"type": "integer"}]}),
+]
+Name = Annotated[str, Strict(), Field(min_length=1, pattern=r"\S")]
+Weight = Annotated[float, Strict(), Field(ge=0, allow_inf_nan=False)]
+Duration = Annotated[float, Strict(), Field(gt=0, allow_inf_nan=False)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _Problems:
+    """Collects located problems and raises them as one ``ValidationError``."""
+
+    def __init__(self) -> None:
+        self.errors: list[InitErrorDetails] = []
+
+    def add(self, loc: tuple[str | int, ...], message: str, value: object) -> None:
+        error = PydanticCustomError("task_spec", "{message}", {"message": message})
+        self.errors.append(InitErrorDetails(type=error, loc=loc, input=value))
+
+    def raise_if_any(self, title: str) -> None:
+        if self.errors:
+            raise ValidationError.from_exception_data(title, self.errors)
+
+
+def _undeclared(value: object, declared: Iterable[int | str]) -> str:
+    """``99 is not a declared state (declared: 1, 2, 5 …); did you mean 9?``"""
+    declared = list(declared)
+    shown = ", ".join(str(d) for d in declared[:8]) + (" …" if len(declared) > 8 else "")
+    message = f"{value!r} is not a declared state (declared: {shown})"
+    same_text = [d for d in declared if str(d) == str(value)]
+    if same_text:
+        kind = "an integer" if isinstance(same_text[0], int) else "a string"
+        return message + f"; did you mean {same_text[0]!r} ({kind})?"
+    close = difflib.get_close_matches(str(value), [str(d) for d in declared], n=1)
+    return message + (f"; did you mean {close[0]}?" if close else "")
+
+
+class StateSpec(_Strict):
+    """A discrete state γ: one contact formation and the dof ``A_i`` the moving part keeps in it."""
+
+    id: StateId = Field(description="Unique id of the state, an integer or a string.")
+    label: Annotated[str, Strict()] | None = Field(None, description="Optional human-readable name, e.g. 'free'.")
+    contacts: list[tuple[Feature, Feature]] = Field(
+        default_factory=list,
+        description="The contact formation: pairs of features in contact, e.g. [[a, 7], [b, 3]]; "
+        "[] is free motion. Pairs are unordered and so is the list.",
+    )
+    dof: Annotated[int, Strict()] = Field(ge=0, description="Degrees of freedom A_i of the moving part in this state.")
+
+    @field_validator("contacts")
+    @classmethod
+    def _check_pairs(cls, pairs: list[tuple[str, str]]) -> list[tuple[str, str]]:
+        problems = _Problems()
+        seen: dict[frozenset[str], int] = {}
+        for index, pair in enumerate(pairs):
+            key = frozenset(pair)
+            if len(key) == 1:
+                problems.add((index,), f"a feature cannot touch itself: {list(pair)}", list(pair))
+            elif key in seen:
+                problems.add(
+                    (index,),
+                    f"contact {'-'.join(pair)} is listed twice (also at contacts[{seen[key]}])",
+                    list(pair),
+                )
+            seen.setdefault(key, index)
+        problems.raise_if_any("StateSpec")
+        return pairs
+
+    @property
+    def formation(self) -> ContactFormation:
+        return ContactFormation.of(self.contacts)
+
+
+class DemonstrationSpec(_Strict):
+    """One demonstrated state path with the duration of each of its transitions."""
+
+    name: Name = Field(description="Unique name of the demonstration.")
+    path: list[StateId] = Field(
+        min_length=2, description="The demonstrated state path; states may repeat."
+    )
+    durations: list[Duration] = Field(
+        description="Seconds per transition, len(path) - 1 of them, each > 0."
+    )
+
+    @field_validator("durations")
+    @classmethod
+    def _check_length(cls, durations: list[float], info: ValidationInfo) -> list[float]:
+        path = info.data.get("path")
+        if path is not None and len(durations) != len(path) - 1:
+            raise PydanticCustomError(
+                "task_spec",
+                "{message}",
+                {
+                    "message": f"{len(durations)} durations for a path of {len(path)} states; "
+                    f"give one per transition ({len(path) - 1})"
+                },
+            )
+        return durations
+
+    @property
+    def steps(self) -> list[tuple[int | str, int | str]]:
+        """The demonstrated transitions ``(i, j)`` in order."""
+        return list(zip(self.path, self.path[1:], strict=False))
+
+
+def check_term_name(value: object) -> str:
+    """A disposition key must name a registered cost term (checked when the file is read)."""
+    if isinstance(value, str) and value in cost_term_names():
+        return value
+    name = value if isinstance(value, str) else _describe(value)
+    raise PydanticCustomError("task_spec", "{message}", {"message": unknown_term_message(name)})
+
+
+TermName = Annotated[
+    str, PlainValidator(check_term_name), WithJsonSchema({"type": "string", "minLength": 1})
+]
+Dispositions = dict[Name, dict[TermName, Weight]]
+
+
+class TaskSpec(_Strict):
+    """A task: its automaton, default start and goal, demonstrations and dispositions."""
+
+    hds: Literal[1] = Field(description="Language version; this hds reads version 1.")
+    name: Name = Field(description="Name of the task.")
+    description: Annotated[str, Strict()] | None = Field(None, description="Free text.")
+    states: list[StateSpec] = Field(min_length=1, description="The states of the automaton.")
+    transitions: list[tuple[StateId, StateId]] = Field(
+        default_factory=list, description="Arcs of the automaton, each [from, to]."
+    )
+    start: StateId = Field(description="Default start state.")
+    goal: StateId = Field(description="Default goal state.")
+    demonstrations: list[DemonstrationSpec] = Field(
+        default_factory=list, description="Demonstrated state paths with durations."
+    )
+    dispositions: Dispositions = Field(
+        default_factory=dict,
+        description="Named weight sets of the cost terms (count, time, reliability, length, and "
+        "any registered term); unnamed terms weigh 1.",
+    )
+
+    @field_validator("states")
+    @classmethod
+    def _check_unique_states(cls, states: list[StateSpec]) -> list[StateSpec]:
+        problems = _Problems()
+        ids: dict[int | str, int] = {}
+        formations: dict[ContactFormation, int] = {}
+        for index, state in enumerate(states):
+            if state.id in ids:
+                first = ids[state.id]
+                problems.add((index, "id"), f"duplicate state id {state.id!r} (first declared "
+                             f"at states[{first}]); give each state its own id", state.id)
+            ids.setdefault(state.id, index)
+            formation = state.formation
+            if formation in formations:
+                other = states[formations[formation]]
+                problems.add(
+                    (index, "contacts"),
+                    f"contact formation {formation} is already state {other.id!r} "
+                    f"(states[{formations[formation]}]); a state is a unique contact formation",
+                    state.contacts,
+                )
+            formations.setdefault(formation, index)
+        problems.raise_if_any("TaskSpec.states")
+        return states
+
+    @field_validator("transitions")
+    @classmethod
+    def _check_transitions(
+        cls, transitions: list[tuple[int | str, int | str]], info: ValidationInfo
+    ) -> list[tuple[int | str, int | str]]:
+        declared = _declared(info)
+        problems = _Problems()
+        seen: dict[tuple[int | str, int | str], int] = {}
+        for index, (source, target) in enumerate(transitions):
+            for end, state in enumerate((source, target)):
+                if declared is not None and state not in declared:
+                    problems.add((index, end), _undeclared(state, declared), state)
+            if source == target:
+                problems.add((index,), f"[{source}, {target}] is a self-loop; a transition "
+                             "changes the contact formation", [source, target])
+            elif (source, target) in seen:
+                problems.add((index,), f"transition [{source}, {target}] is already listed at "
+                             f"transitions[{seen[source, target]}]", [source, target])
+            seen.setdefault((source, target), index)
+        problems.raise_if_any("TaskSpec.transitions")
+        return transitions
+
+    @field_validator("start", "goal")
+    @classmethod
+    def _check_declared(cls, state: int | str, info: ValidationInfo) -> int | str:
+        declared = _declared(info)
+        if declared is not None and state not in declared:
+            raise PydanticCustomError(
+                "task_spec", "{message}", {"message": _undeclared(state, declared)}
+            )
+        return state
+
+    @field_validator("demonstrations")
+    @classmethod
+    def _check_demonstrations(
+        cls, demonstrations: list[DemonstrationSpec], info: ValidationInfo
+    ) -> list[DemonstrationSpec]:
+        declared = _declared(info)
+        arcs = set(info.data["transitions"]) if "transitions" in info.data else None
+        problems = _Problems()
+        names: dict[str, int] = {}
+        for index, demo in enumerate(demonstrations):
+            if demo.name in names:
+                problems.add((index, "name"), f"duplicate demonstration name {demo.name!r} "
+                             f"(first at demonstrations[{names[demo.name]}])", demo.name)
+            names.setdefault(demo.name, index)
+            undeclared = False
+            for step, state in enumerate(demo.path):
+                if declared is not None and state not in declared:
+                    problems.add((index, "path", step), _undeclared(state, declared), state)
+                    undeclared = True
+            if arcs is None or undeclared:
+                continue
+            for step, (source, target) in enumerate(demo.steps):
+                if (source, target) not in arcs:
+                    problems.add(
+                        (index, "path", step + 1),
+                        f"the demonstrated step {source} -> {target} is not a transition of the "
+                        f"automaton; add [{source}, {target}] to transitions or fix the path",
+                        target,
+                    )
+        problems.raise_if_any("TaskSpec.demonstrations")
+        return demonstrations
+
+    @model_validator(mode="after")
+    def _check_goal_reachable(self) -> TaskSpec:
+        graph = nx.DiGraph(self.transitions)
+        graph.add_nodes_from(state.id for state in self.states)
+        if not nx.has_path(graph, self.start, self.goal):
+            problems = _Problems()
+            problems.add(
+                ("goal",),
+                f"goal {self.goal!r} cannot be reached from start {self.start!r} over the "
+                "declared transitions; add the missing transitions or change start/goal",
+                self.goal,
+            )
+            problems.raise_if_any("TaskSpec")
+        return self
+
+    def state(self, state_id: int | str) -> StateSpec:
+        """The declared state with this id (``KeyError`` if there is none)."""
+        for state in self.states:
+            if state.id == state_id:
+                return state
+        raise KeyError(state_id)
+
+    def warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
+        """Located warnings: dead-end states and states the start cannot reach."""
+        graph = nx.DiGraph(self.transitions)
+        graph.add_nodes_from(state.id for state in self.states)
+        reachable = nx.descendants(graph, self.start) | {self.start}
+        found: list[tuple[tuple[str | int, ...], str]] = []
+        for index, state in enumerate(self.states):
+            if state.id != self.goal and graph.out_degree(state.id) == 0:
+                found.append(((("states", index, "id")), f"state {state.id!r} is a dead end: no "
+                              "transition leaves it and it is not the goal"))
+            if state.id not in reachable:
+                found.append(((("states", index, "id")), f"state {state.id!r} cannot be reached "
+                              f"from start {self.start!r}"))
+        return found
+
+
+def _declared(info: ValidationInfo) -> Mapping[int | str, StateSpec] | None:
+    """The declared states by id, or None when ``states`` itself failed validation."""
+    states = info.data.get("states")
+    return None if states is None else {state.id: state for state in states}
