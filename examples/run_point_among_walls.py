@@ -32,7 +32,9 @@ def main() -> hds.RunResult:
     result = system.run(PointAmongWalls((0.5, 0.1)), spec.start, spec.goal, max_time_s=5.0)
     print(f"planned: {' -> '.join(map(str, planner.plan(spec.start, spec.goal).states))}")
     print(f"visited: {' -> '.join(map(str, result.path))}")
-    print(f"outcome: {result.reason} after {result.time_s:.2f} s, {result.context.replans} replan(s)")
+    print(
+        f"outcome: {result.reason} after {result.time_s:.2f} s, {result.context.replans} replan(s)"
+    )
     return result
 
 

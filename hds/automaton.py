@@ -62,9 +62,7 @@ class Automaton:
     @classmethod
     def from_spec(cls, spec: TaskSpec) -> Automaton:
         """The automaton a validated task file declares."""
-        states = (
-            State(s.id, s.formation, s.dof, s.label) for s in spec.states
-        )
+        states = (State(s.id, s.formation, s.dof, s.label) for s in spec.states)
         return cls(states, spec.transitions)
 
     def __contains__(self, state_id: object) -> bool:

@@ -51,7 +51,7 @@ class NoPathError(HdsError, LookupError):
 
 
 class UnknownNameError(HdsError, KeyError):
-    """A name (state, disposition, cost term, plugin) that is not known; the message suggests one."""
+    """An unknown name (state, disposition, cost term, plugin); the message suggests one."""
 
     def __str__(self) -> str:  # KeyError would quote the message
         return str(self.args[0])

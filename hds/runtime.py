@@ -82,8 +82,9 @@ class RunContext:
     def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
         """A context in ``start`` at time 0, before any observation."""
         state = automaton.state(start)
-        return cls(automaton, automaton.state(goal).id, state.id, state.formation,
-                   visited=[state.id])
+        return cls(
+            automaton, automaton.state(goal).id, state.id, state.formation, visited=[state.id]
+        )
 
     @property
     def desired_event(self) -> Transition | None:
@@ -184,8 +185,11 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             return report.event, GOAL
         if report.expected and context.plan is not None:
             plan = context.plan
-            context.plan = EventPath(plan.states[1:], plan.steps[1:],
-                                     plan.cost - (plan.steps[0].cost if plan.steps else 0.0))
+            context.plan = EventPath(
+                plan.states[1:],
+                plan.steps[1:],
+                plan.cost - (plan.steps[0].cost if plan.steps else 0.0),
+            )
             return report.event, None
         if not replan:
             return report.event, UNEXPECTED_EVENT

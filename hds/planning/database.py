@@ -15,8 +15,8 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -80,10 +80,12 @@ class DemonstrationDatabase:
                     self.state_index[state] = len(self.states)
                     self.states.append(state)
         index = self.state_index
-        self.source_index = np.fromiter((index[s] for s, _ in self.transitions), np.int64,
-                                        len(self.transitions))
-        self.target_index = np.fromiter((index[t] for _, t in self.transitions), np.int64,
-                                        len(self.transitions))
+        self.source_index = np.fromiter(
+            (index[s] for s, _ in self.transitions), np.int64, len(self.transitions)
+        )
+        self.target_index = np.fromiter(
+            (index[t] for _, t in self.transitions), np.int64, len(self.transitions)
+        )
 
     @classmethod
     def from_demonstrations(
@@ -146,7 +148,9 @@ class DemonstrationDatabase:
         try:
             row = self.edge_index[source, target]
         except KeyError:
-            raise UnknownNameError(f"transition {source} -> {target} was never demonstrated") from None
+            raise UnknownNameError(
+                f"transition {source} -> {target} was never demonstrated"
+            ) from None
         return self._record(row)
 
     def _record(self, row: int) -> TransitionRecord:

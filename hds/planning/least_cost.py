@@ -56,12 +56,13 @@ class LeastCostPlanner(EventPathPlanner):
         columns = []
         for name in self.term_names:
             values = np.asarray(cost_term(name).costs(database), dtype=np.float64)
-            if values.shape != (len(database),) or not np.all(np.isfinite(values)) or np.any(
-                values < 0
+            if (
+                values.shape != (len(database),)
+                or not np.all(np.isfinite(values))
+                or np.any(values < 0)
             ):
                 raise MappingContractError(
-                    f"cost term {name!r} must give one finite cost >= 0 per demonstrated "
-                    "transition"
+                    f"cost term {name!r} must give one finite cost >= 0 per demonstrated transition"
                 )
             columns.append(values)
         self.term_costs = np.stack(columns, axis=1) if columns else np.zeros((len(database), 0))
@@ -134,8 +135,11 @@ class LeastCostPlanner(EventPathPlanner):
             following = int(table.next_state[index])
             row = rows[states[index], states[following]]
             terms = dict(zip(self.term_names, self.term_costs[row].tolist(), strict=True))
-            steps.append(PlannedTransition(states[index], states[following],
-                                           float(self.edge_cost[row]), terms))
+            steps.append(
+                PlannedTransition(
+                    states[index], states[following], float(self.edge_cost[row]), terms
+                )
+            )
             path.append(states[following])
             index = following
         return EventPath(tuple(path), tuple(steps), float(sum(s.cost for s in steps)))

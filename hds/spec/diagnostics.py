@@ -70,8 +70,10 @@ def _yaml11_hint(loc: Loc, document: YamlDocument) -> str:
     word = document.yaml11_booleans.get(loc)
     if word is None:
         return ""
-    return (f" (YAML 1.1 reads the bare word {word} as a boolean; quote it as '{word}' "
-            "to mean the text)")
+    return (
+        f" (YAML 1.1 reads the bare word {word} as a boolean; quote it as '{word}' "
+        "to mean the text)"
+    )
 
 
 def _got(error: ErrorDetails) -> str:
@@ -95,15 +97,21 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
         example = f" (for example '{_EXAMPLES[field]}')" if field in _EXAMPLES else ""
         return f"required field {field!r} is missing; add it{example}"
     if kind == "literal_error" and loc == ("hds",):
-        return (f"unsupported language version {error.get('input')!r}; this hds reads "
-                "version 1 (write 'hds: 1')")
+        return (
+            f"unsupported language version {error.get('input')!r}; this hds reads "
+            "version 1 (write 'hds: 1')"
+        )
     if kind in ("too_long", "too_short") and "contacts" in loc:
         return f"a contact pair names exactly two features, like [a, 7]; {_got(error)}"
     if kind in ("too_long", "too_short") and loc[:1] == ("transitions",):
         return f"a transition is a pair [from, to]; {_got(error)}"
     if kind in ("tuple_type", "list_type", "dict_type", "model_type"):
-        wanted = {"tuple_type": "a list", "list_type": "a list", "dict_type": "a mapping",
-                  "model_type": "a mapping of fields"}[kind]
+        wanted = {
+            "tuple_type": "a list",
+            "list_type": "a list",
+            "dict_type": "a mapping",
+            "model_type": "a mapping of fields",
+        }[kind]
         return f"expected {wanted}, {_got(error)}{_yaml11_hint(loc, document)}"
     if kind in ("task_spec", "state_id", "feature"):
         return error["msg"] + _yaml11_hint(loc, document)

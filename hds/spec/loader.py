@@ -1,4 +1,4 @@
-"""Reading task files: YAML → located plain data → :class:`TaskSpec`, with every problem reported."""
+"""Reading task files: YAML → located plain data → :class:`TaskSpec`, every problem reported."""
 
 from __future__ import annotations
 
@@ -31,8 +31,16 @@ def parse_task(text: str, file: str = "<string>") -> TaskDocument:
     document = read_yaml(text, file)
     if not isinstance(document.data, dict):
         raise TaskSpecError(
-            [Diagnostic(file, 1, 1, "", "a task file is a mapping of fields starting with "
-                        f"'hds: 1', not a {type(document.data).__name__}")]
+            [
+                Diagnostic(
+                    file,
+                    1,
+                    1,
+                    "",
+                    "a task file is a mapping of fields starting with "
+                    f"'hds: 1', not a {type(document.data).__name__}",
+                )
+            ]
         )
     try:
         spec = TaskSpec.model_validate(document.data)
@@ -53,19 +61,33 @@ def read_task_document(path: str | os.PathLike[str]) -> TaskDocument:
     try:
         size = Path(file).stat().st_size
         if size > MAX_FILE_BYTES:
-            raise TaskSpecError([Diagnostic(file, 0, 0, "", f"the file is {size} bytes; task "
-                                            f"files are limited to {MAX_FILE_BYTES} bytes")])
+            raise TaskSpecError(
+                [
+                    Diagnostic(
+                        file,
+                        0,
+                        0,
+                        "",
+                        f"the file is {size} bytes; task "
+                        f"files are limited to {MAX_FILE_BYTES} bytes",
+                    )
+                ]
+            )
         text = Path(file).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise TaskSpecError([Diagnostic(file, 0, 0, "", "no such file")]) from None
     except IsADirectoryError:
-        raise TaskSpecError([Diagnostic(file, 0, 0, "", "is a directory, not a task file")]) from None
+        raise TaskSpecError(
+            [Diagnostic(file, 0, 0, "", "is a directory, not a task file")]
+        ) from None
     except UnicodeDecodeError as error:
         raise TaskSpecError(
             [Diagnostic(file, 0, 0, "", f"not UTF-8 text (byte {error.start}); save it as UTF-8")]
         ) from None
     except OSError as error:
-        raise TaskSpecError([Diagnostic(file, 0, 0, "", f"cannot read: {error.strerror}")]) from None
+        raise TaskSpecError(
+            [Diagnostic(file, 0, 0, "", f"cannot read: {error.strerror}")]
+        ) from None
     return parse_task(text, file)
 
 

@@ -117,13 +117,17 @@ class StateSpec(_Strict):
     """A discrete state γ: one contact formation and the dof ``A_i`` the moving part keeps in it."""
 
     id: StateId = Field(description="Unique id of the state, an integer or a string.")
-    label: Annotated[str, Strict()] | None = Field(None, description="Optional human-readable name, e.g. 'free'.")
+    label: Annotated[str, Strict()] | None = Field(
+        None, description="Optional human-readable name, e.g. 'free'."
+    )
     contacts: list[tuple[Feature, Feature]] = Field(
         default_factory=list,
         description="The contact formation: pairs of features in contact, e.g. [[a, 7], [b, 3]]; "
         "[] is free motion. Pairs are unordered and so is the list.",
     )
-    dof: Annotated[int, Strict()] = Field(ge=0, description="Degrees of freedom A_i of the moving part in this state.")
+    dof: Annotated[int, Strict()] = Field(
+        ge=0, description="Degrees of freedom A_i of the moving part in this state."
+    )
 
     @field_validator("contacts")
     @classmethod
@@ -221,13 +225,27 @@ class TaskSpec(_Strict):
     def _check_unique_states(cls, states: list[StateSpec]) -> list[StateSpec]:
         problems = _Problems()
         ids: dict[int | str, int] = {}
+        texts: dict[str, int] = {}
         formations: dict[ContactFormation, int] = {}
         for index, state in enumerate(states):
             if state.id in ids:
                 first = ids[state.id]
-                problems.add((index, "id"), f"duplicate state id {state.id!r} (first declared "
-                             f"at states[{first}]); give each state its own id", state.id)
+                problems.add(
+                    (index, "id"),
+                    f"duplicate state id {state.id!r} (first declared "
+                    f"at states[{first}]); give each state its own id",
+                    state.id,
+                )
+            elif str(state.id) in texts:
+                other = states[texts[str(state.id)]].id
+                problems.add(
+                    (index, "id"),
+                    f"state id {state.id!r} reads the same as state "
+                    f"{other!r} (states[{texts[str(state.id)]}]); rename one of them",
+                    state.id,
+                )
             ids.setdefault(state.id, index)
+            texts.setdefault(str(state.id), index)
             formation = state.formation
             if formation in formations:
                 other = states[formations[formation]]
@@ -254,11 +272,19 @@ class TaskSpec(_Strict):
                 if declared is not None and state not in declared:
                     problems.add((index, end), _undeclared(state, declared), state)
             if source == target:
-                problems.add((index,), f"[{source}, {target}] is a self-loop; a transition "
-                             "changes the contact formation", [source, target])
+                problems.add(
+                    (index,),
+                    f"[{source}, {target}] is a self-loop; a transition "
+                    "changes the contact formation",
+                    [source, target],
+                )
             elif (source, target) in seen:
-                problems.add((index,), f"transition [{source}, {target}] is already listed at "
-                             f"transitions[{seen[source, target]}]", [source, target])
+                problems.add(
+                    (index,),
+                    f"transition [{source}, {target}] is already listed at "
+                    f"transitions[{seen[source, target]}]",
+                    [source, target],
+                )
             seen.setdefault((source, target), index)
         problems.raise_if_any("TaskSpec.transitions")
         return transitions
@@ -284,8 +310,12 @@ class TaskSpec(_Strict):
         names: dict[str, int] = {}
         for index, demo in enumerate(demonstrations):
             if demo.name in names:
-                problems.add((index, "name"), f"duplicate demonstration name {demo.name!r} "
-                             f"(first at demonstrations[{names[demo.name]}])", demo.name)
+                problems.add(
+                    (index, "name"),
+                    f"duplicate demonstration name {demo.name!r} "
+                    f"(first at demonstrations[{names[demo.name]}])",
+                    demo.name,
+                )
             names.setdefault(demo.name, index)
             undeclared = False
             for step, state in enumerate(demo.path):
@@ -335,11 +365,20 @@ class TaskSpec(_Strict):
         found: list[tuple[tuple[str | int, ...], str]] = []
         for index, state in enumerate(self.states):
             if state.id != self.goal and graph.out_degree(state.id) == 0:
-                found.append(((("states", index, "id")), f"state {state.id!r} is a dead end: no "
-                              "transition leaves it and it is not the goal"))
+                found.append(
+                    (
+                        (("states", index, "id")),
+                        f"state {state.id!r} is a dead end: no "
+                        "transition leaves it and it is not the goal",
+                    )
+                )
             if state.id not in reachable:
-                found.append(((("states", index, "id")), f"state {state.id!r} cannot be reached "
-                              f"from start {self.start!r}"))
+                found.append(
+                    (
+                        (("states", index, "id")),
+                        f"state {state.id!r} cannot be reached from start {self.start!r}",
+                    )
+                )
         return found
 
 

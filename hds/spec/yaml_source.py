@@ -114,9 +114,9 @@ class _Converter:
         if node.tag == _TIMESTAMP:  # YAML 1.2 has no timestamps: keep the text as written
             return node.value
         value = self.constructor.construct_object(node, deep=True)
-        if isinstance(value, bool) and node.style is None:
-            if node.value.lower() in _YAML11_ONLY_BOOLEANS:
-                self.document.yaml11_booleans[loc] = node.value
+        plain = isinstance(value, bool) and node.style is None
+        if plain and node.value.lower() in _YAML11_ONLY_BOOLEANS:
+            self.document.yaml11_booleans[loc] = node.value
         return value
 
     def mapping(self, node: MappingNode, loc: Loc, active: frozenset[int]) -> dict[object, object]:

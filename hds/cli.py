@@ -1,0 +1,390 @@
+"""The ``hds`` command line (DESIGN §5).
+
+Exit codes: 0 done; 1 the request is valid but has no answer (for example an unreachable goal);
+2 invalid input or usage; 3 an internal error (a bug: rerun with ``--debug`` and report it).
+Errors print as one line each, without a traceback, unless ``--debug`` is given.
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Annotated, ParamSpec, TypeVar
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from hds import __version__
+from hds.automaton import Automaton, StateId
+from hds.errors import HdsError, TaskSpecError, UnknownNameError
+from hds.planning import (
+    DemonstrationDatabase,
+    EventPath,
+    LeastCostPlanner,
+    Weights,
+    parse_weight_options,
+    resolve_weights,
+)
+from hds.spec import TaskDocument, json_schema, read_task_document
+
+INTERNAL_ERROR = 3
+
+app = typer.Typer(
+    name="hds",
+    help="Programming robots by demonstration with hybrid dynamic systems.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+out = Console(highlight=False, soft_wrap=True)
+if not out.is_terminal:  # pipes and files get full-width tables
+    out.width = 160
+err = Console(stderr=True, highlight=False, soft_wrap=True)
+
+P = ParamSpec("P")
+R = TypeVar("R")
+
+TaskFile = Annotated[
+    Path, typer.Argument(help="A task file (YAML, language version 1).", show_default=False)
+]
+DispositionOption = Annotated[
+    str | None, typer.Option("--disposition", "-d", help="A disposition declared in the file.")
+]
+WeightOption = Annotated[
+    list[str] | None,
+    typer.Option(
+        "--weight",
+        "-w",
+        metavar="TERM=VALUE",
+        help="Override one cost weight, e.g. time=10 (repeatable).",
+    ),
+]
+FromOption = Annotated[str | None, typer.Option("--from", help="Start state (default: start).")]
+ToOption = Annotated[str | None, typer.Option("--to", help="Goal state (default: goal).")]
+JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
+
+
+class _State:
+    debug = False
+
+
+def _handled(command: Callable[P, R]) -> Callable[P, R]:
+    """Print hds errors (and bugs) as messages with the right exit code, not tracebacks."""
+
+    @functools.wraps(command)
+    def wrapper(*args: P.args, **kwargs: P.kwargs) -> R:
+        try:
+            return command(*args, **kwargs)
+        except HdsError as error:
+            if _State.debug:
+                raise
+            _report(error)
+            raise typer.Exit(error.exit_code) from None
+        except (typer.Exit, typer.Abort):
+            raise
+        except Exception as error:
+            if _State.debug:
+                raise
+            err.print(
+                f"internal error: {type(error).__name__}: {error} (rerun with --debug "
+                "for the traceback and report it)",
+                markup=False,
+            )
+            raise typer.Exit(INTERNAL_ERROR) from None
+
+    return wrapper
+
+
+def _report(error: HdsError) -> None:
+    if isinstance(error, TaskSpecError):
+        for diagnostic in error.diagnostics:
+            err.print(str(diagnostic), markup=False)
+        count = len(error.diagnostics)
+        err.print(f"{count} error{'s' if count != 1 else ''}", markup=False)
+    else:
+        err.print(f"error: {error}", markup=False)
+
+
+def _version(value: bool) -> None:
+    if value:
+        out.print(f"hds {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(
+    debug: Annotated[bool, typer.Option("--debug", help="Show tracebacks of errors.")] = False,
+    version: Annotated[
+        bool,
+        typer.Option(
+            "--version", callback=_version, is_eager=True, help="Print the version and exit."
+        ),
+    ] = False,
+) -> None:
+    """Programming robots by demonstration with hybrid dynamic systems."""
+    _State.debug = debug
+
+
+def _load(file: Path) -> TaskDocument:
+    document = read_task_document(file)
+    for warning in document.warnings:
+        err.print(str(warning), markup=False)
+    return document
+
+
+def _state_arg(automaton: Automaton, text: str | None, default: StateId) -> StateId:
+    """A state named on the command line, matched by its text against the declared ids."""
+    if text is None:
+        return default
+    for state in automaton:
+        if str(state.id) == text:
+            return state.id
+    return automaton.state(text).id  # raises with a suggestion
+
+
+def _weights(document: TaskDocument, disposition: str | None, weight: list[str] | None) -> Weights:
+    return resolve_weights(
+        document.spec.dispositions, disposition, parse_weight_options(weight or [])
+    )
+
+
+def _fmt(value: float) -> str:
+    return f"{value:.6g}"
+
+
+@app.command()
+@_handled
+def validate(file: TaskFile) -> None:
+    """Check a task file; print every problem as FILE:LINE:COL: field: message."""
+    document = _load(file)
+    spec = document.spec
+    out.print(
+        f"{file}: ok ({len(spec.states)} states, {len(spec.transitions)} transitions, "
+        f"{len(spec.demonstrations)} demonstrations, {len(spec.dispositions)} "
+        f"dispositions, {len(document.warnings)} warnings)",
+        markup=False,
+    )
+
+
+@app.command()
+@_handled
+def schema(
+    output: Annotated[Path | None, typer.Option("-o", "--output", help="Write to a file.")] = None,
+) -> None:
+    """Print the JSON Schema of the task language (for editors and linters)."""
+    text = json.dumps(json_schema(), indent=2) + "\n"
+    if output is None:
+        sys.stdout.write(text)
+    else:
+        from hds.io import write_atomic
+
+        write_atomic(output, text)
+
+
+@app.command()
+@_handled
+def db(
+    file: TaskFile,
+    disposition: DispositionOption = None,
+    weight: WeightOption = None,
+    as_json: JsonOption = False,
+) -> None:
+    """Print the demonstration database: N, T, R, L and the costs per demonstrated transition."""
+    document = _load(file)
+    weights = _weights(document, disposition, weight)
+    automaton = Automaton.from_spec(document.spec)
+    database = DemonstrationDatabase.from_spec(document.spec, automaton)
+    planner = LeastCostPlanner(automaton, database, weights)
+    rows = []
+    for row, record in enumerate(database.records()):
+        terms = dict(zip(planner.term_names, planner.term_costs[row].tolist(), strict=True))
+        rows.append(
+            {
+                "from": record.source,
+                "to": record.target,
+                "N": record.count,
+                "T": record.mean_duration_s,
+                "R": record.reliability,
+                "L": record.length,
+                "terms": terms,
+                "cost": float(planner.edge_cost[row]),
+            }
+        )
+    if as_json:
+        sys.stdout.write(
+            json.dumps(
+                {
+                    "task": document.spec.name,
+                    "disposition": disposition,
+                    "weights": weights,
+                    "N_max": database.max_count,
+                    "transitions": rows,
+                },
+                indent=2,
+            )
+            + "\n"
+        )
+        return
+    table = Table(
+        title=f"{document.spec.name}: demonstration database (N_max = {database.max_count})"
+    )
+    table.caption = f"T in seconds, R = A·S; C = weighted sum ({_weights_text(weights)})"
+    for column in ("from", "to", "N", "T", "R", "L", *planner.term_names, "C"):
+        table.add_column(column, justify="right")
+    for row in rows:
+        table.add_row(
+            str(row["from"]),
+            str(row["to"]),
+            str(row["N"]),
+            _fmt(row["T"]),
+            str(row["R"]),
+            str(row["L"]),
+            *(_fmt(v) for v in row["terms"].values()),
+            _fmt(row["cost"]),
+        )
+    out.print(table)
+
+
+def _weights_text(weights: Weights) -> str:
+    return ", ".join(f"{term}={_fmt(value)}" for term, value in weights.items())
+
+
+def plan_json(task: str, disposition: str | None, weights: Weights, path: EventPath) -> dict:
+    """The ``hds plan --json`` object of DESIGN §5."""
+    return {
+        "task": task,
+        "disposition": disposition,
+        "weights": dict(weights),
+        "start": path.states[0],
+        "goal": path.states[-1],
+        "path": list(path.states),
+        "cost": path.cost,
+        "transitions": [
+            {"from": step.source, "to": step.target, "cost": step.cost, "terms": dict(step.terms)}
+            for step in path.steps
+        ],
+    }
+
+
+def _plan(
+    file: Path,
+    disposition: str | None,
+    weight: list[str] | None,
+    start: str | None,
+    goal: str | None,
+) -> tuple[TaskDocument, Weights, LeastCostPlanner, EventPath]:
+    document = _load(file)
+    weights = _weights(document, disposition, weight)
+    planner = LeastCostPlanner.for_spec(document.spec, weights)
+    begin = _state_arg(planner.automaton, start, document.spec.start)
+    end = _state_arg(planner.automaton, goal, document.spec.goal)
+    return document, weights, planner, planner.plan(begin, end)
+
+
+@app.command()
+@_handled
+def plan(
+    file: TaskFile,
+    disposition: DispositionOption = None,
+    weight: WeightOption = None,
+    start: FromOption = None,
+    goal: ToOption = None,
+    as_json: JsonOption = False,
+) -> None:
+    """The least-cost event path over demonstrated transitions, with its cost breakdown."""
+    document, weights, _, path = _plan(file, disposition, weight, start, goal)
+    if as_json:
+        result = plan_json(document.spec.name, disposition, weights, path)
+        sys.stdout.write(json.dumps(result, indent=2) + "\n")
+        return
+    name = disposition or "default weights"
+    out.print(f"[bold]{document.spec.name}[/bold] · {name} ({_weights_text(weights)})")
+    out.print(f"path: {' → '.join(str(s) for s in path.states)}   cost: {_fmt(path.cost)}")
+    if not path.steps:
+        return
+    table = Table()
+    table.add_column("from", justify="right")
+    table.add_column("to", justify="right")
+    for term in weights:
+        table.add_column(term, justify="right")
+    table.add_column("C", justify="right")
+    for step in path.steps:
+        table.add_row(
+            str(step.source),
+            str(step.target),
+            *(_fmt(step.terms[t]) for t in weights),
+            _fmt(step.cost),
+        )
+    out.print(table)
+
+
+@app.command()
+@_handled
+def draw(
+    file: TaskFile,
+    output: Annotated[
+        Path,
+        typer.Option("-o", "--output", help="OUT.png, .svg, .pdf or .dot.", show_default=False),
+    ],
+    disposition: DispositionOption = None,
+    weight: WeightOption = None,
+    start: FromOption = None,
+    goal: ToOption = None,
+) -> None:
+    """Draw the automaton with the planned path highlighted (DOT text with -o OUT.dot)."""
+    from hds.drawing import draw as draw_automaton
+    from hds.errors import NoPathError, UsageError
+
+    if output.suffix.lower() not in (".png", ".svg", ".pdf", ".dot"):
+        raise UsageError(f"-o {output}: choose a .png, .svg, .pdf or .dot file")
+    document = _load(file)
+    weights = _weights(document, disposition, weight)
+    planner = LeastCostPlanner.for_spec(document.spec, weights)
+    begin = _state_arg(planner.automaton, start, document.spec.start)
+    end = _state_arg(planner.automaton, goal, document.spec.goal)
+    try:
+        states: tuple[StateId, ...] = planner.plan(begin, end).states
+    except NoPathError as error:
+        err.print(f"note: {error}; drawing the automaton without a path", markup=False)
+        states = ()
+    title = f"{document.spec.name}" + (f" — {disposition}" if disposition else "")
+    draw_automaton(
+        planner.automaton,
+        output,
+        start=begin,
+        path=states,
+        demonstrated=planner.database.transitions,
+        title=title,
+    )
+    out.print(f"wrote {output}", markup=False)
+
+
+@app.command()
+@_handled
+def tasks() -> None:
+    """List the installed task plugins (entry-point group hds.tasks)."""
+    from hds.plugins import GROUP, installed_tasks
+
+    found = installed_tasks()
+    if not found:
+        out.print(f"no task plugins installed (entry-point group {GROUP!r})", markup=False)
+        return
+    table = Table()
+    for column in ("task", "entry point", "distribution"):
+        table.add_column(column)
+    for entry in found:
+        table.add_row(entry.name, entry.target, entry.distribution)
+    out.print(table)
+
+
+def main() -> None:
+    """Console-script entry point."""
+    try:
+        app()
+    except UnknownNameError as error:  # raised outside a command, e.g. by a callback
+        err.print(f"error: {error}", markup=False)
+        sys.exit(2)

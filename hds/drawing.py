@@ -1,0 +1,153 @@
+"""Pictures of the automaton: DOT text for Graphviz users and PNG/SVG/PDF through matplotlib.
+
+States are laid out in layers by their event distance from the start state, left to right, so a
+planned path reads from left to right; it is drawn thick and red. Demonstrated transitions are
+solid, the automaton's other arcs thin and dashed.
+"""
+
+from __future__ import annotations
+
+import io
+import itertools
+import os
+from collections.abc import Collection, Sequence
+from pathlib import Path
+
+import networkx as nx
+
+from hds.automaton import Automaton, StateId, Transition
+from hds.io import write_atomic
+
+PATH_COLOUR = "#d62728"
+DEMONSTRATED_COLOUR = "#4d4d4d"
+OTHER_COLOUR = "#b0b0b0"
+STATE_COLOUR = "#e8eef7"
+RASTER_DPI = 150
+
+
+def _quote(text: object) -> str:
+    return '"' + str(text).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def to_dot(
+    automaton: Automaton,
+    *,
+    path: Sequence[StateId] = (),
+    demonstrated: Collection[Transition] = (),
+    title: str | None = None,
+) -> str:
+    """The automaton as a Graphviz digraph, the path highlighted."""
+    on_path = set(itertools.pairwise(path))
+    demonstrated = set(demonstrated)
+    lines = ["digraph automaton {", "  rankdir=LR;", "  node [shape=ellipse, fontsize=10];"]
+    if title:
+        lines.append(f"  label={_quote(title)}; labelloc=t;")
+    for state in automaton:
+        label = f"{state.id}\\n{state.formation}"
+        style = f', style=filled, fillcolor="{STATE_COLOUR}"'
+        if state.id in path:
+            style = f', style="filled,bold", fillcolor="{STATE_COLOUR}", color="{PATH_COLOUR}"'
+        lines.append(f'  {_quote(state.id)} [label="{label}"{style}];')
+    for source, target in automaton.transitions:
+        if (source, target) in on_path:
+            attrs = f'color="{PATH_COLOUR}", penwidth=2.5'
+        elif (source, target) in demonstrated:
+            attrs = f'color="{DEMONSTRATED_COLOUR}"'
+        else:
+            attrs = f'color="{OTHER_COLOUR}", style=dashed'
+        lines.append(f"  {_quote(source)} -> {_quote(target)} [{attrs}];")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+def layered_layout(automaton: Automaton, start: StateId) -> dict[StateId, tuple[float, float]]:
+    """Positions: x = event distance from ``start``, y ordered to limit crossings."""
+    graph = automaton.graph
+    layers = [list(layer) for layer in nx.bfs_layers(graph, [start])]
+    reached = {state for layer in layers for state in layer}
+    rest = [state.id for state in automaton if state.id not in reached]
+    if rest:
+        layers.append(rest)
+    position: dict[StateId, tuple[float, float]] = {}
+    for x, layer in enumerate(layers):
+
+        def barycentre(state: StateId) -> float:
+            ys = [position[p][1] for p in graph.predecessors(state) if p in position]
+            return sum(ys) / len(ys) if ys else 0.0
+
+        ordered = sorted(layer, key=barycentre) if x else layer
+        height = len(ordered) - 1
+        for rank, state in enumerate(ordered):
+            position[state] = (float(x), rank - height / 2)
+    return position
+
+
+def draw(
+    automaton: Automaton,
+    out: str | os.PathLike[str],
+    *,
+    start: StateId,
+    path: Sequence[StateId] = (),
+    demonstrated: Collection[Transition] = (),
+    title: str | None = None,
+) -> Path:
+    """Draw the automaton to ``out`` (``.png``, ``.svg``, ``.pdf`` or ``.dot``), atomically."""
+    target = Path(out)
+    if target.suffix.lower() == ".dot":
+        return write_atomic(
+            target, to_dot(automaton, path=path, demonstrated=demonstrated, title=title)
+        )
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    position = layered_layout(automaton, start)
+    columns = 1 + max(x for x, _ in position.values())
+    rows = 1 + max(sum(1 for p in position.values() if p[0] == x) for x in range(int(columns)))
+    figure, axes = plt.subplots(figsize=(max(6.0, 1.3 * columns), max(3.0, 0.55 * rows)))
+    on_path = list(itertools.pairwise(path))
+    demonstrated = set(demonstrated)
+    graph = automaton.graph
+    others = [e for e in graph.edges if e not in demonstrated and e not in set(on_path)]
+    shown = [e for e in graph.edges if e in demonstrated and e not in set(on_path)]
+    edge_style = {
+        "ax": axes,
+        "arrows": True,
+        "arrowsize": 9,
+        "node_size": 900,
+        "connectionstyle": "arc3,rad=0.08",
+    }
+    nx.draw_networkx_edges(
+        graph,
+        position,
+        edgelist=others,
+        edge_color=OTHER_COLOUR,
+        style="dashed",
+        width=0.6,
+        **edge_style,
+    )
+    nx.draw_networkx_edges(
+        graph, position, edgelist=shown, edge_color=DEMONSTRATED_COLOUR, width=1.0, **edge_style
+    )
+    nx.draw_networkx_edges(
+        graph, position, edgelist=on_path, edge_color=PATH_COLOUR, width=2.8, **edge_style
+    )
+    for state in graph.nodes:
+        highlighted = state in path
+        box = {
+            "boxstyle": "round,pad=0.35",
+            "fc": STATE_COLOUR,
+            "ec": PATH_COLOUR if highlighted else DEMONSTRATED_COLOUR,
+            "lw": 2.0 if highlighted else 0.8,
+        }
+        nx.draw_networkx_labels(
+            graph, position, labels={state: str(state)}, ax=axes, font_size=8, bbox=box
+        )
+    axes.set_title(title or "")
+    axes.axis("off")
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format=target.suffix.lstrip(".").lower() or "png", dpi=RASTER_DPI)
+    plt.close(figure)
+    return write_atomic(target, buffer.getvalue())
