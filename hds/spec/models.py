@@ -173,8 +173,8 @@ class DemonstrationSpec(_Strict):
                 "task_spec",
                 "{message}",
                 {
-                    "message": f"{len(durations)} durations for a path of {len(path)} states; "
-                    f"give one per transition ({len(path) - 1})"
+                    "message": f"{len(durations)} duration{'s' * (len(durations) != 1)} for "
+                    f"a path of {len(path)} states; give one per transition ({len(path) - 1})"
                 },
             )
         return durations

@@ -1,0 +1,5 @@
+"""``python -m hds`` runs the command line."""
+
+from hds.cli import main
+
+main()

@@ -1,0 +1,27 @@
+"""Shared fixtures: paths to the bundled examples and test data, and a CLI runner."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+ROOT = Path(__file__).resolve().parent.parent
+EXAMPLES = ROOT / "examples"
+DATA = Path(__file__).resolve().parent / "data"
+
+
+@pytest.fixture
+def spindle_file() -> Path:
+    return EXAMPLES / "spindle_like.yaml"
+
+
+@pytest.fixture
+def toy_file() -> Path:
+    return DATA / "valid" / "toy.yaml"
+
+
+@pytest.fixture
+def runner() -> CliRunner:
+    return CliRunner()

@@ -1,0 +1,141 @@
+"""Every malformed file in tests/data/malformed gives exit 2, its line and a clear message."""
+
+from __future__ import annotations
+
+import re
+import time
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from hds.cli import app
+
+MALFORMED = Path(__file__).resolve().parent.parent / "data" / "malformed"
+
+# (file, line, field, part of the message)
+CASES = [
+    (
+        "unknown_field.yaml",
+        5,
+        "states[1].lable",
+        "unknown field 'lable' (valid fields: id, label, contacts, dof); did you mean 'label'?",
+    ),
+    ("duplicate_id.yaml", 6, "states[2].id", "duplicate state id 5 (first declared at states[1])"),
+    ("duplicate_formation.yaml", 7, "states[3].contacts", "is already state 1 (states[2])"),
+    (
+        "undeclared_transition.yaml",
+        10,
+        "transitions[2][1]",
+        "99 is not a declared state (declared: 2, 5, 1)",
+    ),
+    ("undeclared_start.yaml", 10, "start", "3 is not a declared state"),
+    ("undeclared_path_state.yaml", 13, "demonstrations[0].path[1]", "6 is not a declared state"),
+    (
+        "step_not_an_arc.yaml",
+        13,
+        "demonstrations[0].path[1]",
+        "the demonstrated step 2 -> 1 is not a transition of the automaton; add [2, 1]",
+    ),
+    (
+        "durations_length.yaml",
+        13,
+        "demonstrations[0].durations",
+        "1 duration for a path of 3 states; give one per transition (2)",
+    ),
+    (
+        "duration_not_positive.yaml",
+        13,
+        "demonstrations[0].durations[1]",
+        "must be greater than 0, got -1.1",
+    ),
+    (
+        "unknown_cost_term.yaml",
+        15,
+        "dispositions.fast.tme",
+        "unknown cost term 'tme' (known: count, time, reliability, length); did you mean 'time'?",
+    ),
+    ("negative_weight.yaml", 15, "dispositions.fast.time", "greater than or equal to 0, got -10"),
+    ("yaml11_boolean_id.yaml", 4, "states[0].id", "quote it as 'on'"),
+    ("yaml11_boolean_name.yaml", 2, "name", "YAML 1.1 reads the bare word no as a boolean"),
+    ("language_version.yaml", 1, "hds", "unsupported language version 2"),
+    ("missing_dof.yaml", 5, "states[1].dof", "required field 'dof' is missing"),
+    ("dof_not_integer.yaml", 5, "states[1].dof", "must be a valid integer, got 2.5"),
+    (
+        "contact_pair_of_three.yaml",
+        5,
+        "states[1].contacts[0]",
+        "a contact pair names exactly two features",
+    ),
+    ("self_loop.yaml", 10, "transitions[2]", "[5, 5] is a self-loop"),
+    ("goal_unreachable.yaml", 11, "goal", "goal 1 cannot be reached from start 2"),
+    ("duplicate_key.yaml", 11, "start", "duplicate key 'start' (first at line 10)"),
+    ("ids_read_alike.yaml", 5, "states[1].id", "state id '2' reads the same as state 2"),
+    (
+        "python_tag.yaml",
+        12,
+        "description",
+        "YAML tag '!!python/object/apply:os.system' is not allowed",
+    ),
+    ("syntax_error.yaml", 5, "", "YAML syntax error"),
+    ("alias_bomb.yaml", None, "", "an alias bomb?"),
+    ("not_a_mapping.yaml", 1, "", "a task file is a mapping"),
+    ("empty.yaml", 1, "", "the file is empty"),
+]
+
+
+def _validate(runner: CliRunner, name: str) -> tuple[int, str]:
+    result = runner.invoke(app, ["validate", str(MALFORMED / name)])
+    assert not isinstance(result.exception, Exception) or isinstance(
+        result.exception, SystemExit
+    ), result.exception
+    return result.exit_code, result.output
+
+
+@pytest.mark.parametrize(("name", "line", "field", "message"), CASES, ids=[c[0] for c in CASES])
+def test_malformed_file_is_reported_with_line_and_message(
+    runner: CliRunner, name: str, line: int | None, field: str, message: str
+) -> None:
+    code, output = _validate(runner, name)
+    assert code == 2
+    assert "Traceback" not in output
+    path = str(MALFORMED / name)
+    prefix = re.escape(path) + (rf":{line}:\d+: " if line else r":\d+:\d+: ")
+    if field:
+        prefix += re.escape(field) + ": "
+    assert re.search(prefix + r".*" + re.escape(message), output), output
+
+
+def test_every_malformed_file_has_a_case() -> None:
+    assert {path.name for path in MALFORMED.glob("*.yaml")} == {case[0] for case in CASES} | {
+        "several_problems.yaml"
+    }
+
+
+def test_all_problems_are_reported_at_once(runner: CliRunner) -> None:
+    code, output = _validate(runner, "several_problems.yaml")
+    assert code == 2
+    lines = [line for line in output.splitlines() if "several_problems.yaml:" in line]
+    assert [line.split(":")[1] for line in lines] == ["4", "5", "13", "15"]
+    assert "4 errors" in output
+
+
+def test_yaml_tag_is_never_executed(runner: CliRunner) -> None:
+    marker = Path("/tmp/hds-yaml-tag-executed")
+    marker.unlink(missing_ok=True)
+    code, _ = _validate(runner, "python_tag.yaml")
+    assert code == 2
+    assert not marker.exists()
+
+
+def test_alias_bomb_fails_fast(runner: CliRunner) -> None:
+    started = time.perf_counter()
+    code, _ = _validate(runner, "alias_bomb.yaml")
+    assert code == 2
+    assert time.perf_counter() - started < 5.0  # 9^9 values if expanded
+
+
+def test_missing_file_is_a_clear_error(runner: CliRunner, tmp_path: Path) -> None:
+    result = runner.invoke(app, ["validate", str(tmp_path / "nope.yaml")])
+    assert result.exit_code == 2
+    assert f"{tmp_path / 'nope.yaml'}: no such file" in result.output

@@ -1,0 +1,170 @@
+"""The hds command line: output shapes, exit codes 0/1/2, no tracebacks."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from hds.cli import app
+
+
+def _run(runner: CliRunner, *args: str) -> tuple[int, str]:
+    result = runner.invoke(app, list(args))
+    assert result.exception is None or isinstance(result.exception, SystemExit), result.exception
+    assert "Traceback" not in result.output
+    return result.exit_code, result.output
+
+
+def test_plan_json_has_the_design_shape(runner: CliRunner, spindle_file: Path) -> None:
+    code, output = _run(runner, "plan", str(spindle_file), "--disposition", "reliable", "--json")
+    assert code == 0
+    plan = json.loads(output)
+    assert list(plan) == [
+        "task",
+        "disposition",
+        "weights",
+        "start",
+        "goal",
+        "path",
+        "cost",
+        "transitions",
+    ]
+    assert plan["task"] == "spindle-like" and plan["disposition"] == "reliable"
+    assert plan["weights"] == {"count": 1.0, "time": 1.0, "reliability": 10.0, "length": 1.0}
+    assert plan["path"] == [2, 21, 29, 28, 9, 65, 60, 55, 54, 47, 1]
+    assert (plan["start"], plan["goal"]) == (2, 1)
+    assert [t["from"] for t in plan["transitions"]] == plan["path"][:-1]
+    assert [t["to"] for t in plan["transitions"]] == plan["path"][1:]
+    assert plan["cost"] == pytest.approx(sum(t["cost"] for t in plan["transitions"]))
+    first = plan["transitions"][0]
+    assert set(first) == {"from", "to", "cost", "terms"}
+    weighted = sum(plan["weights"][term] * value for term, value in first["terms"].items())
+    assert first["cost"] == pytest.approx(weighted)
+
+
+def test_plan_with_ad_hoc_weights_and_endpoints(runner: CliRunner, spindle_file: Path) -> None:
+    code, output = _run(runner, "plan", str(spindle_file), "-w", "length=10", "--json")
+    assert code == 0 and json.loads(output)["path"] == [2, 21, 27, 8, 54, 47, 1]
+    assert json.loads(output)["disposition"] is None
+    code, output = _run(runner, "plan", str(spindle_file), "--from", "9", "--to", "54", "--json")
+    assert code == 0
+    plan = json.loads(output)
+    assert plan["path"][0] == 9 and plan["path"][-1] == 54
+
+
+def test_plan_prints_a_readable_table(runner: CliRunner, spindle_file: Path) -> None:
+    code, output = _run(runner, "plan", str(spindle_file), "-d", "fast")
+    assert code == 0
+    assert "path: 2 → 5 → 6 → 7 → 8 → 54 → 47 → 1" in output
+    assert "reliability" in output
+
+
+def test_unreachable_goal_exits_1(runner: CliRunner, spindle_file: Path) -> None:
+    code, output = _run(runner, "plan", str(spindle_file), "--from", "1", "--to", "2", "--json")
+    assert code == 1
+    assert "goal 2 cannot be reached from 1 over demonstrated transitions" in output
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["-d", "fsat"],
+            "unknown disposition 'fsat' (declared: balanced, fast, reliable, short, "
+            "familiar); did you mean 'fast'?",
+        ),
+        (["-w", "time"], "write TERM=VALUE"),
+        (["-w", "tim=3"], "did you mean 'time'?"),
+        (["-w", "time=-3"], ">= 0"),
+        (["--from", "99"], "unknown state '99'"),
+        (["--to", "nowhere"], "unknown state 'nowhere'"),
+        (["--bogus"], "No such option"),
+    ],
+)
+def test_bad_usage_exits_2(
+    runner: CliRunner, spindle_file: Path, args: list[str], message: str
+) -> None:
+    code, output = _run(runner, "plan", str(spindle_file), *args)
+    assert code == 2
+    assert message in output
+
+
+def test_validate_reports_ok_and_warnings(
+    runner: CliRunner, toy_file: Path, tmp_path: Path
+) -> None:
+    code, output = _run(runner, "validate", str(toy_file))
+    assert code == 0 and "ok (3 states, 2 transitions" in output
+    text = toy_file.read_text().replace("  - [5, 1]\n", "  - [5, 1]\n  - [2, 9]\n")
+    text = text.replace("states:\n", "states:\n  - {id: 9, contacts: [[z, 1]], dof: 1}\n")
+    warned = tmp_path / "warned.yaml"
+    warned.write_text(text)
+    code, output = _run(runner, "validate", str(warned))
+    assert code == 0
+    assert f"{warned}:4:10: warning: states[0].id: state 9 is a dead end" in output
+
+
+def test_db_lists_every_demonstrated_transition(runner: CliRunner, spindle_file: Path) -> None:
+    code, output = _run(runner, "db", str(spindle_file), "--json")
+    assert code == 0
+    database = json.loads(output)
+    assert database["N_max"] == 3
+    rows = {(row["from"], row["to"]): row for row in database["transitions"]}
+    assert len(rows) == 26
+    assert rows[2, 21]["N"] == 3 and rows[8, 54]["R"] == 12 and rows[8, 54]["L"] == 1
+    assert rows[2, 21]["terms"]["count"] == 1.0
+    code, output = _run(runner, "db", str(spindle_file))
+    assert code == 0 and "N_max = 3" in output
+
+
+def test_schema_is_json(runner: CliRunner, tmp_path: Path) -> None:
+    code, output = _run(runner, "schema")
+    assert code == 0 and json.loads(output)["title"].startswith("hds task file")
+    code, _ = _run(runner, "schema", "-o", str(tmp_path / "schema.json"))
+    assert code == 0 and json.loads((tmp_path / "schema.json").read_text())
+
+
+def test_draw_writes_png_and_dot(runner: CliRunner, spindle_file: Path, tmp_path: Path) -> None:
+    code, _ = _run(
+        runner, "draw", str(spindle_file), "-d", "reliable", "-o", str(tmp_path / "a.png")
+    )
+    assert code == 0
+    assert (tmp_path / "a.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    code, _ = _run(
+        runner, "draw", str(spindle_file), "-d", "reliable", "-o", str(tmp_path / "a.dot")
+    )
+    assert code == 0
+    dot = (tmp_path / "a.dot").read_text()
+    assert '"29" -> "28" [color="#d62728", penwidth=2.5];' in dot
+    code, output = _run(runner, "draw", str(spindle_file), "-o", str(tmp_path / "a.gif"))
+    assert code == 2 and "choose a .png" in output
+
+
+def test_tasks_lists_plugins(runner: CliRunner) -> None:
+    code, output = _run(runner, "tasks")
+    assert code == 0
+
+
+def test_help_everywhere(runner: CliRunner) -> None:
+    for command in ([], ["validate"], ["schema"], ["db"], ["plan"], ["draw"], ["tasks"]):
+        code, output = _run(runner, *command, "--help")
+        assert code == 0 and "Usage" in output
+
+
+def test_console_script_runs_without_traceback(spindle_file: Path, tmp_path: Path) -> None:
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("hds: 1\nname: x\nstates: [{id: 1, dof: 0}]\nstart: 1\ngoal: 7\n")
+    result = subprocess.run(
+        [sys.executable, "-m", "hds", "plan", str(broken), "--json"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 2
+    assert result.stdout == ""
+    assert f"{broken}:5:7: goal: 7 is not a declared state (declared: 1)" in result.stderr
+    assert "Traceback" not in result.stderr

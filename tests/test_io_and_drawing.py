@@ -1,0 +1,58 @@
+"""Atomic writes and automaton pictures."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+
+from hds import Automaton, read_task
+from hds.drawing import draw, layered_layout, to_dot
+from hds.io import write_atomic
+
+
+def test_write_atomic_replaces_whole_files(tmp_path: Path) -> None:
+    target = write_atomic(tmp_path / "sub" / "out.txt", "one")
+    assert target.read_text() == "one"
+    write_atomic(target, b"two")
+    assert target.read_text() == "two"
+    assert os.listdir(target.parent) == ["out.txt"]
+
+
+def test_write_atomic_leaves_the_old_file_when_writing_fails(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+):
+    target = write_atomic(tmp_path / "out.txt", "old")
+
+    def fail(*args: object) -> None:
+        raise OSError("disk full")
+
+    monkeypatch.setattr(os, "replace", fail)
+    with pytest.raises(OSError, match="disk full"):
+        write_atomic(target, "new")
+    assert target.read_text() == "old"
+    assert os.listdir(tmp_path) == ["out.txt"]
+
+
+def test_dot_highlights_the_path(spindle_file: Path) -> None:
+    automaton = Automaton.from_spec(read_task(spindle_file))
+    dot = to_dot(automaton, path=[2, 5, 6], demonstrated=[(6, 7)], title='a "quoted" title')
+    assert dot.startswith("digraph automaton {")
+    assert '"2" -> "5" [color="#d62728", penwidth=2.5];' in dot
+    assert '"6" -> "7" [color="#4d4d4d"];' in dot
+    assert '"2" -> "3" [color="#b0b0b0", style=dashed];' in dot
+    assert 'label="a \\"quoted\\" title"' in dot
+
+
+def test_layout_puts_states_in_layers_by_distance(spindle_file: Path) -> None:
+    automaton = Automaton.from_spec(read_task(spindle_file))
+    position = layered_layout(automaton, 2)
+    assert position[2][0] == 0 and position[5][0] == 1 and position[6][0] == 2
+    assert len(position) == len(automaton)
+
+
+def test_png_and_svg_are_written(spindle_file: Path, tmp_path: Path) -> None:
+    automaton = Automaton.from_spec(read_task(spindle_file))
+    draw(automaton, tmp_path / "a.svg", start=2, path=[2, 5])
+    assert "<svg" in (tmp_path / "a.svg").read_text()

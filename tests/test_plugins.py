@@ -1,0 +1,57 @@
+"""Task plugins through the hds.tasks entry-point group, loaded lazily."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from importlib.metadata import EntryPoint
+
+import pytest
+from typer.testing import CliRunner
+
+import hds.plugins as plugins
+from hds.cli import app
+from hds.errors import PluginError, UnknownNameError
+
+
+@pytest.fixture
+def fake_plugins(monkeypatch: pytest.MonkeyPatch) -> None:
+    points = [
+        EntryPoint("spindle", "json:dumps", plugins.GROUP),
+        EntryPoint("broken", "hds_no_such_module:plugin", plugins.GROUP),
+    ]
+    monkeypatch.setattr(plugins, "entry_points", lambda group: points)
+
+
+def test_load_and_list(fake_plugins: None) -> None:
+    import json
+
+    assert plugins.load_task("spindle") is json.dumps
+    assert [entry.name for entry in plugins.installed_tasks()] == ["broken", "spindle"]
+
+
+def test_unknown_task_gets_a_suggestion(fake_plugins: None) -> None:
+    with pytest.raises(UnknownNameError, match="unknown task 'spindel'.*did you mean 'spindle'"):
+        plugins.load_task("spindel")
+
+
+def test_broken_plugin_fails_loudly(fake_plugins: None) -> None:
+    with pytest.raises(PluginError, match="'broken' .*failed to load: ModuleNotFoundError"):
+        plugins.load_task("broken")
+
+
+def test_cli_lists_fake_plugins(fake_plugins: None) -> None:
+    result = CliRunner().invoke(app, ["tasks"])
+    assert result.exit_code == 0
+    assert "spindle" in result.output and "json:dumps" in result.output
+
+
+def test_import_hds_loads_no_plugin_and_no_cli() -> None:
+    code = (
+        "import sys, hds; bad = [m for m in sys.modules if m.startswith(('hds_tasks', "
+        "'hds.cli', 'typer', 'matplotlib'))]; print(bad)"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    )
+    assert result.stdout.strip() == "[]"

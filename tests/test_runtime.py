@@ -1,0 +1,113 @@
+"""HybridSystem: the loop, its trace, and recovery from an unexpected event by replanning."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import hds
+from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION
+from hds.testing import ConstantVelocity, PointAmongWalls, WallContactDetector
+
+TASK = Path(__file__).resolve().parent.parent / "examples" / "point_in_corner.yaml"
+
+
+def _system(policies: dict, **weights: float) -> tuple[hds.HybridSystem, hds.TaskSpec]:
+    spec = hds.read_task(TASK)
+    planner = hds.LeastCostPlanner.for_spec(
+        spec, hds.resolve_weights(spec.dispositions, None, weights)
+    )
+    system = hds.HybridSystem(
+        planner.automaton,
+        hds.ProcessMonitor(WallContactDetector()),
+        planner,
+        hds.PolicyTable(policies),
+    )
+    return system, spec
+
+
+DRIFTING = {
+    ("free", "left"): ConstantVelocity(-1.0, -0.3),
+    ("free", "bottom"): ConstantVelocity(0.0, -1.0),
+    ("left", "corner"): ConstantVelocity(-0.1, -1.0),
+    ("bottom", "corner"): ConstantVelocity(-1.0, -0.1),
+}
+
+
+def test_recovers_from_an_unexpected_event_by_replanning() -> None:
+    system, spec = _system(DRIFTING)
+    result = system.run(PointAmongWalls((0.5, 0.1)), spec.start, spec.goal, max_time_s=5.0)
+    assert result.success and result.reason == "goal"
+    assert result.path == ["free", "bottom", "corner"]
+    assert result.context.replans == 1
+    events = [r for r in result.context.trace if r.event is not None]
+    assert [(r.state, r.desired) for r in events] == [
+        ("bottom", ("bottom", "corner")),
+        ("corner", None),
+    ]
+    first = result.context.trace[0]
+    assert (first.state, first.desired, first.command) == ("free", ("free", "left"), (-1.0, -0.3))
+    times = [r.time_s for r in result.context.trace]
+    assert times == sorted(times)
+    assert result.time_s == pytest.approx(0.5)
+
+
+def test_without_replanning_the_unexpected_event_ends_the_run() -> None:
+    system, spec = _system(DRIFTING)
+    result = system.run(
+        PointAmongWalls((0.5, 0.1)), spec.start, spec.goal, max_time_s=5.0, replan=False
+    )
+    assert not result.success and result.reason == UNEXPECTED_EVENT
+    assert result.path == ["free", "bottom"]
+
+
+def test_expected_path_needs_no_replanning() -> None:
+    system, spec = _system(DRIFTING)
+    result = system.run(PointAmongWalls((0.5, 0.9)), spec.start, spec.goal, max_time_s=5.0)
+    assert result.success and result.path == ["free", "left", "corner"]
+    assert result.context.replans == 0
+
+
+def test_timeout_and_unknown_formation() -> None:
+    stalled = {**DRIFTING, ("free", "left"): ConstantVelocity(0.0, 0.0)}
+    system, spec = _system(stalled)
+    result = system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=0.2)
+    assert result.reason == TIMEOUT and result.time_s == pytest.approx(0.2)
+    to_top_right = {**DRIFTING, ("free", "left"): ConstantVelocity(1.0, 1.0)}
+    system, spec = _system(to_top_right)
+    result = system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=5.0)
+    assert result.reason == UNKNOWN_FORMATION  # the top-right corner is no state of the task
+
+
+def test_no_path_after_an_unexpected_event() -> None:
+    to_right = {**DRIFTING, ("free", "left"): ConstantVelocity(1.0, 0.0)}
+    system, spec = _system(to_right)
+    result = system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=5.0)
+    assert result.reason == NO_PATH and result.path == ["free", "right"]
+
+
+def test_plant_fault_ends_the_run() -> None:
+    class Overloaded(PointAmongWalls):
+        def fault(self) -> str | None:
+            return "force-limit" if self.time_s > 0.1 else None
+
+    system, spec = _system(DRIFTING)
+    result = system.run(Overloaded((0.5, 0.5)), spec.start, spec.goal, max_time_s=5.0)
+    assert result.reason == "force-limit" and not result.success
+
+
+def test_controller_contract_is_checked() -> None:
+    class Lazy(hds.DiscreteEventController):
+        command_type = tuple
+
+        def command(self, context, observation):
+            return None
+
+    spec = hds.read_task(TASK)
+    planner = hds.LeastCostPlanner.for_spec(spec, hds.resolve_weights(spec.dispositions))
+    system = hds.HybridSystem(
+        planner.automaton, hds.ProcessMonitor(WallContactDetector()), planner, Lazy()
+    )
+    with pytest.raises(hds.MappingContractError, match=r"Lazy.command\(\) must return a tuple"):
+        system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=1.0)
