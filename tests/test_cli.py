@@ -144,9 +144,12 @@ def test_draw_writes_png_and_dot(runner: CliRunner, spindle_file: Path, tmp_path
     assert code == 2 and "choose a .png" in output
 
 
-def test_tasks_lists_plugins(runner: CliRunner) -> None:
+def test_tasks_without_plugins_says_so(runner: CliRunner, monkeypatch) -> None:
+    import hds.plugins
+
+    monkeypatch.setattr(hds.plugins, "entry_points", lambda group: [])
     code, output = _run(runner, "tasks")
-    assert code == 0
+    assert code == 0 and "no task plugins installed (entry-point group 'hds.tasks')" in output
 
 
 def test_help_everywhere(runner: CliRunner) -> None:

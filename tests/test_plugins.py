@@ -31,12 +31,12 @@ def test_load_and_list(fake_plugins: None) -> None:
 
 
 def test_unknown_task_gets_a_suggestion(fake_plugins: None) -> None:
-    with pytest.raises(UnknownNameError, match="unknown task 'spindel'.*did you mean 'spindle'"):
+    with pytest.raises(UnknownNameError, match=r"unknown task 'spindel'.*did you mean 'spindle'"):
         plugins.load_task("spindel")
 
 
 def test_broken_plugin_fails_loudly(fake_plugins: None) -> None:
-    with pytest.raises(PluginError, match="'broken' .*failed to load: ModuleNotFoundError"):
+    with pytest.raises(PluginError, match=r"'broken' .*failed to load: ModuleNotFoundError"):
         plugins.load_task("broken")
 
 
