@@ -10,7 +10,7 @@ from pydantic import ValidationError
 
 from hds.errors import Diagnostic, TaskSpecError
 from hds.spec.diagnostics import diagnostics_from
-from hds.spec.models import TaskSpec
+from hds.spec.models import TaskSpec, raw_state_ids
 from hds.spec.yaml_source import YamlDocument, format_loc, read_yaml
 
 MAX_FILE_BYTES = 64 * 1024 * 1024
@@ -43,7 +43,8 @@ def parse_task(text: str, file: str = "<string>") -> TaskDocument:
             ]
         )
     try:
-        spec = TaskSpec.model_validate(document.data)
+        context = {"declared_ids": raw_state_ids(document.data)}
+        spec = TaskSpec.model_validate(document.data, context=context)
     except ValidationError as error:
         raise TaskSpecError(diagnostics_from(error, document, TaskSpec)) from None
     warnings = []

@@ -109,8 +109,9 @@ def _undeclared(value: object, declared: Iterable[int | str]) -> str:
     if same_text:
         kind = "an integer" if isinstance(same_text[0], int) else "a string"
         return message + f"; did you mean {same_text[0]!r} ({kind})?"
-    close = difflib.get_close_matches(str(value), [str(d) for d in declared], n=1)
-    return message + (f"; did you mean {close[0]}?" if close else "")
+    by_text = {str(d): d for d in declared}
+    close = difflib.get_close_matches(str(value), list(by_text), n=1)
+    return message + (f"; did you mean {by_text[close[0]]!r}?" if close else "")
 
 
 class StateSpec(_Strict):
@@ -382,7 +383,29 @@ class TaskSpec(_Strict):
         return found
 
 
-def _declared(info: ValidationInfo) -> Mapping[int | str, StateSpec] | None:
-    """The declared states by id, or None when ``states`` itself failed validation."""
+def _declared(info: ValidationInfo) -> Mapping[int | str, object] | None:
+    """The declared states by id, or None when they cannot be known.
+
+    When ``states`` itself failed validation, the ids a reader found in the raw entries (passed
+    as ``context={"declared_ids": [...]}``) stand in, so references are still checked.
+    """
     states = info.data.get("states")
-    return None if states is None else {state.id: state for state in states}
+    if states is not None:
+        return {state.id: state for state in states}
+    raw = (info.context or {}).get("declared_ids")
+    return None if raw is None else dict.fromkeys(raw)
+
+
+def raw_state_ids(data: object) -> list[int | str] | None:
+    """The valid ids among raw state entries, for checking references when states fail."""
+    states = data.get("states") if isinstance(data, dict) else None
+    if not isinstance(states, list):
+        return None
+    ids: list[int | str] = []
+    for entry in states:
+        if isinstance(entry, dict) and "id" in entry:
+            try:
+                ids.append(check_state_id(entry["id"]))
+            except PydanticCustomError:
+                continue
+    return ids

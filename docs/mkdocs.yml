@@ -1,0 +1,25 @@
+site_name: hds
+site_description: Programming robots by demonstration with hybrid dynamic systems
+docs_dir: pages
+site_dir: ../site
+strict: true
+theme:
+  name: readthedocs
+hooks:
+  - hooks.py
+markdown_extensions:
+  - toc:
+      permalink: true
+  - tables
+  - fenced_code
+  - admonition
+nav:
+  - Home: index.md
+  - Concepts: concepts.md
+  - Tutorials:
+      - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
+  - Reference:
+      - Task language (YAML): reference/yaml.md
+      - Command line: reference/cli.md
+      - Editor support: reference/editor.md
+  - Performance: performance.md

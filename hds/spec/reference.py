@@ -1,0 +1,75 @@
+"""The task-language reference in Markdown, generated from the models so it cannot drift."""
+
+from __future__ import annotations
+
+from pydantic import BaseModel
+from pydantic.fields import FieldInfo
+
+from hds.planning.costs import cost_term_names
+from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec
+
+_TYPE_NAMES = {
+    ("TaskSpec", "hds"): "the integer 1",
+    ("TaskSpec", "name"): "text",
+    ("TaskSpec", "description"): "text",
+    ("TaskSpec", "states"): "list of [states](#states)",
+    ("TaskSpec", "transitions"): "list of [from, to] state-id pairs",
+    ("TaskSpec", "start"): "state id",
+    ("TaskSpec", "goal"): "state id",
+    ("TaskSpec", "demonstrations"): "list of [demonstrations](#demonstrations)",
+    ("TaskSpec", "dispositions"): "mapping: name → {cost term: weight ≥ 0}",
+    ("StateSpec", "id"): "integer or text",
+    ("StateSpec", "label"): "text",
+    ("StateSpec", "contacts"): "list of [feature, feature] pairs",
+    ("StateSpec", "dof"): "integer ≥ 0",
+    ("DemonstrationSpec", "name"): "text",
+    ("DemonstrationSpec", "path"): "list of ≥ 2 state ids",
+    ("DemonstrationSpec", "durations"): "list of seconds > 0",
+}
+
+RULES = [
+    "Unknown keys are errors, with the valid keys and a did-you-mean suggestion.",
+    "State ids are unique integers or non-empty strings; `5` and `'5'` may not both be used. "
+    "Booleans are never ids: YAML 1.1 reads bare `on`, `off`, `yes`, `no` as booleans, so "
+    "quote such words.",
+    "Contact formations are compared as unordered sets of unordered pairs: `[[a, 7], [b, 3]]` "
+    "and `[[3, b], [7, a]]` are the same formation, and two states may not share one.",
+    "A transition, `start`, `goal` or demonstrated path may only name declared states; a "
+    "transition may not loop on one state or be listed twice.",
+    "Every demonstrated step must be a transition of the automaton, and a demonstration has "
+    "one duration (> 0 s) per step.",
+    "Disposition weights are finite numbers ≥ 0 for registered cost terms; unnamed terms weigh 1.",
+    "The goal must be reachable from the start over the declared transitions. States with no "
+    "way out (other than the goal) and states the start cannot reach are warnings.",
+    "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors; an "
+    "alias expansion beyond 200,000 values is rejected as an alias bomb.",
+]
+
+
+def _field_row(model: type[BaseModel], name: str, field: FieldInfo) -> str:
+    kind = _TYPE_NAMES.get((model.__name__, name), "")
+    required = "yes" if field.is_required() else "no"
+    return f"| `{name}` | {kind} | {required} | {field.description or ''} |"
+
+
+def _table(model: type[BaseModel]) -> list[str]:
+    lines = ["| field | type | required | meaning |", "| --- | --- | --- | --- |"]
+    lines += [_field_row(model, name, field) for name, field in model.model_fields.items()]
+    return lines
+
+
+def markdown_reference() -> str:
+    """The reference page body: one table per model, the cost terms and the load-time rules."""
+    sections = [
+        ("Top level", TaskSpec),
+        ("States", StateSpec),
+        ("Demonstrations", DemonstrationSpec),
+    ]
+    lines: list[str] = []
+    for title, model in sections:
+        lines += [f"## {title}", "", (model.__doc__ or "").strip(), "", *_table(model), ""]
+    terms = ", ".join(f"`{name}`" for name in cost_term_names())
+    lines += ["## Cost terms", "", f"Registered cost terms a disposition may weigh: {terms}.", ""]
+    lines += ["## Rules checked when a file is read", ""]
+    lines += [f"- {rule}" for rule in RULES]
+    return "\n".join(lines) + "\n"

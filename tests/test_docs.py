@@ -1,0 +1,30 @@
+"""Every code block in the docs runs, and every console block prints what the page says."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from doc_examples import PAGES, pages, run_page
+
+from hds.cli_docs import markdown_cli_reference
+from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec
+from hds.spec.reference import _TYPE_NAMES, markdown_reference
+
+
+@pytest.mark.parametrize("page", pages(), ids=lambda p: str(p.relative_to(PAGES)))
+def test_page_blocks_run_and_outputs_match(page: Path) -> None:
+    for command, expected, actual in run_page(page):
+        assert actual == expected, f"$ {command}\n(run python tests/doc_examples.py --update)"
+
+
+def test_generated_references_cover_every_field_and_command() -> None:
+    for model in (TaskSpec, StateSpec, DemonstrationSpec):
+        for name in model.model_fields:
+            assert (model.__name__, name) in _TYPE_NAMES, f"describe {model.__name__}.{name}"
+    reference = markdown_reference()
+    assert "| `dof` | integer ≥ 0 | yes |" in reference
+    cli = markdown_cli_reference()
+    for command in ("validate", "schema", "db", "plan", "draw", "tasks"):
+        assert f"## `hds {command}`" in cli
+    assert "| `--weight`, `-w` `TERM=VALUE` |" in cli
