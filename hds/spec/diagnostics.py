@@ -101,10 +101,13 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
             f"unsupported language version {error.get('input')!r}; this hds reads "
             "version 1 (write 'hds: 1')"
         )
-    if kind in ("too_long", "too_short") and "contacts" in loc:
+    pair_error = kind in ("too_long", "too_short", "tuple_type")
+    if pair_error and len(loc) == 4 and loc[2] == "contacts":
         return f"a contact pair names exactly two features, like [a, 7]; {_got(error)}"
-    if kind in ("too_long", "too_short") and loc[:1] == ("transitions",):
-        return f"a transition is a pair [from, to]; {_got(error)}"
+    if pair_error and len(loc) == 2 and loc[0] == "transitions":
+        return f"a transition is a pair [from, to], like [2, 5]; {_got(error)}"
+    if kind == "too_short" and loc[-1] == "path":
+        return f"a demonstrated path needs at least two states; {_got(error)}"
     if kind in ("tuple_type", "list_type", "dict_type", "model_type"):
         wanted = {
             "tuple_type": "a list",
@@ -115,7 +118,7 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
         return f"expected {wanted}, {_got(error)}{_yaml11_hint(loc, document)}"
     if kind in ("task_spec", "state_id", "feature"):
         return error["msg"] + _yaml11_hint(loc, document)
-    message = error["msg"].replace("Input should be", "must be", 1)
+    message = error["msg"].replace("Input should be", "must be", 1).replace(" after validation", "")
     message = message[0].lower() + message[1:]
     return f"{message}, {_got(error)}{_yaml11_hint(loc, document)}"
 

@@ -148,6 +148,10 @@ class _BudgetExceeded(Exception):
         self.node = node
 
 
+def _too_deep(file: str) -> Diagnostic:
+    return Diagnostic(file, 1, 1, "", "the document is nested too deeply to be a task file")
+
+
 def format_loc(loc: Loc) -> str:
     """``('states', 3, 'contacts', 0)`` → ``states[3].contacts[0]``."""
     text = ""
@@ -170,6 +174,8 @@ def read_yaml(text: str, file: str) -> YamlDocument:
         ) from None
     except yaml.YAMLError as error:
         raise TaskSpecError([Diagnostic(file, 1, 1, "", f"YAML error: {error}")]) from None
+    except RecursionError:
+        raise TaskSpecError([_too_deep(file)]) from None
     if root is None:
         raise TaskSpecError(
             [Diagnostic(file, 1, 1, "", "the file is empty; a task file starts with 'hds: 1'")]
@@ -177,6 +183,8 @@ def read_yaml(text: str, file: str) -> YamlDocument:
     converter = _Converter(document)
     try:
         document.data = converter.convert(root, (), frozenset())
+    except RecursionError:
+        raise TaskSpecError([_too_deep(file)]) from None
     except _BudgetExceeded as exceeded:
         mark = _mark(exceeded.node)
         raise TaskSpecError(

@@ -80,6 +80,33 @@ CASES = [
     ("syntax_error.yaml", 5, "", "YAML syntax error"),
     ("alias_bomb.yaml", None, "", "an alias bomb?"),
     ("not_a_mapping.yaml", 1, "", "a task file is a mapping"),
+    ("transition_as_mapping.yaml", 9, "transitions[1]", "a transition is a pair [from, to]"),
+    (
+        "contacts_not_nested.yaml",
+        5,
+        "states[1].contacts[0]",
+        "a contact pair names exactly two features, like [a, 7]; got 'a'",
+    ),
+    (
+        "duration_infinite.yaml",
+        13,
+        "demonstrations[0].durations[0]",
+        "must be a finite number, got inf",
+    ),
+    (
+        "path_too_short.yaml",
+        13,
+        "demonstrations[0].path",
+        "a demonstrated path needs at least two states",
+    ),
+    ("disposition_not_mapping.yaml", 15, "dispositions.fast", "expected a mapping, got 10"),
+    (
+        "unknown_top_level_field.yaml",
+        12,
+        "demonstration",
+        "unknown field 'demonstration' (valid fields: hds, name, description, states, transitions, "
+        "start, goal, demonstrations, dispositions); did you mean 'demonstrations'?",
+    ),
     ("empty.yaml", 1, "", "the file is empty"),
 ]
 

@@ -51,3 +51,8 @@ def test_format_loc() -> None:
     assert format_loc(("transitions", 2, 1)) == "transitions[2][1]"
     assert format_loc(("states", 3, "contacts", 0)) == "states[3].contacts[0]"
     assert format_loc(()) == ""
+
+
+def test_absurd_nesting_is_an_error_not_a_crash() -> None:
+    with pytest.raises(TaskSpecError, match="nested too deeply"):
+        read_yaml("a: " + "[" * 50_000 + "]" * 50_000 + "\n", "f.yaml")
