@@ -11,6 +11,7 @@ import functools
 import json
 import sys
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, ParamSpec, TypeVar
 
@@ -22,7 +23,6 @@ from hds import __version__
 from hds.automaton import Automaton, StateId
 from hds.errors import HdsError, TaskSpecError, UnknownNameError
 from hds.planning import (
-    DemonstrationDatabase,
     EventPath,
     LeastCostPlanner,
     Weights,
@@ -196,9 +196,8 @@ def db(
     """Print the demonstration database: N, T, R, L and the costs per demonstrated transition."""
     document = _load(file)
     weights = _weights(document, disposition, weight)
-    automaton = Automaton.from_spec(document.spec)
-    database = DemonstrationDatabase.from_spec(document.spec, automaton)
-    planner = LeastCostPlanner(automaton, database, weights)
+    planner = LeastCostPlanner.for_spec(document.spec, weights)
+    database = planner.database
     rows = []
     for row, record in enumerate(database.records()):
         terms = dict(zip(planner.term_names, planner.term_costs[row].tolist(), strict=True))
@@ -270,19 +269,30 @@ def plan_json(task: str, disposition: str | None, weights: Weights, path: EventP
     }
 
 
-def _plan(
+@dataclass(frozen=True)
+class _Request:
+    """A planning request from the command line: the task, its weights and the endpoints."""
+
+    document: TaskDocument
+    weights: Weights
+    planner: LeastCostPlanner
+    start: StateId
+    goal: StateId
+
+
+def _request(
     file: Path,
     disposition: str | None,
     weight: list[str] | None,
     start: str | None,
     goal: str | None,
-) -> tuple[TaskDocument, Weights, LeastCostPlanner, EventPath]:
+) -> _Request:
     document = _load(file)
     weights = _weights(document, disposition, weight)
     planner = LeastCostPlanner.for_spec(document.spec, weights)
     begin = _state_arg(planner.automaton, start, document.spec.start)
     end = _state_arg(planner.automaton, goal, document.spec.goal)
-    return document, weights, planner, planner.plan(begin, end)
+    return _Request(document, weights, planner, begin, end)
 
 
 @app.command()
@@ -296,7 +306,9 @@ def plan(
     as_json: JsonOption = False,
 ) -> None:
     """The least-cost event path over demonstrated transitions, with its cost breakdown."""
-    document, weights, _, path = _plan(file, disposition, weight, start, goal)
+    request = _request(file, disposition, weight, start, goal)
+    document, weights = request.document, request.weights
+    path = request.planner.plan(request.start, request.goal)
     if as_json:
         result = plan_json(document.spec.name, disposition, weights, path)
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
@@ -341,23 +353,19 @@ def draw(
 
     if output.suffix.lower() not in (".png", ".svg", ".pdf", ".dot"):
         raise UsageError(f"-o {output}: choose a .png, .svg, .pdf or .dot file")
-    document = _load(file)
-    weights = _weights(document, disposition, weight)
-    planner = LeastCostPlanner.for_spec(document.spec, weights)
-    begin = _state_arg(planner.automaton, start, document.spec.start)
-    end = _state_arg(planner.automaton, goal, document.spec.goal)
+    request = _request(file, disposition, weight, start, goal)
     try:
-        states: tuple[StateId, ...] = planner.plan(begin, end).states
+        states: tuple[StateId, ...] = request.planner.plan(request.start, request.goal).states
     except NoPathError as error:
         err.print(f"note: {error}; drawing the automaton without a path", markup=False)
         states = ()
-    title = f"{document.spec.name}" + (f" — {disposition}" if disposition else "")
+    title = request.document.spec.name + (f" — {disposition}" if disposition else "")
     draw_automaton(
-        planner.automaton,
+        request.planner.automaton,
         output,
-        start=begin,
+        start=request.start,
         path=states,
-        demonstrated=planner.database.transitions,
+        demonstrated=request.planner.database.transitions,
         title=title,
     )
     out.print(f"wrote {output}", markup=False)

@@ -5,7 +5,7 @@ demonstrated into a cost, and a disposition weighs the terms. A term is a subcla
 :class:`CostTerm` that names itself in its class statement; naming it registers it, so a
 disposition can weigh it and ``hds plan`` prints it:
 
->>> from hds.planning.costs import CostTerm, cost_term_names
+>>> from hds.planning.costs import CostTerm, cost_term_names, unregister_cost_term
 >>> class Constraint(CostTerm, name="constraint"):
 ...     '''Prefer transitions that leave well-constrained states: Cc_ij = A_i.'''
 ...     def cost(self, record, database):
