@@ -1,0 +1,1 @@
+"""Learning from demonstration: dynamic movement primitives and time alignment."""
