@@ -389,6 +389,158 @@ def tasks() -> None:
     out.print(table)
 
 
+def _extra_settings(words: list[str]) -> dict[str, str | bool]:
+    """``["--variant", "joint", "--seed=2"]`` → ``{"variant": "joint", "seed": "2"}``."""
+    from hds.errors import UsageError
+
+    values: dict[str, str | bool] = {}
+    index = 0
+    while index < len(words):
+        word = words[index]
+        if not word.startswith("--") or len(word) < 3:
+            raise UsageError(f"unexpected argument {word!r}; experiment settings are --NAME VALUE")
+        key, sep, value = word[2:].partition("=")
+        if not sep:
+            following = words[index + 1] if index + 1 < len(words) else None
+            if following is None or following.startswith("--"):
+                value = "true"
+            else:
+                value = following
+                index += 1
+        values[key.replace("-", "_")] = value
+        index += 1
+    return values
+
+
+def _settings_help(model: type) -> str:
+    lines = []
+    for name, field in model.model_fields.items():
+        default = field.get_default(call_default_factory=True)
+        lines.append(
+            f"  --{name.replace('_', '-')} (default {default!r}): {field.description or ''}"
+        )
+    return "\n".join(lines)
+
+
+def _validate_settings(experiment: object, values: dict[str, object]) -> object:
+    from pydantic import ValidationError
+
+    from hds.errors import UsageError
+
+    model = experiment.settings  # type: ignore[attr-defined]
+    try:
+        return model.model_validate(values)
+    except ValidationError as error:
+        problems = []
+        for item in error.errors():
+            option = "--" + "-".join(str(part) for part in item["loc"]).replace("_", "-")
+            if item["type"] == "extra_forbidden":
+                valid = [f"--{n.replace('_', '-')}" for n in model.model_fields]
+                import difflib
+
+                close = difflib.get_close_matches(option, valid, n=1)
+                hint = f"; did you mean {close[0]}?" if close else ""
+                problems.append(f"{option}: unknown setting (valid: {', '.join(valid)}){hint}")
+            else:
+                problems.append(f"{option}: {item['msg']}, got {item.get('input')!r}")
+        raise UsageError("; ".join(problems)) from None
+
+
+@app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
+@_handled
+def experiment(
+    ctx: typer.Context,
+    name: Annotated[
+        str, typer.Argument(help="The experiment, e.g. peg-generalization.", show_default=False)
+    ],
+    as_json: JsonOption = False,
+    plot: Annotated[
+        Path | None,
+        typer.Option(
+            "--plot", help="Draw the result to a PNG; the JSON result is written beside it."
+        ),
+    ] = None,
+    settings: Annotated[
+        bool, typer.Option("--settings", help="List the experiment's settings and exit.")
+    ] = False,
+) -> None:
+    """Run a plugin's experiment; settings are given as --NAME VALUE (--trials N, --seed S …)."""
+    from hds.plugins import find_experiment
+
+    found = find_experiment(name)
+    if settings:
+        out.print(f"{found.name}: {found.summary}\n{_settings_help(found.settings)}", markup=False)
+        return
+    validated = _validate_settings(found, dict(_extra_settings(list(ctx.args))))
+    result = found.run(validated)
+    text = json.dumps(result, indent=2) + "\n"
+    if plot is not None:
+        from hds.io import write_atomic
+
+        if found.plot is None:
+            from hds.errors import UsageError
+
+            raise UsageError(f"experiment {found.name!r} draws no plot")
+        found.plot(result, plot)
+        write_atomic(plot.with_suffix(".json"), text)
+    if as_json:
+        sys.stdout.write(text)
+    elif found.report is not None:
+        out.print(found.report(result), markup=False)
+    else:
+        out.print(text, markup=False)
+
+
+@app.command()
+@_handled
+def demonstrate(
+    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    strategy: Annotated[
+        str,
+        typer.Option("--strategy", "-s", help="The demonstrator's strategy.", show_default=False),
+    ],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="Folder for the log files.", show_default=False)
+    ],
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the demonstrator's variation.")] = 0,
+) -> None:
+    """Record one (scripted) demonstration of a task as a log file."""
+    import difflib
+
+    from hds.errors import UsageError
+    from hds.plugins import load_task
+
+    plugin = load_task(task)
+    if plugin.demonstrate is None:
+        raise UsageError(f"task {task!r} has no demonstrator")
+    if strategy not in plugin.strategies:
+        close = difflib.get_close_matches(strategy, list(plugin.strategies), n=1)
+        hint = f"; did you mean {close[0]!r}?" if close else ""
+        raise UnknownNameError(
+            f"unknown strategy {strategy!r} (known: {', '.join(plugin.strategies)}){hint}"
+        )
+    path = plugin.demonstrate(strategy, output, seed)
+    out.print(f"wrote {path}", markup=False)
+
+
+@app.command()
+@_handled
+def render(
+    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="The PNG to write.", show_default=False)
+    ],
+) -> None:
+    """Write a picture of a task's simulated scene."""
+    from hds.errors import UsageError
+    from hds.plugins import load_task
+
+    plugin = load_task(task)
+    if plugin.render is None:
+        raise UsageError(f"task {task!r} draws no scene")
+    out.print(f"wrote {plugin.render(output)}", markup=False)
+
+
 def main() -> None:
     """Console-script entry point."""
     try:

@@ -12,12 +12,48 @@ naming its distribution and the import error.
 from __future__ import annotations
 
 import difflib
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 from importlib.metadata import EntryPoint, entry_points
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel
 
 from hds.errors import PluginError, UnknownNameError
 
 GROUP = "hds.tasks"
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """An experiment a plugin offers: its settings model, how to run it and how to plot it.
+
+    ``run`` takes validated settings and returns one JSON-serialisable object with at least
+    ``experiment``, ``seed`` and ``settings``; ``plot`` draws that object to a PNG file.
+    """
+
+    name: str
+    summary: str
+    settings: type[BaseModel]
+    run: Callable[[Any], dict[str, Any]]
+    plot: Callable[[Mapping[str, Any], Path], None] | None = None
+    report: Callable[[Mapping[str, Any]], str] | None = None
+    """A short human-readable summary of a result, for the terminal."""
+
+
+@dataclass(frozen=True)
+class TaskPlugin:
+    """What an ``hds.tasks`` entry point refers to."""
+
+    name: str
+    summary: str
+    experiments: Sequence[Experiment] = ()
+    strategies: Sequence[str] = ()
+    demonstrate: Callable[[str, Path, int], Path] | None = field(default=None)
+    """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path."""
+    render: Callable[[Path], Path] | None = field(default=None)
+    """``render(out_png)`` draws a picture of the simulated scene."""
 
 
 @dataclass(frozen=True)
@@ -42,8 +78,8 @@ def installed_tasks() -> list[TaskEntry]:
     return found
 
 
-def load_task(name: str) -> object:
-    """Import and return the plugin object registered as ``name``."""
+def load_task(name: str) -> TaskPlugin:
+    """Import and return the plugin registered as ``name``."""
     points = _entry_points()
     point = points.get(name)
     if point is None:
@@ -51,11 +87,31 @@ def load_task(name: str) -> object:
         close = difflib.get_close_matches(name, list(points), n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise UnknownNameError(f"unknown task {name!r} (installed: {known}){hint}")
+    distribution = point.dist.name if point.dist is not None else "unknown distribution"
     try:
-        return point.load()
+        plugin = point.load()
     except Exception as error:
-        distribution = point.dist.name if point.dist is not None else "unknown distribution"
         raise PluginError(
             f"task plugin {name!r} ({point.value}, from distribution {distribution!r}) failed "
             f"to load: {type(error).__name__}: {error}"
         ) from error
+    if not isinstance(plugin, TaskPlugin):
+        raise PluginError(
+            f"task plugin {name!r} ({point.value}, from distribution {distribution!r}) is a "
+            f"{type(plugin).__name__}, not an hds.plugins.TaskPlugin"
+        )
+    return plugin
+
+
+def find_experiment(name: str) -> Experiment:
+    """The experiment called ``name`` in any installed plugin (each plugin is loaded)."""
+    found: dict[str, Experiment] = {}
+    for entry in installed_tasks():
+        for experiment in load_task(entry.name).experiments:
+            found[experiment.name] = experiment
+    if name in found:
+        return found[name]
+    known = ", ".join(sorted(found)) or "none installed"
+    close = difflib.get_close_matches(name, list(found), n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    raise UnknownNameError(f"unknown experiment {name!r} (installed: {known}){hint}")

@@ -153,7 +153,18 @@ def test_tasks_without_plugins_says_so(runner: CliRunner, monkeypatch) -> None:
 
 
 def test_help_everywhere(runner: CliRunner) -> None:
-    for command in ([], ["validate"], ["schema"], ["db"], ["plan"], ["draw"], ["tasks"]):
+    commands = (
+        "validate",
+        "schema",
+        "db",
+        "plan",
+        "draw",
+        "tasks",
+        "experiment",
+        "demonstrate",
+        "render",
+    )
+    for command in ([], *([c] for c in commands)):
         code, output = _run(runner, *command, "--help")
         assert code == 0 and "Usage" in output
 

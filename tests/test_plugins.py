@@ -17,17 +17,25 @@ from hds.errors import PluginError, UnknownNameError
 @pytest.fixture
 def fake_plugins(monkeypatch: pytest.MonkeyPatch) -> None:
     points = [
-        EntryPoint("spindle", "json:dumps", plugins.GROUP),
+        EntryPoint("spindle", "hds_tasks.peg_in_hole:plugin", plugins.GROUP),
         EntryPoint("broken", "hds_no_such_module:plugin", plugins.GROUP),
+        EntryPoint("wrong", "json:dumps", plugins.GROUP),
     ]
     monkeypatch.setattr(plugins, "entry_points", lambda group: points)
 
 
 def test_load_and_list(fake_plugins: None) -> None:
-    import json
+    from hds_tasks.peg_in_hole import plugin
 
-    assert plugins.load_task("spindle") is json.dumps
-    assert [entry.name for entry in plugins.installed_tasks()] == ["broken", "spindle"]
+    assert plugins.load_task("spindle") is plugin
+    assert [entry.name for entry in plugins.installed_tasks()] == ["broken", "spindle", "wrong"]
+
+
+def test_a_plugin_must_be_a_task_plugin(fake_plugins: None) -> None:
+    with pytest.raises(
+        PluginError, match=r"'wrong' .*is a function, not an hds.plugins.TaskPlugin"
+    ):
+        plugins.load_task("wrong")
 
 
 def test_unknown_task_gets_a_suggestion(fake_plugins: None) -> None:

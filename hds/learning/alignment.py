@@ -16,6 +16,8 @@ Array = NDArray[np.float64]
 def stretch(values: Array, samples: int) -> Array:
     """Resample ``values`` (T × D) linearly to ``samples`` rows over the same normalised time."""
     values = np.asarray(values, dtype=np.float64)
+    if len(values) == samples:
+        return values
     source = np.linspace(0.0, 1.0, len(values))
     target = np.linspace(0.0, 1.0, samples)
     return np.stack([np.interp(target, source, column) for column in values.T], axis=1)

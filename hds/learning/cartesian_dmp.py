@@ -29,6 +29,7 @@ from hds.learning.dmp import (
     Dmp,
     DmpFitError,
     fit,
+    gaussian_kernels,
     kernels,
 )
 
@@ -131,7 +132,7 @@ def fit_cartesian(
     alpha_x = -np.log(PHASE_AT_END)
     centers, widths = kernels(n_kernels, alpha_x)
     x = np.exp(-alpha_x * np.linspace(0.0, 1.0, samples))
-    psi = np.exp(-widths * (x[:, None] - centers) ** 2)
+    psi = gaussian_kernels(x, centers, widths)
     s = x[:, None]
     weights = (psi.T @ (s * f_target)) / np.maximum(psi.T @ (s * s), 1e-300)
     mean_quaternion = [

@@ -53,6 +53,18 @@ DEGENERATE_FRACTION = 0.05
 """A DoF whose |g − y0| is below this fraction of its excursion barely moves start to goal."""
 
 
+KERNEL_CUTOFF = -36.0
+"""Kernel exponents below this (ψ < 2e-16) are taken as zero instead of computed."""
+
+
+def gaussian_kernels(x: Array, centers: Array, widths: Array) -> Array:
+    """``ψ_i(x) = exp(−h_i (x − c_i)²)`` (eq. 7) for every phase value (… × K)."""
+    exponent = -widths * (np.asarray(x)[..., None] - centers) ** 2
+    psi = np.zeros_like(exponent)
+    np.exp(exponent, out=psi, where=exponent > KERNEL_CUTOFF)
+    return psi
+
+
 class DmpFitError(HdsError, ValueError):
     """A DMP cannot be learned from the given demonstrations as asked."""
 
@@ -92,9 +104,11 @@ class GoalScaling(ABC):
     def factor(self, y0: Array, goal: Array, alpha_z: float, beta_z: float) -> Array:
         """The multiplicative factor, shaped like ``goal`` (… × D)."""
 
-    def offset(self, x: Array, y0: Array, goal: Array, alpha_z: float, beta_z: float) -> Array:
-        """An additive term (zero for the paper's rule); ``x`` broadcasts against ``goal``."""
-        return np.zeros(np.broadcast_shapes(np.shape(x), np.shape(goal)))
+    def offset(
+        self, x: Array, y0: Array, goal: Array, alpha_z: float, beta_z: float
+    ) -> Array | None:
+        """An additive term (None: there is none); ``x`` broadcasts against ``goal``."""
+        return None
 
 
 class PerDofScaling(GoalScaling):
@@ -114,7 +128,9 @@ class HoffmannScaling(GoalScaling):
     def factor(self, y0: Array, goal: Array, alpha_z: float, beta_z: float) -> Array:
         return np.full(np.shape(goal), alpha_z * beta_z)
 
-    def offset(self, x: Array, y0: Array, goal: Array, alpha_z: float, beta_z: float) -> Array:
+    def offset(
+        self, x: Array, y0: Array, goal: Array, alpha_z: float, beta_z: float
+    ) -> Array | None:
         return -alpha_z * beta_z * (goal - y0) * x
 
 
@@ -177,7 +193,7 @@ class Dmp:
 
     def basis(self, x: Array) -> Array:
         """Normalised kernels ``ψ_i(x) / Σ ψ_i`` for each phase value (… × K)."""
-        psi = np.exp(-self.widths * (np.asarray(x)[..., None] - self.centers) ** 2)
+        psi = gaussian_kernels(x, self.centers, self.widths)
         return psi / np.maximum(psi.sum(axis=-1, keepdims=True), 1e-300)
 
     def _factor(self, y0: Array, goal: Array) -> Array:
@@ -212,16 +228,18 @@ class Dmp:
         start, target = np.broadcast_arrays(np.atleast_2d(start), np.atleast_2d(target))
         if start.shape[-1] != self.dof:
             raise DmpFitError(f"start and goal need {self.dof} values, not {start.shape[-1]}")
-        steps = int(round((tau if duration_s is None else duration_s) / dt)) + 1
+        steps = round((tau if duration_s is None else duration_s) / dt) + 1
         time_s = np.arange(steps) * dt
         x = np.exp(-self.alpha_x * time_s / tau)
         shape = self.basis(x) @ self.weights * x[:, None]  # T × D
         factor = self._factor(start, target)  # G × D
         rule = goal_scaling(self.scaling)
+        forcing = shape[:, None, :] * factor[None]  # T × G × D
         offset = rule.offset(x[:, None, None], start, target, self.alpha_z, self.beta_z)
-        if self.unscaled:
-            offset[..., list(self.unscaled)] = 0.0
-        forcing = shape[:, None, :] * factor[None] + offset  # T × G × D
+        if offset is not None:
+            if self.unscaled:
+                offset[..., list(self.unscaled)] = 0.0
+            forcing += offset
         position, velocity, acceleration = self._integrate(start, target, forcing, tau, dt)
         result = Rollout(
             time_s, *(a.transpose(1, 0, 2) for a in (position, velocity, acceleration))
@@ -237,28 +255,27 @@ class Dmp:
 
         With ``a = dt/τ`` and ``K = α_zβ_z`` the step ``z ← z + a(K(g − y) − α_z z + f)``,
         ``y ← y + a z`` is the linear system ``s_{k+1} = A s_k + B u_k`` in ``s = (y, z)`` with
-        input ``u = K g + f``; its forced response runs through :func:`scipy.signal.lfilter`
-        and its response to the start ``y0`` through the eigen-decomposition of ``A``.
+        input ``u = K g + f``. Its forced response in ``y`` runs through
+        :func:`scipy.signal.lfilter`, its response to the start through the eigenvalues of ``A``,
+        and ``z_k = (y_k − y_{k−1}) / a`` follows from the position update.
         """
         a = dt / tau
         gain = self.alpha_z * self.beta_z
         matrix = np.array(
             [[1 - a * a * gain, a * (1 - self.alpha_z * a)], [-a * gain, 1 - self.alpha_z * a]]
         )
-        drive = np.array([[a * a], [a]])
-        steps = len(forcing)
-        inputs = gain * target[None] + forcing  # T × G × D
-        responses = []
+        steps, goals, dof = forcing.shape
+        inputs = (forcing + gain * target[None]).reshape(steps, goals * dof)
+        numerator, denominator = signal.ss2tf(
+            matrix, np.array([[a * a], [a]]), np.array([[1.0, 0.0]]), [[0.0]]
+        )
+        forced = signal.lfilter(numerator[0], denominator, inputs, axis=0)
         eigenvalues, vectors = np.linalg.eig(matrix)
-        powers = (
-            vectors[None] * eigenvalues[None, None, :] ** np.arange(steps)[:, None, None]
-        ) @ np.linalg.inv(vectors)  # T × 2 × 2: A^k
-        for row in (0, 1):
-            numerator, denominator = signal.ss2tf(matrix, drive, np.eye(2)[row : row + 1], [[0.0]])
-            forced = signal.lfilter(numerator[0], denominator, inputs, axis=0)
-            free = powers[:, row, 0].real[:, None, None] * start[None]
-            responses.append(forced + free)
-        position, z = responses
+        mix = vectors[0, :] * np.linalg.inv(vectors)[:, 0]  # (A^k)[0, 0] = Σ_i mix_i λ_i^k
+        free = (mix[None, :] * eigenvalues[None, :] ** np.arange(steps)[:, None]).sum(1).real
+        position = (forced + free[:, None] * start.reshape(1, -1)).reshape(steps, goals, dof)
+        z = np.zeros_like(position)
+        z[1:] = np.diff(position, axis=0) / a
         acceleration = (gain * (target[None] - position) - self.alpha_z * z + forcing) / tau**2
         return position, z / tau, acceleration
 
@@ -328,8 +345,11 @@ def kernels(n_kernels: int, alpha_x: float, overlap: float = 0.5) -> tuple[Array
 def forcing_target(demo: Demonstration, goal: Array, alpha_z: float, beta_z: float) -> Array:
     """Equation 9 on one demonstration, with ``τ`` its duration and numerical derivatives."""
     tau = demo.duration_s
-    velocity = np.gradient(demo.values, demo.time_s, axis=0)
-    acceleration = np.gradient(velocity, demo.time_s, axis=0)
+    steps = np.diff(demo.time_s)
+    uniform = steps.max() - steps.min() <= 1e-9 * steps[0]
+    spacing = steps[0] if uniform else demo.time_s  # a scalar spacing is faster
+    velocity = np.gradient(demo.values, spacing, axis=0)
+    acceleration = np.gradient(velocity, spacing, axis=0)
     return tau**2 * acceleration - alpha_z * (beta_z * (goal - demo.values) - tau * velocity)
 
 
@@ -401,10 +421,13 @@ def fit(
     if unscaled:
         factor = np.array(factor, copy=True)
         factor[list(unscaled)] = 1.0
-        offset[:, list(unscaled)] = 0.0
+        if offset is not None:
+            offset[:, list(unscaled)] = 0.0
+    if offset is not None:
+        f_target = f_target - offset
     s = x[:, None] * factor[None, :]  # T × D
-    psi = np.exp(-widths * (x[:, None] - centers) ** 2)  # T × K
-    numerator = psi.T @ (s * (f_target - offset))  # K × D
+    psi = gaussian_kernels(x, centers, widths)  # T × K
+    numerator = psi.T @ (s * f_target)  # K × D
     denominator = psi.T @ (s * s)
     weights = numerator / np.maximum(denominator, 1e-300)
     dt = tau / (samples - 1)

@@ -1,0 +1,83 @@
+"""The UR5 peg-in-hole task of paper 2, learned with dynamic movement primitives."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hds.plugins import Experiment, TaskPlugin
+
+
+def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
+    from hds_tasks.peg_in_hole.scene import PegScene
+    from hds_tasks.peg_in_hole.teacher import teach
+
+    scene = PegScene(seed=seed)
+    try:
+        log = teach(scene, strategy, seed)
+    finally:
+        scene.close()
+    return log.save(Path(out_dir) / f"{strategy}-seed{seed}")
+
+
+def _run(settings):  # type: ignore[no-untyped-def]
+    from hds_tasks.peg_in_hole.experiment import run
+
+    return run(settings)
+
+
+def _settings() -> type:
+    from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings
+
+    return PegGeneralizationSettings
+
+
+def _plot(result, path):  # type: ignore[no-untyped-def]
+    from hds_tasks.peg_in_hole.plots import plot
+
+    plot(result, path)
+
+
+def _report(result):  # type: ignore[no-untyped-def]
+    from hds_tasks.peg_in_hole.plots import report
+
+    return report(result)
+
+
+def _render(path: Path) -> Path:
+    from hds.sim import Camera, render_png
+    from hds_tasks.peg_in_hole.scene import ORIGINAL_HOLE_XY_M, PLATE_TOP_Z_M, PegScene
+
+    scene = PegScene()
+    try:
+        x, y = ORIGINAL_HOLE_XY_M
+        scene.start_at(scene.ik([x, y, PLATE_TOP_Z_M + 0.03]))
+        camera = Camera(
+            target_m=(x / 2, y / 2, 0.25),
+            distance_m=1.3,
+            yaw_deg=60,
+            pitch_deg=-25,
+            width_px=800,
+            height_px=600,
+        )
+        return render_png(scene.sim, path, camera)
+    finally:
+        scene.close()
+
+
+plugin = TaskPlugin(
+    name="peg_in_hole",
+    summary="UR5 inserting a 10.2 mm peg into a 12 mm hole, learned with DMPs (paper 2)",
+    experiments=(
+        Experiment(
+            "peg-generalization",
+            "DMP trajectories to 32 holes on 4 circles",
+            _settings(),
+            _run,
+            _plot,
+            _report,
+        ),
+    ),
+    strategies=("from-left", "from-right", "from-front-high", "hesitant", "overshoot"),
+    demonstrate=_demonstrate,
+    render=_render,
+)

@@ -1,0 +1,300 @@
+"""``peg-generalization``: paper 2's experiment — DMP trajectories to 32 new holes.
+
+Five scripted demonstrations go to the original hole; one DMP is learned from them (the variant
+chooses joint or Cartesian space, the alignment and the goal-scaling rule); from a start directly
+above the original hole, trajectories are generated to the 32 holes on 4 circles (30/60/90/120 mm,
+8 angles 45° apart), goals from inverse kinematics, and each is executed in simulation. A trial
+fails on a protective stop (filtered contact force over the limit) or when the peg is not inserted
+to the documented depth by the end of the trajectory plus a settling time. The original hole is
+run too, as a control. Everything that changes the result is in ``settings``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+from scipy.spatial.transform import Rotation
+
+from hds.learning.cartesian_dmp import fit_cartesian
+from hds.learning.dmp import Demonstration, fit
+from hds_tasks.peg_in_hole.model import JOINT_NAMES
+from hds_tasks.peg_in_hole.recording import JointStateLog
+from hds_tasks.peg_in_hole.scene import (
+    FORCE_FILTER_S,
+    HOLE_DIAMETER_M,
+    INSERTION_DEPTH_M,
+    ORIGINAL_HOLE_XY_M,
+    PHYSICS_DT_S,
+    PLATE_TOP_Z_M,
+    PROTECTIVE_STOP_N,
+    SERVO_RATE_HZ,
+    PegScene,
+)
+from hds_tasks.peg_in_hole.teacher import STRATEGIES, teach
+
+Array = NDArray[np.float64]
+
+RADII_MM = (30, 60, 90, 120)
+ANGLES_DEG = tuple(range(0, 360, 45))
+START_HEIGHT_M = 0.10
+"""The start is this far above the plate, directly over the original hole."""
+PROTECTIVE_STOP = "protective-stop"
+NOT_INSERTED = "not-inserted"
+
+Variant = Literal["joint", "joint-dtw", "joint-hoffmann", "joint-amplitude", "cartesian"]
+
+
+class PegGeneralizationSettings(BaseModel):
+    """Knobs of the experiment (``hds experiment peg-generalization --NAME VALUE``)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int = Field(0, description="Seed of the teacher's variation and of hole noise.")
+    trials: int = Field(1, ge=1, description="Repetitions per hole (differ only with noise).")
+    variant: Variant = Field(
+        "joint",
+        description="DMP: joint (paper), joint-dtw, joint-hoffmann, joint-amplitude or cartesian.",
+    )
+    dec: Literal["dmp"] = Field("dmp", description="Controller: the DMP trajectory as is.")
+    hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
+    n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
+    settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
+    workers: int = Field(
+        max(1, min(4, os.cpu_count() or 1)), ge=1, description="Parallel simulation processes."
+    )
+    demos: str | None = Field(
+        None,
+        description="Folder of recorded .npz joint-state logs to "
+        "learn from instead of the scripted teacher.",
+    )
+    radii_mm: tuple[float, ...] = Field(RADII_MM, description="Circle radii, comma-separated.")
+    angles_deg: tuple[float, ...] = Field(
+        ANGLES_DEG, description="Angles on each circle, comma-separated."
+    )
+
+    @field_validator("radii_mm", "angles_deg", mode="before")
+    @classmethod
+    def _split(cls, value: object) -> object:
+        if isinstance(value, str):
+            return tuple(part for part in value.replace(" ", "").split(",") if part)
+        return value
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One hole to try: where it is, where the robot believes it is, the joint trajectory."""
+
+    radius_mm: float
+    angle_deg: float
+    trial: int
+    hole_xy_m: tuple[float, float]
+    joints: Array
+
+
+def hole_positions(settings: PegGeneralizationSettings) -> list[tuple[float, float]]:
+    """(radius mm, angle deg) of the holes, ring by ring (32 by default)."""
+    return [(float(r), float(a)) for r in settings.radii_mm for a in settings.angles_deg]
+
+
+def _offset(radius_mm: float, angle_deg: float) -> Array:
+    angle = math.radians(angle_deg)
+    return radius_mm / 1000 * np.array([math.cos(angle), math.sin(angle)])
+
+
+def demonstrations(settings: PegGeneralizationSettings, scene: PegScene) -> list[JointStateLog]:
+    """The logs to learn from: recorded files, or the five scripted strategies."""
+    if settings.demos:
+        files = sorted(Path(settings.demos).glob("*.npz"))
+        if not files:
+            from hds_tasks.peg_in_hole.recording import DemonstrationFileError
+
+            raise DemonstrationFileError(f"{settings.demos}: no .npz joint-state logs")
+        return [JointStateLog.load(f).select(JOINT_NAMES) for f in files]
+    return [teach(scene, name, seed=settings.seed + i) for i, name in enumerate(STRATEGIES)]
+
+
+def plan_trials(
+    settings: PegGeneralizationSettings, scene: PegScene, logs: list[JointStateLog]
+) -> tuple[list[Trial], dict[str, object]]:
+    """Learn the DMP and generate one joint trajectory per hole (and the original, radius 0)."""
+    rng = np.random.default_rng(settings.seed)
+    original = np.array(ORIGINAL_HOLE_XY_M)
+    goals_joint = np.mean([log.position[-1] for log in logs], axis=0)
+    tips = [scene.arm.forward(scene.tip, log.position) for log in logs]
+    final_z = float(np.mean([p[-1, 2] for p, _ in tips]))
+    final_rotation = Rotation.from_quat([q[-1] for _, q in tips]).mean()
+    start = scene.ik(
+        [*original, PLATE_TOP_Z_M + START_HEIGHT_M], final_rotation.as_quat(), rest=goals_joint
+    )
+    places = [(0.0, 0.0, 0)] + [
+        (r, a, t) for r, a in hole_positions(settings) for t in range(settings.trials)
+    ]
+    believed, actual = [], []
+    for radius, angle, _ in places:
+        hole = original + _offset(radius, angle)
+        noise_angle = rng.uniform(0, 2 * math.pi)
+        noise = (
+            settings.hole_noise_mm / 1000 * np.array([math.cos(noise_angle), math.sin(noise_angle)])
+        )
+        actual.append(hole)
+        believed.append(hole + noise)
+    info: dict[str, object] = {"final_tip_z_m": final_z, "demonstrations": len(logs)}
+    if settings.variant == "cartesian":
+        model = fit_cartesian(
+            [log.time_s for log in logs],
+            [p for p, _ in tips],
+            [q for _, q in tips],
+            n_kernels=settings.n_kernels,
+            degenerate="unscaled",
+        )
+        start_pose = scene.arm.forward(scene.tip, start[None])
+        goal_positions = np.array([[*b, final_z] for b in believed])
+        goal_quats = np.tile(final_rotation.as_quat(), (len(believed), 1))
+        poses = model.rollout(
+            (start_pose[0][0], start_pose[1][0]),
+            (goal_positions, goal_quats),
+            dt_s=1.0 / SERVO_RATE_HZ,
+        )
+        paths = [
+            scene.arm.track(scene.tip, poses.position[i], poses.quaternion[i], start=start)
+            for i in range(len(believed))
+        ]
+        info["tau_s"] = model.position.tau_s
+        info["unscaled_axes"] = [("x", "y", "z")[i] for i in model.position.unscaled]
+    else:
+        scaling = {"joint-hoffmann": "hoffmann", "joint-amplitude": "amplitude"}.get(
+            settings.variant, "per-dof"
+        )
+        alignment = "dtw" if settings.variant == "joint-dtw" else "stretch"
+        model = fit(
+            [Demonstration(log.time_s, log.position) for log in logs],
+            n_kernels=settings.n_kernels,
+            alignment=alignment,
+            scaling=scaling,
+            degenerate="unscaled",
+            names=JOINT_NAMES,
+        )
+        goals = np.array(
+            [scene.ik([*b, final_z], final_rotation.as_quat(), rest=goals_joint) for b in believed]
+        )
+        rollout = model.rollout(start, goals, dt_s=1.0 / SERVO_RATE_HZ)
+        paths = list(rollout.position)
+        info["tau_s"] = model.tau_s
+        info["unscaled_joints"] = [JOINT_NAMES[i] for i in model.unscaled]
+    trials = [
+        Trial(r, a, t, (float(h[0]), float(h[1])), np.asarray(path))
+        for (r, a, t), h, path in zip(places, actual, paths, strict=True)
+    ]
+    return trials, info
+
+
+_scene: PegScene | None = None
+
+
+def _worker_scene() -> PegScene:
+    global _scene
+    if _scene is None:
+        _scene = PegScene()
+    return _scene
+
+
+def execute(trial: Trial, settle_s: float, scene: PegScene | None = None) -> dict[str, object]:
+    """Run one trajectory on the simulated cell; return its outcome row."""
+    scene = scene or _worker_scene()
+    scene.place_hole(np.array(trial.hole_xy_m))
+    scene.start_at(trial.joints[0])
+    inserted_at: float | None = None
+    previous = trial.joints[0]
+    settle = [trial.joints[-1]] * int(settle_s * SERVO_RATE_HZ)
+    started = scene.sim.time_s
+    for target in [*trial.joints[1:], *settle]:
+        scene.servo(target, (target - previous) * SERVO_RATE_HZ)
+        previous = target
+        if scene.stopped:
+            break
+        if inserted_at is None and scene.inserted():
+            inserted_at = scene.sim.time_s - started
+    success = inserted_at is not None and not scene.stopped and scene.inserted()
+    failure = None if success else (PROTECTIVE_STOP if scene.stopped else NOT_INSERTED)
+    return {
+        "radius_mm": trial.radius_mm,
+        "angle_deg": trial.angle_deg,
+        "trial": trial.trial,
+        "success": bool(success),
+        "failure": failure,
+        "peak_force_n": round(scene.peak_force_n, 2),
+        "time_s": round(inserted_at if success else scene.sim.time_s - started, 3),
+    }
+
+
+def _execute_remote(trial: Trial, settle_s: float) -> dict[str, object]:
+    return execute(trial, settle_s)
+
+
+def run(settings: PegGeneralizationSettings) -> dict[str, object]:
+    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
+    started = time.perf_counter()
+    scene = PegScene(seed=settings.seed)
+    try:
+        logs = demonstrations(settings, scene)
+        trials, info = plan_trials(settings, scene, logs)
+        if settings.workers == 1:
+            rows = [execute(t, settings.settle_s, scene) for t in trials]
+    finally:
+        scene.close()
+    if settings.workers > 1:  # fork: each worker builds its own scene (no client is inherited)
+        with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
+            rows = list(pool.map(_execute_remote, trials, [settings.settle_s] * len(trials)))
+    original, holes = rows[0], rows[1:]
+    rate = {
+        f"{r:g}": float(np.mean([h["success"] for h in holes if h["radius_mm"] == r]))
+        for r in settings.radii_mm
+    }
+    return {
+        "experiment": "peg-generalization",
+        "seed": settings.seed,
+        "settings": {
+            **settings.model_dump(),
+            **info,
+            "hole_diameter_mm": HOLE_DIAMETER_M * 1000,
+            "peg_diameter_mm": 10.2,
+            "insertion_depth_mm": INSERTION_DEPTH_M * 1000,
+            "protective_stop_n": PROTECTIVE_STOP_N,
+            "force_filter_s": FORCE_FILTER_S,
+            "physics_dt_s": PHYSICS_DT_S,
+            "servo_rate_hz": SERVO_RATE_HZ,
+            "start_height_m": START_HEIGHT_M,
+            "original_hole_xy_m": list(ORIGINAL_HOLE_XY_M),
+        },
+        "variant": settings.variant,
+        "dec": settings.dec,
+        "hole_noise_mm": settings.hole_noise_mm,
+        "original": original,
+        "holes": holes,
+        "success_rate": rate,
+        "trajectories_tip_xy_m": _tip_paths(trials),
+        "wall_time_s": round(time.perf_counter() - started, 2),
+    }
+
+
+def _tip_paths(trials: list[Trial]) -> list[list[list[float]]]:
+    """Generated trajectories as tip x, y (every 10th sample), for the Figure 5 analog."""
+    scene = PegScene()
+    try:
+        paths = []
+        for trial in trials:
+            positions, _ = scene.arm.forward(scene.tip, trial.joints[::10])
+            paths.append(np.round(positions[:, :2], 5).tolist())
+        return paths
+    finally:
+        scene.close()

@@ -1,0 +1,193 @@
+"""Joint-state logs, like a ROS ``/joint_states`` topic: files, validation and ROS bag import.
+
+A log is two files written atomically: ``NAME.npz`` with ``time_s`` (T), ``position`` (T × J,
+rad), ``velocity`` (T × J, rad/s), ``effort`` (T × J, N·m) and ``names`` (J), and ``NAME.json``
+with metadata (task, strategy, seed, hole position, rates). :func:`read_bag` imports the
+``/joint_states`` messages of a ROS 1 bag or a ROS 2 bag folder with the ``rosbags`` package.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hds.errors import HdsError
+from hds.io import write_atomic
+
+Array = NDArray[np.float64]
+
+
+class DemonstrationFileError(HdsError, ValueError):
+    """A demonstration log is missing, malformed or inconsistent."""
+
+
+@dataclass(frozen=True)
+class JointStateLog:
+    """Sampled joint states of one demonstration."""
+
+    names: tuple[str, ...]
+    time_s: Array
+    position: Array
+    velocity: Array
+    effort: Array
+    metadata: Mapping[str, object] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        where = self.metadata.get("source", "log")
+        samples = len(self.time_s)
+        if samples < 3:
+            raise DemonstrationFileError(f"{where}: {samples} samples; a log needs at least 3")
+        for name in ("position", "velocity", "effort"):
+            array = getattr(self, name)
+            if array.shape != (samples, len(self.names)):
+                raise DemonstrationFileError(
+                    f"{where}: {name} is {array.shape}, expected ({samples}, {len(self.names)}) "
+                    "(one row per sample, one column per joint)"
+                )
+            if not np.all(np.isfinite(array)):
+                raise DemonstrationFileError(f"{where}: {name} holds NaN or infinite values")
+        if not np.all(np.diff(self.time_s) > 0):
+            raise DemonstrationFileError(f"{where}: time_s must increase strictly")
+
+    @property
+    def duration_s(self) -> float:
+        return float(self.time_s[-1] - self.time_s[0])
+
+    def select(self, names: Sequence[str]) -> JointStateLog:
+        """The same log with joints in the order of ``names``."""
+        missing = [n for n in names if n not in self.names]
+        if missing:
+            raise DemonstrationFileError(
+                f"{self.metadata.get('source', 'log')}: joints {missing} are not in the log "
+                f"(it has {list(self.names)})"
+            )
+        index = [self.names.index(n) for n in names]
+        return JointStateLog(
+            tuple(names),
+            self.time_s,
+            self.position[:, index],
+            self.velocity[:, index],
+            self.effort[:, index],
+            self.metadata,
+        )
+
+    def save(self, path_without_suffix: str | os.PathLike[str]) -> Path:
+        """Write ``NAME.npz`` and ``NAME.json`` atomically; return the ``.npz`` path."""
+        base = Path(path_without_suffix)
+        buffer = io.BytesIO()
+        np.savez_compressed(
+            buffer,
+            time_s=self.time_s,
+            position=self.position,
+            velocity=self.velocity,
+            effort=self.effort,
+            names=np.array(self.names),
+        )
+        npz = write_atomic(base.with_suffix(".npz"), buffer.getvalue())
+        meta = {
+            **self.metadata,
+            "format": "hds-joint-states",
+            "version": 1,
+            "joints": list(self.names),
+            "samples": len(self.time_s),
+        }
+        meta.pop("source", None)
+        write_atomic(base.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
+        return npz
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> JointStateLog:
+        """Read a log written by :meth:`save` (give the ``.npz``); errors name the file."""
+        npz = Path(path)
+        try:
+            with np.load(npz, allow_pickle=False) as data:
+                missing = {"time_s", "position", "velocity", "effort", "names"} - set(data.files)
+                if missing:
+                    raise DemonstrationFileError(
+                        f"{npz}: missing arrays {sorted(missing)}; a joint-state log holds "
+                        "time_s, position, velocity, effort and names"
+                    )
+                arrays = {key: np.asarray(data[key]) for key in data.files}
+        except FileNotFoundError:
+            raise DemonstrationFileError(f"{npz}: no such file") from None
+        except (OSError, ValueError) as error:
+            if isinstance(error, DemonstrationFileError):
+                raise
+            raise DemonstrationFileError(f"{npz}: not a readable .npz log ({error})") from None
+        meta_path = npz.with_suffix(".json")
+        metadata: dict[str, object] = {}
+        if meta_path.exists():
+            try:
+                metadata = json.loads(meta_path.read_text(encoding="utf-8"))
+            except json.JSONDecodeError as error:
+                raise DemonstrationFileError(
+                    f"{meta_path}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}"
+                ) from None
+        metadata["source"] = str(npz)
+        return cls(
+            tuple(str(n) for n in arrays["names"]),
+            arrays["time_s"].astype(np.float64),
+            arrays["position"].astype(np.float64),
+            arrays["velocity"].astype(np.float64),
+            arrays["effort"].astype(np.float64),
+            metadata,
+        )
+
+
+def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> JointStateLog:
+    """Import ``sensor_msgs/JointState`` messages of ``topic`` from a ROS 1 or ROS 2 bag."""
+    from rosbags.highlevel import AnyReader
+
+    bag = Path(path)
+    if not bag.exists():
+        raise DemonstrationFileError(f"{bag}: no such bag")
+    times, positions, velocities, efforts = [], [], [], []
+    names: tuple[str, ...] | None = None
+    try:
+        with AnyReader([bag]) as reader:
+            connections = [c for c in reader.connections if c.topic == topic]
+            if not connections:
+                topics = sorted({c.topic for c in reader.connections})
+                raise DemonstrationFileError(f"{bag}: no topic {topic!r} (topics: {topics})")
+            for connection, _, raw in reader.messages(connections=connections):
+                message = reader.deserialize(raw, connection.msgtype)
+                stamp = message.header.stamp
+                these = tuple(message.name)
+                names = names or these
+                if these != names:
+                    raise DemonstrationFileError(f"{bag}: joint names change between messages")
+                times.append(stamp.sec + stamp.nanosec * 1e-9)
+                positions.append(np.asarray(message.position, dtype=np.float64))
+                count = len(these)
+                velocities.append(
+                    np.asarray(message.velocity, dtype=np.float64)
+                    if len(message.velocity)
+                    else np.zeros(count)
+                )
+                efforts.append(
+                    np.asarray(message.effort, dtype=np.float64)
+                    if len(message.effort)
+                    else np.zeros(count)
+                )
+    except DemonstrationFileError:
+        raise
+    except Exception as error:  # rosbags raises many kinds for damaged bags
+        raise DemonstrationFileError(f"{bag}: cannot read the bag: {error}") from None
+    if names is None:
+        raise DemonstrationFileError(f"{bag}: topic {topic!r} has no messages")
+    time_s = np.array(times)
+    return JointStateLog(
+        names,
+        time_s - time_s[0],
+        np.array(positions),
+        np.array(velocities),
+        np.array(efforts),
+        {"source": str(bag), "topic": topic},
+    )

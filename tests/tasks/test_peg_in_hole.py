@@ -1,0 +1,250 @@
+"""The UR5 peg-in-hole plugin: model, scene physics, teacher, logs, bags, DMP trial, CLI."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hds_tasks.peg_in_hole import plugin
+from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings, Trial, execute
+from hds_tasks.peg_in_hole.model import JOINT_NAMES, robot_urdf
+from hds_tasks.peg_in_hole.recording import DemonstrationFileError, JointStateLog, read_bag
+from hds_tasks.peg_in_hole.scene import (
+    HOLE_DIAMETER_M,
+    ORIGINAL_HOLE_XY_M,
+    PLATE_TOP_Z_M,
+    SERVO_RATE_HZ,
+    PegScene,
+)
+from hds_tasks.peg_in_hole.teacher import teach
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.learning.dmp import Demonstration, fit
+
+
+def test_model_is_the_ur5_description_with_resolved_meshes() -> None:
+    text = robot_urdf().read_text()
+    assert "package://" not in text
+    assert 'name="ft_sensor_joint"' in text and 'radius="0.0051"' in text
+    meshes = [
+        line.split('filename="')[1].split('"')[0]
+        for line in text.splitlines()
+        if "<mesh filename=" in line
+    ]
+    assert meshes and all(Path(mesh).exists() for mesh in meshes)
+
+
+def _descend(scene: PegScene, offset_m: float) -> None:
+    x, y = ORIGINAL_HOLE_XY_M
+    heights = np.arange(0.05, 0.004, -0.005 / SERVO_RATE_HZ)
+    positions = np.stack(
+        [np.full_like(heights, x + offset_m), np.full_like(heights, y), heights], axis=1
+    )
+    quats = np.tile([1.0, 0.0, 0.0, 0.0], (len(heights), 1))
+    joints = scene.arm.track(scene.tip, positions, quats, start=scene.ik(positions[0]))
+    scene.place_hole(np.array(ORIGINAL_HOLE_XY_M))
+    scene.start_at(joints[0])
+    for previous, target in itertools.pairwise(joints):
+        scene.servo(target, (target - previous) * SERVO_RATE_HZ)
+
+
+def test_centred_descent_inserts_and_a_2mm_offset_triggers_the_protective_stop(scene) -> None:
+    _descend(scene, 0.0)
+    assert scene.inserted() and not scene.stopped and scene.peak_force_n < 5.0
+    _descend(scene, 0.002)
+    assert scene.stopped and not scene.inserted() and scene.peak_force_n > 150.0
+    assert scene.tip_pose()[0][2] > PLATE_TOP_Z_M - 0.002  # caught on the rim
+
+
+def test_teacher_records_joint_states_that_insert(demo: JointStateLog) -> None:
+    assert demo.names == JOINT_NAMES
+    assert demo.position.shape == (len(demo.time_s), 6)
+    assert 8.0 < demo.duration_s < 14.0
+    assert np.allclose(np.diff(demo.time_s), 1 / SERVO_RATE_HZ)
+    assert demo.metadata["strategy"] == "overshoot" and demo.metadata["peak_force_n"] < 20
+
+
+def test_unknown_strategy_is_suggested(scene) -> None:
+    with pytest.raises(ValueError, match="did you mean 'hesitant'"):
+        teach(scene, "hesitent")
+
+
+def test_a_dmp_learned_from_a_demonstration_inserts_at_the_original_hole(scene, demo) -> None:
+    model = fit(
+        [Demonstration(demo.time_s, demo.position)], degenerate="unscaled", names=JOINT_NAMES
+    )
+    rollout = model.rollout(demo.position[0], demo.position[-1], dt_s=1 / SERVO_RATE_HZ)
+    row = execute(Trial(0.0, 0.0, 0, ORIGINAL_HOLE_XY_M, rollout.position), 1.0, scene)
+    assert row["success"] and row["failure"] is None and row["peak_force_n"] < 150
+
+
+def test_logs_round_trip_and_bad_files_are_clear(demo: JointStateLog, tmp_path: Path) -> None:
+    path = demo.save(tmp_path / "demo")
+    loaded = JointStateLog.load(path)
+    np.testing.assert_array_equal(loaded.position, demo.position)
+    assert loaded.metadata["strategy"] == "overshoot"
+    assert loaded.select(list(reversed(JOINT_NAMES))).position[0, 0] == demo.position[0, 5]
+    with pytest.raises(DemonstrationFileError, match=r"joints \['elbow'\] are not in the log"):
+        loaded.select(["elbow"])
+    np.savez(tmp_path / "partial.npz", time_s=np.arange(3.0))
+    with pytest.raises(DemonstrationFileError, match=r"partial.npz: missing arrays"):
+        JointStateLog.load(tmp_path / "partial.npz")
+    (tmp_path / "garbage.npz").write_bytes(b"not a zip")
+    with pytest.raises(DemonstrationFileError, match=r"garbage\.npz: not a readable"):
+        JointStateLog.load(tmp_path / "garbage.npz")
+    with pytest.raises(DemonstrationFileError, match=r"nope\.npz: no such file"):
+        JointStateLog.load(tmp_path / "nope.npz")
+    bad = dict(np.load(path))
+    bad["position"] = bad["position"][:, :3]
+    np.savez(tmp_path / "shape.npz", **bad)
+    with pytest.raises(DemonstrationFileError, match=r"position is \(\d+, 3\), expected"):
+        JointStateLog.load(tmp_path / "shape.npz")
+    bad = dict(np.load(path))
+    bad["time_s"] = bad["time_s"][::-1].copy()
+    np.savez(tmp_path / "time.npz", **bad)
+    with pytest.raises(DemonstrationFileError, match="increase strictly"):
+        JointStateLog.load(tmp_path / "time.npz")
+    (tmp_path / "demo.json").write_text("{bad json")
+    with pytest.raises(DemonstrationFileError, match=r"demo.json:1:2: invalid JSON"):
+        JointStateLog.load(path)
+
+
+def _write_bags(tmp_path: Path, demo: JointStateLog) -> tuple[Path, Path]:
+    from rosbags.rosbag1 import Writer as Ros1Writer
+    from rosbags.rosbag2 import Writer as Ros2Writer
+    from rosbags.typesys import Stores, get_typestore
+
+    bags = []
+    for store, writer, folder in (
+        (Stores.ROS2_HUMBLE, Ros2Writer, tmp_path / "ros2"),
+        (Stores.ROS1_NOETIC, Ros1Writer, tmp_path / "demo.bag"),
+    ):
+        types = get_typestore(store)
+        state = types.types["sensor_msgs/msg/JointState"]
+        header, stamp = (
+            types.types["std_msgs/msg/Header"],
+            types.types["builtin_interfaces/msg/Time"],
+        )
+        options = {"version": 8} if writer is Ros2Writer else {}
+        with writer(folder, **options) as bag:
+            connection = bag.add_connection("/joint_states", state.__msgtype__, typestore=types)
+            for k in range(0, len(demo.time_s), 10):
+                ns = 5 * 10**9 + round(demo.time_s[k] * 1e9)
+                extra = {"seq": k} if store is Stores.ROS1_NOETIC else {}
+                message = state(
+                    header=header(
+                        **extra, stamp=stamp(sec=ns // 10**9, nanosec=ns % 10**9), frame_id=""
+                    ),
+                    name=list(demo.names),
+                    position=demo.position[k],
+                    velocity=demo.velocity[k],
+                    effort=demo.effort[k],
+                )
+                raw = (
+                    types.serialize_cdr(message, state.__msgtype__)
+                    if writer is Ros2Writer
+                    else types.serialize_ros1(message, state.__msgtype__)
+                )
+                bag.write(connection, ns, raw)
+        bags.append(folder)
+    return bags[0], bags[1]
+
+
+def test_ros_bags_import_joint_states(demo: JointStateLog, tmp_path: Path) -> None:
+    for bag in _write_bags(tmp_path, demo):
+        log = read_bag(bag)
+        assert log.names == JOINT_NAMES
+        np.testing.assert_allclose(log.position, demo.position[::10])
+        np.testing.assert_allclose(log.time_s, demo.time_s[::10] - demo.time_s[0], atol=1e-6)
+        with pytest.raises(DemonstrationFileError, match="no topic '/joints'"):
+            read_bag(bag, topic="/joints")
+    with pytest.raises(DemonstrationFileError, match="no such bag"):
+        read_bag(tmp_path / "missing.bag")
+
+
+def test_settings_validate() -> None:
+    settings = PegGeneralizationSettings.model_validate({"radii_mm": "30,60", "angles_deg": "0"})
+    assert settings.radii_mm == (30.0, 60.0) and settings.angles_deg == (0.0,)
+    assert plugin.experiments[0].settings is PegGeneralizationSettings
+
+
+def test_cli_demonstrate_then_experiment(demo: JointStateLog, tmp_path: Path) -> None:
+    runner = CliRunner()
+    demos = tmp_path / "demos"
+    demo.save(demos / "overshoot")
+    result = runner.invoke(
+        app,
+        [
+            "experiment",
+            "peg-generalization",
+            "--demos",
+            str(demos),
+            "--radii-mm",
+            "30",
+            "--angles-deg",
+            "0,180",
+            "--workers",
+            "1",
+            "--settle-s",
+            "1",
+            "--json",
+            "--plot",
+            str(tmp_path / "p.png"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    payload = json.loads(result.stdout)
+    assert {
+        "experiment",
+        "seed",
+        "settings",
+        "variant",
+        "dec",
+        "hole_noise_mm",
+        "holes",
+        "success_rate",
+    } <= set(payload)
+    assert payload["experiment"] == "peg-generalization" and payload["variant"] == "joint"
+    assert [(h["radius_mm"], h["angle_deg"]) for h in payload["holes"]] == [(30, 0), (30, 180)]
+    for hole in payload["holes"]:
+        assert set(hole) >= {
+            "radius_mm",
+            "angle_deg",
+            "success",
+            "failure",
+            "peak_force_n",
+            "time_s",
+        }
+    assert set(payload["success_rate"]) == {"30"}
+    assert payload["settings"]["protective_stop_n"] == 150.0
+    assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"
+    assert json.loads((tmp_path / "p.json").read_text())["holes"] == payload["holes"]
+    bad = runner.invoke(app, ["experiment", "peg-generalization", "--variant", "nope"])
+    assert bad.exit_code == 2 and "--variant" in bad.output
+    bad = runner.invoke(app, ["experiment", "peg-generalisation"])
+    assert bad.exit_code == 2 and "did you mean 'peg-generalization'" in bad.output
+    bad = runner.invoke(app, ["experiment", "peg-generalization", "--colour", "red"])
+    assert bad.exit_code == 2 and "--colour: unknown setting" in bad.output
+
+
+def test_cli_demonstrate_writes_a_log(tmp_path: Path) -> None:
+    result = CliRunner().invoke(
+        app, ["demonstrate", "peg_in_hole", "--strategy", "from-left", "-o", str(tmp_path)]
+    )
+    assert result.exit_code == 0, result.output
+    log = JointStateLog.load(tmp_path / "from-left-seed0.npz")
+    assert log.metadata["strategy"] == "from-left"
+    bad = CliRunner().invoke(app, ["demonstrate", "peg_in_hole", "-s", "fromleft", "-o", "x"])
+    assert bad.exit_code == 2 and "did you mean 'from-left'" in bad.output
+
+
+def test_hole_geometry() -> None:
+    from hds_tasks.peg_in_hole.scene import plate_boxes
+
+    boxes = plate_boxes()
+    assert len(boxes) == 4 + 24
+    assert pytest.approx(0.012) == HOLE_DIAMETER_M
