@@ -1,22 +1,44 @@
-"""MkDocs hook: fill the generated reference sections from the code, so they cannot drift."""
+"""MkDocs hook: fill the generated sections of pages from the code and the committed results,
+so they cannot drift."""
 
 from __future__ import annotations
 
+import importlib
+import json
+from pathlib import Path
 from typing import Any
 
 MARKERS = {
     "<!-- hds:yaml-reference -->": "hds.spec.reference:markdown_reference",
     "<!-- hds:cli-reference -->": "hds.cli_docs:markdown_cli_reference",
 }
+PEG_RESULTS = "<!-- hds:peg-results -->"
+PEG_VARIANTS = (
+    "joint",
+    "joint-seed1",
+    "joint-seed2",
+    "joint-dtw",
+    "joint-hoffmann",
+    "joint-amplitude",
+    "cartesian",
+    "joint-noise2",
+)
 
 
-def on_page_markdown(markdown: str, **_: Any) -> str:
-    import importlib
+def peg_results(docs_dir: Path) -> str:
+    from hds_tasks.peg_in_hole.plots import results_table
 
+    folder = docs_dir / "images" / "peg"
+    return results_table([json.loads((folder / f"{v}.json").read_text()) for v in PEG_VARIANTS])
+
+
+def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
     for marker, target in MARKERS.items():
         if marker in markdown:
             module, function = target.split(":")
             markdown = markdown.replace(
                 marker, getattr(importlib.import_module(module), function)()
             )
+    if PEG_RESULTS in markdown:
+        markdown = markdown.replace(PEG_RESULTS, peg_results(Path(config["docs_dir"])))
     return markdown

@@ -18,6 +18,9 @@ nav:
   - Concepts: concepts.md
   - Tutorials:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
+      - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
+  - Results:
+      - Peg-in-hole generalisation: results/peg-generalization.md
   - Reference:
       - Task language (YAML): reference/yaml.md
       - Command line: reference/cli.md

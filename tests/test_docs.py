@@ -28,3 +28,17 @@ def test_generated_references_cover_every_field_and_command() -> None:
     for command in ("validate", "schema", "db", "plan", "draw", "tasks"):
         assert f"## `hds {command}`" in cli
     assert "| `--weight`, `-w` `TERM=VALUE` |" in cli
+
+
+def test_results_page_table_is_generated_from_the_committed_runs() -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_hooks", PAGES.parent / "hooks.py")
+    assert spec is not None and spec.loader is not None
+    hooks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hooks)
+    table = hooks.peg_results(PAGES)
+    assert table.count("\n") == len(hooks.PEG_VARIANTS) + 2
+    assert "| `joint` | 0 | 0 | inserted | 100.0 % | 100.0 % | 62.5 % | 62.5 % |" in table
+    page = (PAGES / "results" / "peg-generalization.md").read_text()
+    assert hooks.PEG_RESULTS in page

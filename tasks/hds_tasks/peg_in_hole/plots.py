@@ -70,3 +70,70 @@ def report(result: Mapping[str, Any]) -> str:
         ]
         lines.append(f"{radius:>4} mm: {100 * rate:5.1f} %  " + "; ".join(failures))
     return "\n".join(lines)
+
+
+def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
+    """Paper 2's Figures 3 and 4 analogs: demonstrations in joint space and in task space.
+
+    ``logs`` are :class:`~hds_tasks.peg_in_hole.recording.JointStateLog`; ``tips`` the matching
+    peg-tip positions (T × 3, m) from forward kinematics.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure = plt.figure(figsize=(14, 5))
+    joints = figure.add_subplot(1, 2, 1)
+    space = figure.add_subplot(1, 2, 2, projection="3d")
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for index, (log, tip) in enumerate(zip(logs, tips, strict=True)):
+        colour = colours[index % len(colours)]
+        for joint in range(log.position.shape[1]):
+            joints.plot(
+                log.time_s,
+                log.position[:, joint],
+                color=colour,
+                lw=0.8,
+                label=log.metadata.get("strategy") if joint == 0 else None,
+            )
+        space.plot(tip[:, 0], tip[:, 1], tip[:, 2], color=colour, lw=0.9)
+    hole = logs[0].metadata.get("hole_xy_m", tips[0][-1, :2])
+    space.scatter([hole[0]], [hole[1]], [0.02], color="red", s=40)
+    joints.set_xlabel("time (s)")
+    joints.set_ylabel("joint angle (rad)")
+    joints.set_title("Demonstrations in joint space (6 joints each)")
+    joints.legend(fontsize=8)
+    space.set_title("Peg tip in task space (red: the hole)")
+    space.set_xlabel("x (m)")
+    space.set_ylabel("y (m)")
+    space.set_zlabel("z (m)")
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=100)
+    plt.close(figure)
+    write_atomic(path, buffer.getvalue())
+
+
+def results_table(results: list[Mapping[str, Any]]) -> str:
+    """A Markdown table of ``peg-generalization`` results: success per radius, failures."""
+    lines = [
+        "| variant | seed | hole noise (mm) | original hole | 30 mm | 60 mm | 90 mm | 120 mm "
+        "| failures | wall time (s) |",
+        "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: |",
+    ]
+    for result in results:
+        rate = result["success_rate"]
+        failures: dict[str, int] = {}
+        for hole in result["holes"]:
+            if hole["failure"]:
+                failures[hole["failure"]] = failures.get(hole["failure"], 0) + 1
+        cells = " | ".join(f"{100 * rate[k]:.1f} %" for k in ("30", "60", "90", "120"))
+        failed = ", ".join(f"{k}: {n}" for k, n in failures.items()) or "none"
+        original = "inserted" if result["original"]["success"] else "failed"
+        lines.append(
+            f"| `{result['variant']}` | {result['seed']} | {result['hole_noise_mm']:g} "
+            f"| {original} | "
+            f"{cells} | {failed} | {result['wall_time_s']:g} |"
+        )
+    return "\n".join(lines) + "\n"
