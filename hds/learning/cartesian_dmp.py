@@ -29,8 +29,8 @@ from hds.learning.dmp import (
     Dmp,
     DmpFitError,
     fit,
-    gaussian_kernels,
     kernels,
+    regression_weights,
 )
 
 Array = NDArray[np.float64]
@@ -132,9 +132,7 @@ def fit_cartesian(
     alpha_x = -np.log(PHASE_AT_END)
     centers, widths = kernels(n_kernels, alpha_x)
     x = np.exp(-alpha_x * np.linspace(0.0, 1.0, samples))
-    psi = gaussian_kernels(x, centers, widths)
-    s = x[:, None]
-    weights = (psi.T @ (s * f_target)) / np.maximum(psi.T @ (s * s), 1e-300)
+    weights = regression_weights(x, centers, widths, np.repeat(x[:, None], 3, axis=1), f_target)
     mean_quaternion = [
         Rotation.from_quat([np.asarray(q)[i] for q in quaternions]).mean().as_quat()
         for i in (0, -1)

@@ -342,6 +342,26 @@ def kernels(n_kernels: int, alpha_x: float, overlap: float = 0.5) -> tuple[Array
     return centers, widths
 
 
+def regression_weights(x: Array, centers: Array, widths: Array, s: Array, target: Array) -> Array:
+    """Equation 10 for every kernel and DoF: ``w_i = sᵀ Γ_i f / sᵀ Γ_i s`` (K × D).
+
+    ``x`` must be monotonic (a phase over time). Each kernel only touches the samples where its
+    exponent exceeds :data:`KERNEL_CUTOFF`, found by binary search, so the Gaussian is evaluated
+    on a band of samples rather than on all of them.
+    """
+    ascending = x[::-1]
+    reach = np.sqrt(-KERNEL_CUTOFF / widths)
+    last = len(x) - np.searchsorted(ascending, centers - reach, side="left")
+    first = len(x) - np.searchsorted(ascending, centers + reach, side="right")
+    weighted_target = s * target
+    weighted_s = s * s
+    weights = np.empty((len(centers), s.shape[1]))
+    for i, (lo, hi) in enumerate(zip(first, last, strict=True)):
+        psi = np.exp(-widths[i] * (x[lo:hi] - centers[i]) ** 2)
+        weights[i] = (psi @ weighted_target[lo:hi]) / np.maximum(psi @ weighted_s[lo:hi], 1e-300)
+    return weights
+
+
 def forcing_target(demo: Demonstration, goal: Array, alpha_z: float, beta_z: float) -> Array:
     """Equation 9 on one demonstration, with ``τ`` its duration and numerical derivatives."""
     tau = demo.duration_s
@@ -426,10 +446,7 @@ def fit(
     if offset is not None:
         f_target = f_target - offset
     s = x[:, None] * factor[None, :]  # T × D
-    psi = gaussian_kernels(x, centers, widths)  # T × K
-    numerator = psi.T @ (s * f_target)  # K × D
-    denominator = psi.T @ (s * s)
-    weights = numerator / np.maximum(denominator, 1e-300)
+    weights = regression_weights(x, centers, widths, s, f_target)
     dt = tau / (samples - 1)
     return Dmp(
         weights,
