@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 
 import numpy as np
 import pybullet
@@ -35,6 +36,16 @@ class PositionControlledArm:
         self.lower = np.array([by_name[name][8] for name in joint_names])
         self.upper = np.array([by_name[name][9] for name in joint_names])
         self._movable = [info[0] for info in infos if info[2] != pybullet.JOINT_FIXED]
+
+    @contextmanager
+    def preserved_state(self) -> Iterator[None]:
+        """Run offline computations that teleport joints, then restore the simulation exactly."""
+        saved = pybullet.saveState(physicsClientId=self.sim.client)
+        try:
+            yield
+        finally:
+            pybullet.restoreState(saved, physicsClientId=self.sim.client)
+            pybullet.removeState(saved, physicsClientId=self.sim.client)
 
     def link(self, name: str) -> int:
         """The index of a link by its URDF name."""
@@ -109,8 +120,7 @@ class PositionControlledArm:
         previous sample: a smooth path is followed to well under 0.1 mm. Offline (it teleports
         the joints and restores the simulation state afterwards).
         """
-        saved = pybullet.saveState(physicsClientId=self.sim.client)
-        try:
+        with self.preserved_state():
             q = np.array(start, dtype=np.float64)
             out = np.empty((len(positions_m), len(q)))
             for k, (position, quaternion) in enumerate(zip(positions_m, quaternions, strict=True)):
@@ -127,22 +137,15 @@ class PositionControlledArm:
                     q = q + step
                 out[k] = q
             return out
-        finally:
-            pybullet.restoreState(saved, physicsClientId=self.sim.client)
-            pybullet.removeState(saved, physicsClientId=self.sim.client)
 
     def forward(self, link: int, joint_path: Array) -> tuple[Array, Array]:
         """Link poses (N × 3 positions, N × 4 quaternions) along a joint path; offline."""
-        saved = pybullet.saveState(physicsClientId=self.sim.client)
-        try:
+        with self.preserved_state():
             poses = []
             for q in joint_path:
                 self.reset(q)
                 poses.append(self.link_pose(link))
             return np.array([p for p, _ in poses]), np.array([o for _, o in poses])
-        finally:
-            pybullet.restoreState(saved, physicsClientId=self.sim.client)
-            pybullet.removeState(saved, physicsClientId=self.sim.client)
 
     def inverse_kinematics(
         self,
@@ -159,8 +162,7 @@ class PositionControlledArm:
         Restores the simulation state afterwards; raises ``ValueError`` when the pose is not
         reached within ``tolerance_m`` and 1e-4 rad.
         """
-        saved = pybullet.saveState(physicsClientId=self.sim.client)
-        try:
+        with self.preserved_state():
             self.reset(rest)
             q = np.array(rest, dtype=np.float64)
             for _ in range(iterations):
@@ -188,9 +190,6 @@ class PositionControlledArm:
                 f"IK did not reach the pose (error {error * 1e3:.3f} mm, "
                 f"{np.degrees(angle):.3f} deg)"
             )
-        finally:
-            pybullet.restoreState(saved, physicsClientId=self.sim.client)
-            pybullet.removeState(saved, physicsClientId=self.sim.client)
 
 
 def _orientation_error(current: Sequence[float], target: Sequence[float]) -> Array:
