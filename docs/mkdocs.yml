@@ -16,6 +16,7 @@ markdown_extensions:
 nav:
   - Home: index.md
   - Concepts: concepts.md
+  - Planar contact formations: planar.md
   - Tutorials:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md

@@ -149,6 +149,52 @@ class Simulation:
         pybullet.changeVisualShape(body, -1, rgbaColor=list(rgba), physicsClientId=self.client)
         return body
 
+    def sensed_fixture(
+        self,
+        boxes: Sequence[Box],
+        *,
+        position_m: Sequence[float] = (0.0, 0.0, 0.0),
+        mass_kg: float = 1.0,
+        rgba: Sequence[float] = (0.6, 0.6, 0.65, 1.0),
+        friction: float = 0.5,
+    ) -> int:
+        """A fixture made of boxes, held to the world through a fixed joint (joint 0) on which a
+        force-torque sensor can be enabled: a part standing on a load cell."""
+        shapes = {
+            "shapeTypes": [pybullet.GEOM_BOX] * len(boxes),
+            "halfExtents": [list(b.half_extents_m) for b in boxes],
+            "physicsClientId": self.client,
+        }
+        collision = pybullet.createCollisionShapeArray(
+            **shapes,
+            collisionFramePositions=[list(b.position_m) for b in boxes],
+            collisionFrameOrientations=[list(b.quaternion) for b in boxes],
+        )
+        visual = pybullet.createVisualShapeArray(
+            **shapes,
+            visualFramePositions=[list(b.position_m) for b in boxes],
+            visualFrameOrientations=[list(b.quaternion) for b in boxes],
+        )
+        identity = [0.0, 0.0, 0.0, 1.0]
+        body = pybullet.createMultiBody(
+            baseMass=0.0,
+            basePosition=list(position_m),
+            linkMasses=[mass_kg],
+            linkCollisionShapeIndices=[collision],
+            linkVisualShapeIndices=[visual],
+            linkPositions=[[0.0, 0.0, 0.0]],
+            linkOrientations=[identity],
+            linkInertialFramePositions=[[0.0, 0.0, 0.0]],
+            linkInertialFrameOrientations=[identity],
+            linkParentIndices=[0],
+            linkJointTypes=[pybullet.JOINT_FIXED],
+            linkJointAxis=[[0.0, 0.0, 1.0]],
+            physicsClientId=self.client,
+        )
+        pybullet.changeDynamics(body, 0, lateralFriction=friction, physicsClientId=self.client)
+        pybullet.changeVisualShape(body, 0, rgbaColor=list(rgba), physicsClientId=self.client)
+        return body
+
     def move_body(
         self,
         body: int,

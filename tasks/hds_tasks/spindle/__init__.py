@@ -1,0 +1,37 @@
+"""The spindle insertion task of paper 1 on a simulated planar stage (in progress: the cell, its
+sensors and ψ; discovery, demonstrations and the Table 1 experiment are to come)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hds.plugins import TaskPlugin
+
+
+def _render(path: Path) -> Path:
+    from hds.planar import Pose2
+    from hds.sim import Camera, render_png
+    from hds_tasks.spindle.insertion import reference_insertion
+    from hds_tasks.spindle.scene import HEIGHT_M, SpindleScene
+
+    scene = SpindleScene()
+    try:
+        scene.reset(Pose2(*reference_insertion()[2].pose))
+        camera = Camera(
+            target_m=(0.0, 0.02, HEIGHT_M),
+            distance_m=0.45,
+            yaw_deg=0.0,
+            pitch_deg=-89.0,
+            width_px=800,
+            height_px=500,
+        )
+        return render_png(scene.sim, path, camera)
+    finally:
+        scene.close()
+
+
+plugin = TaskPlugin(
+    name="spindle",
+    summary="Compressible spindle inserted between two supports on a planar stage (paper 1)",
+    render=_render,
+)
