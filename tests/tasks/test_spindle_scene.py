@@ -65,3 +65,20 @@ def test_starting_straight_without_compressing_cannot_insert(scene: SpindleScene
     scene.reset(Pose2(0.0, 0.08, 0.0))
     final = follow(scene, [reference_insertion()[0].__class__((0.0, 0.0, 0.0), 2.0)])
     assert final.pose.y_m > 0.03  # blocked by the supports' front faces: too long extended
+
+
+def test_randomised_trials_differ_and_repeat() -> None:
+    def outcome(seed: int) -> tuple[float, float, float]:
+        cell = SpindleScene(seed=seed, randomise=True)
+        try:
+            plan = reference_insertion()
+            cell.reset(Pose2(*plan[0].pose))
+            final = follow(cell, plan[:4])
+            return cell.friction, cell.parts_fixed[0].pose.x_m, final.pose.x_m
+        finally:
+            cell.close()
+
+    assert outcome(1) == outcome(1)
+    assert outcome(1) != outcome(2)
+    friction, offset, _ = outcome(3)
+    assert 0.3 <= friction <= 0.7 and abs(offset) <= 0.001

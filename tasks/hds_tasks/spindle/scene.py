@@ -48,6 +48,12 @@ DRIVE_FORCE_N = 30.0
 DRIVE_TORQUE_NM = 3.0
 FRICTION = 0.5
 GROUND_TRUTH_DISTANCE_M = 1e-4
+FRICTION_RANGE = (0.3, 0.7)
+"""Per-trial friction, drawn uniformly (with ``randomise=True``)."""
+SUPPORT_OFFSET_M = 0.001
+"""Per-trial placement error of each support in x and y, uniform within ±this."""
+ACTUATION_NOISE = 0.02
+"""Relative noise on every stage velocity command (Gaussian, per step)."""
 
 _URDF = f"""<?xml version="1.0"?>
 <robot name="spindle-stage">
@@ -124,10 +130,21 @@ class SpindleScene:
         *,
         seed: int = 0,
         dt_s: float = PHYSICS_DT_S,
-        friction: float = FRICTION,
+        randomise: bool = False,
         gui: bool = False,
     ) -> None:
+        """``randomise`` draws friction, support placement and actuation noise from ``seed``
+        within the documented ranges, so that executions are not trivially perfect; the
+        supports' actual placement is known to the geometric model (a calibrated cell)."""
         self.sim = Simulation(dt_s=dt_s, seed=seed, gui=gui)
+        rng = self.sim.rng
+        friction = float(rng.uniform(*FRICTION_RANGE)) if randomise else FRICTION
+        offsets = {
+            name: rng.uniform(-SUPPORT_OFFSET_M, SUPPORT_OFFSET_M, 2) if randomise else np.zeros(2)
+            for name in ("left", "right")
+        }
+        self.actuation_noise = ACTUATION_NOISE if randomise else 0.0
+        self.friction = friction
         path = Path(tempfile.gettempdir()) / "hds-spindle-stage.urdf"
         path.write_text(_URDF)
         self.robot = self.sim.load_urdf(path, position_m=(0.0, 0.0, HEIGHT_M))
@@ -148,7 +165,7 @@ class SpindleScene:
             self.sim.set_friction(self.robot, link, friction)
         self.fixtures = {
             name: self.sim.sensed_fixture(
-                _support_boxes(side), position_m=(0.0, 0.0, HEIGHT_M), friction=friction
+                _support_boxes(side), position_m=(*offsets[name], HEIGHT_M), friction=friction
             )
             for name, side in (("left", -1), ("right", 1))
         }
@@ -158,7 +175,7 @@ class SpindleScene:
         self.pose_sensor = LinkPoseSensor(self.sim, self.robot, names["theta"])
         self.joint_sensor = JointStateSensor(self.sim, self.robot, [*self.drive, self.plunger])
         self.velocity = np.zeros(3)
-        self.parts_fixed = supports()
+        self.parts_fixed = [part.at(Pose2(*offsets[part.name])) for part in supports()]
 
     def close(self) -> None:
         self.sim.close()
@@ -181,11 +198,14 @@ class SpindleScene:
     def step(self, count: int = 1) -> float:
         bullet, client = self._bullet, self.sim.client
         for _ in range(count):
+            velocity = self.velocity
+            if self.actuation_noise:
+                velocity = velocity * (1 + self.sim.rng.normal(0.0, self.actuation_noise, 3))
             bullet.setJointMotorControlArray(
                 self.robot,
                 self.drive,
                 bullet.VELOCITY_CONTROL,
-                targetVelocities=self.velocity.tolist(),
+                targetVelocities=velocity.tolist(),
                 forces=[DRIVE_FORCE_N, DRIVE_FORCE_N, DRIVE_TORQUE_NM],
                 physicsClientId=client,
             )
