@@ -541,6 +541,34 @@ def render(
     out.print(f"wrote {plugin.render(output)}", markup=False)
 
 
+@app.command()
+@_handled
+def discover(
+    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    output: Annotated[
+        Path, typer.Option("-o", "--output", help="The task file to write.", show_default=False)
+    ],
+    budget_s: Annotated[
+        float, typer.Option("--budget-s", help="Simulated seconds of exploration.")
+    ] = 300.0,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the exploration.")] = 0,
+) -> None:
+    """Explore a simulated task and write its automaton as a task file."""
+    from hds.errors import UsageError
+    from hds.plugins import load_task
+    from hds.spec.writer import write_task
+
+    plugin = load_task(task)
+    if plugin.discover is None:
+        raise UsageError(f"task {task!r} cannot be explored")
+    if budget_s <= 0:
+        raise UsageError(f"--budget-s must be positive, not {budget_s}")
+    spec, report = plugin.discover(budget_s, seed)
+    header = f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}\n{report}"
+    write_task(spec, output, header=header)
+    out.print(f"{report}\nwrote {output}", markup=False)
+
+
 def main() -> None:
     """Console-script entry point."""
     try:

@@ -54,6 +54,8 @@ class TaskPlugin:
     """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path."""
     render: Callable[[Path], Path] | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
+    discover: Callable[[float, int], tuple[Any, str]] | None = field(default=None)
+    """``discover(budget_s, seed)`` explores the task; returns its TaskSpec and a report."""
 
 
 @dataclass(frozen=True)

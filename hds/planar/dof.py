@@ -29,10 +29,17 @@ def _normal(part: Part, edge_label: str) -> tuple[np.ndarray, np.ndarray]:
     return normal / np.linalg.norm(normal), corners[i]
 
 
-def formation_dof(moving: Part, fixed: Sequence[Part], contacts: Sequence[PlanarContact]) -> int:
-    """``A_i``: 3 minus the rank of the contacts' constraint rows."""
-    parts = {part.name: part for part in [moving, *fixed]}
-    origin = np.array([moving.pose.x_m, moving.pose.y_m])
+def formation_dof(
+    moving: Part | Sequence[Part], fixed: Sequence[Part], contacts: Sequence[PlanarContact]
+) -> int:
+    """``A_i``: 3 minus the rank of the contacts' constraint rows.
+
+    ``moving`` may be several parts moving as one rigid body (a spindle and its plunger); the
+    first one's pose is the body's reference point.
+    """
+    movers = [moving] if isinstance(moving, Part) else list(moving)
+    parts = {part.name: part for part in [*movers, *fixed]}
+    origin = np.array([movers[0].pose.x_m, movers[0].pose.y_m])
     rows = []
     for contact in contacts:
         vertex_part = parts[contact.vertex_part]

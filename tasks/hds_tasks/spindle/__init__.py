@@ -30,8 +30,29 @@ def _render(path: Path) -> Path:
         scene.close()
 
 
+def _discover(budget_s: float, seed: int):  # type: ignore[no-untyped-def]
+    from hds.errors import NoPathError
+    from hds_tasks.spindle.discovery import SEATED, coverage_table, discover
+
+    found = discover(budget_s, seed)
+    if SEATED not in found.dof:
+        raise NoPathError(
+            f"exploration did not reach the goal formation {SEATED} within "
+            f"{budget_s:g} simulated seconds; give a larger --budget-s"
+        )
+    lines = [
+        f"{len(found.formations)} formations, {len(found.transitions)} transitions in "
+        f"{found.simulated_s:.0f} s simulated ({found.wall_s:.1f} s wall), in contact "
+        f"{100 * found.in_contact_fraction:.0f} % of the time",
+        "coverage (simulated s: formations): "
+        + ", ".join(f"{t:.0f}: {n}" for t, n in coverage_table(found)),
+    ]
+    return found.to_spec(), "\n".join(lines)
+
+
 plugin = TaskPlugin(
     name="spindle",
     summary="Compressible spindle inserted between two supports on a planar stage (paper 1)",
     render=_render,
+    discover=_discover,
 )

@@ -1,0 +1,54 @@
+"""Writing task files: a validated :class:`TaskSpec` as readable YAML, atomically."""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import yaml
+
+from hds.io import write_atomic
+from hds.spec.loader import parse_task
+from hds.spec.models import TaskSpec
+
+
+def _flow(value: object) -> str:
+    text = yaml.safe_dump(value, default_flow_style=True, width=10_000, sort_keys=False)
+    return text.removesuffix("\n...\n").strip()  # a bare scalar ends its document
+
+
+def dump_task(spec: TaskSpec, header: str = "") -> str:
+    """YAML text of a task: one line per state, transition and demonstration."""
+    lines = [f"# {line}" if line else "#" for line in header.splitlines()]
+    lines += [f"hds: {spec.hds}", f"name: {_flow(spec.name)}"]
+    if spec.description:
+        lines.append(f"description: {_flow(spec.description)}")
+    lines.append("states:")
+    for state in spec.states:
+        entry = {"id": state.id}
+        if state.label:
+            entry["label"] = state.label
+        entry["contacts"] = [list(pair) for pair in state.contacts]
+        entry["dof"] = state.dof
+        lines.append(f"  - {_flow(entry)}")
+    lines.append("transitions:" if spec.transitions else "transitions: []")
+    lines += [f"  - {_flow(list(arc))}" for arc in spec.transitions]
+    lines += [f"start: {_flow(spec.start)}", f"goal: {_flow(spec.goal)}"]
+    if spec.demonstrations:
+        lines.append("demonstrations:")
+        for demo in spec.demonstrations:
+            lines.append(f"  - {_flow(demo.model_dump())}")
+    if spec.dispositions:
+        lines.append("dispositions:")
+        lines += [
+            f"  {_flow(name)}: {_flow(weights)}" for name, weights in spec.dispositions.items()
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def write_task(spec: TaskSpec, path: str | os.PathLike[str], header: str = "") -> Path:
+    """Write ``spec`` to ``path`` atomically, after checking the text reads back to ``spec``."""
+    text = dump_task(spec, header)
+    if parse_task(text, os.fspath(path)).spec != spec:
+        raise ValueError("the written task does not read back to the same task")
+    return write_atomic(path, text)
