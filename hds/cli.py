@@ -130,10 +130,15 @@ def _main(
 
 
 def _load(file: Path) -> TaskDocument:
+    """Read a task file, print its warnings, and segment any demonstration logs it names."""
+    from dataclasses import replace
+
+    from hds.plugins import resolve_logs
+
     document = read_task_document(file)
     for warning in document.warnings:
         err.print(str(warning), markup=False)
-    return document
+    return replace(document, spec=resolve_logs(document.spec, Path(file).parent))
 
 
 def _state_arg(automaton: Automaton, text: str | None, default: StateId) -> StateId:
@@ -552,6 +557,9 @@ def discover(
         float, typer.Option("--budget-s", help="Simulated seconds of exploration.")
     ] = 300.0,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the exploration.")] = 0,
+    include: Annotated[list[Path] | None, typer.Option("--include", help="A demonstration log "
+                                                       "whose formations and transitions to "
+                                                       "add (repeatable).")] = None,
 ) -> None:
     """Explore a simulated task and write its automaton as a task file."""
     from hds.errors import UsageError
@@ -563,10 +571,57 @@ def discover(
         raise UsageError(f"task {task!r} cannot be explored")
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
-    spec, report = plugin.discover(budget_s, seed)
-    header = f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}\n{report}"
+    logs = list(include or [])
+    spec, report = plugin.discover(budget_s, seed, logs)
+    if logs:  # the included logs are the task's demonstrations, segmented when it is read
+        import os
+
+        from hds.spec.models import TaskSpec
+
+        data = spec.model_dump(exclude_none=True)
+        data["task"] = task
+        data["demonstrations"] = [
+            {"name": log.stem, "log": os.path.relpath(log, output.parent)} for log in logs
+        ]
+        if not data.get("dispositions"):
+            data["dispositions"] = {"balanced": {}, "fast": {"time": 10},
+                                    "reliable": {"reliability": 10}, "short": {"length": 10},
+                                    "familiar": {"count": 10}}
+        spec = TaskSpec.model_validate(data)
+    included = "".join(f" --include {log}" for log in logs)
+    header = (f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}"
+              f"\n{report}")
     write_task(spec, output, header=header)
     out.print(f"{report}\nwrote {output}", markup=False)
+
+
+@app.command()
+@_handled
+def segment(
+    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    log: Annotated[Path, typer.Argument(help="A demonstration log.", show_default=False)],
+    automaton: Annotated[Path | None, typer.Option("--automaton", help="Task file whose states "
+                                                   "to use (default: the plugin's).")] = None,
+    as_json: JsonOption = False,
+) -> None:
+    """Turn a demonstration log into a state path with durations (ψ, α)."""
+    from hds.errors import UsageError
+    from hds.plugins import load_task
+
+    plugin = load_task(task)
+    file = automaton or plugin.task_file
+    if plugin.segment is None or file is None:
+        raise UsageError(f"task {task!r} cannot segment logs")
+    spec = _load(file).spec
+    path, durations, report = plugin.segment(log, spec)
+    result = {"log": str(log), "path": path, "durations": durations, **report}
+    if as_json:
+        sys.stdout.write(json.dumps(result, indent=2) + "\n")
+        return
+    out.print(f"path: {' → '.join(str(s) for s in path)}", markup=False)
+    out.print("durations (s): " + ", ".join(f"{d:.2f}" for d in durations), markup=False)
+    for key, value in report.items():
+        out.print(f"{key}: {value}", markup=False)
 
 
 def main() -> None:

@@ -54,8 +54,45 @@ class TaskPlugin:
     """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path."""
     render: Callable[[Path], Path] | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
-    discover: Callable[[float, int], tuple[Any, str]] | None = field(default=None)
-    """``discover(budget_s, seed)`` explores the task; returns its TaskSpec and a report."""
+    discover: Callable[[float, int, Sequence[Path]], tuple[Any, str]] | None = field(
+        default=None)
+    """``discover(budget_s, seed, logs)`` explores the task after reading recorded logs;
+    returns its TaskSpec and a report."""
+    segment: Callable[[Path, Any], tuple[list[Any], list[float], dict[str, Any]]] | None = field(
+        default=None)
+    """``segment(log, spec)`` → ``(path, durations, report)``: ψ and α on a recorded log."""
+    task_file: Path | None = None
+    """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
+
+
+def resolve_logs(spec: Any, base: Path) -> Any:
+    """The task with every ``log:`` demonstration segmented into a path with durations by the
+    plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder)."""
+    from hds.errors import TaskSpecError
+    from hds.spec.models import TaskSpec
+
+    if not any(demo.log for demo in spec.demonstrations):
+        return spec
+    plugin = load_task(spec.task)
+    if plugin.segment is None:
+        raise PluginError(f"task plugin {spec.task!r} cannot segment demonstration logs")
+    demonstrations = []
+    for demo in spec.demonstrations:
+        if demo.log is None:
+            demonstrations.append(demo.model_dump())
+            continue
+        path, durations, _ = plugin.segment(base / demo.log, spec)
+        demonstrations.append({"name": demo.name, "path": path, "durations": durations})
+    data = spec.model_dump(exclude_none=True)
+    data["demonstrations"] = demonstrations
+    try:
+        return TaskSpec.model_validate(data)
+    except ValueError as error:
+        from hds.errors import Diagnostic
+
+        raise TaskSpecError([Diagnostic(str(base), 0, 0, "demonstrations",
+                                        f"a segmented log does not fit the automaton: {error}")]
+                            ) from None
 
 
 @dataclass(frozen=True)

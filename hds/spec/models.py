@@ -155,21 +155,28 @@ class StateSpec(_Strict):
 
 
 class DemonstrationSpec(_Strict):
-    """One demonstrated state path with the duration of each of its transitions."""
+    """One demonstration: a state path with the duration of each transition, or a log file that
+    the task's plugin segments into one (ψ, α on the recorded channels)."""
 
     name: Name = Field(description="Unique name of the demonstration.")
-    path: list[StateId] = Field(
-        min_length=2, description="The demonstrated state path; states may repeat."
+    path: list[StateId] | None = Field(
+        None, min_length=2, description="The demonstrated state path; states may repeat."
     )
-    durations: list[Duration] = Field(
-        description="Seconds per transition, len(path) - 1 of them, each > 0."
+    durations: list[Duration] | None = Field(
+        None, description="Seconds per transition, len(path) - 1 of them, each > 0."
+    )
+    log: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
+        None, description="A recorded demonstration log, relative to the task file, instead of "
+        "path and durations; needs 'task' (the plugin that segments it)."
     )
 
     @field_validator("durations")
     @classmethod
-    def _check_length(cls, durations: list[float], info: ValidationInfo) -> list[float]:
+    def _check_length(
+        cls, durations: list[float] | None, info: ValidationInfo
+    ) -> list[float] | None:
         path = info.data.get("path")
-        if path is not None and len(durations) != len(path) - 1:
+        if path is not None and durations is not None and len(durations) != len(path) - 1:
             raise PydanticCustomError(
                 "task_spec",
                 "{message}",
@@ -180,10 +187,22 @@ class DemonstrationSpec(_Strict):
             )
         return durations
 
+    @model_validator(mode="after")
+    def _path_or_log(self) -> DemonstrationSpec:
+        if self.log is not None and (self.path is not None or self.durations is not None):
+            raise PydanticCustomError("task_spec", "{message}", {
+                "message": "give either 'log' or 'path' with 'durations', not both"})
+        if self.log is None and (self.path is None or self.durations is None):
+            missing = "'path'" if self.path is None else "'durations'"
+            raise PydanticCustomError("task_spec", "{message}", {
+                "message": f"{missing} is missing: give 'path' and 'durations', or a 'log'"})
+        return self
+
     @property
     def steps(self) -> list[tuple[int | str, int | str]]:
-        """The demonstrated transitions ``(i, j)`` in order."""
-        return list(zip(self.path, self.path[1:], strict=False))
+        """The demonstrated transitions ``(i, j)`` in order (none for an unsegmented log)."""
+        path = self.path or []
+        return list(zip(path, path[1:], strict=False))
 
 
 def check_term_name(value: object) -> str:
@@ -206,6 +225,9 @@ class TaskSpec(_Strict):
     hds: Literal[1] = Field(description="Language version; this hds reads version 1.")
     name: Name = Field(description="Name of the task.")
     description: Annotated[str, Strict()] | None = Field(None, description="Free text.")
+    task: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
+        None, description="The task plugin (see hds tasks) that segments demonstration logs."
+    )
     states: list[StateSpec] = Field(min_length=1, description="The states of the automaton.")
     transitions: list[tuple[StateId, StateId]] = Field(
         default_factory=list, description="Arcs of the automaton, each [from, to]."
@@ -309,6 +331,10 @@ class TaskSpec(_Strict):
         arcs = set(info.data["transitions"]) if "transitions" in info.data else None
         problems = _Problems()
         names: dict[str, int] = {}
+        if any(demo.log for demo in demonstrations) and not info.data.get("task"):
+            problems.add((next(i for i, d in enumerate(demonstrations) if d.log), "log"),
+                         "a demonstration log needs the top-level field 'task' naming the plugin "
+                         "that segments it (for example 'task: spindle')", None)
         for index, demo in enumerate(demonstrations):
             if demo.name in names:
                 problems.add(
@@ -319,7 +345,7 @@ class TaskSpec(_Strict):
                 )
             names.setdefault(demo.name, index)
             undeclared = False
-            for step, state in enumerate(demo.path):
+            for step, state in enumerate(demo.path or []):
                 if declared is not None and state not in declared:
                     problems.add((index, "path", step), _undeclared(state, declared), state)
                     undeclared = True

@@ -12,6 +12,7 @@ _TYPE_NAMES = {
     ("TaskSpec", "hds"): "the integer 1",
     ("TaskSpec", "name"): "text",
     ("TaskSpec", "description"): "text",
+    ("TaskSpec", "task"): "plugin name",
     ("TaskSpec", "states"): "list of [states](#states)",
     ("TaskSpec", "transitions"): "list of [from, to] state-id pairs",
     ("TaskSpec", "start"): "state id",
@@ -25,6 +26,7 @@ _TYPE_NAMES = {
     ("DemonstrationSpec", "name"): "text",
     ("DemonstrationSpec", "path"): "list of ≥ 2 state ids",
     ("DemonstrationSpec", "durations"): "list of seconds > 0",
+    ("DemonstrationSpec", "log"): "file path",
 }
 
 RULES = [

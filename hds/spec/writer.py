@@ -23,6 +23,8 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
     lines += [f"hds: {spec.hds}", f"name: {_flow(spec.name)}"]
     if spec.description:
         lines.append(f"description: {_flow(spec.description)}")
+    if spec.task:
+        lines.append(f"task: {_flow(spec.task)}")
     lines.append("states:")
     for state in spec.states:
         entry = {"id": state.id}
@@ -37,7 +39,7 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
     if spec.demonstrations:
         lines.append("demonstrations:")
         for demo in spec.demonstrations:
-            lines.append(f"  - {_flow(demo.model_dump())}")
+            lines.append(f"  - {_flow(demo.model_dump(exclude_none=True))}")
     if spec.dispositions:
         lines.append("dispositions:")
         lines += [

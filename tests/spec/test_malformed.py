@@ -104,8 +104,9 @@ CASES = [
         "unknown_top_level_field.yaml",
         12,
         "demonstration",
-        "unknown field 'demonstration' (valid fields: hds, name, description, states, transitions, "
-        "start, goal, demonstrations, dispositions); did you mean 'demonstrations'?",
+        "unknown field 'demonstration' (valid fields: hds, name, description, task, states, "
+        "transitions, start, goal, demonstrations, dispositions); did you mean "
+        "'demonstrations'?",
     ),
     ("empty.yaml", 1, "", "the file is empty"),
 ]

@@ -30,11 +30,12 @@ def _render(path: Path) -> Path:
         scene.close()
 
 
-def _discover(budget_s: float, seed: int):  # type: ignore[no-untyped-def]
+def _discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
     from hds.errors import NoPathError
+    from hds_tasks.spindle.demonstrator import SpindleLog
     from hds_tasks.spindle.discovery import SEATED, coverage_table, discover
 
-    found = discover(budget_s, seed)
+    found = discover(budget_s, seed, [SpindleLog.load(path) for path in logs])
     if SEATED not in found.dof:
         raise NoPathError(
             f"exploration did not reach the goal formation {SEATED} within "
@@ -50,9 +51,38 @@ def _discover(budget_s: float, seed: int):  # type: ignore[no-untyped-def]
     return found.to_spec(), "\n".join(lines)
 
 
+def _segment(log_path: Path, spec):  # type: ignore[no-untyped-def]
+    import difflib
+
+    from hds_tasks.spindle.demonstrator import SpindleLog
+    from hds_tasks.spindle.segmentation import segment
+
+    log = SpindleLog.load(log_path)
+    result = segment(log, spec)
+    similarity = difflib.SequenceMatcher(a=result.path, b=result.truth_path).ratio()
+    report = {
+        "ground-truth path": result.truth_path,
+        "path similarity to ground truth": round(similarity, 3),
+        "samples agreeing with ground truth (exact)": round(result.exact_agreement, 3),
+        "samples agreeing up to the near-flush rule": round(result.consistent_agreement, 3),
+        "transient samples outside the automaton": result.unknown_samples,
+    }
+    return result.path, [round(d, 4) for d in result.durations], report
+
+
+def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
+    from hds_tasks.spindle.demonstrator import demonstrate
+
+    return demonstrate(strategy, seed).save(Path(out_dir) / f"{strategy}-seed{seed}")
+
+
 plugin = TaskPlugin(
     name="spindle",
     summary="Compressible spindle inserted between two supports on a planar stage (paper 1)",
     render=_render,
     discover=_discover,
+    segment=_segment,
+    strategies=("tilt-in", "steep", "wasteful-loop", "slide-in", "shallow"),
+    demonstrate=_demonstrate,
+    task_file=Path(__file__).with_name("spindle.yaml"),
 )

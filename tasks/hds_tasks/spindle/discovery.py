@@ -7,13 +7,15 @@ load, then the stage keeps pushing gently into the contact while sliding and rot
 and makes contact again whenever it is lost. Unbiased random motion finds few formations; this
 keeps the spindle in contact most of the time. Every formation is read by ψ from the recorded
 channels (pose, plunger compression, support forces) and must persist for two samples before it
-counts; every change between two such formations is a transition. The dof of a state is computed
+counts (the same debouncing as the segmentation of demonstrations); every change between two such
+formations is a transition. The dof of a state is computed
 from its contacts where it was first seen.
 """
 
 from __future__ import annotations
 
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -21,9 +23,11 @@ import numpy as np
 from hds.contacts import ContactFormation
 from hds.planar import Pose2, classify, formation_dof
 from hds.spec.models import TaskSpec
+from hds_tasks.spindle.demonstrator import STRATEGIES, SpindleLog, strategy_program
 from hds_tasks.spindle.geometry import moving_parts
 from hds_tasks.spindle.insertion import MAX_VELOCITY, Waypoint, follow, reference_insertion
 from hds_tasks.spindle.scene import SpindleSample, SpindleScene
+from hds_tasks.spindle.segmentation import DEBOUNCE_SAMPLES, debounce
 
 SAMPLE_PERIOD_S = 1 / 48
 PUSH_SPEED_M_S = 0.01
@@ -84,6 +88,7 @@ class _Recorder:
         self.scene, self.found = scene, found
         self.current: ContactFormation | None = None
         self.pending: ContactFormation | None = None
+        self.run = 0
         self.samples = 0
         self.in_contact = 0
 
@@ -92,21 +97,22 @@ class _Recorder:
         self.samples += 1
         self.in_contact += not formation.is_free
         if formation != self.pending:
-            self.pending = formation
+            self.pending, self.run = formation, 1
             return
-        if formation == self.current:
+        self.run += 1
+        if self.run < DEBOUNCE_SAMPLES or formation == self.current:
             return
         found = self.found
         if formation not in found.dof:
             found.formations.append(formation)
             found.first_seen_s.append(sample.time_s)
-            found.dof[formation] = self._dof(sample)
+            found.dof[formation] = self.dof_at(sample)
         if self.current is not None:
             arc = (self.current, formation)
             found.transitions[arc] = found.transitions.get(arc, 0) + 1
         self.current = formation
 
-    def _dof(self, sample: SpindleSample) -> int:
+    def dof_at(self, sample: SpindleSample) -> int:
         moving = moving_parts(sample.pose, sample.compression_m)
         loaded = [
             p for p in self.scene.parts_fixed if sample.support_forces_n[p.name] > CONTACT_FORCE_N
@@ -174,15 +180,24 @@ def _contact_episode(
             elapsed += 0.25
 
 
-def _scripted_sweep(scene: SpindleScene, recorder: _Recorder, rng: np.random.Generator) -> None:
-    plan = reference_insertion(float(rng.uniform(0.25, 0.45)))
-    jitter = rng.normal(0.0, 0.002, 2)
-    plan = [
-        Waypoint(
-            (w.pose[0] + jitter[0], w.pose[1] + jitter[1], w.pose[2]), w.duration_s, w.gain_per_s
-        )
-        for w in plan
-    ]
+def _scripted_sweep(
+    scene: SpindleScene, recorder: _Recorder, rng: np.random.Generator, episode: int
+) -> None:
+    """The human's way in: the reference insertion at a random tilt and offset, or one of the
+    demonstrator's strategies with fresh variation."""
+    if episode % 2 == 0:
+        plan = reference_insertion(float(rng.uniform(0.25, 0.45)))
+        jitter = rng.normal(0.0, 0.002, 2)
+        plan = [
+            Waypoint(
+                (w.pose[0] + jitter[0], w.pose[1] + jitter[1], w.pose[2]),
+                w.duration_s,
+                w.gain_per_s,
+            )
+            for w in plan
+        ]
+    else:
+        plan = strategy_program(STRATEGIES[episode // 2 % len(STRATEGIES)], rng)
     scene.reset(Pose2(*plan[0].pose), 0.0)
     recorder.forget()
     steps = [0]
@@ -195,18 +210,44 @@ def _scripted_sweep(scene: SpindleScene, recorder: _Recorder, rng: np.random.Gen
     follow(scene, plan, sample_now)
 
 
-def discover(budget_s: float = 300.0, seed: int = 0) -> Discovery:
-    """Explore for ``budget_s`` simulated seconds; deterministic for a seed."""
+def _read_log(scene: SpindleScene, recorder: _Recorder, log: SpindleLog) -> None:
+    """Add a log's formations and transitions, debounced exactly as segmentation does."""
+    samples = log.samples()
+    formations = [scene.geometric_formation(sample) for sample in samples]
+    visits = debounce(formations, [s.time_s for s in samples], lambda f: f.is_free)
+    found = recorder.found
+    previous = None
+    for formation, _entry_s, index in visits:
+        if formation not in found.dof:
+            found.formations.append(formation)
+            found.first_seen_s.append(0.0)
+            found.dof[formation] = recorder.dof_at(samples[index])
+        if previous is not None:
+            arc = (previous, formation)
+            found.transitions[arc] = found.transitions.get(arc, 0) + 1
+        previous = formation
+
+
+def discover(budget_s: float = 300.0, seed: int = 0, logs: Sequence[SpindleLog] = ()) -> Discovery:
+    """Explore for ``budget_s`` simulated seconds (deterministic for a seed), after reading the
+    formations and transitions of recorded demonstration ``logs``: what a demonstrator did is
+    exploration too."""
     started = time.perf_counter()
     found = Discovery()
     scene = SpindleScene(seed=seed)
     try:
         rng = scene.sim.rng
         recorder = _Recorder(scene, found)
+        nominal = scene.parts_fixed
+        for log in logs:
+            offsets = log.metadata.get("support_offsets_m", {})
+            scene.parts_fixed = [p.at(Pose2(*offsets.get(p.name, (0.0, 0.0)))) for p in nominal]
+            _read_log(scene, recorder, log)
+        scene.parts_fixed = nominal
         episode = 0
         while scene.sim.time_s < budget_s:
             if episode % 4 == 0:
-                _scripted_sweep(scene, recorder, rng)
+                _scripted_sweep(scene, recorder, rng, episode // 4)
             else:
                 _contact_episode(scene, recorder, rng, float(rng.uniform(4.0, 10.0)))
             episode += 1

@@ -1,274 +1,277 @@
-# Written by: hds discover spindle --budget-s 300 --seed 0
-# 87 formations, 177 transitions in 301 s simulated (20.8 s wall), in contact 53 % of the time
-# coverage (simulated s: formations): 50: 29, 100: 37, 150: 59, 201: 59, 251: 79, 301: 87
+# Written by: hds discover spindle --budget-s 300 --seed 0 --include demos/tilt-in-seed0.npz --include demos/steep-seed0.npz --include demos/wasteful-loop-seed0.npz --include demos/slide-in-seed0.npz --include demos/shallow-seed0.npz
+# 73 formations, 181 transitions in 306 s simulated (17.4 s wall), in contact 52 % of the time
+# coverage (simulated s: formations): 51: 34, 102: 40, 153: 50, 204: 59, 255: 67, 306: 73
 hds: 1
 name: spindle
 description: 'Spindle insertion (paper 1): automaton discovered by exploration in simulation (hds discover spindle).'
+task: spindle
 states:
   - {id: 1, label: free, contacts: [], dof: 3}
   - {id: 2, contacts: [['4', S]], dof: 2}
   - {id: 3, contacts: [['4', S], [d, p4]], dof: 1}
-  - {id: 4, contacts: [['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
-  - {id: 5, contacts: [['2', S], [d, p3]], dof: 1}
-  - {id: 6, contacts: [[d, p3]], dof: 2}
-  - {id: 7, contacts: [['4', D], [d, p3]], dof: 1}
-  - {id: 8, contacts: [['2', S], ['4', D], [d, p3]], dof: 0}
-  - {id: 9, contacts: [['2', S], ['4', D], [d, p3], [d, s4]], dof: 0}
-  - {id: 10, contacts: [['2', S], ['4', D], [d, s4]], dof: 0}
-  - {id: 11, contacts: [['2', S]], dof: 2}
-  - {id: 12, contacts: [['2', P], ['2', S]], dof: 1}
-  - {id: 13, label: both ends seated, contacts: [['14', B], ['14', C], ['2', P], ['2', S]], dof: 1}
-  - {id: 14, contacts: [[j, s3]], dof: 2}
-  - {id: 15, contacts: [[i, s3]], dof: 2}
-  - {id: 16, contacts: [['12', C]], dof: 2}
-  - {id: 17, contacts: [[l, s2]], dof: 2}
-  - {id: 18, contacts: [[e, p1]], dof: 2}
-  - {id: 19, contacts: [['12', C], [e, p1]], dof: 1}
-  - {id: 20, contacts: [['2', S], ['3', D], ['4', D], [d, s3], [d, s4]], dof: 0}
-  - {id: 21, contacts: [['2', S], ['3', D], [d, s3]], dof: 0}
-  - {id: 22, contacts: [['5', P]], dof: 2}
-  - {id: 23, contacts: [['12', C], [m, s2]], dof: 1}
-  - {id: 24, contacts: [['16', C]], dof: 2}
-  - {id: 25, contacts: [['16', C], [e, p1]], dof: 1}
-  - {id: 26, contacts: [[e, s1]], dof: 2}
-  - {id: 27, contacts: [['4', A]], dof: 2}
-  - {id: 28, contacts: [['4', A], [e, p1]], dof: 1}
-  - {id: 29, contacts: [[l, s1]], dof: 2}
-  - {id: 30, contacts: [[k, s1]], dof: 2}
-  - {id: 31, contacts: [['16', B]], dof: 2}
-  - {id: 32, contacts: [[h, p3]], dof: 2}
-  - {id: 33, contacts: [['4', P]], dof: 2}
-  - {id: 34, contacts: [['11', B]], dof: 2}
-  - {id: 35, contacts: [['4', S], [l, s1]], dof: 1}
-  - {id: 36, contacts: [['1', P]], dof: 2}
-  - {id: 37, contacts: [['1', P], ['2', S]], dof: 1}
-  - {id: 38, contacts: [[i, s2]], dof: 2}
-  - {id: 39, contacts: [['16', B], [p, s2]], dof: 1}
-  - {id: 40, contacts: [['15', B], ['16', B], [p, s1], [p, s2]], dof: 0}
-  - {id: 41, contacts: [[p, s1]], dof: 2}
-  - {id: 42, contacts: [['14', B], [p, s1]], dof: 1}
-  - {id: 43, contacts: [['14', B]], dof: 2}
-  - {id: 44, contacts: [['13', C], ['14', B]], dof: 1}
-  - {id: 45, contacts: [['13', C], ['14', B], [m, s3]], dof: 0}
-  - {id: 46, contacts: [[m, s2]], dof: 2}
-  - {id: 47, contacts: [['5', A], [e, s1]], dof: 1}
-  - {id: 48, contacts: [['5', A]], dof: 2}
-  - {id: 49, contacts: [['5', A], [f, p1]], dof: 1}
-  - {id: 50, contacts: [['5', A], ['5', P], ['6', P], [f, p1], [f, p4]], dof: 0}
-  - {id: 51, contacts: [['5', A], ['5', P]], dof: 1}
-  - {id: 52, contacts: [['7', S]], dof: 2}
-  - {id: 53, contacts: [[h, s3]], dof: 2}
-  - {id: 54, contacts: [[g, s3]], dof: 2}
-  - {id: 55, contacts: [['8', P]], dof: 2}
-  - {id: 56, contacts: [[h, p4]], dof: 2}
-  - {id: 57, contacts: [['8', S], [h, p4]], dof: 1}
-  - {id: 58, contacts: [['7', D]], dof: 2}
-  - {id: 59, contacts: [['7', D], [g, p3]], dof: 1}
-  - {id: 60, contacts: [[p, s2]], dof: 2}
-  - {id: 61, contacts: [['14', C]], dof: 2}
-  - {id: 62, contacts: [['14', C], [m, s3]], dof: 1}
-  - {id: 63, contacts: [['12', B], ['4', S], [d, p4]], dof: 0}
-  - {id: 64, contacts: [['12', B], ['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
-  - {id: 65, contacts: [['7', S], [h, p3]], dof: 1}
-  - {id: 66, contacts: [['9', C], [i, s3]], dof: 1}
-  - {id: 67, contacts: [['7', S], ['9', C], [h, p3], [i, s3]], dof: 0}
-  - {id: 68, contacts: [['9', C]], dof: 2}
-  - {id: 69, contacts: [['7', S], ['8', D], [h, p3], [h, s4]], dof: 0}
-  - {id: 70, contacts: [['11', B], [l, s1]], dof: 1}
-  - {id: 71, contacts: [['11', B], ['5', P], [e, p1], [l, s1]], dof: 0}
-  - {id: 72, contacts: [['11', B], ['12', B], [l, s1], [l, s2]], dof: 0}
-  - {id: 73, contacts: [[m, s3]], dof: 2}
-  - {id: 74, contacts: [['15', B]], dof: 2}
-  - {id: 75, contacts: [['14', C], ['15', B]], dof: 1}
-  - {id: 76, contacts: [['2', P]], dof: 2}
-  - {id: 77, contacts: [['2', P], [a, p1]], dof: 1}
-  - {id: 78, contacts: [[a, p1]], dof: 2}
-  - {id: 79, contacts: [[d, p4]], dof: 2}
-  - {id: 80, contacts: [['2', P], ['8', A], [a, p1]], dof: 0}
-  - {id: 81, contacts: [['2', P], ['8', A]], dof: 1}
-  - {id: 82, contacts: [['1', A], ['2', P], ['8', A], [a, s1], [a, s4]], dof: 0}
-  - {id: 83, contacts: [['2', P], [a, s1]], dof: 1}
-  - {id: 84, contacts: [[i, s3], [j, s3]], dof: 1}
-  - {id: 85, contacts: [['8', D], [h, s4]], dof: 1}
-  - {id: 86, contacts: [['12', C], ['13', C], ['14', B], [m, s2], [m, s3]], dof: 0}
-  - {id: 87, contacts: [['14', B], [m, s2]], dof: 1}
+  - {id: 4, contacts: [['2', S], [d, p3]], dof: 1}
+  - {id: 5, contacts: [[d, p3]], dof: 2}
+  - {id: 6, contacts: [['2', S], ['4', D], [d, p3]], dof: 0}
+  - {id: 7, contacts: [['2', S], ['4', D], [d, p3], [d, s4]], dof: 0}
+  - {id: 8, contacts: [['2', S], ['4', D], [d, s4]], dof: 0}
+  - {id: 9, contacts: [['2', S]], dof: 2}
+  - {id: 10, contacts: [['2', P], ['2', S]], dof: 1}
+  - {id: 11, label: both ends seated, contacts: [['14', B], ['14', C], ['2', P], ['2', S]], dof: 1}
+  - {id: 12, contacts: [['12', B], ['4', S], [d, p4]], dof: 0}
+  - {id: 13, contacts: [['12', B], ['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
+  - {id: 14, contacts: [['12', B]], dof: 2}
+  - {id: 15, contacts: [['4', D], [d, p3]], dof: 1}
+  - {id: 16, contacts: [['2', S], [d, s3]], dof: 1}
+  - {id: 17, contacts: [['2', S], ['3', D], [d, s3]], dof: 0}
+  - {id: 18, contacts: [['2', S], ['3', D], ['4', D], [d, s3], [d, s4]], dof: 0}
+  - {id: 19, contacts: [['4', S], [l, s1]], dof: 1}
+  - {id: 20, contacts: [[l, s1]], dof: 2}
+  - {id: 21, contacts: [['2', S], ['4', D]], dof: 1}
+  - {id: 22, contacts: [['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
+  - {id: 23, contacts: [[j, s3]], dof: 2}
+  - {id: 24, contacts: [[i, s3]], dof: 2}
+  - {id: 25, contacts: [['12', C]], dof: 2}
+  - {id: 26, contacts: [[l, s2]], dof: 2}
+  - {id: 27, contacts: [[e, p1]], dof: 2}
+  - {id: 28, contacts: [['12', C], [e, p1]], dof: 1}
+  - {id: 29, contacts: [['14', C]], dof: 2}
+  - {id: 30, contacts: [['14', C], ['15', B]], dof: 1}
+  - {id: 31, contacts: [['14', C], [m, s3]], dof: 1}
+  - {id: 32, contacts: [[p, s2]], dof: 2}
+  - {id: 33, contacts: [['14', C], [e, p1], [m, s3]], dof: 0}
+  - {id: 34, contacts: [[k, s1]], dof: 2}
+  - {id: 35, contacts: [['12', B], ['4', S]], dof: 1}
+  - {id: 36, contacts: [[l, p1]], dof: 2}
+  - {id: 37, contacts: [['16', B]], dof: 2}
+  - {id: 38, contacts: [[h, p3]], dof: 2}
+  - {id: 39, contacts: [[e, s1]], dof: 2}
+  - {id: 40, contacts: [['4', P]], dof: 2}
+  - {id: 41, contacts: [['7', S]], dof: 2}
+  - {id: 42, contacts: [['7', S], [h, p3]], dof: 1}
+  - {id: 43, contacts: [['9', C]], dof: 2}
+  - {id: 44, contacts: [['7', S], ['9', C], [h, p3], [i, s3]], dof: 0}
+  - {id: 45, contacts: [['12', B], [h, p3]], dof: 1}
+  - {id: 46, contacts: [['7', D], ['7', S], [h, s3]], dof: 0}
+  - {id: 47, contacts: [['7', S], ['8', D], [h, p3], [h, s4]], dof: 0}
+  - {id: 48, contacts: [[h, s3]], dof: 2}
+  - {id: 49, contacts: [[h, p3], [i, s2]], dof: 1}
+  - {id: 50, contacts: [['16', B], [h, p3]], dof: 1}
+  - {id: 51, contacts: [['4', A], [e, p1]], dof: 1}
+  - {id: 52, contacts: [[h, s1]], dof: 2}
+  - {id: 53, contacts: [['4', P], [a, s1]], dof: 1}
+  - {id: 54, contacts: [['5', P]], dof: 2}
+  - {id: 55, contacts: [['16', C], [e, p1]], dof: 1}
+  - {id: 56, contacts: [['16', C]], dof: 2}
+  - {id: 57, contacts: [['4', P], [i, s3]], dof: 1}
+  - {id: 58, contacts: [[d, p4]], dof: 2}
+  - {id: 59, contacts: [['7', D], [h, s3]], dof: 1}
+  - {id: 60, contacts: [[e, p4]], dof: 2}
+  - {id: 61, contacts: [['5', P], [e, p1]], dof: 1}
+  - {id: 62, contacts: [['4', A], [e, p1], [e, s4]], dof: 0}
+  - {id: 63, contacts: [['4', A], ['5', P], [e, p1], [e, s4]], dof: 0}
+  - {id: 64, contacts: [['4', S], [d, p4], [l, s1]], dof: 0}
+  - {id: 65, contacts: [['3', S], ['4', S], [d, p3], [d, p4], [l, s1]], dof: 0}
+  - {id: 66, contacts: [[m, s3]], dof: 2}
+  - {id: 67, contacts: [[m, s3], [p, s2]], dof: 1}
+  - {id: 68, contacts: [['9', C], [i, s3]], dof: 1}
+  - {id: 69, contacts: [[i, s2]], dof: 2}
+  - {id: 70, contacts: [[a, p4]], dof: 2}
+  - {id: 71, contacts: [['1', P], ['2', S]], dof: 1}
+  - {id: 72, contacts: [['7', D], ['7', S]], dof: 1}
+  - {id: 73, contacts: [['16', C], ['7', S], [h, p3], [i, s2]], dof: 0}
 transitions:
   - [1, 2]
   - [2, 3]
-  - [3, 4]
-  - [4, 1]
-  - [1, 5]
+  - [3, 1]
+  - [1, 4]
+  - [4, 5]
   - [5, 6]
   - [6, 7]
   - [7, 8]
   - [8, 9]
   - [9, 10]
   - [10, 11]
-  - [11, 12]
+  - [2, 12]
   - [12, 13]
-  - [1, 14]
-  - [14, 1]
-  - [14, 15]
-  - [15, 14]
-  - [1, 15]
-  - [1, 16]
+  - [13, 14]
+  - [14, 13]
+  - [13, 9]
+  - [1, 9]
+  - [9, 4]
+  - [6, 15]
+  - [15, 9]
+  - [9, 16]
   - [16, 17]
-  - [17, 1]
-  - [1, 18]
-  - [18, 1]
-  - [16, 19]
-  - [19, 18]
-  - [1, 11]
-  - [11, 5]
-  - [6, 8]
-  - [8, 10]
-  - [10, 20]
-  - [20, 21]
-  - [21, 11]
-  - [1, 22]
+  - [17, 18]
+  - [18, 17]
+  - [17, 9]
+  - [2, 19]
+  - [19, 20]
+  - [20, 9]
+  - [6, 4]
+  - [4, 6]
+  - [8, 21]
+  - [21, 9]
+  - [1, 19]
+  - [19, 2]
+  - [3, 22]
+  - [22, 9]
   - [22, 1]
-  - [19, 1]
   - [1, 23]
   - [23, 1]
+  - [23, 24]
+  - [24, 23]
+  - [1, 25]
+  - [25, 26]
+  - [26, 1]
+  - [1, 27]
+  - [27, 1]
+  - [25, 28]
+  - [28, 27]
   - [1, 24]
-  - [24, 25]
-  - [25, 18]
+  - [2, 1]
+  - [6, 8]
+  - [8, 18]
+  - [18, 9]
+  - [11, 10]
   - [1, 26]
-  - [26, 27]
-  - [27, 28]
-  - [28, 18]
   - [1, 29]
-  - [29, 1]
-  - [1, 30]
+  - [29, 30]
+  - [30, 29]
+  - [29, 31]
+  - [31, 29]
   - [30, 1]
-  - [8, 5]
-  - [5, 11]
-  - [1, 31]
-  - [31, 1]
   - [1, 32]
   - [32, 1]
-  - [26, 1]
-  - [1, 33]
-  - [33, 1]
+  - [1, 31]
+  - [31, 33]
+  - [33, 29]
+  - [31, 1]
+  - [24, 1]
   - [1, 34]
   - [34, 1]
   - [2, 35]
-  - [35, 2]
-  - [2, 1]
-  - [11, 36]
-  - [36, 37]
-  - [37, 11]
-  - [11, 37]
-  - [37, 36]
-  - [3, 1]
+  - [35, 12]
+  - [12, 9]
+  - [1, 20]
+  - [20, 1]
+  - [1, 36]
+  - [36, 1]
+  - [1, 37]
+  - [37, 1]
   - [1, 38]
   - [38, 1]
-  - [31, 38]
-  - [38, 31]
-  - [31, 39]
-  - [39, 40]
-  - [40, 41]
-  - [41, 42]
+  - [1, 39]
+  - [39, 1]
+  - [1, 40]
+  - [40, 1]
+  - [1, 14]
+  - [14, 1]
+  - [1, 41]
+  - [41, 1]
+  - [1, 42]
   - [42, 43]
-  - [43, 44]
-  - [44, 45]
-  - [45, 1]
+  - [43, 1]
+  - [1, 43]
+  - [41, 42]
+  - [42, 44]
+  - [44, 43]
+  - [1, 45]
+  - [45, 38]
+  - [12, 1]
   - [1, 46]
-  - [1, 47]
-  - [47, 48]
-  - [48, 49]
-  - [49, 1]
-  - [26, 47]
-  - [49, 48]
-  - [48, 47]
-  - [47, 50]
-  - [50, 49]
-  - [49, 51]
-  - [52, 1]
+  - [46, 1]
+  - [46, 41]
+  - [38, 42]
+  - [42, 38]
+  - [42, 47]
+  - [47, 1]
+  - [1, 48]
+  - [48, 1]
+  - [38, 14]
+  - [38, 49]
+  - [49, 50]
+  - [50, 38]
+  - [1, 51]
+  - [51, 1]
   - [1, 52]
+  - [52, 1]
   - [1, 53]
   - [53, 1]
-  - [53, 54]
-  - [54, 1]
+  - [15, 5]
+  - [5, 1]
   - [1, 54]
-  - [1, 55]
-  - [55, 1]
+  - [54, 1]
+  - [27, 55]
+  - [55, 27]
   - [1, 56]
-  - [56, 57]
-  - [57, 56]
-  - [56, 55]
-  - [55, 56]
-  - [56, 1]
-  - [1, 58]
-  - [58, 59]
-  - [59, 1]
-  - [47, 18]
-  - [20, 11]
-  - [29, 35]
-  - [3, 6]
-  - [6, 5]
-  - [59, 58]
-  - [16, 1]
+  - [56, 27]
+  - [27, 40]
+  - [40, 57]
+  - [57, 40]
+  - [40, 58]
+  - [58, 40]
+  - [42, 1]
+  - [41, 46]
+  - [46, 59]
+  - [59, 46]
+  - [20, 19]
+  - [25, 1]
   - [1, 60]
-  - [60, 61]
-  - [61, 62]
+  - [60, 2]
+  - [2, 60]
+  - [60, 54]
+  - [54, 61]
+  - [61, 27]
+  - [27, 62]
   - [62, 1]
-  - [60, 1]
-  - [24, 1]
-  - [3, 63]
-  - [63, 64]
-  - [64, 1]
-  - [52, 65]
-  - [65, 66]
-  - [66, 67]
-  - [67, 65]
-  - [66, 68]
-  - [68, 1]
-  - [52, 66]
+  - [1, 62]
+  - [62, 27]
+  - [27, 63]
+  - [63, 61]
+  - [61, 63]
+  - [63, 1]
+  - [2, 64]
+  - [64, 65]
+  - [65, 20]
+  - [20, 5]
+  - [32, 29]
+  - [56, 1]
+  - [1, 66]
   - [66, 1]
   - [1, 67]
   - [67, 66]
-  - [32, 69]
+  - [66, 32]
+  - [3, 5]
+  - [5, 4]
+  - [4, 7]
+  - [7, 9]
+  - [1, 68]
+  - [68, 43]
+  - [1, 69]
   - [69, 1]
   - [1, 70]
-  - [70, 71]
-  - [71, 70]
-  - [70, 72]
+  - [70, 9]
+  - [9, 71]
+  - [48, 59]
+  - [59, 72]
   - [72, 1]
-  - [1, 17]
-  - [1, 73]
-  - [73, 1]
-  - [1, 74]
-  - [74, 75]
-  - [75, 74]
-  - [74, 60]
-  - [1, 61]
-  - [61, 75]
-  - [1, 76]
-  - [76, 77]
-  - [77, 78]
-  - [78, 1]
-  - [76, 79]
-  - [79, 1]
-  - [1, 3]
-  - [77, 80]
-  - [80, 81]
-  - [81, 82]
-  - [82, 83]
-  - [83, 76]
-  - [15, 1]
-  - [15, 84]
-  - [84, 15]
-  - [65, 67]
-  - [1, 68]
-  - [68, 66]
-  - [65, 1]
-  - [32, 85]
-  - [85, 1]
-  - [1, 41]
-  - [43, 42]
-  - [43, 86]
-  - [86, 87]
-  - [87, 46]
+  - [38, 47]
+  - [1, 59]
+  - [59, 41]
+  - [42, 73]
+  - [3, 12]
 start: 1
-goal: 13
+goal: 11
+demonstrations:
+  - {name: tilt-in-seed0, log: demos/tilt-in-seed0.npz}
+  - {name: steep-seed0, log: demos/steep-seed0.npz}
+  - {name: wasteful-loop-seed0, log: demos/wasteful-loop-seed0.npz}
+  - {name: slide-in-seed0, log: demos/slide-in-seed0.npz}
+  - {name: shallow-seed0, log: demos/shallow-seed0.npz}
+dispositions:
+  balanced: {}
+  fast: {time: 10.0}
+  reliable: {reliability: 10.0}
+  short: {length: 10.0}
+  familiar: {count: 10.0}

@@ -1,0 +1,115 @@
+"""Scripted spindle demonstrations, their segmentation, and task files that reference logs."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import hds_tasks.spindle as spindle_package
+import numpy as np
+import pytest
+from hds_tasks.spindle.demonstrator import STRATEGIES, SpindleLog, SpindleLogError, demonstrate
+from hds_tasks.spindle.segmentation import debounce, parse_formation, segment
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.spec import read_task
+
+TASK = Path(spindle_package.__file__).with_name("spindle.yaml")
+DEMOS = TASK.parent / "demos"
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return read_task(TASK)
+
+
+def test_five_strategies_each_reach_the_goal(spec) -> None:
+    assert len(STRATEGIES) >= 5
+    for name in STRATEGIES:
+        result = segment(SpindleLog.load(DEMOS / f"{name}-seed0.npz"), spec)
+        assert result.path[0] == spec.start and result.path[-1] == spec.goal, name
+        assert len(result.durations) == len(result.path) - 1
+        assert all(d > 0 for d in result.durations)
+        assert result.consistent_agreement > 0.8  # against the simulator's contacts
+
+
+def test_the_wasteful_loop_revisits_a_state(spec) -> None:
+    path = segment(SpindleLog.load(DEMOS / "wasteful-loop-seed0.npz"), spec).path
+    assert len(path) > len(set(path))
+
+
+def test_demonstrations_vary_with_the_seed_and_repeat() -> None:
+    first, again, other = (
+        demonstrate("tilt-in", 5),
+        demonstrate("tilt-in", 5),
+        demonstrate("tilt-in", 6),
+    )
+    np.testing.assert_array_equal(first.pose, again.pose)
+    assert first.pose.shape != other.pose.shape or not np.array_equal(first.pose, other.pose)
+    assert first.metadata["friction"] != other.metadata["friction"]
+
+
+def test_logs_round_trip_and_bad_logs_are_clear(tmp_path: Path) -> None:
+    log = SpindleLog.load(DEMOS / "steep-seed0.npz")
+    copy = SpindleLog.load(log.save(tmp_path / "copy"))
+    np.testing.assert_array_equal(copy.pose, log.pose)
+    assert json.loads((tmp_path / "copy.json").read_text())["strategy"] == "steep"
+    np.savez(
+        tmp_path / "bad.npz",
+        time_s=np.arange(3.0),
+        pose=np.zeros((3, 2)),
+        compression_m=np.zeros(3),
+        support_forces_n=np.zeros((3, 2)),
+    )
+    with pytest.raises(SpindleLogError, match=r"pose is \(3, 2\), expected \(3, 3\)"):
+        SpindleLog.load(tmp_path / "bad.npz")
+    with pytest.raises(SpindleLogError, match="no such file"):
+        SpindleLog.load(tmp_path / "missing.npz")
+    with pytest.raises(SpindleLogError, match="did you mean 'steep'"):
+        demonstrate("stepe")
+
+
+def test_debounce_and_blips() -> None:
+    items = ["a"] * 4 + ["free"] * 3 + ["a"] * 3 + ["b", None, "b", "b"] + ["c"] * 2
+    times = [0.05 * i for i in range(len(items))]
+    visits = debounce(items, times, lambda item: item == "free")
+    # free lasted 0.15 s (a blip: dropped), c only 2 samples (not debounced), None skipped
+    assert [v[0] for v in visits] == ["a", "b"]
+    assert str(parse_formation("{14-B, 2-P}")) == "{14-B, 2-P}"
+    assert parse_formation("{}").is_free
+
+
+def test_a_task_file_can_reference_logs(tmp_path: Path) -> None:
+    runner = CliRunner()
+    shutil.copy(TASK, tmp_path / "spindle.yaml")
+    shutil.copytree(DEMOS, tmp_path / "demos")
+    result = runner.invoke(
+        app, ["plan", str(tmp_path / "spindle.yaml"), "-d", "reliable", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    plan = json.loads(result.stdout)
+    assert plan["path"][0] == 1 and plan["path"][-1] == read_task(TASK).goal
+    demonstrated = {
+        tuple(segment(SpindleLog.load(p), read_task(TASK)).path)
+        for p in sorted(DEMOS.glob("*.npz"))
+    }
+    assert tuple(plan["path"]) not in demonstrated  # composed from pieces of demonstrations
+    text = (tmp_path / "spindle.yaml").read_text().replace("task: spindle\n", "")
+    (tmp_path / "no-task.yaml").write_text(text)
+    bad = runner.invoke(app, ["validate", str(tmp_path / "no-task.yaml")])
+    assert bad.exit_code == 2 and "needs the top-level field 'task'" in bad.output
+
+
+def test_cli_segment_and_demonstrate(tmp_path: Path) -> None:
+    runner = CliRunner()
+    result = runner.invoke(app, ["demonstrate", "spindle", "-s", "shallow", "-o", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    result = runner.invoke(
+        app, ["segment", "spindle", str(tmp_path / "shallow-seed0.npz"), "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.stdout)
+    assert report["path"][0] == 1 and len(report["durations"]) == len(report["path"]) - 1
+    assert 0.0 <= report["path similarity to ground truth"] <= 1.0
