@@ -557,9 +557,13 @@ def discover(
         float, typer.Option("--budget-s", help="Simulated seconds of exploration.")
     ] = 300.0,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the exploration.")] = 0,
-    include: Annotated[list[Path] | None, typer.Option("--include", help="A demonstration log "
-                                                       "whose formations and transitions to "
-                                                       "add (repeatable).")] = None,
+    include: Annotated[
+        list[Path] | None,
+        typer.Option(
+            "--include",
+            help="A demonstration log whose formations and transitions to add (repeatable).",
+        ),
+    ] = None,
 ) -> None:
     """Explore a simulated task and write its automaton as a task file."""
     from hds.errors import UsageError
@@ -584,13 +588,18 @@ def discover(
             {"name": log.stem, "log": os.path.relpath(log, output.parent)} for log in logs
         ]
         if not data.get("dispositions"):
-            data["dispositions"] = {"balanced": {}, "fast": {"time": 10},
-                                    "reliable": {"reliability": 10}, "short": {"length": 10},
-                                    "familiar": {"count": 10}}
+            data["dispositions"] = {
+                "balanced": {},
+                "fast": {"time": 10},
+                "reliable": {"reliability": 10},
+                "short": {"length": 10},
+                "familiar": {"count": 10},
+            }
         spec = TaskSpec.model_validate(data)
     included = "".join(f" --include {log}" for log in logs)
-    header = (f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}"
-              f"\n{report}")
+    header = (
+        f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}\n{report}"
+    )
     write_task(spec, output, header=header)
     out.print(f"{report}\nwrote {output}", markup=False)
 
@@ -600,8 +609,10 @@ def discover(
 def segment(
     task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
     log: Annotated[Path, typer.Argument(help="A demonstration log.", show_default=False)],
-    automaton: Annotated[Path | None, typer.Option("--automaton", help="Task file whose states "
-                                                   "to use (default: the plugin's).")] = None,
+    automaton: Annotated[
+        Path | None,
+        typer.Option("--automaton", help="Task file whose states to use (default: the plugin's)."),
+    ] = None,
     as_json: JsonOption = False,
 ) -> None:
     """Turn a demonstration log into a state path with durations (ψ, α)."""

@@ -54,12 +54,12 @@ class TaskPlugin:
     """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path."""
     render: Callable[[Path], Path] | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
-    discover: Callable[[float, int, Sequence[Path]], tuple[Any, str]] | None = field(
-        default=None)
+    discover: Callable[[float, int, Sequence[Path]], tuple[Any, str]] | None = field(default=None)
     """``discover(budget_s, seed, logs)`` explores the task after reading recorded logs;
     returns its TaskSpec and a report."""
     segment: Callable[[Path, Any], tuple[list[Any], list[float], dict[str, Any]]] | None = field(
-        default=None)
+        default=None
+    )
     """``segment(log, spec)`` → ``(path, durations, report)``: ψ and α on a recorded log."""
     task_file: Path | None = None
     """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
@@ -90,9 +90,17 @@ def resolve_logs(spec: Any, base: Path) -> Any:
     except ValueError as error:
         from hds.errors import Diagnostic
 
-        raise TaskSpecError([Diagnostic(str(base), 0, 0, "demonstrations",
-                                        f"a segmented log does not fit the automaton: {error}")]
-                            ) from None
+        raise TaskSpecError(
+            [
+                Diagnostic(
+                    str(base),
+                    0,
+                    0,
+                    "demonstrations",
+                    f"a segmented log does not fit the automaton: {error}",
+                )
+            ]
+        ) from None
 
 
 @dataclass(frozen=True)

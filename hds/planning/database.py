@@ -120,8 +120,10 @@ class DemonstrationDatabase:
         automaton = automaton or Automaton.from_spec(spec)
         unsegmented = [demo.name for demo in spec.demonstrations if demo.path is None]
         if unsegmented:
-            raise ValueError(f"demonstrations {unsegmented} are logs: segment them first "
-                             "(hds.plugins.resolve_logs)")
+            raise ValueError(
+                f"demonstrations {unsegmented} are logs: segment them first "
+                "(hds.plugins.resolve_logs)"
+            )
         return cls.from_demonstrations(
             automaton, ((demo.path, demo.durations) for demo in spec.demonstrations)
         )

@@ -11,6 +11,7 @@ every section whose own structure is sound.
 from __future__ import annotations
 
 import difflib
+import itertools
 from collections.abc import Iterable, Mapping
 from typing import Annotated, Literal
 
@@ -166,8 +167,9 @@ class DemonstrationSpec(_Strict):
         None, description="Seconds per transition, len(path) - 1 of them, each > 0."
     )
     log: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
-        None, description="A recorded demonstration log, relative to the task file, instead of "
-        "path and durations; needs 'task' (the plugin that segments it)."
+        None,
+        description="A recorded demonstration log, relative to the task file, instead of "
+        "path and durations; needs 'task' (the plugin that segments it).",
     )
 
     @field_validator("durations")
@@ -190,19 +192,25 @@ class DemonstrationSpec(_Strict):
     @model_validator(mode="after")
     def _path_or_log(self) -> DemonstrationSpec:
         if self.log is not None and (self.path is not None or self.durations is not None):
-            raise PydanticCustomError("task_spec", "{message}", {
-                "message": "give either 'log' or 'path' with 'durations', not both"})
+            raise PydanticCustomError(
+                "task_spec",
+                "{message}",
+                {"message": "give either 'log' or 'path' with 'durations', not both"},
+            )
         if self.log is None and (self.path is None or self.durations is None):
             missing = "'path'" if self.path is None else "'durations'"
-            raise PydanticCustomError("task_spec", "{message}", {
-                "message": f"{missing} is missing: give 'path' and 'durations', or a 'log'"})
+            raise PydanticCustomError(
+                "task_spec",
+                "{message}",
+                {"message": f"{missing} is missing: give 'path' and 'durations', or a 'log'"},
+            )
         return self
 
     @property
     def steps(self) -> list[tuple[int | str, int | str]]:
         """The demonstrated transitions ``(i, j)`` in order (none for an unsegmented log)."""
         path = self.path or []
-        return list(zip(path, path[1:], strict=False))
+        return list(itertools.pairwise(path))
 
 
 def check_term_name(value: object) -> str:
@@ -332,9 +340,12 @@ class TaskSpec(_Strict):
         problems = _Problems()
         names: dict[str, int] = {}
         if any(demo.log for demo in demonstrations) and not info.data.get("task"):
-            problems.add((next(i for i, d in enumerate(demonstrations) if d.log), "log"),
-                         "a demonstration log needs the top-level field 'task' naming the plugin "
-                         "that segments it (for example 'task: spindle')", None)
+            problems.add(
+                (next(i for i, d in enumerate(demonstrations) if d.log), "log"),
+                "a demonstration log needs the top-level field 'task' naming the plugin "
+                "that segments it (for example 'task: spindle')",
+                None,
+            )
         for index, demo in enumerate(demonstrations):
             if demo.name in names:
                 problems.add(

@@ -12,6 +12,7 @@ contact list is used only for ground truth.
 
 from __future__ import annotations
 
+import hashlib
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from hds.contacts import ContactFormation
+from hds.io import write_atomic
 from hds.planar import Pose2, classify, formation_of
 from hds.planar.detector import PlanarObservation
 from hds.sim import Box, ForceTorqueSensor, JointStateSensor, LinkPoseSensor, Simulation
@@ -145,8 +147,10 @@ class SpindleScene:
         }
         self.actuation_noise = ACTUATION_NOISE if randomise else 0.0
         self.friction = friction
-        path = Path(tempfile.gettempdir()) / "hds-spindle-stage.urdf"
-        path.write_text(_URDF)
+        digest = hashlib.sha256(_URDF.encode()).hexdigest()[:16]
+        path = Path(tempfile.gettempdir()) / f"hds-spindle-stage-{digest}.urdf"
+        if not path.exists():  # atomic: parallel trials may build their cells at once
+            write_atomic(path, _URDF)
         self.robot = self.sim.load_urdf(path, position_m=(0.0, 0.0, HEIGHT_M))
         import pybullet
 
