@@ -114,20 +114,14 @@ class Simulation:
             physicsClientId=self.client,
         )
 
-    def static_compound(
-        self,
-        boxes: Sequence[Box],
-        *,
-        position_m: Sequence[float] = (0.0, 0.0, 0.0),
-        rgba: Sequence[float] = (0.6, 0.6, 0.65, 1.0),
-        friction: float = 0.5,
-    ) -> int:
-        """A fixed body made of boxes (for example a plate with a hole)."""
-        shapes = dict(
-            shapeTypes=[pybullet.GEOM_BOX] * len(boxes),
-            halfExtents=[list(b.half_extents_m) for b in boxes],
-            physicsClientId=self.client,
-        )
+    def _box_shapes(self, boxes: Sequence[Box]) -> tuple[int, int]:
+        """Compound collision and visual shapes of boxes (colour is set on the body later:
+        ``rgbaColors`` in ``createVisualShapeArray`` crashes PyBullet 3.2.7 with many shapes)."""
+        shapes = {
+            "shapeTypes": [pybullet.GEOM_BOX] * len(boxes),
+            "halfExtents": [list(b.half_extents_m) for b in boxes],
+            "physicsClientId": self.client,
+        }
         collision = pybullet.createCollisionShapeArray(
             **shapes,
             collisionFramePositions=[list(b.position_m) for b in boxes],
@@ -137,7 +131,19 @@ class Simulation:
             **shapes,
             visualFramePositions=[list(b.position_m) for b in boxes],
             visualFrameOrientations=[list(b.quaternion) for b in boxes],
-        )  # rgbaColors here crashes PyBullet 3.2.7 with many shapes: colour afterwards
+        )
+        return collision, visual
+
+    def static_compound(
+        self,
+        boxes: Sequence[Box],
+        *,
+        position_m: Sequence[float] = (0.0, 0.0, 0.0),
+        rgba: Sequence[float] = (0.6, 0.6, 0.65, 1.0),
+        friction: float = 0.5,
+    ) -> int:
+        """A fixed body made of boxes (for example a plate with a hole)."""
+        collision, visual = self._box_shapes(boxes)
         body = pybullet.createMultiBody(
             baseMass=0.0,
             baseCollisionShapeIndex=collision,
@@ -160,21 +166,7 @@ class Simulation:
     ) -> int:
         """A fixture made of boxes, held to the world through a fixed joint (joint 0) on which a
         force-torque sensor can be enabled: a part standing on a load cell."""
-        shapes = {
-            "shapeTypes": [pybullet.GEOM_BOX] * len(boxes),
-            "halfExtents": [list(b.half_extents_m) for b in boxes],
-            "physicsClientId": self.client,
-        }
-        collision = pybullet.createCollisionShapeArray(
-            **shapes,
-            collisionFramePositions=[list(b.position_m) for b in boxes],
-            collisionFrameOrientations=[list(b.quaternion) for b in boxes],
-        )
-        visual = pybullet.createVisualShapeArray(
-            **shapes,
-            visualFramePositions=[list(b.position_m) for b in boxes],
-            visualFrameOrientations=[list(b.quaternion) for b in boxes],
-        )
+        collision, visual = self._box_shapes(boxes)
         identity = [0.0, 0.0, 0.0, 1.0]
         body = pybullet.createMultiBody(
             baseMass=0.0,
