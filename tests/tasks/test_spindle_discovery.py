@@ -56,3 +56,35 @@ def test_an_exploration_that_misses_the_goal_exits_1(tmp_path: Path) -> None:
     assert result.exit_code == 1
     assert "did not reach the goal formation" in result.output
     assert not (tmp_path / "s.yaml").exists()
+
+
+def test_discover_can_include_demonstration_logs(tmp_path: Path) -> None:
+    import shutil
+
+    shutil.copytree(SHIPPED.parent / "demos", tmp_path / "demos")
+    result = CliRunner().invoke(
+        app,
+        [
+            "discover",
+            "spindle",
+            "-o",
+            str(tmp_path / "s.yaml"),
+            "--budget-s",
+            "5",
+            "--include",
+            str(tmp_path / "demos" / "tilt-in-seed0.npz"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    spec = read_task_document(tmp_path / "s.yaml").spec
+    assert spec.task == "spindle" and spec.demonstrations[0].log == "demos/tilt-in-seed0.npz"
+    assert set(spec.dispositions) == {"balanced", "fast", "reliable", "short", "familiar"}
+    plan = CliRunner().invoke(app, ["plan", str(tmp_path / "s.yaml"), "--json"])
+    assert plan.exit_code == 0, plan.output
+
+
+def test_render_draws_the_cells(tmp_path: Path) -> None:
+    for task in ("spindle", "peg_in_hole"):
+        result = CliRunner().invoke(app, ["render", task, "-o", str(tmp_path / f"{task}.png")])
+        assert result.exit_code == 0, result.output
+        assert (tmp_path / f"{task}.png").read_bytes()[:4] == b"\x89PNG"
