@@ -13,7 +13,7 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, ParamSpec, TypeVar
+from typing import TYPE_CHECKING, Annotated, ParamSpec, TypeVar
 
 import typer
 from rich.console import Console
@@ -30,6 +30,9 @@ from hds.planning import (
     resolve_weights,
 )
 from hds.spec import TaskDocument, json_schema, read_task_document
+
+if TYPE_CHECKING:
+    from hds.plugins import TaskPlugin
 
 INTERNAL_ERROR = 3
 
@@ -496,6 +499,17 @@ def experiment(
         out.print(text, markup=False)
 
 
+def _plugin_offering(task: str, hook: str, missing: str) -> TaskPlugin:
+    """The installed plugin ``task``, which must provide ``hook`` (else: ``task … missing``)."""
+    from hds.errors import UsageError
+    from hds.plugins import load_task
+
+    plugin = load_task(task)
+    if getattr(plugin, hook) is None:
+        raise UsageError(f"task {task!r} {missing}")
+    return plugin
+
+
 @app.command()
 @_handled
 def demonstrate(
@@ -512,12 +526,7 @@ def demonstrate(
     """Record one (scripted) demonstration of a task as a log file."""
     import difflib
 
-    from hds.errors import UsageError
-    from hds.plugins import load_task
-
-    plugin = load_task(task)
-    if plugin.demonstrate is None:
-        raise UsageError(f"task {task!r} has no demonstrator")
+    plugin = _plugin_offering(task, "demonstrate", "has no demonstrator")
     if strategy not in plugin.strategies:
         close = difflib.get_close_matches(strategy, list(plugin.strategies), n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
@@ -537,12 +546,7 @@ def render(
     ],
 ) -> None:
     """Write a picture of a task's simulated scene."""
-    from hds.errors import UsageError
-    from hds.plugins import load_task
-
-    plugin = load_task(task)
-    if plugin.render is None:
-        raise UsageError(f"task {task!r} draws no scene")
+    plugin = _plugin_offering(task, "render", "draws no scene")
     out.print(f"wrote {plugin.render(output)}", markup=False)
 
 
@@ -567,35 +571,16 @@ def discover(
 ) -> None:
     """Explore a simulated task and write its automaton as a task file."""
     from hds.errors import UsageError
-    from hds.plugins import load_task
+    from hds.plugins import attach_logs
     from hds.spec.writer import write_task
 
-    plugin = load_task(task)
-    if plugin.discover is None:
-        raise UsageError(f"task {task!r} cannot be explored")
+    plugin = _plugin_offering(task, "discover", "cannot be explored")
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
     logs = list(include or [])
     spec, report = plugin.discover(budget_s, seed, logs)
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
-        import os
-
-        from hds.spec.models import TaskSpec
-
-        data = spec.model_dump(exclude_none=True)
-        data["task"] = task
-        data["demonstrations"] = [
-            {"name": log.stem, "log": os.path.relpath(log, output.parent)} for log in logs
-        ]
-        if not data.get("dispositions"):
-            data["dispositions"] = {
-                "balanced": {},
-                "fast": {"time": 10},
-                "reliable": {"reliability": 10},
-                "short": {"length": 10},
-                "familiar": {"count": 10},
-            }
-        spec = TaskSpec.model_validate(data)
+        spec = attach_logs(spec, task, logs, output.parent)
     included = "".join(f" --include {log}" for log in logs)
     header = (
         f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}\n{report}"
@@ -617,12 +602,11 @@ def segment(
 ) -> None:
     """Turn a demonstration log into a state path with durations (ψ, α)."""
     from hds.errors import UsageError
-    from hds.plugins import load_task
 
-    plugin = load_task(task)
+    plugin = _plugin_offering(task, "segment", "cannot segment logs")
     file = automaton or plugin.task_file
-    if plugin.segment is None or file is None:
-        raise UsageError(f"task {task!r} cannot segment logs")
+    if file is None:
+        raise UsageError(f"task {task!r} ships no task file: give --automaton FILE")
     spec = _load(file).spec
     path, durations, report = plugin.segment(log, spec)
     result = {"log": str(log), "path": path, "durations": durations, **report}
@@ -637,8 +621,4 @@ def segment(
 
 def main() -> None:
     """Console-script entry point."""
-    try:
-        app()
-    except UnknownNameError as error:  # raised outside a command, e.g. by a callback
-        err.print(f"error: {error}", markup=False)
-        sys.exit(2)
+    app()

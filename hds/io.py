@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Callable, Collection, Mapping
 from pathlib import Path
+from typing import Any
 
 
 def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
@@ -26,3 +28,56 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
         Path(temporary).unlink(missing_ok=True)
         raise
     return target
+
+
+def write_log(
+    base: str | os.PathLike[str], arrays: Mapping[str, object], metadata: Mapping[str, object]
+) -> Path:
+    """A recorded log as ``BASE.npz`` (compressed arrays) and ``BASE.json`` (metadata), each
+    written atomically; returns the ``.npz`` path."""
+    import io
+    import json
+
+    import numpy as np
+
+    path = Path(base)
+    buffer = io.BytesIO()
+    np.savez_compressed(buffer, **arrays)
+    npz = write_atomic(path.with_suffix(".npz"), buffer.getvalue())
+    write_atomic(path.with_suffix(".json"), json.dumps(dict(metadata), indent=2) + "\n")
+    return npz
+
+
+def read_log(
+    path: str | os.PathLike[str], required: Collection[str], error: Callable[[str], Exception]
+) -> tuple[dict[str, Any], dict[str, Any]]:
+    """The arrays of a ``.npz`` log and the metadata of the ``.json`` beside it (``source``
+    added); every problem is raised as ``error(message)`` naming the file."""
+    import json
+
+    import numpy as np
+
+    npz = Path(path)
+    try:
+        with np.load(npz, allow_pickle=False) as data:
+            missing = set(required) - set(data.files)
+            arrays = {key: np.asarray(data[key]) for key in data.files}
+    except FileNotFoundError:
+        raise error(f"{npz}: no such file") from None
+    except (OSError, ValueError) as problem:
+        raise error(f"{npz}: not a readable .npz log ({problem})") from None
+    if missing:
+        raise error(
+            f"{npz}: missing arrays {sorted(missing)}; this log holds {', '.join(sorted(required))}"
+        )
+    metadata: dict[str, Any] = {}
+    meta_path = npz.with_suffix(".json")
+    if meta_path.exists():
+        try:
+            metadata = json.loads(meta_path.read_text(encoding="utf-8"))
+        except json.JSONDecodeError as problem:
+            raise error(
+                f"{meta_path}:{problem.lineno}:{problem.colno}: invalid JSON: {problem.msg}"
+            ) from None
+    metadata["source"] = str(npz)
+    return arrays, metadata

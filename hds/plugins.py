@@ -65,6 +65,24 @@ class TaskPlugin:
     """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
 
 
+def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any:
+    """The task with ``logs`` as its demonstrations (paths relative to ``folder``, where the
+    task file goes), segmented by plugin ``task`` when read; the paper's dispositions are added
+    when the task has none."""
+    import os
+
+    from hds.planning.weights import PAPER_DISPOSITIONS
+    from hds.spec.models import TaskSpec
+
+    data = spec.model_dump(exclude_none=True)
+    data["task"] = task
+    data["demonstrations"] = [
+        {"name": log.stem, "log": os.path.relpath(log, folder)} for log in logs
+    ]
+    data["dispositions"] = data.get("dispositions") or PAPER_DISPOSITIONS
+    return TaskSpec.model_validate(data)
+
+
 def resolve_logs(spec: Any, base: Path) -> Any:
     """The task with every ``log:`` demonstration segmented into a path with durations by the
     plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder)."""

@@ -14,6 +14,15 @@ from hds.planning.costs import cost_term_names, unknown_term_message
 
 Weights = dict[str, float]
 
+PAPER_DISPOSITIONS: dict[str, dict[str, float]] = {
+    "balanced": {},
+    "fast": {"time": 10.0},
+    "reliable": {"reliability": 10.0},
+    "short": {"length": 10.0},
+    "familiar": {"count": 10.0},
+}
+"""One disposition per performance measure stressed tenfold, as in paper 1's Figure 6."""
+
 
 def resolve_weights(
     dispositions: Mapping[str, Mapping[str, float]],

@@ -8,8 +8,6 @@ with metadata (task, strategy, seed, hole position, rates). :func:`read_bag` imp
 
 from __future__ import annotations
 
-import io
-import json
 import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -19,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hds.errors import HdsError
-from hds.io import write_atomic
+from hds.io import read_log, write_log
 
 Array = NDArray[np.float64]
 
@@ -80,17 +78,6 @@ class JointStateLog:
 
     def save(self, path_without_suffix: str | os.PathLike[str]) -> Path:
         """Write ``NAME.npz`` and ``NAME.json`` atomically; return the ``.npz`` path."""
-        base = Path(path_without_suffix)
-        buffer = io.BytesIO()
-        np.savez_compressed(
-            buffer,
-            time_s=self.time_s,
-            position=self.position,
-            velocity=self.velocity,
-            effort=self.effort,
-            names=np.array(self.names),
-        )
-        npz = write_atomic(base.with_suffix(".npz"), buffer.getvalue())
         meta = {
             **self.metadata,
             "format": "hds-joint-states",
@@ -99,38 +86,21 @@ class JointStateLog:
             "samples": len(self.time_s),
         }
         meta.pop("source", None)
-        write_atomic(base.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
-        return npz
+        arrays = {
+            "time_s": self.time_s,
+            "position": self.position,
+            "velocity": self.velocity,
+            "effort": self.effort,
+            "names": np.array(self.names),
+        }
+        return write_log(path_without_suffix, arrays, meta)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> JointStateLog:
         """Read a log written by :meth:`save` (give the ``.npz``); errors name the file."""
-        npz = Path(path)
-        try:
-            with np.load(npz, allow_pickle=False) as data:
-                missing = {"time_s", "position", "velocity", "effort", "names"} - set(data.files)
-                if missing:
-                    raise DemonstrationFileError(
-                        f"{npz}: missing arrays {sorted(missing)}; a joint-state log holds "
-                        "time_s, position, velocity, effort and names"
-                    )
-                arrays = {key: np.asarray(data[key]) for key in data.files}
-        except FileNotFoundError:
-            raise DemonstrationFileError(f"{npz}: no such file") from None
-        except (OSError, ValueError) as error:
-            if isinstance(error, DemonstrationFileError):
-                raise
-            raise DemonstrationFileError(f"{npz}: not a readable .npz log ({error})") from None
-        meta_path = npz.with_suffix(".json")
-        metadata: dict[str, object] = {}
-        if meta_path.exists():
-            try:
-                metadata = json.loads(meta_path.read_text(encoding="utf-8"))
-            except json.JSONDecodeError as error:
-                raise DemonstrationFileError(
-                    f"{meta_path}:{error.lineno}:{error.colno}: invalid JSON: {error.msg}"
-                ) from None
-        metadata["source"] = str(npz)
+        arrays, metadata = read_log(
+            path, ("time_s", "position", "velocity", "effort", "names"), DemonstrationFileError
+        )
         return cls(
             tuple(str(n) for n in arrays["names"]),
             arrays["time_s"].astype(np.float64),

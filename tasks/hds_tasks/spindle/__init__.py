@@ -1,5 +1,6 @@
-"""The spindle insertion task of paper 1 on a simulated planar stage (in progress: the cell, its
-sensors and ψ; discovery, demonstrations and the Table 1 experiment are to come)."""
+"""The spindle insertion task of paper 1 on a simulated planar stage: the cell and its sensors,
+ψ, automaton discovery, scripted demonstrations and their segmentation (executing paths with the
+replay DEC and the Table 1 experiment are still to come)."""
 
 from __future__ import annotations
 

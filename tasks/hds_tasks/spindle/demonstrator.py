@@ -22,8 +22,6 @@ atomically: ``NAME.npz`` with the arrays and ``NAME.json`` with metadata.
 from __future__ import annotations
 
 import difflib
-import io
-import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hds.errors import HdsError
-from hds.io import write_atomic
+from hds.io import read_log, write_log
 from hds.planar import Pose2
 from hds_tasks.spindle.geometry import GAP_M, RECESS_DEPTH_M
 from hds_tasks.spindle.insertion import Waypoint, follow, pose_for_tip
@@ -73,17 +71,6 @@ class SpindleLog:
         ]
 
     def save(self, base: str | os.PathLike[str]) -> Path:
-        path = Path(base)
-        buffer = io.BytesIO()
-        np.savez_compressed(
-            buffer,
-            time_s=self.time_s,
-            pose=self.pose,
-            compression_m=self.compression_m,
-            support_forces_n=self.support_forces_n,
-            truth=np.array(self.truth),
-        )
-        npz = write_atomic(path.with_suffix(".npz"), buffer.getvalue())
         meta = {
             **self.metadata,
             "format": "hds-spindle-log",
@@ -91,25 +78,22 @@ class SpindleLog:
             "channels": ["time_s", "pose", "compression_m", "support_forces_n"],
             "ground_truth": "truth (simulator contact list; not a sensor channel)",
         }
-        write_atomic(path.with_suffix(".json"), json.dumps(meta, indent=2) + "\n")
-        return npz
+        meta.pop("source", None)
+        arrays = {
+            "time_s": self.time_s,
+            "pose": self.pose,
+            "compression_m": self.compression_m,
+            "support_forces_n": self.support_forces_n,
+            "truth": np.array(self.truth),
+        }
+        return write_log(base, arrays, meta)
 
     @classmethod
     def load(cls, path: str | os.PathLike[str]) -> SpindleLog:
         npz = Path(path)
-        try:
-            with np.load(npz, allow_pickle=False) as data:
-                needed = {"time_s", "pose", "compression_m", "support_forces_n"}
-                missing = needed - set(data.files)
-                if missing:
-                    raise SpindleLogError(f"{npz}: missing arrays {sorted(missing)}")
-                arrays = {key: np.asarray(data[key]) for key in data.files}
-        except FileNotFoundError:
-            raise SpindleLogError(f"{npz}: no such file") from None
-        except (OSError, ValueError) as error:
-            if isinstance(error, SpindleLogError):
-                raise
-            raise SpindleLogError(f"{npz}: not a readable .npz log ({error})") from None
+        arrays, metadata = read_log(
+            npz, ("time_s", "pose", "compression_m", "support_forces_n"), SpindleLogError
+        )
         samples = len(arrays["time_s"])
         shapes = {
             "pose": (samples, 3),
@@ -121,8 +105,6 @@ class SpindleLog:
                 raise SpindleLogError(f"{npz}: {key} is {arrays[key].shape}, expected {shape}")
         if samples < 2 or not np.all(np.diff(arrays["time_s"]) > 0):
             raise SpindleLogError(f"{npz}: time_s must hold 2 or more increasing times")
-        meta_path = npz.with_suffix(".json")
-        metadata = json.loads(meta_path.read_text()) if meta_path.exists() else {}
         truth = tuple(str(t) for t in arrays.get("truth", np.array([""] * samples)))
         return cls(
             arrays["time_s"].astype(float),
@@ -203,7 +185,7 @@ def demonstrate(name: str, seed: int = 0) -> SpindleLog:
 
         follow(scene, plan, record)
         friction = scene.friction
-        offsets = {part.name: [part.pose.x_m, part.pose.y_m] for part in scene.parts_fixed}
+        offsets = scene.support_offsets_m
     finally:
         scene.close()
     return SpindleLog(

@@ -24,7 +24,7 @@ from hds.contacts import ContactFormation
 from hds.planar import Pose2, classify, formation_dof
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import STRATEGIES, SpindleLog, strategy_program
-from hds_tasks.spindle.geometry import moving_parts
+from hds_tasks.spindle.geometry import moving_parts, supports
 from hds_tasks.spindle.insertion import MAX_VELOCITY, Waypoint, follow, reference_insertion
 from hds_tasks.spindle.scene import SpindleSample, SpindleScene
 from hds_tasks.spindle.segmentation import DEBOUNCE_SAMPLES, debounce
@@ -238,12 +238,10 @@ def discover(budget_s: float = 300.0, seed: int = 0, logs: Sequence[SpindleLog] 
     try:
         rng = scene.sim.rng
         recorder = _Recorder(scene, found)
-        nominal = scene.parts_fixed
-        for log in logs:
-            offsets = log.metadata.get("support_offsets_m", {})
-            scene.parts_fixed = [p.at(Pose2(*offsets.get(p.name, (0.0, 0.0)))) for p in nominal]
+        for log in logs:  # each in its own calibrated cell
+            scene.parts_fixed = supports(log.metadata.get("support_offsets_m"))
             _read_log(scene, recorder, log)
-        scene.parts_fixed = nominal
+        scene.parts_fixed = supports()
         episode = 0
         while scene.sim.time_s < budget_s:
             if episode % 4 == 0:

@@ -10,6 +10,8 @@ the plunger's ``P``–``S`` (edges ``p1``–``p4``). All lengths are metres.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
 import numpy as np
 
 from hds.planar import Part, Polygon, Pose2
@@ -48,11 +50,16 @@ def support_outline(side: int) -> np.ndarray:
     return np.array(points, dtype=np.float64)
 
 
-def supports() -> list[Part]:
-    """The two fixed parts: ``left`` (vertices a–h, edges 1–8), ``right`` (i–p, 9–16)."""
+def supports(offsets_m: Mapping[str, Sequence[float]] | None = None) -> list[Part]:
+    """The two fixed parts: ``left`` (vertices a–h, edges 1–8), ``right`` (i–p, 9–16), each
+    displaced by its calibrated placement error ``offsets_m[name] = (dx, dy)`` when given."""
     left = Polygon(support_outline(-1), tuple("abcdefgh"), tuple(str(i) for i in range(1, 9)))
     right = Polygon(support_outline(+1), tuple("ijklmnop"), tuple(str(i) for i in range(9, 17)))
-    return [Part("left", left), Part("right", right)]
+    offsets_m = offsets_m or {}
+    return [
+        Part(name, polygon, Pose2(*offsets_m.get(name, (0.0, 0.0))))
+        for name, polygon in (("left", left), ("right", right))
+    ]
 
 
 BODY = Polygon.box(

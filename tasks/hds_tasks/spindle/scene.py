@@ -5,7 +5,7 @@ The stage is a fixed-base chain (prismatic x, prismatic y, revolute z, the spind
 plunger) driven by ``VELOCITY_CONTROL`` with force limits, which keeps the motion in the plane.
 The plunger's default motor is disabled and the spring force ``F = F0 + k q + c q̇`` (towards
 extension) applied with ``TORQUE_CONTROL`` every step: a position motor is no spring. Channels a
-real cell records: the spindle pose (a pose sensor on the spindle), the plunger compression
+real cell records: the spindle pose (a pose sensor on the spindle link), the plunger compression
 (joint state) and each support's horizontal load (the force sensor under it). The simulator's
 contact list is used only for ground truth.
 """
@@ -177,9 +177,12 @@ class SpindleScene:
             name: ForceTorqueSensor(self.sim, body, 0) for name, body in self.fixtures.items()
         }
         self.pose_sensor = LinkPoseSensor(self.sim, self.robot, names["theta"])
+        self.support_offsets_m = {
+            name: [float(v) for v in offset] for name, offset in offsets.items()
+        }
         self.joint_sensor = JointStateSensor(self.sim, self.robot, [*self.drive, self.plunger])
         self.velocity = np.zeros(3)
-        self.parts_fixed = [part.at(Pose2(*offsets[part.name])) for part in supports()]
+        self.parts_fixed = supports(self.support_offsets_m)
 
     def close(self) -> None:
         self.sim.close()
@@ -227,14 +230,15 @@ class SpindleScene:
 
     def sense(self) -> SpindleSample:
         joints = self.joint_sensor.read()
+        position, quaternion = self.pose_sensor.read()
+        x, y, z, w = quaternion
+        theta = float(np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)))
         forces = {
             name: float(np.linalg.norm(sensor.read()[0][:2]))
             for name, sensor in self.force_sensors.items()
         }
-        x, y, theta, q = joints.position
-        return SpindleSample(
-            self.sim.time_s, Pose2(float(x), float(y), float(theta)), float(q), forces
-        )
+        pose = Pose2(float(position[0]), float(position[1]), theta)
+        return SpindleSample(self.sim.time_s, pose, float(joints.position[3]), forces)
 
     def geometric_formation(
         self, sample: SpindleSample, tolerance_m: float = 2e-4, force_threshold_n: float = 0.05

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 from typing import Any
 
 from hds.contacts import ContactFormation
-from hds.planar import Pose2
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import SpindleLog, SpindleLogError
+from hds_tasks.spindle.geometry import supports
 from hds_tasks.spindle.scene import SpindleScene, flush_consistent
 
 DEBOUNCE_SAMPLES = 3
@@ -93,10 +93,7 @@ def segment(log: SpindleLog, spec: TaskSpec) -> Segmentation:
     """Segment one log against the automaton of ``spec``."""
     scene = SpindleScene()
     try:
-        offsets = log.metadata.get("support_offsets_m", {})
-        scene.parts_fixed = [
-            part.at(Pose2(*offsets.get(part.name, (0.0, 0.0)))) for part in scene.parts_fixed
-        ]
+        scene.parts_fixed = supports(log.metadata.get("support_offsets_m"))
         samples = log.samples()
         observed = [scene.geometric_formation(sample) for sample in samples]
     finally:
