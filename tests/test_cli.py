@@ -182,3 +182,27 @@ def test_console_script_runs_without_traceback(spindle_file: Path, tmp_path: Pat
     assert result.stdout == ""
     assert f"{broken}:5:7: goal: 7 is not a declared state (declared: 1)" in result.stderr
     assert "Traceback" not in result.stderr
+
+
+def test_version_and_debug(runner: CliRunner, tmp_path: Path) -> None:
+    code, output = _run(runner, "--version")
+    assert code == 0 and output.startswith("hds ")
+    missing = str(tmp_path / "missing.yaml")
+    result = runner.invoke(app, ["--debug", "validate", missing])
+    assert result.exit_code != 0 and isinstance(result.exception, Exception)
+    assert not isinstance(result.exception, SystemExit)  # --debug lets the error through
+    code, output = _run(runner, "validate", missing)
+    assert code == 2 and "no such file" in output
+
+
+def test_experiment_settings_are_listed(runner: CliRunner) -> None:
+    code, output = _run(runner, "experiment", "peg-generalization", "--settings")
+    assert code == 0
+    assert "--variant (default 'joint')" in output and "--hole-noise-mm" in output
+
+
+def test_plugin_commands_name_what_a_task_lacks(runner: CliRunner) -> None:
+    code, output = _run(runner, "discover", "peg_in_hole", "-o", "x.yaml")
+    assert code == 2 and "task 'peg_in_hole' cannot be explored" in output
+    code, output = _run(runner, "segment", "peg_in_hole", "x.npz")
+    assert code == 2 and "cannot segment logs" in output
