@@ -6,30 +6,48 @@ Prints, measured in one run on this machine:
   human's way in at 480 Hz with sensing every step;
 - ψ's time per sample (geometry at the sensed pose, gated by the support forces), and the
   simulator ground truth's for comparison;
-- the wall time and coverage of ``hds discover spindle`` for a given budget.
+- the wall time and coverage of ``hds discover spindle`` for a given budget;
+- one execution trial through ``HybridSystem`` (monitor online, replay DEC): its real-time factor;
+- with ``--experiment``, the whole ``spindle-table`` experiment (20 trials per row, every row,
+  on this machine's cores) on randomised and on recorded cells, written as JSON and PNG to
+  ``--out`` (the docs' copy by default).
 
-    python benchmarks/spindle_speed.py [--budget-s 300]
+    python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR]]
 """
 
 from __future__ import annotations
 
 import argparse
 import datetime
+import json
 import os
 import platform
 import statistics
 import time
+from pathlib import Path
 
+from hds_tasks.spindle.demonstrator import SpindleLog
 from hds_tasks.spindle.discovery import discover
+from hds_tasks.spindle.execution import Trial, execute
+from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows, run
 from hds_tasks.spindle.insertion import follow, reference_insertion
+from hds_tasks.spindle.plots import plot, report
 from hds_tasks.spindle.scene import SpindleSample, SpindleScene
 
+from hds.io import write_atomic
 from hds.planar import Pose2
+from hds.plugins import resolve_logs
+from hds.spec.loader import read_task
+
+DOCS_IMAGES = Path(__file__).parents[1] / "docs" / "pages" / "images" / "spindle"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--budget-s", type=float, default=300.0)
+    parser.add_argument("--experiment", action="store_true", help="also run spindle-table")
+    parser.add_argument("--trials", type=int, default=20)
+    parser.add_argument("--out", type=Path, default=DOCS_IMAGES)
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -66,6 +84,39 @@ def main() -> None:
     print(
         f"discovery: {len(found.formations)} formations, {len(found.transitions)} transitions "
         f"in {found.simulated_s:.0f} s simulated, {found.wall_s:.1f} s wall"
+    )
+    trial_speed()
+    for cells in ("randomised", "recorded") if args.experiment else ():
+        settings = SpindleTableSettings(
+            trials=args.trials, workers=os.cpu_count() or 1, cells=cells
+        )
+        result = run(settings)
+        args.out.mkdir(parents=True, exist_ok=True)
+        png = args.out / f"spindle-table-{cells}.png"
+        plot(result, png)
+        write_atomic(png.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
+        print(report(result))
+        print(
+            f"spindle-table ({cells} cells): {sum(r['trials'] for r in result['rows'])} trials "
+            f"in {result['wall_time_s']:.1f} s wall on {settings.workers} workers; wrote {png}"
+        )
+
+
+def trial_speed() -> None:
+    """One execution of the tilt-in demonstration's path on its own recorded cell."""
+    settings = SpindleTableSettings(trials=1, workers=1, replanning="off", dispositions=())
+    raw = read_task(TASK_FILE)
+    logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
+    automaton, segments, rows = build_rows(resolve_logs(raw, TASK_FILE.parent), logs, settings)
+    row = rows[0]
+    trial = Trial(row.recorded_seed, row.start_pose, row.path[0], row.path[-1], 40.0, False)
+    started = time.perf_counter()
+    result, _ = execute(trial, automaton, row.planner, segments, row.schedule)
+    wall = time.perf_counter() - started
+    print(
+        f"execution trial ({row.name}, monitor online, replay DEC): {result.reason} after "
+        f"{result.time_s:.1f} s simulated in {wall:.2f} s wall: real-time factor "
+        f"{result.time_s / wall:.1f}"
     )
 
 

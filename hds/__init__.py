@@ -30,6 +30,7 @@ from hds.planning import (
     DemonstrationDatabase,
     EventPath,
     EventPathPlanner,
+    FixedPathPlanner,
     LeastCostPlanner,
     resolve_weights,
 )
@@ -48,6 +49,7 @@ __all__ = [
     "EventDetector",
     "EventPath",
     "EventPathPlanner",
+    "FixedPathPlanner",
     "FormationLookup",
     "HdsError",
     "HybridSystem",

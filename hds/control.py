@@ -44,6 +44,12 @@ class DiscreteEventController(ABC, Generic[ObservationT, CommandT]):
     def command(self, context: RunContext, observation: ObservationT) -> CommandT:
         """The hook: ``u(t)`` for ``context.state`` and ``context.plan``."""
 
+    def failure(self, context: RunContext) -> str | None:
+        """Why the controller gives up on the desired event now (for example ``"timeout"``
+        when a replayed motion has run out without the event), else None. Checked by
+        :class:`~hds.runtime.HybridSystem` before every command."""
+        return None
+
 
 def _type_names(kinds: type | tuple[type, ...]) -> str:
     kinds = kinds if isinstance(kinds, tuple) else (kinds,)

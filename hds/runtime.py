@@ -77,6 +77,8 @@ class RunContext:
     visited: list[StateId] = field(default_factory=list)
     trace: list[TraceRecord] = field(default_factory=list)
     replans: int = 0
+    skipped: int = 0
+    """Desired events passed over when an event reached a later state of the plan."""
 
     @classmethod
     def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
@@ -138,8 +140,14 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         *,
         max_time_s: float,
         replan: bool = True,
+        skip_ahead: bool = False,
     ) -> RunResult:
-        """Drive ``plant`` from ``start`` to ``goal``; never raises for a failed execution."""
+        """Drive ``plant`` from ``start`` to ``goal``; never raises for a failed execution.
+
+        With ``skip_ahead`` an event into a later state of the plan is progress along it, not
+        an unexpected event (the desired events in between were too brief for the monitor to
+        see): the plan advances to that state. Otherwise only the desired event τ_d(k+1) is.
+        """
         context = RunContext.starting(self.automaton, start, goal)
         observation = plant.sense()
         context.state_entry_observation = observation
@@ -148,13 +156,13 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         except NoPathError:
             return RunResult(False, NO_PATH, context.time_s, context)
         while True:
-            event, outcome = self._monitor(context, observation, replan)
+            event, outcome = self._monitor(context, observation, replan, skip_ahead)
             if outcome is not None:
                 context.trace.append(
                     TraceRecord(context.time_s, context.state, event, context.desired_event, None)
                 )
                 return RunResult(outcome == GOAL, outcome, context.time_s, context)
-            fault = plant.fault()
+            fault = plant.fault() or self.controller.failure(context)
             if fault is None and context.time_s >= max_time_s:
                 fault = TIMEOUT
             if fault is not None:
@@ -168,7 +176,7 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             observation = plant.sense()
 
     def _monitor(
-        self, context: RunContext, observation: ObservationT, replan: bool
+        self, context: RunContext, observation: ObservationT, replan: bool, skip_ahead: bool
     ) -> tuple[Event | None, str | None]:
         """Update the context from one observation; the outcome when the run ends here."""
         if context.state == context.goal:
@@ -183,13 +191,11 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         if report.state == context.goal:
             context.plan = EventPath((report.state,))
             return report.event, GOAL
-        if report.expected and context.plan is not None:
-            plan = context.plan
-            context.plan = EventPath(
-                plan.states[1:],
-                plan.steps[1:],
-                plan.cost - (plan.steps[0].cost if plan.steps else 0.0),
-            )
+        ahead = _steps_ahead(context.plan, report.state) if skip_ahead else None
+        if report.expected or ahead is not None:
+            steps = 1 if report.expected else ahead
+            context.plan = _advance(context.plan, steps)  # type: ignore[arg-type]
+            context.skipped += steps - 1
             return report.event, None
         if not replan:
             return report.event, UNEXPECTED_EVENT
@@ -199,3 +205,20 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             return report.event, NO_PATH
         context.replans += 1
         return report.event, None
+
+
+def _steps_ahead(plan: EventPath | None, state: StateId | None) -> int | None:
+    """How many desired events on from the current state ``state`` first occurs in ``plan``
+    beyond the next one, or None."""
+    if plan is None or state is None:
+        return None
+    for index, planned in enumerate(plan.states[2:], start=2):
+        if planned == state:
+            return index
+    return None
+
+
+def _advance(plan: EventPath, steps: int) -> EventPath:
+    """``plan`` with its first ``steps`` desired events done."""
+    done = sum(step.cost for step in plan.steps[:steps])
+    return EventPath(plan.states[steps:], plan.steps[steps:], plan.cost - done)

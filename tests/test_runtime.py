@@ -111,3 +111,60 @@ def test_controller_contract_is_checked() -> None:
     )
     with pytest.raises(hds.MappingContractError, match=r"Lazy.command\(\) must return a tuple"):
         system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=1.0)
+
+
+SKIPPING = {
+    ("free", "left"): ConstantVelocity(0.0, -1.0),  # meant for the left wall, meets the bottom
+    ("bottom", "corner"): ConstantVelocity(-1.0, -0.1),
+}
+DETOUR = ["free", "left", "free", "bottom", "corner"]
+
+
+def _fixed_path_system(policies: dict) -> hds.HybridSystem:
+    automaton = hds.Automaton.from_spec(hds.read_task(TASK))
+    planner = hds.FixedPathPlanner(automaton, DETOUR)
+    return hds.HybridSystem(
+        automaton, hds.ProcessMonitor(WallContactDetector()), planner, hds.PolicyTable(policies)
+    )
+
+
+def test_skip_ahead_advances_the_plan_to_a_later_state() -> None:
+    system = _fixed_path_system(SKIPPING)
+    plant = PointAmongWalls((0.5, 0.1))
+    result = system.run(plant, "free", "corner", max_time_s=5.0, replan=False, skip_ahead=True)
+    assert result.success and result.path == ["free", "bottom", "corner"]
+    assert result.context.skipped == 2 and result.context.replans == 0
+    strict = system.run(PointAmongWalls((0.5, 0.1)), "free", "corner", max_time_s=5.0, replan=False)
+    assert strict.reason == UNEXPECTED_EVENT and strict.context.skipped == 0
+
+
+def test_fixed_path_planner_and_its_fallback() -> None:
+    spec = hds.read_task(TASK)
+    automaton = hds.Automaton.from_spec(spec)
+    fallback = hds.LeastCostPlanner.for_spec(spec, {})
+    planner = hds.FixedPathPlanner(automaton, DETOUR, fallback)
+    assert list(planner.plan("free", "corner").states) == DETOUR
+    assert list(planner.plan("bottom", "corner").states) == ["bottom", "corner"]
+    with pytest.raises(hds.NoPathError):
+        hds.FixedPathPlanner(automaton, DETOUR).plan("bottom", "corner")
+    with pytest.raises(hds.UnknownNameError):
+        hds.FixedPathPlanner(automaton, ["free", "nowhere"])
+
+
+class _Impatient(hds.PolicyTable):
+    def failure(self, context: hds.RunContext) -> str | None:
+        return "gave-up" if context.time_s - context.state_entry_time_s > 0.05 else None
+
+
+def test_the_controller_can_give_up() -> None:
+    spec = hds.read_task(TASK)
+    planner = hds.LeastCostPlanner.for_spec(spec, {})
+    system = hds.HybridSystem(
+        planner.automaton,
+        hds.ProcessMonitor(WallContactDetector()),
+        planner,
+        _Impatient(DRIFTING),
+    )
+    result = system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=5.0)
+    assert not result.success and result.reason == "gave-up"
+    assert result.time_s == pytest.approx(0.06, abs=0.02)

@@ -2,6 +2,7 @@
 
 from hds.planning.costs import CostTerm, cost_term, cost_term_names
 from hds.planning.database import DemonstrationDatabase, TransitionRecord
+from hds.planning.fixed_path import FixedPathPlanner
 from hds.planning.least_cost import LeastCostPlanner, NextEventTable
 from hds.planning.planner import EventPath, EventPathPlanner, PlannedTransition
 from hds.planning.weights import Weights, parse_weight_options, resolve_weights
@@ -11,6 +12,7 @@ __all__ = [
     "DemonstrationDatabase",
     "EventPath",
     "EventPathPlanner",
+    "FixedPathPlanner",
     "LeastCostPlanner",
     "NextEventTable",
     "PlannedTransition",

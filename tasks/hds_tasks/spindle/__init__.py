@@ -1,12 +1,12 @@
 """The spindle insertion task of paper 1 on a simulated planar stage: the cell and its sensors,
-ψ, automaton discovery, scripted demonstrations and their segmentation (executing paths with the
-replay DEC and the Table 1 experiment are still to come)."""
+ψ, automaton discovery, scripted demonstrations and their segmentation, execution of event paths
+with the paper's replay DEC, and the Table 1 experiment (``spindle-table``)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from hds.plugins import TaskPlugin
+from hds.plugins import Experiment, TaskPlugin
 
 
 def _render(path: Path) -> Path:
@@ -77,9 +77,43 @@ def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
     return demonstrate(strategy, seed).save(Path(out_dir) / f"{strategy}-seed{seed}")
 
 
+def _run(settings):  # type: ignore[no-untyped-def]
+    from hds_tasks.spindle.experiment import run
+
+    return run(settings)
+
+
+def _settings() -> type:
+    from hds_tasks.spindle.experiment import SpindleTableSettings
+
+    return SpindleTableSettings
+
+
+def _plot(result, path):  # type: ignore[no-untyped-def]
+    from hds_tasks.spindle.plots import plot
+
+    plot(result, path)
+
+
+def _report(result):  # type: ignore[no-untyped-def]
+    from hds_tasks.spindle.plots import report
+
+    return report(result)
+
+
 plugin = TaskPlugin(
     name="spindle",
     summary="Compressible spindle inserted between two supports on a planar stage (paper 1)",
+    experiments=(
+        Experiment(
+            "spindle-table",
+            "Demonstrated and EPP paths executed with the replay DEC (Table 1)",
+            _settings(),
+            _run,
+            _plot,
+            _report,
+        ),
+    ),
     render=_render,
     discover=_discover,
     segment=_segment,

@@ -217,11 +217,12 @@ def _read_log(scene: SpindleScene, recorder: _Recorder, log: SpindleLog) -> None
     visits = debounce(formations, [s.time_s for s in samples], lambda f: f.is_free)
     found = recorder.found
     previous = None
-    for formation, _entry_s, index in visits:
+    for visit in visits:
+        formation = visit.item
         if formation not in found.dof:
             found.formations.append(formation)
             found.first_seen_s.append(0.0)
-            found.dof[formation] = recorder.dof_at(samples[index])
+            found.dof[formation] = recorder.dof_at(samples[visit.entry_index])
         if previous is not None:
             arc = (previous, formation)
             found.transitions[arc] = found.transitions.get(arc, 0) + 1

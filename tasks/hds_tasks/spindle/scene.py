@@ -21,7 +21,7 @@ import numpy as np
 
 from hds.contacts import ContactFormation
 from hds.io import write_atomic
-from hds.planar import Pose2, classify, formation_of
+from hds.planar import Part, Pose2, classify, formation_of
 from hds.planar.detector import PlanarObservation
 from hds.sim import Box, ForceTorqueSensor, JointStateSensor, LinkPoseSensor, Simulation
 from hds_tasks.spindle.geometry import (
@@ -134,10 +134,12 @@ class SpindleScene:
         dt_s: float = PHYSICS_DT_S,
         randomise: bool = False,
         gui: bool = False,
+        noise_seed: int | None = None,
     ) -> None:
         """``randomise`` draws friction, support placement and actuation noise from ``seed``
         within the documented ranges, so that executions are not trivially perfect; the
-        supports' actual placement is known to the geometric model (a calibrated cell)."""
+        supports' actual placement is known to the geometric model (a calibrated cell).
+        ``noise_seed`` gives the actuation noise its own stream (the same cell, other noise)."""
         self.sim = Simulation(dt_s=dt_s, seed=seed, gui=gui)
         rng = self.sim.rng
         friction = float(rng.uniform(*FRICTION_RANGE)) if randomise else FRICTION
@@ -183,6 +185,7 @@ class SpindleScene:
         self.joint_sensor = JointStateSensor(self.sim, self.robot, [*self.drive, self.plunger])
         self.velocity = np.zeros(3)
         self.parts_fixed = supports(self.support_offsets_m)
+        self._noise = self.sim.rng if noise_seed is None else np.random.default_rng(noise_seed)
 
     def close(self) -> None:
         self.sim.close()
@@ -207,7 +210,7 @@ class SpindleScene:
         for _ in range(count):
             velocity = self.velocity
             if self.actuation_noise:
-                velocity = velocity * (1 + self.sim.rng.normal(0.0, self.actuation_noise, 3))
+                velocity = velocity * (1 + self._noise.normal(0.0, self.actuation_noise, 3))
             bullet.setJointMotorControlArray(
                 self.robot,
                 self.drive,
@@ -240,17 +243,9 @@ class SpindleScene:
         pose = Pose2(float(position[0]), float(position[1]), theta)
         return SpindleSample(self.sim.time_s, pose, float(joints.position[3]), forces)
 
-    def geometric_formation(
-        self, sample: SpindleSample, tolerance_m: float = 2e-4, force_threshold_n: float = 0.05
-    ) -> ContactFormation:
-        """ψ from the recorded channels: geometry at the sensed pose, gated by support forces."""
-        loaded = [
-            p for p in self.parts_fixed if sample.support_forces_n[p.name] > force_threshold_n
-        ]
-        contacts = []
-        for part in moving_parts(sample.pose, sample.compression_m):
-            contacts += classify(part, loaded, tolerance_m)
-        return formation_of(contacts)
+    def geometric_formation(self, sample: SpindleSample) -> ContactFormation:
+        """ψ from the recorded channels (see :func:`formation_at`) for this cell's supports."""
+        return formation_at(sample, self.parts_fixed)
 
     def ground_truth_formation(self, sample: SpindleSample) -> ContactFormation:
         """The formation from the simulator's contact list (distance ≤ 0.1 mm), each contact
@@ -266,6 +261,21 @@ class SpindleScene:
             support = fixed[body_names[contact.body_b]]
             pairs.add(_nearest_pair(np.array(contact.position_on_a_m[:2]), part, support))
         return ContactFormation.of(pairs)
+
+
+def formation_at(
+    sample: SpindleSample,
+    fixed: list[Part],
+    tolerance_m: float = 2e-4,
+    force_threshold_n: float = 0.05,
+) -> ContactFormation:
+    """ψ from the recorded channels: the vertex–edge pairs of the spindle and plunger at the
+    sensed pose and compression against the ``fixed`` supports whose force sensor is loaded."""
+    loaded = [p for p in fixed if sample.support_forces_n[p.name] > force_threshold_n]
+    contacts = []
+    for part in moving_parts(sample.pose, sample.compression_m):
+        contacts += classify(part, loaded, tolerance_m)
+    return formation_of(contacts)
 
 
 def flush_consistent(geometric: ContactFormation, truth: ContactFormation) -> bool:

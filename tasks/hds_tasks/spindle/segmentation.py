@@ -14,13 +14,13 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from hds.contacts import ContactFormation
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import SpindleLog, SpindleLogError
 from hds_tasks.spindle.geometry import supports
-from hds_tasks.spindle.scene import SpindleScene, flush_consistent
+from hds_tasks.spindle.scene import flush_consistent, formation_at
 
 DEBOUNCE_SAMPLES = 3
 FREE_DWELL_S = 0.3
@@ -49,32 +49,60 @@ def parse_formation(text: str) -> ContactFormation:
     return ContactFormation.of(tuple(pair.split("-", 1)) for pair in inner.split(", "))
 
 
+class Visit(NamedTuple):
+    """A debounced visit: the item, when its run of samples began (time and sample index), and
+    the sample at which it was confirmed (what an online monitor sees as the event)."""
+
+    item: Any
+    entry_s: float
+    entry_index: int
+    confirmed_index: int
+
+
+class Debouncer:
+    """The debounce rule, one sample at a time (the same rule online and on logs): an item
+    counts once seen in ``DEBOUNCE_SAMPLES`` consecutive samples (``None``, an unknown item, is
+    skipped without breaking the run) and, if ``dwell_s(item)`` says so, for that long; on
+    logs a return to free motion must last ``FREE_DWELL_S``."""
+
+    def __init__(self, dwell_s: Callable[[Any], float]) -> None:
+        self.dwell_s = dwell_s
+        self.candidate: Any = None
+        self.run = 0
+        self.first = (0.0, 0)
+        self.current: Any = None
+
+    def update(self, item: Hashable | None, time_s: float, index: int) -> Visit | None:
+        """The visit that ``item`` (sample ``index`` at ``time_s``) confirms, if any."""
+        if item is None:
+            return None
+        if item == self.candidate:
+            self.run += 1
+        else:
+            self.candidate, self.run, self.first = item, 1, (time_s, index)
+        if self.run < DEBOUNCE_SAMPLES or item == self.current:
+            return None
+        if self.current is not None and time_s - self.first[0] < self.dwell_s(item):
+            return None
+        self.current = item
+        return Visit(item, *self.first, index)
+
+
+def free_dwell(is_free: Callable[[Any], bool]) -> Callable[[Any], float]:
+    """The dwell rule of logs: ``FREE_DWELL_S`` for a return to free motion, else none."""
+    return lambda item: FREE_DWELL_S if is_free(item) else 0.0
+
+
 def debounce(
     items: Sequence[Hashable | None], times: Sequence[float], is_free: Callable[[Any], bool]
-) -> list[tuple[Any, float, int]]:
-    """The visits of a sampled sequence: ``(item, entry time, entry sample)`` for every item
-    seen in ``DEBOUNCE_SAMPLES`` consecutive samples (``None``, an unknown item, is skipped),
-    then with returns to free motion shorter than ``FREE_DWELL_S`` removed."""
-    visits: list[tuple[Any, float, int]] = []
-    candidate, run, first = None, 0, (0.0, 0)
-    for index, (item, time_s) in enumerate(zip(items, times, strict=True)):
-        if item is None:
-            continue
-        if item == candidate:
-            run += 1
-        else:
-            candidate, run, first = item, 1, (time_s, index)
-        if run == DEBOUNCE_SAMPLES and (not visits or visits[-1][0] != item):
-            visits.append((item, *first))
-    kept: list[tuple[Any, float, int]] = []
-    for index, visit in enumerate(visits):
-        inner = 0 < index < len(visits) - 1
-        if inner and is_free(visit[0]) and visits[index + 1][1] - visit[1] < FREE_DWELL_S:
-            continue
-        if kept and kept[-1][0] == visit[0]:  # the blip split one visit in two
-            continue
-        kept.append(visit)
-    return kept
+) -> list[Visit]:
+    """The visits of a sampled sequence under the :class:`Debouncer` rule with the free dwell."""
+    debouncer = Debouncer(free_dwell(is_free))
+    updates = (
+        debouncer.update(item, time_s, index)
+        for index, (item, time_s) in enumerate(zip(items, times, strict=True))
+    )
+    return [visit for visit in updates if visit is not None]
 
 
 def _states(
@@ -84,20 +112,16 @@ def _states(
     ids = [by_formation.get(formation) for formation in formations]
     free = {state.id for state in spec.states if state.formation.is_free}
     visits = debounce(ids, times, lambda state: state in free)
-    entries = [entry for _, entry, _ in visits]
+    entries = [visit.entry_s for visit in visits]
     durations = [b - a for a, b in itertools.pairwise(entries)]
-    return [state for state, _, _ in visits], durations, ids.count(None)
+    return [visit.item for visit in visits], durations, ids.count(None)
 
 
 def segment(log: SpindleLog, spec: TaskSpec) -> Segmentation:
     """Segment one log against the automaton of ``spec``."""
-    scene = SpindleScene()
-    try:
-        scene.parts_fixed = supports(log.metadata.get("support_offsets_m"))
-        samples = log.samples()
-        observed = [scene.geometric_formation(sample) for sample in samples]
-    finally:
-        scene.close()
+    fixed = supports(log.metadata.get("support_offsets_m"))
+    samples = log.samples()
+    observed = [formation_at(sample, fixed) for sample in samples]
     times = [sample.time_s for sample in samples]
     path, durations, unknown = _states(observed, times, spec)
     if len(path) < 2:

@@ -1,0 +1,292 @@
+"""``spindle-table``: paper 1's Table 1 in simulation — demonstrated and planned paths executed
+by the robot with the replay DEC, each ``trials`` times.
+
+Rows: every demonstration's own state path (kind ``demonstrated``: the plan is the demonstrated
+path, each state replayed from that demonstration), and the EPP path of every disposition (kind
+``epp``: each state replayed from the demonstration whose entry into it was nearest the robot's).
+With ``replanning`` the same rows run again replanning after an unexpected event (with the row's
+disposition, ``balanced`` for demonstrated rows). Trial ``k`` of every row runs on the same
+randomised cell (seed derived from ``seed`` and ``k``), so rows are compared on equal cells.
+A trial starts at rest at the start pose of the demonstration that is replayed first. With
+``cells=recorded`` every trial runs on the cell that demonstration was recorded on instead, the
+actuation noise drawn anew per trial: the paper's condition, one rig for demonstration and
+execution.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections import Counter
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, field_validator
+
+from hds.automaton import Automaton, StateId
+from hds.errors import UnknownNameError
+from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
+from hds.plugins import resolve_logs
+from hds.spec.loader import read_task
+from hds.spec.models import TaskSpec
+from hds_tasks.spindle.demonstrator import SpindleLog
+from hds_tasks.spindle.execution import FORCE_FILTER_S, FORCE_LIMIT_N, Trial, execute
+from hds_tasks.spindle.monitor import OFF_PLAN_DWELL_S
+from hds_tasks.spindle.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S, ReplaySegment, segments_of
+from hds_tasks.spindle.scene import (
+    ACTUATION_NOISE,
+    FRICTION_RANGE,
+    PHYSICS_DT_S,
+    SUPPORT_OFFSET_M,
+)
+
+TASK_FILE = Path(__file__).with_name("spindle.yaml")
+
+
+class SpindleTableSettings(BaseModel):
+    """Knobs of the experiment (``hds experiment spindle-table --NAME VALUE``)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int = Field(
+        0, description="Seed of the randomised cells (trial k: same cell in every row)."
+    )
+    trials: int = Field(20, ge=1, description="Executions per row.")
+    dec: Literal["replay"] = Field("replay", description="Controller: replay (paper 1).")
+    replanning: Literal["off", "on", "both"] = Field(
+        "both", description="Rows without replanning (the paper), with it, or both."
+    )
+    skip_ahead: bool = Field(
+        True, description="An event into a later state of the plan advances the plan."
+    )
+    dispositions: tuple[str, ...] | None = Field(
+        None, description="EPP rows, comma-separated (default: every disposition of the file)."
+    )
+    task_file: str | None = Field(None, description="Task file (default: the shipped one).")
+    max_time_s: float = Field(40.0, gt=0, description="Simulated time limit of a trial.")
+    cells: Literal["randomised", "recorded"] = Field(
+        "randomised",
+        description="Trial k on a new randomised cell, or on the cell the replayed "
+        "demonstration was recorded on (actuation noise drawn anew per trial).",
+    )
+    workers: int = Field(
+        max(1, min(4, os.cpu_count() or 1)), ge=1, description="Parallel simulation processes."
+    )
+
+    @field_validator("dispositions", mode="before")
+    @classmethod
+    def _split(cls, value: object) -> object:
+        if isinstance(value, str):
+            return tuple(part for part in value.replace(" ", "").split(",") if part)
+        return value
+
+
+@dataclass(frozen=True)
+class Row:
+    """One line of the table and what its trials need."""
+
+    name: str
+    kind: Literal["demonstrated", "epp"]
+    disposition: str | None
+    path: tuple[StateId, ...]
+    replanning: bool
+    planner: EventPathPlanner
+    schedule: tuple[ReplaySegment, ...]
+    start_pose: tuple[float, float, float]
+    recorded_seed: int
+    """The seed of the cell the (first) replayed demonstration was recorded on."""
+
+
+@dataclass(frozen=True)
+class _Job:
+    automaton: Automaton
+    segments: tuple[ReplaySegment, ...]
+    rows: tuple[Row, ...]
+    goal: StateId
+    start: StateId
+    seed: int
+    max_time_s: float
+    skip_ahead: bool
+    cells: str
+
+
+_JOB: _Job | None = None
+"""The experiment a forked worker runs trials of (set before the pool forks)."""
+
+
+def cell_seed(seed: int, trial: int) -> int:
+    """The randomised cell of trial ``trial``: the same in every row."""
+    return int(np.random.SeedSequence([seed, trial]).generate_state(1)[0])
+
+
+def build_rows(
+    spec: TaskSpec, logs: dict[str, SpindleLog], settings: SpindleTableSettings
+) -> tuple[Automaton, list[ReplaySegment], list[Row]]:
+    """The automaton, every replay segment, and the rows of the table."""
+    automaton = Automaton.from_spec(spec)
+    own = {name: segments_of(log, name, automaton) for name, log in logs.items()}
+    segments = [segment for name in own for segment in own[name]]
+    names = settings.dispositions or tuple(spec.dispositions) or ("balanced",)
+    planners = {}
+    for name in names:
+        implicit = name == "balanced" and name not in spec.dispositions  # all weights 1
+        weights = resolve_weights(spec.dispositions, None if implicit else name)
+        planners[name] = LeastCostPlanner.for_spec(spec, weights)
+    fallback = planners.get("balanced") or LeastCostPlanner.for_spec(spec, {})
+    replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
+    rows = []
+    for replan in replanning:
+        for name, schedule in own.items():
+            path = (schedule[0].source, *(s.target for s in schedule))
+            rows.append(
+                Row(
+                    name,
+                    "demonstrated",
+                    None,
+                    path,
+                    replan,
+                    FixedPathPlanner(automaton, path, fallback),
+                    tuple(schedule),
+                    _start(logs[name]),
+                    int(logs[name].metadata.get("seed", 0)),  # type: ignore[call-overload]
+                )
+            )
+        for name, planner in planners.items():
+            path = planner.plan(spec.start, spec.goal).states
+            first = next(
+                (n for n, s in own.items() if s and s[0].transition == path[:2]), next(iter(own))
+            )
+            log = logs[first]
+            rows.append(
+                Row(
+                    f"epp-{name}",
+                    "epp",
+                    name,
+                    path,
+                    replan,
+                    planner,
+                    (),
+                    _start(log),
+                    int(log.metadata.get("seed", 0)),  # type: ignore[call-overload]
+                )
+            )
+    return automaton, segments, rows
+
+
+def _start(log: SpindleLog) -> tuple[float, float, float]:
+    x, y, theta = (float(v) for v in log.pose[0])
+    return x, y, theta
+
+
+def _trial(row_index: int, trial_index: int) -> dict[str, object]:
+    job = _JOB
+    assert job is not None, "the experiment's job is set before trials run"
+    row = job.rows[row_index]
+    seed = cell_seed(job.seed, trial_index)
+    recorded = job.cells == "recorded"
+    trial = Trial(
+        row.recorded_seed if recorded else seed,
+        row.start_pose,
+        job.start,
+        job.goal,
+        job.max_time_s,
+        row.replanning,
+        job.skip_ahead,
+        seed if recorded else None,
+    )
+    result, peak = execute(trial, job.automaton, row.planner, job.segments, row.schedule)
+    desired = result.context.desired_event
+    return {
+        "row": row_index,
+        "success": result.success,
+        "failed_at": None if result.success or desired is None else f"{desired[0]}->{desired[1]}",
+        "reason": result.reason,
+        "time_s": result.time_s,
+        "visited": list(result.path),
+        "replans": result.context.replans,
+        "peak_force_n": peak,
+    }
+
+
+def run(settings: SpindleTableSettings) -> dict[str, object]:
+    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
+    global _JOB
+    started = time.perf_counter()
+    task_file = Path(settings.task_file) if settings.task_file else TASK_FILE
+    raw = read_task(task_file)
+    logs = {
+        demo.name: SpindleLog.load(task_file.parent / demo.log)
+        for demo in raw.demonstrations
+        if demo.log is not None
+    }
+    if not logs:
+        raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
+    spec = resolve_logs(raw, task_file.parent)
+    automaton, segments, rows = build_rows(spec, logs, settings)
+    _JOB = _Job(
+        automaton,
+        tuple(segments),
+        tuple(rows),
+        spec.goal,
+        spec.start,
+        settings.seed,
+        settings.max_time_s,
+        settings.skip_ahead,
+        settings.cells,
+    )
+    jobs = [(r, k) for r in range(len(rows)) for k in range(settings.trials)]
+    try:
+        if settings.workers == 1:
+            outcomes = [_trial(*job) for job in jobs]
+        else:  # fork: workers inherit the job; each trial builds its own cell
+            with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
+                outcomes = list(pool.map(_trial, *zip(*jobs, strict=True), chunksize=4))
+    finally:
+        _JOB = None
+    table = []
+    for index, row in enumerate(rows):
+        mine = [o for o in outcomes if o["row"] == index]
+        times = [float(o["time_s"]) for o in mine if o["success"]]  # type: ignore[arg-type]
+        table.append(
+            {
+                "name": row.name,
+                "kind": row.kind,
+                "disposition": row.disposition,
+                "path": list(row.path),
+                "dec": settings.dec,
+                "replanning": row.replanning,
+                "successes": sum(bool(o["success"]) for o in mine),
+                "trials": len(mine),
+                "mean_time_s": round(float(np.mean(times)), 3) if times else None,
+                "failures": dict(Counter(str(o["reason"]) for o in mine if not o["success"])),
+                "failed_at": dict(Counter(str(o["failed_at"]) for o in mine if o["failed_at"])),
+                "mean_replans": round(float(np.mean([o["replans"] for o in mine])), 2),
+                "peak_force_n": round(max(float(o["peak_force_n"]) for o in mine), 1),  # type: ignore[arg-type]
+                "executed_paths": [o["visited"] for o in mine],
+            }
+        )
+    return {
+        "experiment": "spindle-table",
+        "seed": settings.seed,
+        "settings": {
+            **settings.model_dump(),
+            "task_file": str(task_file),
+            "physics_dt_s": PHYSICS_DT_S,
+            "friction_range": list(FRICTION_RANGE),
+            "support_offset_m": SUPPORT_OFFSET_M,
+            "actuation_noise": ACTUATION_NOISE,
+            "force_limit_n": FORCE_LIMIT_N,
+            "force_filter_s": FORCE_FILTER_S,
+            "tracking_gain_per_s": TRACKING_GAIN_PER_S,
+            "tail_s": TAIL_S,
+            "hold_s": HOLD_S,
+            "off_plan_dwell_s": OFF_PLAN_DWELL_S,
+            "cell_seeds": [cell_seed(settings.seed, k) for k in range(settings.trials)],
+        },
+        "rows": table,
+        "wall_time_s": round(time.perf_counter() - started, 2),
+    }

@@ -1,0 +1,190 @@
+"""Executing event paths on the spindle cell (paper 1, section 5): the online monitor, the replay
+DEC, failure reasons, replanning, and the ``spindle-table`` experiment."""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import hds_tasks.spindle.execution as execution
+import numpy as np
+import pytest
+from hds_tasks.spindle.demonstrator import SpindleLog
+from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
+from hds_tasks.spindle.replay import ReplaySegment
+from hds_tasks.spindle.segmentation import Debouncer, segment
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.plugins import resolve_logs
+from hds.runtime import UNEXPECTED_EVENT
+from hds.spec import read_task
+
+
+@pytest.fixture(scope="module")
+def table():
+    raw = read_task(TASK_FILE)
+    spec = resolve_logs(raw, TASK_FILE.parent)
+    logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
+    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",))
+    automaton, segments, rows = build_rows(spec, logs, settings)
+    return spec, logs, automaton, segments, rows
+
+
+def _row(rows, name: str, replanning: bool = False):
+    return next(r for r in rows if r.name == name and r.replanning == replanning)
+
+
+def _own_cell(row, replan: bool, max_time_s: float = 40.0) -> execution.Trial:
+    return execution.Trial(row.recorded_seed, row.start_pose, 1, 11, max_time_s, replan)
+
+
+def test_the_online_monitor_confirms_the_logged_states_like_segmentation(table) -> None:
+    spec, logs, _, _, rows = table
+    for name, log in logs.items():
+        row = _row(rows, name)
+        assert list(row.path) == segment(log, spec).path
+        assert [s.transition for s in row.schedule] == list(itertools.pairwise(row.path))
+
+
+def test_debouncer_dwell_rule() -> None:
+    debouncer = Debouncer(lambda item: 0.2 if item == "slow" else 0.0)
+    items = ["a"] * 3 + ["slow"] * 3 + ["a"] * 3 + ["slow"] * 6
+    visits = [debouncer.update(x, 0.05 * i, i) for i, x in enumerate(items)]
+    confirmed = [(v.item, v.entry_index, v.confirmed_index) for v in visits if v]
+    assert confirmed == [("a", 0, 2), ("slow", 9, 13)]  # the first "slow" was too short
+
+
+def test_replay_segment_offsets_and_rate() -> None:
+    segment = ReplaySegment(
+        "demo",
+        1,
+        2,
+        np.array([0.0, 1.0, 2.0]),
+        np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.2], [0.1, 0.1, 0.2]]),
+        np.zeros(4),
+        1.5,
+    )
+    offset, rate = segment.target_at(0.5)
+    assert offset == pytest.approx([0.05, 0.0, 0.1]) and rate == pytest.approx([0.1, 0.0, 0.2])
+    offset, rate = segment.target_at(5.0)
+    assert offset == pytest.approx([0.1, 0.1, 0.2]) and not rate.any()
+
+
+def test_a_demonstration_replayed_on_its_own_cell_reaches_the_goal(table) -> None:
+    _, _, automaton, segments, rows = table
+    row = _row(rows, "tilt-in-seed0")
+    result, peak = execution.execute(
+        _own_cell(row, False), automaton, row.planner, segments, row.schedule
+    )
+    assert result.success and result.reason == "goal", result.path
+    assert result.path[0] == 1 and result.path[-1] == 11
+    assert 0 < peak < execution.FORCE_LIMIT_N
+    commands = np.array([r.command for r in result.context.trace if r.command is not None])
+    assert np.isfinite(commands).all() and commands.shape[1] == 3
+
+
+def test_failure_reasons_and_the_replanning_switch(table, monkeypatch) -> None:
+    _, _, automaton, segments, rows = table
+    shallow = _row(rows, "shallow-seed0")
+    strict, _ = execution.execute(
+        _own_cell(shallow, False), automaton, shallow.planner, segments, shallow.schedule
+    )
+    assert strict.reason == UNEXPECTED_EVENT and strict.context.replans == 0
+    replanned, _ = execution.execute(
+        _own_cell(shallow, True), automaton, shallow.planner, segments, shallow.schedule
+    )
+    assert replanned.context.replans >= 1 and replanned.reason != UNEXPECTED_EVENT
+    tilt = _row(rows, "tilt-in-seed0")
+    short, _ = execution.execute(
+        _own_cell(tilt, False, max_time_s=0.5), automaton, tilt.planner, segments, tilt.schedule
+    )
+    assert short.reason == "timeout" and short.time_s == pytest.approx(0.5, abs=0.01)
+    monkeypatch.setattr(execution, "FORCE_LIMIT_N", 1.0)
+    pressed, peak = execution.execute(
+        _own_cell(tilt, False), automaton, tilt.planner, segments, tilt.schedule
+    )
+    assert pressed.reason == "force-limit" and peak > 1.0
+
+
+def test_recorded_cells_keep_the_cell_and_draw_new_noise() -> None:
+    from hds_tasks.spindle.scene import SpindleScene
+
+    cells = [SpindleScene(seed=0, randomise=True, noise_seed=n) for n in (None, 1, 2)]
+    try:
+        assert len({(c.friction, str(c.support_offsets_m)) for c in cells}) == 1
+        draws = {float(c._noise.normal()) for c in cells}
+        assert len(draws) == 3
+    finally:
+        for cell in cells:
+            cell.close()
+
+
+def test_epp_rows_are_planned_and_not_demonstrated(table) -> None:
+    spec, _, _, _, rows = table
+    demonstrated = {r.path for r in rows if r.kind == "demonstrated"}
+    epp = [r for r in rows if r.kind == "epp"]
+    assert [r.disposition for r in epp] == ["reliable", "reliable"]
+    assert all(r.path not in demonstrated for r in epp)
+    assert {r.replanning for r in rows} == {False, True}
+    assert all(r.path[0] == spec.start and r.path[-1] == spec.goal for r in rows)
+
+
+def test_spindle_table_from_the_cli(tmp_path: Path) -> None:
+    plot = tmp_path / "table.png"
+    result = CliRunner().invoke(
+        app,
+        [
+            "experiment",
+            "spindle-table",
+            "--trials",
+            "1",
+            "--dispositions",
+            "fast",
+            "--replanning",
+            "on",
+            "--cells",
+            "recorded",
+            "--json",
+            "--plot",
+            str(plot),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["experiment"] == "spindle-table" and data["seed"] == 0
+    assert data["settings"]["trials"] == 1 and data["settings"]["cell_seeds"]
+    keys = {
+        "name",
+        "kind",
+        "disposition",
+        "path",
+        "dec",
+        "replanning",
+        "successes",
+        "trials",
+        "mean_time_s",
+        "failures",
+    }
+    assert len(data["rows"]) == 6  # five demonstrations and one disposition
+    for row in data["rows"]:
+        assert keys <= set(row) and row["dec"] == "replay" and row["replanning"] is True
+        assert row["successes"] + sum(row["failures"].values()) == row["trials"] == 1
+    assert data["settings"]["cells"] == "recorded"
+    assert plot.stat().st_size > 10_000
+    assert json.loads(plot.with_suffix(".json").read_text())["rows"] == data["rows"]
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "message"),
+    [
+        ("--trials", "0", "greater than or equal to 1"),
+        ("--dispositions", "nope", "unknown disposition 'nope'"),
+        ("--replanning", "sometimes", "'off', 'on' or 'both'"),
+    ],
+)
+def test_spindle_table_bad_settings(option: str, value: str, message: str) -> None:
+    result = CliRunner().invoke(app, ["experiment", "spindle-table", option, value])
+    assert result.exit_code == 2, result.output
+    assert message in result.output and "Traceback" not in result.output
