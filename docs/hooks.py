@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import importlib
 import json
+import re
 from pathlib import Path
 from typing import Any
 
@@ -32,6 +33,16 @@ def peg_results(docs_dir: Path) -> str:
     return results_table([json.loads((folder / f"{v}.json").read_text()) for v in PEG_VARIANTS])
 
 
+SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results (\w+) -->")
+
+
+def spindle_results(docs_dir: Path, cells: str) -> str:
+    from hds_tasks.spindle.plots import markdown_table
+
+    path = docs_dir / "images" / "spindle" / f"spindle-table-{cells}.json"
+    return markdown_table(json.loads(path.read_text()))
+
+
 def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
     for marker, target in MARKERS.items():
         if marker in markdown:
@@ -41,4 +52,6 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
             )
     if PEG_RESULTS in markdown:
         markdown = markdown.replace(PEG_RESULTS, peg_results(Path(config["docs_dir"])))
-    return markdown
+    return SPINDLE_RESULTS.sub(
+        lambda match: spindle_results(Path(config["docs_dir"]), match[1]), markdown
+    )

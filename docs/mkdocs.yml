@@ -20,8 +20,10 @@ nav:
   - Tutorials:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
+      - The spindle task from demonstration to execution: tutorials/spindle.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
+      - Spindle insertion (Table 1): results/spindle-table.md
   - Reference:
       - Task language (YAML): reference/yaml.md
       - Command line: reference/cli.md

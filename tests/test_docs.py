@@ -42,3 +42,19 @@ def test_results_page_table_is_generated_from_the_committed_runs() -> None:
     assert "| `joint` | 0 | 0 | inserted | 100.0 % | 100.0 % | 62.5 % | 62.5 % |" in table
     page = (PAGES / "results" / "peg-generalization.md").read_text()
     assert hooks.PEG_RESULTS in page
+
+
+def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_hooks", PAGES.parent / "hooks.py")
+    assert spec is not None and spec.loader is not None
+    hooks = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hooks)
+    page = (PAGES / "results" / "spindle-table.md").read_text()
+    for cells in ("recorded", "randomised"):
+        assert f"<!-- hds:spindle-results {cells} -->" in page
+        table = hooks.spindle_results(PAGES, cells)
+        assert table.count("\n") == 20 + 2  # (5 demonstrations + 5 dispositions) × replanning
+    recorded = hooks.spindle_results(PAGES, "recorded")
+    assert "| tilt-in-seed0 | demonstrated | off | 1-2-3-1-4-5-6-7-8-9-10-11 | 18/20 |" in recorded
