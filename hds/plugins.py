@@ -18,11 +18,22 @@ from importlib.metadata import EntryPoint, entry_points
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel
+from pydantic import BaseModel, BeforeValidator
 
 from hds.errors import PluginError, UnknownNameError
 
 GROUP = "hds.tasks"
+
+
+def _split_commas(value: object) -> object:
+    if isinstance(value, str):
+        return tuple(part for part in value.replace(" ", "").split(",") if part)
+    return value
+
+
+CommaSeparated = BeforeValidator(_split_commas)
+"""For a tuple-valued experiment setting: ``--NAME a,b,c`` on the command line is the tuple
+``(a, b, c)`` (``Annotated[tuple[float, ...], CommaSeparated]``)."""
 
 
 @dataclass(frozen=True)

@@ -182,6 +182,8 @@ def test_spindle_table_from_the_cli(tmp_path: Path) -> None:
         ("--trials", "0", "greater than or equal to 1"),
         ("--dispositions", "nope", "unknown disposition 'nope'"),
         ("--replanning", "sometimes", "'off', 'on' or 'both'"),
+        ("--task-file", "/no/such/task.yaml", "no such file"),
+        ("--task-file", "examples/spindle_like.yaml", "no demonstration logs ('log:') to replay"),
     ],
 )
 def test_spindle_table_bad_settings(option: str, value: str, message: str) -> None:

@@ -18,15 +18,16 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial.transform import Rotation
 
 from hds.learning.cartesian_dmp import fit_cartesian
 from hds.learning.dmp import Demonstration, fit
+from hds.plugins import CommaSeparated
 from hds_tasks.peg_in_hole.model import JOINT_NAMES
 from hds_tasks.peg_in_hole.recording import JointStateLog
 from hds_tasks.peg_in_hole.scene import (
@@ -77,17 +78,12 @@ class PegGeneralizationSettings(BaseModel):
         description="Folder of recorded .npz joint-state logs to "
         "learn from instead of the scripted teacher.",
     )
-    radii_mm: tuple[float, ...] = Field(RADII_MM, description="Circle radii, comma-separated.")
-    angles_deg: tuple[float, ...] = Field(
+    radii_mm: Annotated[tuple[float, ...], CommaSeparated] = Field(
+        RADII_MM, description="Circle radii, comma-separated."
+    )
+    angles_deg: Annotated[tuple[float, ...], CommaSeparated] = Field(
         ANGLES_DEG, description="Angles on each circle, comma-separated."
     )
-
-    @field_validator("radii_mm", "angles_deg", mode="before")
-    @classmethod
-    def _split(cls, value: object) -> object:
-        if isinstance(value, str):
-            return tuple(part for part in value.replace(" ", "").split(",") if part)
-        return value
 
 
 @dataclass(frozen=True)

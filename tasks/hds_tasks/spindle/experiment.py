@@ -22,15 +22,15 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator
+from pydantic import BaseModel, ConfigDict, Field
 
 from hds.automaton import Automaton, StateId
 from hds.errors import UnknownNameError
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
-from hds.plugins import resolve_logs
+from hds.plugins import CommaSeparated, resolve_logs
 from hds.spec.loader import read_task
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import SpindleLog
@@ -63,7 +63,7 @@ class SpindleTableSettings(BaseModel):
     skip_ahead: bool = Field(
         True, description="An event into a later state of the plan advances the plan."
     )
-    dispositions: tuple[str, ...] | None = Field(
+    dispositions: Annotated[tuple[str, ...], CommaSeparated] | None = Field(
         None, description="EPP rows, comma-separated (default: every disposition of the file)."
     )
     task_file: str | None = Field(None, description="Task file (default: the shipped one).")
@@ -76,13 +76,6 @@ class SpindleTableSettings(BaseModel):
     workers: int = Field(
         max(1, min(4, os.cpu_count() or 1)), ge=1, description="Parallel simulation processes."
     )
-
-    @field_validator("dispositions", mode="before")
-    @classmethod
-    def _split(cls, value: object) -> object:
-        if isinstance(value, str):
-            return tuple(part for part in value.replace(" ", "").split(",") if part)
-        return value
 
 
 @dataclass(frozen=True)
