@@ -15,6 +15,7 @@ from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
 from hds.errors import Diagnostic
+from hds.spec.controllers import STRATEGY_MODELS
 from hds.spec.yaml_source import Loc, YamlDocument, format_loc
 
 _EXAMPLES = {
@@ -87,8 +88,14 @@ def _got(error: ErrorDetails) -> str:
 
 def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: YamlDocument) -> str:
     kind = error["type"]
+    if kind == "union_tag_invalid":
+        tag = str(error.get("input", {}).get("strategy"))  # type: ignore[union-attr]
+        known = list(STRATEGY_MODELS)
+        return f"unknown strategy {tag!r} (known: {', '.join(known)}){_suggest(tag, known)}"
+    if kind == "union_tag_not_found":
+        return f"required field 'strategy' is missing; add one of {', '.join(STRATEGY_MODELS)}"
     if kind == "extra_forbidden":
-        model = _model_at(root, loc[:-1])
+        model = _tagged_model(error["loc"]) or _model_at(root, loc[:-1])
         valid = list(model.model_fields) if model else []
         key = str(loc[-1])
         return f"unknown field {key!r} (valid fields: {', '.join(valid)}){_suggest(key, valid)}"
@@ -124,10 +131,17 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
 
 
 def _data_loc(loc: tuple[str | int, ...]) -> tuple[Loc, bool]:
-    """Drop pydantic's ``[key]`` marker; the flag says the error is about a mapping key."""
+    """Drop pydantic's ``[key]`` marker and the tags of tagged unions (``controllers[2]``, not
+    ``controllers[2].spiral-search``); the flag says the error is about a mapping key."""
+    loc = tuple(part for part in loc if part not in STRATEGY_MODELS)
     if loc and loc[-1] == "[key]":
         return tuple(loc[:-1]), True
     return tuple(loc), False
+
+
+def _tagged_model(loc: tuple[str | int, ...]) -> type[BaseModel] | None:
+    """The member of a tagged union an error is about, from the tag in its raw location."""
+    return next((STRATEGY_MODELS[p] for p in loc if p in STRATEGY_MODELS), None)
 
 
 def diagnostics_from(

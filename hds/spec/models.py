@@ -32,29 +32,10 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
+from hds.spec.controllers import ControllerSpec
+from hds.spec.ids import StateId, check_state_id, describe
 
 LANGUAGE_VERSION = 1
-
-
-def _describe(value: object) -> str:
-    if isinstance(value, bool):
-        return f"the boolean {str(value).lower()}"
-    if value is None:
-        return "null"
-    return f"{type(value).__name__} {value!r}"
-
-
-def check_state_id(value: object) -> int | str:
-    """A state id is an integer or a non-empty string, never a boolean or null."""
-    if isinstance(value, int) and not isinstance(value, bool):
-        return value
-    if isinstance(value, str) and value.strip():
-        return value
-    raise PydanticCustomError(
-        "state_id",
-        "expected a state id (an integer or a non-empty string), not {what}",
-        {"what": _describe(value)},
-    )
 
 
 def check_feature(value: object) -> str:
@@ -66,12 +47,10 @@ def check_feature(value: object) -> str:
     raise PydanticCustomError(
         "feature",
         "expected a feature label (a letter or number such as a or 7), not {what}",
-        {"what": _describe(value)},
+        {"what": describe(value)},
     )
 
 
-_ID_SCHEMA = {"anyOf": [{"type": "integer"}, {"type": "string", "minLength": 1}]}
-StateId = Annotated[int | str, PlainValidator(check_state_id), WithJsonSchema(_ID_SCHEMA)]
 Feature = Annotated[
     str,
     PlainValidator(check_feature),
@@ -217,7 +196,7 @@ def check_term_name(value: object) -> str:
     """A disposition key must name a registered cost term (checked when the file is read)."""
     if isinstance(value, str) and value in cost_term_names():
         return value
-    name = value if isinstance(value, str) else _describe(value)
+    name = value if isinstance(value, str) else describe(value)
     raise PydanticCustomError("task_spec", "{message}", {"message": unknown_term_message(name)})
 
 
@@ -249,6 +228,11 @@ class TaskSpec(_Strict):
         default_factory=dict,
         description="Named weight sets of the cost terms (count, time, reliability, length, and "
         "any registered term); unnamed terms weigh 1.",
+    )
+    controllers: list[ControllerSpec] = Field(
+        default_factory=list,
+        description="Force strategies of the force DEC, one per transition (guarded-move, "
+        "force-slide, compliant-insertion, spiral-search).",
     )
 
     @field_validator("states")
@@ -372,6 +356,40 @@ class TaskSpec(_Strict):
                     )
         problems.raise_if_any("TaskSpec.demonstrations")
         return demonstrations
+
+    @field_validator("controllers")
+    @classmethod
+    def _check_controllers(
+        cls, controllers: list[ControllerSpec], info: ValidationInfo
+    ) -> list[ControllerSpec]:
+        declared = _declared(info)
+        arcs = set(info.data["transitions"]) if "transitions" in info.data else None
+        problems = _Problems()
+        seen: dict[tuple[int | str, int | str], int] = {}
+        for index, controller in enumerate(controllers):
+            source, target = controller.transition
+            undeclared = False
+            for end, state in enumerate((source, target)):
+                if declared is not None and state not in declared:
+                    problems.add((index, "transition", end), _undeclared(state, declared), state)
+                    undeclared = True
+            if not undeclared and arcs is not None and (source, target) not in arcs:
+                problems.add(
+                    (index, "transition"),
+                    f"{source} -> {target} is not a transition of the automaton; a strategy "
+                    "drives one of the declared transitions",
+                    [source, target],
+                )
+            elif (source, target) in seen:
+                problems.add(
+                    (index, "transition"),
+                    f"transition [{source}, {target}] already has a strategy at "
+                    f"controllers[{seen[source, target]}]",
+                    [source, target],
+                )
+            seen.setdefault((source, target), index)
+        problems.raise_if_any("TaskSpec.controllers")
+        return controllers
 
     @model_validator(mode="after")
     def _check_goal_reachable(self) -> TaskSpec:

@@ -6,6 +6,7 @@ from pydantic import BaseModel
 from pydantic.fields import FieldInfo
 
 from hds.planning.costs import cost_term_names
+from hds.spec.controllers import CONTROLLER_MODELS, STRATEGY_MODELS
 from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec
 
 _TYPE_NAMES = {
@@ -27,7 +28,22 @@ _TYPE_NAMES = {
     ("DemonstrationSpec", "path"): "list of ≥ 2 state ids",
     ("DemonstrationSpec", "durations"): "list of seconds > 0",
     ("DemonstrationSpec", "log"): "file path",
+    ("TaskSpec", "controllers"): "list of [controllers](#controllers)",
 }
+_CONTROLLER_TYPES = {
+    "transition": "[from, to] state-id pair",
+    "timeout_s": "seconds > 0",
+    "strategy": "the strategy's name",
+    "direction": "vector",
+    "normal": "vector",
+    "axis": "vector",
+    "compliant": "list of vectors",
+    "plane": "two vectors",
+    "anchor": "`entry` or `goal`",
+}
+for _model in CONTROLLER_MODELS:
+    for _name in _model.model_fields:
+        _TYPE_NAMES[(_model.__name__, _name)] = _CONTROLLER_TYPES.get(_name, "number > 0")
 
 RULES = [
     "Unknown keys are errors, with the valid keys and a did-you-mean suggestion.",
@@ -41,6 +57,8 @@ RULES = [
     "Every demonstrated step must be a transition of the automaton, and a demonstration has "
     "one duration (> 0 s) per step.",
     "Disposition weights are finite numbers ≥ 0 for registered cost terms; unnamed terms weigh 1.",
+    "A controller names a transition of the automaton, at most one controller per "
+    "transition; its directions are non-zero vectors with the same number of components.",
     "The goal must be reachable from the start over the declared transitions. States with no "
     "way out (other than the goal) and states the start cannot reach are warnings.",
     "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors; an "
@@ -70,6 +88,16 @@ def markdown_reference() -> str:
     lines: list[str] = []
     for title, model in sections:
         lines += [f"## {title}", "", (model.__doc__ or "").strip(), "", *_table(model), ""]
+    lines += [
+        "## Controllers",
+        "",
+        "Each entry of `controllers:` gives one transition a force strategy of the force DEC, "
+        "chosen by `strategy:`. Vectors are in the task's command frame; forces are those the "
+        "robot applies, positive along the given vector.",
+        "",
+    ]
+    for name, model in STRATEGY_MODELS.items():
+        lines += [f"### `{name}`", "", (model.__doc__ or "").strip(), "", *_table(model), ""]
     terms = ", ".join(f"`{name}`" for name in cost_term_names())
     lines += ["## Cost terms", "", f"Registered cost terms a disposition may weigh: {terms}.", ""]
     lines += ["## Rules checked when a file is read", ""]

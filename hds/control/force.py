@@ -1,0 +1,245 @@
+"""The force/impedance controller behind the force DEC φ: one small QP per control step (CasADi).
+
+The command is a velocity ``v`` in the task's command frame (a tool's linear velocity, a planar
+stage's ``(vx, vy, ω)``). Every step a :class:`ForceReference` gives the nominal velocity
+``v_nom`` (the replayed demonstration, a DMP rollout, a strategy's motion), the constrained
+directions ``C`` (orthonormal rows), the target contact force ``f_d`` along them and a speed
+cap along them. With the measured applied force ``f`` (the force the robot exerts on the
+environment, in the command frame), admittance dynamics give the velocity wanted along ``C``::
+
+    v_c = K_a (f_d − C f)                                     (K_a in m/s per N)
+
+and the controller solves::
+
+    min_v  w_t ‖P (v − v_nom)‖² + w_f ‖C v − v_c‖² + w_s ‖v − v_prev‖²      P = I − CᵀC
+    s.t.   |v| ≤ v_max,  |v − v_prev| ≤ a_max dt,  |C v| ≤ speed cap,
+           |C f + k_e dt C v| ≤ f_max                         (the force one step ahead)
+
+``k_e`` is an estimate of the contact stiffness. The QP is built once as a CasADi function of
+its numeric data (the solver — DAQP, OSQP, qpOASES, … — chosen by name) and warm-started with
+the previous command. A solution that is not finite or violates the constraints counts as a
+solver failure: the controller then holds still for ``hold_steps`` and then backs off against
+the pushing direction, records why in :attr:`ForceController.fallbacks`, and never returns NaN.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from hds.errors import UsageError
+
+Array = NDArray[np.float64]
+
+SOLVERS = ("daqp", "osqp", "qpoases", "proxqp", "highs")
+_SOLVER_OPTIONS: dict[str, dict[str, object]] = {
+    "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-7, "eps_rel": 1e-7}},
+    "qpoases": {"printLevel": "none"},
+}
+FEASIBILITY_TOLERANCE = 1e-6
+
+
+@dataclass(frozen=True)
+class ForceReference:
+    """What one control step should do: the nominal motion, and the force along ``normals``."""
+
+    nominal_velocity: Array  # (n,)
+    normals: Array = field(default_factory=lambda: np.zeros((0, 0)))  # (m, n) orthonormal rows
+    target_force_n: Array = field(default_factory=lambda: np.zeros(0))  # (m,)
+    speed_limit: Array = field(default_factory=lambda: np.zeros(0))  # (m,) cap of |C v|
+
+
+@dataclass(frozen=True)
+class ForceLimits:
+    """Limits of the command: velocity, acceleration (per command axis) and applied force."""
+
+    velocity: Array
+    acceleration: Array
+    force_n: float
+
+
+@dataclass(frozen=True)
+class Fallback:
+    """A step where the QP failed and the safe command was sent instead."""
+
+    time_s: float
+    reason: str
+    command: Array
+
+
+class ForceController:
+    """The per-step QP; see the module docstring for the problem it solves."""
+
+    def __init__(
+        self,
+        dof: int,
+        dt_s: float,
+        limits: ForceLimits,
+        *,
+        solver: str = "daqp",
+        admittance_m_s_n: float = 0.002,
+        stiffness_n_m: float = 2e4,
+        tracking_weight: float = 1.0,
+        force_weight: float = 1.0,
+        smoothing_weight: float = 1e-3,
+        hold_steps: int = 10,
+        back_off_m_s: float = 0.005,
+    ) -> None:
+        import casadi as ca
+
+        if solver not in SOLVERS or not ca.has_conic(solver):
+            available = ", ".join(s for s in SOLVERS if ca.has_conic(s))
+            raise UsageError(f"unknown QP solver {solver!r}; available: {available}")
+        self.dof, self.dt_s, self.limits, self.solver = dof, dt_s, limits, solver
+        self.admittance_m_s_n, self.stiffness_n_m = admittance_m_s_n, stiffness_n_m
+        self.weights = (tracking_weight, force_weight, smoothing_weight)
+        self.hold_steps, self.back_off_m_s = hold_steps, back_off_m_s
+        self.fallbacks: list[Fallback] = []
+        self.previous = np.zeros(dof)
+        self._failed_steps = 0
+        self._solve = _build(dof, solver)
+
+    def reset(self) -> None:
+        """Forget the previous command (a new run, at rest)."""
+        self.previous = np.zeros(self.dof)
+        self._failed_steps = 0
+
+    def __call__(self, reference: ForceReference, force_n: Array, time_s: float = 0.0) -> Array:
+        """The velocity command for this step; the safe command if the QP fails."""
+        force_n = np.asarray(force_n, dtype=np.float64)
+        solution = np.full(self.dof, np.nan)
+        data = self._problem(reference, force_n)
+        if not np.all(np.isfinite(data.pack())):
+            reason: str | None = "non-finite input (force reading or reference)"
+        else:
+            try:
+                solution = np.asarray(self._solve(data.pack()), dtype=np.float64).ravel()
+                reason = data.violation(solution)
+            except RuntimeError as error:
+                lines = [line for line in str(error).splitlines() if "failed" in line]
+                reason = f"solver error: {(lines or [str(error)])[-1][:200]}"
+        if reason is None:
+            self._failed_steps = 0
+            self.previous = solution
+            return solution
+        command = self._safe_command(reference)
+        self.fallbacks.append(Fallback(time_s, reason, command))
+        self._failed_steps += 1
+        self.previous = command
+        return command
+
+    def _safe_command(self, reference: ForceReference) -> Array:
+        """Hold, then back off against the direction the reference pushes in."""
+        if self._failed_steps < self.hold_steps or reference.normals.size == 0:
+            return np.zeros(self.dof)
+        pushing = reference.normals.T @ np.sign(np.nan_to_num(reference.target_force_n))
+        norm = float(np.linalg.norm(pushing))
+        if norm == 0.0:
+            return np.zeros(self.dof)
+        command = -self.back_off_m_s * pushing / norm
+        return np.clip(command, -self.limits.velocity, self.limits.velocity)
+
+    def _problem(self, reference: ForceReference, force_n: Array) -> _QP:
+        n, dt = self.dof, self.dt_s
+        w_t, w_f, w_s = self.weights
+        C = np.zeros((n, n))
+        normals = np.asarray(reference.normals, dtype=np.float64).reshape(-1, n)
+        m = len(normals)
+        C[:m] = normals
+        projector = np.eye(n) - C.T @ C
+        v_nom = np.asarray(reference.nominal_velocity, dtype=np.float64)
+        target = np.zeros(n)
+        target[:m] = reference.target_force_n
+        along = C @ force_n
+        v_c = self.admittance_m_s_n * (target - along)
+        hessian = 2 * (w_t * projector + w_f * C.T @ C + w_s * np.eye(n))
+        gradient = -2 * (w_t * projector @ v_nom + w_f * C.T @ v_c + w_s * self.previous)
+        v_max, a_max = self.limits.velocity, self.limits.acceleration * dt
+        lower = np.maximum(-v_max, self.previous - a_max)
+        upper = np.minimum(v_max, self.previous + a_max)
+        lower, upper = np.minimum(lower, upper), np.maximum(lower, upper)
+        speed = np.full(n, np.inf)
+        speed[:m] = reference.speed_limit if len(reference.speed_limit) else np.inf
+        speed[m:] = 0.0  # padding rows: C v = 0 there anyway
+        f_max = self.limits.force_n
+        k = self.stiffness_n_m * dt
+        constraint = np.vstack([C, k * C])
+        row_lower = np.concatenate([-speed, np.where(np.arange(n) < m, -f_max - along, -1.0)])
+        row_upper = np.concatenate([speed, np.where(np.arange(n) < m, f_max - along, 1.0)])
+        return _QP(hessian, gradient, constraint, lower, upper, row_lower, row_upper, self.previous)
+
+
+@dataclass(frozen=True)
+class _QP:
+    hessian: Array
+    gradient: Array
+    constraint: Array
+    lower: Array
+    upper: Array
+    row_lower: Array
+    row_upper: Array
+    warm_start: Array
+
+    def pack(self) -> Array:
+        big = 1e9  # the solvers take finite bounds more reliably than inf
+        return np.concatenate(
+            [
+                self.hessian.ravel(order="F"),
+                self.gradient,
+                self.constraint.ravel(order="F"),
+                self.lower,
+                self.upper,
+                np.clip(self.row_lower, -big, big),
+                np.clip(self.row_upper, -big, big),
+                self.warm_start,
+            ]
+        )
+
+    def violation(self, v: Array) -> str | None:
+        """Why ``v`` is not an acceptable solution, or None."""
+        if not np.all(np.isfinite(v)):
+            return "the solver returned non-finite values"
+        tolerance = FEASIBILITY_TOLERANCE * (1 + np.abs(v).max())
+        if np.any(v < self.lower - tolerance) or np.any(v > self.upper + tolerance):
+            return "the solution violates the velocity or acceleration limits"
+        rows = self.constraint @ v
+        scale = tolerance * (1 + np.abs(self.row_upper).clip(max=1e3))
+        if np.any(rows < self.row_lower - scale) or np.any(rows > self.row_upper + scale):
+            return "the solution violates the force or speed limits (infeasible step)"
+        return None
+
+
+def _build(n: int, solver: str):  # type: ignore[no-untyped-def]
+    """The QP as one CasADi function of its packed numeric data, returning the solution."""
+    import casadi as ca
+
+    p = ca.MX.sym("qp", n * n + n + 2 * n * n + 2 * n + 4 * n + n)
+    offset = 0
+
+    def take(rows: int, columns: int = 1) -> ca.MX:
+        nonlocal offset
+        block = p[offset : offset + rows * columns]
+        offset += rows * columns
+        return ca.reshape(block, rows, columns) if columns > 1 else block
+
+    hessian, gradient, constraint = take(n, n), take(n), take(2 * n, n)
+    lower, upper, row_lower, row_upper, warm = take(n), take(n), take(2 * n), take(2 * n), take(n)
+    conic = ca.conic(
+        "force_qp",
+        solver,
+        {"h": ca.Sparsity.dense(n, n), "a": ca.Sparsity.dense(2 * n, n)},
+        {"error_on_fail": False, **_SOLVER_OPTIONS.get(solver, {})},
+    )
+    result = conic(
+        h=hessian,
+        g=gradient,
+        a=constraint,
+        lbx=lower,
+        ubx=upper,
+        lba=row_lower,
+        uba=row_upper,
+        x0=warm,
+    )
+    return ca.Function("force_step", [p], [result["x"]])
