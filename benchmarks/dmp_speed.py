@@ -92,7 +92,7 @@ def measure_movement_primitives(
 
 
 def simulation_speed() -> dict[str, float]:
-    from hds_tasks.peg_in_hole.experiment import Trial, execute
+    from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings, Trial, execute
     from hds_tasks.peg_in_hole.scene import ORIGINAL_HOLE_XY_M, SERVO_RATE_HZ, PegScene
     from hds_tasks.peg_in_hole.teacher import teach
 
@@ -103,7 +103,11 @@ def simulation_speed() -> dict[str, float]:
         joints = model.rollout(demo.position[0], demo.position[-1], dt_s=1 / SERVO_RATE_HZ).position
         started = time.perf_counter()
         before = scene.sim.time_s
-        row = execute(Trial(0.0, 0.0, 0, ORIGINAL_HOLE_XY_M, joints), 1.0, scene)
+        row = execute(
+            Trial(0.0, 0.0, 0, ORIGINAL_HOLE_XY_M, joints),
+            PegGeneralizationSettings(settle_s=1.0),
+            scene,
+        )
         wall = time.perf_counter() - started
         simulated = scene.sim.time_s - before
     finally:

@@ -3,19 +3,21 @@
 The command is a velocity ``v`` in the task's command frame (a tool's linear velocity, a planar
 stage's ``(vx, vy, ω)``). Every step a :class:`ForceReference` gives the nominal velocity
 ``v_nom`` (the replayed demonstration, a DMP rollout, a strategy's motion), the constrained
-directions ``C`` (orthonormal rows), the target contact force ``f_d`` along them and a speed
-cap along them. With the measured applied force ``f`` (the force the robot exerts on the
-environment, in the command frame), admittance dynamics give the velocity wanted along ``C``::
+directions ``C`` (orthonormal rows), the target contact force ``f_d`` along them, a speed
+cap and a force cap along them. With the measured applied force ``f`` (the force the robot
+exerts on the environment, in the command frame), admittance dynamics give the velocity wanted
+along ``C``: the nominal motion's component plus a force-error term::
 
-    v_c = K_a (f_d − C f)                                     (K_a in m/s per N)
+    v_c = C v_nom + K_a (f_d − C f)                           (K_a in m/s per N)
 
 and the controller solves::
 
     min_v  w_t ‖P (v − v_nom)‖² + w_f ‖C v − v_c‖² + w_s ‖v − v_prev‖²      P = I − CᵀC
     s.t.   |v| ≤ v_max,  |v − v_prev| ≤ a_max dt,  |C v| ≤ speed cap,
-           |C f + k_e dt C v| ≤ f_max                         (the force one step ahead)
+           |C f + k_e dt C v| ≤ f_cap ≤ f_max                 (the force one step ahead)
 
-``k_e`` is an estimate of the contact stiffness. The QP is built once as a CasADi function of
+``k_e`` is an estimate of the contact stiffness; for a stable force loop keep
+``k_e·dt·K_a`` well under 1. The QP is built once as a CasADi function of
 its numeric data (the solver — DAQP, OSQP, qpOASES, … — chosen by name) and warm-started with
 the previous command. A solution that is not finite or violates the constraints counts as a
 solver failure: the controller then holds still for ``hold_steps`` and then backs off against
@@ -49,6 +51,7 @@ class ForceReference:
     normals: Array = field(default_factory=lambda: np.zeros((0, 0)))  # (m, n) orthonormal rows
     target_force_n: Array = field(default_factory=lambda: np.zeros(0))  # (m,)
     speed_limit: Array = field(default_factory=lambda: np.zeros(0))  # (m,) cap of |C v|
+    force_limit_n: Array = field(default_factory=lambda: np.zeros(0))  # (m,) cap, or the limit
 
 
 @dataclass(frozen=True)
@@ -153,7 +156,7 @@ class ForceController:
         target = np.zeros(n)
         target[:m] = reference.target_force_n
         along = C @ force_n
-        v_c = self.admittance_m_s_n * (target - along)
+        v_c = C @ v_nom + self.admittance_m_s_n * (target - along)
         hessian = 2 * (w_t * projector + w_f * C.T @ C + w_s * np.eye(n))
         gradient = -2 * (w_t * projector @ v_nom + w_f * C.T @ v_c + w_s * self.previous)
         v_max, a_max = self.limits.velocity, self.limits.acceleration * dt
@@ -163,7 +166,9 @@ class ForceController:
         speed = np.full(n, np.inf)
         speed[:m] = reference.speed_limit if len(reference.speed_limit) else np.inf
         speed[m:] = 0.0  # padding rows: C v = 0 there anyway
-        f_max = self.limits.force_n
+        f_max = np.full(n, self.limits.force_n)
+        if len(reference.force_limit_n):
+            f_max[:m] = np.minimum(reference.force_limit_n, self.limits.force_n)
         k = self.stiffness_n_m * dt
         constraint = np.vstack([C, k * C])
         row_lower = np.concatenate([-speed, np.where(np.arange(n) < m, -f_max - along, -1.0)])

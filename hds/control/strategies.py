@@ -5,9 +5,10 @@ applies, at this step and at entry into the current state — into a :class:`For
 the :class:`~hds.control.force.ForceController`. The four strategies of the task language's
 ``controllers:`` section:
 
-- :class:`GuardedMove`: move along ``direction`` at ``speed_m_s`` until the contact, then hold
-  ``contact_force_n`` along it (the event from the process monitor ends it); in the other
-  directions track the anchor (the entry position, or the task's goal);
+- :class:`GuardedMove`: move along ``direction`` at ``speed_m_s``, slowing as the contact force
+  builds, and hold ``contact_force_n`` along it (never more than 1.5 times that); the event
+  from the process monitor ends it. In the other directions track the anchor (the entry
+  position, or the task's goal);
 - :class:`ForceSlide`: slide along ``direction`` at ``speed_m_s`` while pressing with
   ``normal_force_n`` along ``normal``;
 - :class:`CompliantInsertion`: push with ``force_n`` along ``axis``, compliant (zero force)
@@ -112,10 +113,17 @@ class GuardedMove(ForceStrategy):
     def reference(
         self, state: ContactState, entry: ContactState, goal: Array | None
     ) -> ForceReference:
-        normals = _unit(self.direction)[None]
+        direction = _unit(self.direction)
+        normals = direction[None]
         track = self._track(normals, self._anchor(self.anchor, entry, goal), state.position)
+        pressing = float(direction @ state.force_n)
+        approach = self.speed_m_s * float(np.clip(1 - pressing / self.contact_force_n, 0, 1))
         return ForceReference(
-            track, normals, np.array([self.contact_force_n]), np.array([self.speed_m_s])
+            track + approach * direction,
+            normals,
+            np.array([self.contact_force_n]),
+            np.array([self.speed_m_s]),
+            np.array([1.5 * self.contact_force_n]),
         )
 
 

@@ -104,6 +104,25 @@ class PositionControlledArm:
         columns = [self._movable.index(j) for j in self.joints]
         return np.vstack([np.array(linear)[:, columns], np.array(angular)[:, columns]])
 
+    def resolved_rate(
+        self,
+        link: int,
+        linear_velocity: Array,
+        quaternion: Array,
+        *,
+        orientation_gain_per_s: float = 5.0,
+        damping: float = 1e-4,
+    ) -> Array:
+        """Joint velocities giving ``link`` the linear velocity (world frame, m/s) while its
+        orientation servos to ``quaternion`` (x y z w): damped least squares on the Jacobian
+        at the current joint positions (online: nothing is reset)."""
+        orientation = self.link_pose(link)[1]
+        twist = np.concatenate(
+            [linear_velocity, orientation_gain_per_s * _orientation_error(orientation, quaternion)]
+        )
+        jacobian = self.jacobian(link)
+        return jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping * np.eye(6), twist)
+
     def track(
         self,
         link: int,

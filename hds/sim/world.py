@@ -200,6 +200,19 @@ class Simulation:
     def set_friction(self, body: int, link: int, friction: float) -> None:
         pybullet.changeDynamics(body, link, lateralFriction=friction, physicsClientId=self.client)
 
+    def set_contact_compliance(
+        self, body: int, link: int, stiffness_n_m: float, damping_n_s_m: float
+    ) -> None:
+        """Make contacts of a link compliant: a spring–damper instead of a hard constraint
+        (the compliance of a real tool, force sensor and part that a rigid model lacks)."""
+        pybullet.changeDynamics(
+            body,
+            link,
+            contactStiffness=stiffness_n_m,
+            contactDamping=damping_n_s_m,
+            physicsClientId=self.client,
+        )
+
     def contacts(self, body_a: int, body_b: int | None = None) -> list[Contact]:
         """Contact points involving ``body_a`` (and ``body_b``), oriented so ``body_a`` is A."""
         kwargs = {"bodyA": body_a, "physicsClientId": self.client}

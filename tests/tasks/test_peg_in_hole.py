@@ -78,7 +78,11 @@ def test_a_dmp_learned_from_a_demonstration_inserts_at_the_original_hole(scene, 
         [Demonstration(demo.time_s, demo.position)], degenerate="unscaled", names=JOINT_NAMES
     )
     rollout = model.rollout(demo.position[0], demo.position[-1], dt_s=1 / SERVO_RATE_HZ)
-    row = execute(Trial(0.0, 0.0, 0, ORIGINAL_HOLE_XY_M, rollout.position), 1.0, scene)
+    row = execute(
+        Trial(0.0, 0.0, 0, ORIGINAL_HOLE_XY_M, rollout.position),
+        PegGeneralizationSettings(settle_s=1.0),
+        scene,
+    )
     assert row["success"] and row["failure"] is None and row["peak_force_n"] < 150
 
 

@@ -28,6 +28,7 @@ from scipy.spatial.transform import Rotation
 from hds.learning.cartesian_dmp import fit_cartesian
 from hds.learning.dmp import Demonstration, fit
 from hds.plugins import CommaSeparated
+from hds_tasks.peg_in_hole.force import insert
 from hds_tasks.peg_in_hole.model import JOINT_NAMES
 from hds_tasks.peg_in_hole.recording import JointStateLog
 from hds_tasks.peg_in_hole.scene import (
@@ -39,6 +40,7 @@ from hds_tasks.peg_in_hole.scene import (
     PLATE_TOP_Z_M,
     PROTECTIVE_STOP_N,
     SERVO_RATE_HZ,
+    TOOL_DOWN_XYZW,
     PegScene,
 )
 from hds_tasks.peg_in_hole.teacher import STRATEGIES, teach
@@ -66,7 +68,18 @@ class PegGeneralizationSettings(BaseModel):
         "joint",
         description="DMP: joint (paper), joint-dtw, joint-hoffmann, joint-amplitude or cartesian.",
     )
-    dec: Literal["dmp"] = Field("dmp", description="Controller: the DMP trajectory as is.")
+    dec: Literal["dmp", "force"] = Field(
+        "dmp",
+        description="Controller: the DMP trajectory as is, or the DMP approach then the force "
+        "DEC of peg.yaml (guarded move, spiral search, compliant insertion).",
+    )
+    approach_clearance_m: float = Field(
+        0.01,
+        gt=0,
+        description="With dec=force: hand over when the tip is this far above the plate.",
+    )
+    force_time_s: float = Field(30.0, gt=0, description="With dec=force: time allowed to insert.")
+    solver: str = Field("daqp", description="With dec=force: the QP solver (daqp, osqp, …).")
     hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
@@ -95,6 +108,10 @@ class Trial:
     trial: int
     hole_xy_m: tuple[float, float]
     joints: Array
+    believed_xy_m: tuple[float, float] | None = None
+    """Where the robot believes the hole is (default: where it is)."""
+    quaternion: tuple[float, float, float, float] = TOOL_DOWN_XYZW
+    """The tool orientation the force DEC holds."""
 
 
 def hole_positions(settings: PegGeneralizationSettings) -> list[tuple[float, float]]:
@@ -187,9 +204,18 @@ def plan_trials(
         paths = list(rollout.position)
         info["tau_s"] = model.tau_s
         info["unscaled_joints"] = [JOINT_NAMES[i] for i in model.unscaled]
+    quaternion = tuple(float(v) for v in final_rotation.as_quat())
     trials = [
-        Trial(r, a, t, (float(h[0]), float(h[1])), np.asarray(path))
-        for (r, a, t), h, path in zip(places, actual, paths, strict=True)
+        Trial(
+            r,
+            a,
+            t,
+            (float(h[0]), float(h[1])),
+            np.asarray(path),
+            (float(b[0]), float(b[1])),
+            quaternion,  # type: ignore[arg-type]
+        )
+        for (r, a, t), h, b, path in zip(places, actual, believed, paths, strict=True)
     ]
     return trials, info
 
@@ -204,24 +230,51 @@ def _worker_scene() -> PegScene:
     return _scene
 
 
-def execute(trial: Trial, settle_s: float, scene: PegScene | None = None) -> dict[str, object]:
-    """Run one trajectory on the simulated cell; return its outcome row."""
+def execute(
+    trial: Trial, settings: PegGeneralizationSettings, scene: PegScene | None = None
+) -> dict[str, object]:
+    """Run one trajectory on the simulated cell (with ``dec=force``, its approach and then the
+    force DEC); return its outcome row."""
     scene = scene or _worker_scene()
     scene.place_hole(np.array(trial.hole_xy_m))
     scene.start_at(trial.joints[0])
-    inserted_at: float | None = None
-    previous = trial.joints[0]
-    settle = [trial.joints[-1]] * int(settle_s * SERVO_RATE_HZ)
     started = scene.sim.time_s
+    handover = PLATE_TOP_Z_M + settings.approach_clearance_m
+    previous = trial.joints[0]
+    settle = [trial.joints[-1]] * int(settings.settle_s * SERVO_RATE_HZ)
+    inserted_at: float | None = None
     for target in [*trial.joints[1:], *settle]:
         scene.servo(target, (target - previous) * SERVO_RATE_HZ)
         previous = target
         if scene.stopped:
             break
+        if settings.dec == "force" and scene.tip_pose()[0][2] <= handover:
+            break
         if inserted_at is None and scene.inserted():
             inserted_at = scene.sim.time_s - started
-    success = inserted_at is not None and not scene.stopped and scene.inserted()
-    failure = None if success else (PROTECTIVE_STOP if scene.stopped else NOT_INSERTED)
+    row: dict[str, object] = {}
+    if settings.dec == "force" and not scene.stopped:
+        result, dec = insert(
+            scene,
+            np.array(trial.believed_xy_m or trial.hole_xy_m),
+            np.array(trial.quaternion),
+            max_time_s=settings.force_time_s,
+            solver=settings.solver,
+        )
+        inserted_at = scene.sim.time_s - started if result.success else None
+        row = {
+            "force_phase": {
+                "reason": result.reason,
+                "states": [str(s) for s in result.path],
+                "time_s": round(result.time_s, 3),
+                "fallbacks": len(dec.controller.fallbacks),
+            }
+        }
+        failure = None if result.success else result.reason
+    else:
+        success = inserted_at is not None and not scene.stopped and scene.inserted()
+        failure = None if success else (PROTECTIVE_STOP if scene.stopped else NOT_INSERTED)
+    success = failure is None
     return {
         "radius_mm": trial.radius_mm,
         "angle_deg": trial.angle_deg,
@@ -229,12 +282,13 @@ def execute(trial: Trial, settle_s: float, scene: PegScene | None = None) -> dic
         "success": bool(success),
         "failure": failure,
         "peak_force_n": round(scene.peak_force_n, 2),
-        "time_s": round(inserted_at if success else scene.sim.time_s - started, 3),
+        "time_s": round(inserted_at if success else scene.sim.time_s - started, 3),  # type: ignore[arg-type]
+        **row,
     }
 
 
-def _execute_remote(trial: Trial, settle_s: float) -> dict[str, object]:
-    return execute(trial, settle_s)
+def _execute_remote(trial: Trial, settings: PegGeneralizationSettings) -> dict[str, object]:
+    return execute(trial, settings)
 
 
 def run(settings: PegGeneralizationSettings) -> dict[str, object]:
@@ -245,12 +299,12 @@ def run(settings: PegGeneralizationSettings) -> dict[str, object]:
         logs = demonstrations(settings, scene)
         trials, info = plan_trials(settings, scene, logs)
         if settings.workers == 1:
-            rows = [execute(t, settings.settle_s, scene) for t in trials]
+            rows = [execute(t, settings, scene) for t in trials]
     finally:
         scene.close()
     if settings.workers > 1:  # fork: each worker builds its own scene (no client is inherited)
         with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
-            rows = list(pool.map(_execute_remote, trials, [settings.settle_s] * len(trials)))
+            rows = list(pool.map(_execute_remote, trials, [settings] * len(trials)))
     original, holes = rows[0], rows[1:]
     rate = {
         f"{r:g}": float(np.mean([h["success"] for h in holes if h["radius_mm"] == r]))

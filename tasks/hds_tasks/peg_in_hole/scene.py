@@ -39,6 +39,11 @@ PROTECTIVE_STOP_N = 150.0
 FORCE_FILTER_S = 0.008
 """Moving-average window of the force used by the protective stop (debounces transients)."""
 FRICTION = 0.4
+CONTACT_STIFFNESS_N_M = 1e5
+CONTACT_DAMPING_N_S_M = 2e3
+"""The peg's contacts are a spring–damper, not a hard constraint: the compliance of a real
+tool, wrist force sensor and plate (about 2.5e5 N/m at the tip with several contact points).
+Rigid, a 0.01 mm penetration in one 1 ms step gave 400 N, which no force loop can regulate."""
 TOOL_DOWN_XYZW = (1.0, 0.0, 0.0, 0.0)
 """The tool pointing straight down: a half turn about x."""
 ORIGINAL_HOLE_XY_M = (0.40, 0.20)
@@ -98,6 +103,9 @@ class PegScene:
         self.joint_sensor = JointStateSensor(self.sim, self.robot, self.arm.joints)
         self.plate = self.sim.static_compound(plate_boxes(), friction=FRICTION)
         self.sim.set_friction(self.robot, self.peg, FRICTION)
+        self.sim.set_contact_compliance(
+            self.robot, self.peg, CONTACT_STIFFNESS_N_M, CONTACT_DAMPING_N_S_M
+        )
         self.hole_xy_m = np.array(ORIGINAL_HOLE_XY_M)
         self.place_hole(self.hole_xy_m)
         self._forces: deque[float] = deque(maxlen=max(1, round(FORCE_FILTER_S / PHYSICS_DT_S)))

@@ -1,0 +1,171 @@
+"""The force DEC on the peg-in-hole cell: the DMP approach hands over to the force strategies
+of ``peg.yaml`` (guarded move to the plate, spiral search for the hole, compliant insertion),
+run through :class:`~hds.runtime.HybridSystem`.
+
+- Plant: the command is the peg tip's linear velocity (world, m/s); each control step is one
+  servo period (125 Hz), turned into joint velocities by resolved-rate control that also holds
+  the tool's orientation; the UR5's protective stop is the plant's fault.
+- ψ: from the wrist force and the tip height (forward kinematics of the joint states) above the
+  plate's top face, debounced over ``DEBOUNCE_SAMPLES`` servo samples: free; on the surface
+  (pressing, or within ``SURFACE_GAP_M`` of its height: a tip sliding over the rim's edge
+  feels little force); in the hole (below the surface: only possible inside it); inserted (at
+  the success depth).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from hds.automaton import Automaton
+from hds.contacts import ContactFormation
+from hds.control.force import Array, ForceController, ForceLimits
+from hds.control.strategies import ContactState, ForceDEC, strategy_from_spec
+from hds.monitor import EventDetector, ProcessMonitor
+from hds.planning import FixedPathPlanner
+from hds.runtime import HybridSystem, Plant, RunContext, RunResult
+from hds.spec import TaskSpec, read_task
+from hds_tasks.peg_in_hole.scene import (
+    INSERTION_DEPTH_M,
+    PLATE_TOP_Z_M,
+    SERVO_RATE_HZ,
+    PegScene,
+    Sample,
+)
+
+TASK_FILE = Path(__file__).with_name("peg.yaml")
+SURFACE_FORCE_N = 2.0
+"""Applied downward force above which the tip counts as pressing on the plate."""
+SURFACE_BAND_M = 0.0015
+"""The tip counts as below the surface (in the hole) this far under the top face."""
+SURFACE_GAP_M = 0.0003
+"""Closer than this above the top face, the tip is on the surface (or its edge over the rim)."""
+DEBOUNCE_SAMPLES = 3
+MAX_VELOCITY_M_S = 0.02
+MAX_ACCELERATION_M_S2 = 0.5
+FORCE_LIMIT_N = 60.0
+"""The force DEC keeps the applied force under this, far below the 150 N protective stop."""
+CONTACT_STIFFNESS_N_M = 2.5e5
+"""Measured at the tip pressing on the plate: 100 N at 0.4 mm (the cell's contact compliance)."""
+ADMITTANCE_M_S_N = 2e-4
+"""Force-loop gain k·dt·K_a = 0.4: stable, about three control steps to settle."""
+PROTECTIVE_STOP = "protective-stop"
+PATH = ("free", "on-surface", "in-hole", "inserted")
+
+
+@dataclass(frozen=True)
+class PegObservation:
+    """A servo sample with what the force DEC needs: the tip position and the applied force."""
+
+    sample: Sample
+
+    @property
+    def contact(self) -> ContactState:
+        return ContactState(
+            self.sample.time_s, self.sample.tip_position_m, -np.asarray(self.sample.force_n)
+        )
+
+
+class PegPlant(Plant[PegObservation, Array]):
+    """The UR5 cell driven by a tip velocity, one servo period per step."""
+
+    def __init__(self, scene: PegScene, quaternion: Array) -> None:
+        self.scene = scene
+        self.quaternion = np.asarray(quaternion, dtype=np.float64)
+        self.velocity = np.zeros(3)
+        self.started_s = scene.sim.time_s
+        self.target = scene.arm.positions()
+
+    def sense(self) -> PegObservation:
+        return PegObservation(self.scene.sense())
+
+    def command(self, command: Array) -> None:
+        self.velocity = np.asarray(command, dtype=np.float64)
+
+    def step(self) -> float:
+        arm = self.scene.arm
+        rates = arm.resolved_rate(self.scene.tip, self.velocity, self.quaternion)
+        self.target = self.target + rates / SERVO_RATE_HZ  # integrated: admittance control
+        self.scene.servo(self.target, rates)
+        return self.scene.sim.time_s - self.started_s
+
+    def fault(self) -> str | None:
+        return PROTECTIVE_STOP if self.scene.stopped else None
+
+
+class PegDetector(EventDetector[PegObservation]):
+    """ψ from the applied force and the tip height; see the module docstring."""
+
+    def __init__(self) -> None:
+        self.candidate: ContactFormation | None = None
+        self.run = 0
+
+    @staticmethod
+    def formation(observation: PegObservation) -> ContactFormation:
+        sample = observation.sample
+        below = PLATE_TOP_Z_M - float(sample.tip_position_m[2])
+        if below >= INSERTION_DEPTH_M:
+            return ContactFormation.of([("peg", "bore")])
+        if below >= SURFACE_BAND_M:
+            return ContactFormation.of([("tip", "bore")])
+        pressing = float(sample.force_n[2]) > SURFACE_FORCE_N  # the plate pushes the peg up
+        if pressing or below > -SURFACE_GAP_M:  # or at the surface's height, over the rim
+            return ContactFormation.of([("tip", "top")])
+        return ContactFormation.free()
+
+    def detect(self, observation: PegObservation, context: RunContext) -> ContactFormation | None:
+        formation = self.formation(observation)
+        if formation == self.candidate:
+            self.run += 1
+        else:
+            self.candidate, self.run = formation, 1
+        return formation if self.run >= DEBOUNCE_SAMPLES else None
+
+
+def force_dec(spec: TaskSpec, goal_position: Array, *, solver: str = "daqp") -> ForceDEC:
+    """φ: the strategies of ``spec``'s controllers through one force controller."""
+    limits = ForceLimits(
+        np.full(3, MAX_VELOCITY_M_S), np.full(3, MAX_ACCELERATION_M_S2), FORCE_LIMIT_N
+    )
+    controller = ForceController(
+        3,
+        1.0 / SERVO_RATE_HZ,
+        limits,
+        solver=solver,
+        admittance_m_s_n=ADMITTANCE_M_S_N,
+        stiffness_n_m=CONTACT_STIFFNESS_N_M,
+    )
+    strategies = {c.transition: strategy_from_spec(c) for c in spec.controllers}
+    return ForceDEC(
+        strategies, controller, lambda o: o.contact, goal_position=np.asarray(goal_position)
+    )
+
+
+def insert(
+    scene: PegScene,
+    believed_hole_xy_m: Array,
+    quaternion: Array,
+    *,
+    max_time_s: float,
+    spec: TaskSpec | None = None,
+    solver: str = "daqp",
+) -> tuple[RunResult, ForceDEC]:
+    """From wherever the arm is (above the plate, free), insert with the force DEC."""
+    spec = spec or read_task(TASK_FILE)
+    automaton = Automaton.from_spec(spec)
+    goal = np.array([*believed_hole_xy_m, PLATE_TOP_Z_M])
+    dec = force_dec(spec, goal, solver=solver)
+    system = HybridSystem(
+        automaton, ProcessMonitor(PegDetector()), FixedPathPlanner(automaton, PATH), dec
+    )
+    result = system.run(
+        PegPlant(scene, quaternion),
+        PATH[0],
+        PATH[-1],
+        max_time_s=max_time_s,
+        replan=False,
+        skip_ahead=True,
+    )
+    return result, dec
