@@ -23,6 +23,8 @@ PEG_VARIANTS = (
     "joint-amplitude",
     "cartesian",
     "joint-noise2",
+    "force",
+    "force-noise2",
 )
 
 

@@ -21,6 +21,7 @@ nav:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
       - The spindle task from demonstration to execution: tutorials/spindle.md
+      - Adding force control to a transition: tutorials/force-control.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
       - Spindle insertion (Table 1): results/spindle-table.md

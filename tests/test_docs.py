@@ -39,7 +39,8 @@ def test_results_page_table_is_generated_from_the_committed_runs() -> None:
     spec.loader.exec_module(hooks)
     table = hooks.peg_results(PAGES)
     assert table.count("\n") == len(hooks.PEG_VARIANTS) + 2
-    assert "| `joint` | 0 | 0 | inserted | 100.0 % | 100.0 % | 62.5 % | 62.5 % |" in table
+    assert "| `joint` | dmp | 0 | 0 | inserted | 100.0 % | 100.0 % | 62.5 % | 62.5 % |" in table
+    assert "| `joint` | force | 0 | 2 | inserted | 100.0 % | 100.0 % | 100.0 % | 100.0 % |" in table
     page = (PAGES / "results" / "peg-generalization.md").read_text()
     assert hooks.PEG_RESULTS in page
 

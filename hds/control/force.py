@@ -39,6 +39,7 @@ SOLVERS = ("daqp", "osqp", "qpoases", "proxqp", "highs")
 _SOLVER_OPTIONS: dict[str, dict[str, object]] = {
     "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-7, "eps_rel": 1e-7}},
     "qpoases": {"printLevel": "none"},
+    "highs": {"highs": {"output_flag": False}},
 }
 FEASIBILITY_TOLERANCE = 1e-6
 
@@ -103,6 +104,7 @@ class ForceController:
         self.previous = np.zeros(dof)
         self._failed_steps = 0
         self._solve = _build(dof, solver)
+        self._eye = np.eye(dof)
 
     def reset(self) -> None:
         """Forget the previous command (a new run, at rest)."""
@@ -114,11 +116,12 @@ class ForceController:
         force_n = np.asarray(force_n, dtype=np.float64)
         solution = np.full(self.dof, np.nan)
         data = self._problem(reference, force_n)
-        if not np.all(np.isfinite(data.pack())):
+        packed = data.pack()
+        if not np.isfinite(packed).all():
             reason: str | None = "non-finite input (force reading or reference)"
         else:
             try:
-                solution = np.asarray(self._solve(data.pack()), dtype=np.float64).ravel()
+                solution = np.asarray(self._solve(packed), dtype=np.float64).ravel()
                 reason = data.violation(solution)
             except RuntimeError as error:
                 lines = [line for line in str(error).splitlines() if "failed" in line]
@@ -151,13 +154,14 @@ class ForceController:
         normals = np.asarray(reference.normals, dtype=np.float64).reshape(-1, n)
         m = len(normals)
         C[:m] = normals
-        projector = np.eye(n) - C.T @ C
+        constrained = C.T @ C
+        projector = self._eye - constrained
         v_nom = np.asarray(reference.nominal_velocity, dtype=np.float64)
         target = np.zeros(n)
         target[:m] = reference.target_force_n
         along = C @ force_n
         v_c = C @ v_nom + self.admittance_m_s_n * (target - along)
-        hessian = 2 * (w_t * projector + w_f * C.T @ C + w_s * np.eye(n))
+        hessian = 2 * (w_t * projector + w_f * constrained + w_s * self._eye)
         gradient = -2 * (w_t * projector @ v_nom + w_f * C.T @ v_c + w_s * self.previous)
         v_max, a_max = self.limits.velocity, self.limits.acceleration * dt
         lower = np.maximum(-v_max, self.previous - a_max)
@@ -204,14 +208,14 @@ class _QP:
 
     def violation(self, v: Array) -> str | None:
         """Why ``v`` is not an acceptable solution, or None."""
-        if not np.all(np.isfinite(v)):
+        if not np.isfinite(v).all():
             return "the solver returned non-finite values"
         tolerance = FEASIBILITY_TOLERANCE * (1 + np.abs(v).max())
-        if np.any(v < self.lower - tolerance) or np.any(v > self.upper + tolerance):
+        if (v < self.lower - tolerance).any() or (v > self.upper + tolerance).any():
             return "the solution violates the velocity or acceleration limits"
         rows = self.constraint @ v
-        scale = tolerance * (1 + np.abs(self.row_upper).clip(max=1e3))
-        if np.any(rows < self.row_lower - scale) or np.any(rows > self.row_upper + scale):
+        scale = tolerance * (1 + np.minimum(np.abs(self.row_upper), 1e3))
+        if (rows < self.row_lower - scale).any() or (rows > self.row_upper + scale).any():
             return "the solution violates the force or speed limits (infeasible step)"
         return None
 

@@ -17,6 +17,9 @@ the :class:`~hds.control.force.ForceController`. The four strategies of the task
   Archimedean spiral around the anchor (``pitch_m`` between turns, ``speed_m_s`` along it, out to
   ``max_radius_m``).
 
+All of them move along their pressing direction at their speed while unloaded and slow down as
+the force builds, so that losing the contact (the peg over the hole) carries the motion on.
+
 :class:`ForceDEC` holds one strategy per transition and, every control step, the strategy of the
 desired event τ_d(k+1) of the current plan: when the process monitor reports an event the plan
 moves on and so does the strategy.
@@ -96,6 +99,13 @@ class ForceStrategy(ABC):
         return entry.position
 
     @staticmethod
+    def _approach(direction: Array, force_n: Array, target_n: float, speed_m_s: float) -> Array:
+        """Motion along ``direction`` at ``speed_m_s`` while unloaded, fading out as the applied
+        force along it reaches ``target_n`` (the force loop then holds it)."""
+        pressing = float(direction @ force_n)
+        return speed_m_s * float(np.clip(1 - pressing / target_n, 0, 1)) * direction
+
+    @staticmethod
     def _track(normals: Array, target: Array, position: Array) -> Array:
         """Velocity towards ``target`` in the directions orthogonal to ``normals``."""
         free = np.eye(len(position)) - normals.T @ normals
@@ -116,10 +126,9 @@ class GuardedMove(ForceStrategy):
         direction = _unit(self.direction)
         normals = direction[None]
         track = self._track(normals, self._anchor(self.anchor, entry, goal), state.position)
-        pressing = float(direction @ state.force_n)
-        approach = self.speed_m_s * float(np.clip(1 - pressing / self.contact_force_n, 0, 1))
+        approach = self._approach(direction, state.force_n, self.contact_force_n, self.speed_m_s)
         return ForceReference(
-            track + approach * direction,
+            track + approach,
             normals,
             np.array([self.contact_force_n]),
             np.array([self.speed_m_s]),
@@ -140,7 +149,7 @@ class ForceSlide(ForceStrategy):
     ) -> ForceReference:
         normals = _unit(self.normal)[None]
         slide = _unit(self.direction)
-        slide = slide - (slide @ normals[0]) * normals[0]
+        slide = _unit(slide - (slide @ normals[0]) * normals[0])  # tangential, unit length
         return ForceReference(
             self.speed_m_s * slide,
             normals,
@@ -160,11 +169,13 @@ class CompliantInsertion(ForceStrategy):
     def reference(
         self, state: ContactState, entry: ContactState, goal: Array | None
     ) -> ForceReference:
-        normals = _orthonormal([_unit(self.axis), *(_unit(c) for c in self.compliant)])
+        axis = _unit(self.axis)
+        normals = _orthonormal([axis, *(_unit(c) for c in self.compliant)])
         target = np.zeros(len(normals))
         target[0] = self.force_n
         speeds = np.full(len(normals), self.speed_m_s)
-        return ForceReference(np.zeros(len(state.position)), normals, target, speeds)
+        approach = self._approach(axis, state.force_n, self.force_n, self.speed_m_s)
+        return ForceReference(approach, normals, target, speeds)
 
 
 @dataclass(frozen=True)
@@ -211,6 +222,7 @@ class SpiralSearch(ForceStrategy):
         feed = ((a1 - a0) * u + (b1 - b0) * w) / dt
         normals = axis[None]
         velocity = feed + self._track(normals, target, state.position)
+        velocity = velocity + self._approach(axis, state.force_n, self.force_n, self.speed_m_s)
         return ForceReference(
             velocity, normals, np.array([self.force_n]), np.array([self.speed_m_s])
         )

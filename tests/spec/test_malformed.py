@@ -105,7 +105,7 @@ CASES = [
         12,
         "demonstration",
         "unknown field 'demonstration' (valid fields: hds, name, description, task, states, "
-        "transitions, start, goal, demonstrations, dispositions); did you mean "
+        "transitions, start, goal, demonstrations, dispositions, controllers); did you mean "
         "'demonstrations'?",
     ),
     ("empty.yaml", 1, "", "the file is empty"),

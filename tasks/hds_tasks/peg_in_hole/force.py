@@ -49,8 +49,9 @@ FORCE_LIMIT_N = 60.0
 """The force DEC keeps the applied force under this, far below the 150 N protective stop."""
 CONTACT_STIFFNESS_N_M = 2.5e5
 """Measured at the tip pressing on the plate: 100 N at 0.4 mm (the cell's contact compliance)."""
-ADMITTANCE_M_S_N = 2e-4
-"""Force-loop gain k·dt·K_a = 0.4: stable, about three control steps to settle."""
+ADMITTANCE_M_S_N = 1e-4
+"""Force-loop gain k·dt·K_a = 0.2 on the measured stiffness; 2e-4 oscillated (5–26 N for 10 N)
+in the arm, whose position servo adds lag the stiffness estimate does not model."""
 PROTECTIVE_STOP = "protective-stop"
 PATH = ("free", "on-surface", "in-hole", "inserted")
 
@@ -151,12 +152,14 @@ def insert(
     max_time_s: float,
     spec: TaskSpec | None = None,
     solver: str = "daqp",
+    dec: ForceDEC | None = None,
 ) -> tuple[RunResult, ForceDEC]:
-    """From wherever the arm is (above the plate, free), insert with the force DEC."""
+    """From wherever the arm is (above the plate, free), insert with the force DEC (by default
+    the strategies of ``spec``, the shipped ``peg.yaml`` unless given)."""
     spec = spec or read_task(TASK_FILE)
     automaton = Automaton.from_spec(spec)
     goal = np.array([*believed_hole_xy_m, PLATE_TOP_Z_M])
-    dec = force_dec(spec, goal, solver=solver)
+    dec = dec or force_dec(spec, goal, solver=solver)
     system = HybridSystem(
         automaton, ProcessMonitor(PegDetector()), FixedPathPlanner(automaton, PATH), dec
     )

@@ -116,11 +116,12 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
 
 
 def results_table(results: list[Mapping[str, Any]]) -> str:
-    """A Markdown table of ``peg-generalization`` results: success per radius, failures."""
+    """A Markdown table of ``peg-generalization`` results: success per radius, failures, peak
+    force and mean insertion time of the successful trials."""
     lines = [
-        "| variant | seed | hole noise (mm) | original hole | 30 mm | 60 mm | 90 mm | 120 mm "
-        "| failures | wall time (s) |",
-        "| --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: |",
+        "| variant | dec | seed | hole noise (mm) | original hole | 30 mm | 60 mm | 90 mm | 120 mm "
+        "| failures | peak force (N) | mean insertion time (s) | wall time (s) |",
+        "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: |",
     ]
     for result in results:
         rate = result["success_rate"]
@@ -131,9 +132,12 @@ def results_table(results: list[Mapping[str, Any]]) -> str:
         cells = " | ".join(f"{100 * rate[k]:.1f} %" for k in ("30", "60", "90", "120"))
         failed = ", ".join(f"{k}: {n}" for k, n in failures.items()) or "none"
         original = "inserted" if result["original"]["success"] else "failed"
+        peak = max(hole["peak_force_n"] for hole in result["holes"])
+        times = [hole["time_s"] for hole in result["holes"] if hole["success"]]
+        mean_time = f"{sum(times) / len(times):.1f}" if times else "—"
         lines.append(
-            f"| `{result['variant']}` | {result['seed']} | {result['hole_noise_mm']:g} "
-            f"| {original} | "
-            f"{cells} | {failed} | {result['wall_time_s']:g} |"
+            f"| `{result['variant']}` | {result['dec']} | {result['seed']} | "
+            f"{result['hole_noise_mm']:g} | {original} | {cells} | {failed} | {peak:.0f} | "
+            f"{mean_time} | {result['wall_time_s']:g} |"
         )
     return "\n".join(lines) + "\n"

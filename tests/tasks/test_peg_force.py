@@ -1,0 +1,100 @@
+"""The force DEC on the UR5 peg-in-hole cell: holding a force on the plate, inserting with an
+error in the believed hole position, and the experiment's --dec force switch."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from hds_tasks.peg_in_hole.force import PATH, TASK_FILE, PegPlant, force_dec, insert
+from hds_tasks.peg_in_hole.scene import (
+    ORIGINAL_HOLE_XY_M,
+    PLATE_TOP_Z_M,
+    PROTECTIVE_STOP_N,
+    TOOL_DOWN_XYZW,
+    PegScene,
+)
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.control.strategies import GuardedMove
+from hds.spec import read_task
+
+HOLE = np.array(ORIGINAL_HOLE_XY_M)
+
+
+@pytest.fixture()
+def scene():
+    cell = PegScene()
+    yield cell
+    cell.close()
+
+
+def _above(scene: PegScene, xy: np.ndarray, height_m: float) -> None:
+    scene.start_at(scene.ik([*xy, PLATE_TOP_Z_M + height_m]))
+
+
+def test_holds_a_normal_force_on_the_plate_within_half_a_newton(scene) -> None:
+    spot = HOLE + np.array([0.05, 0.0])  # on the plate, away from the hole
+    _above(scene, spot, 0.003)
+    dec = force_dec(read_task(TASK_FILE), np.array([*spot, PLATE_TOP_Z_M]))
+    press = GuardedMove(np.array([0.0, 0.0, -1.0]), 0.005, 10.0)
+    plant = PegPlant(scene, np.array(TOOL_DOWN_XYZW))
+    entry = plant.sense().contact
+    forces = []
+    for _ in range(int(3.0 * 125)):
+        state = plant.sense().contact
+        plant.command(dec.controller(press.reference(state, entry, None), state.force_n))
+        plant.step()
+        forces.append(-state.force_n[2])
+    settled = np.array(forces[-125:])  # the last second
+    assert abs(settled.mean() - 10.0) < 0.5 and np.abs(settled - 10.0).max() < 1.0
+    assert not scene.stopped and len(dec.controller.fallbacks) <= 5  # at the impact at most
+
+
+def test_inserts_with_a_two_millimetre_error_in_the_believed_hole(scene) -> None:
+    scene.place_hole(HOLE + np.array([0.0015, -0.0015]))  # the robot believes it is at HOLE
+    _above(scene, HOLE, 0.01)
+    result, _ = insert(scene, HOLE, np.array(TOOL_DOWN_XYZW), max_time_s=30.0)
+    assert result.success, (result.reason, result.path)
+    assert result.path == list(PATH)  # the strategies switched on each event
+    assert scene.inserted() and not scene.stopped
+    assert scene.peak_force_n < PROTECTIVE_STOP_N
+
+
+def test_a_strategy_timeout_ends_the_run(scene) -> None:
+    _above(scene, HOLE + np.array([0.05, 0.0]), 0.01)  # no hole below: the search cannot succeed
+    result, _ = insert(
+        scene, HOLE + np.array([0.05, 0.0]), np.array(TOOL_DOWN_XYZW), max_time_s=60.0
+    )
+    assert not result.success and result.reason == "timeout"
+    assert result.path == ["free", "on-surface"]
+
+
+def test_peg_generalization_with_the_force_dec() -> None:
+    result = CliRunner().invoke(
+        app,
+        [
+            "experiment",
+            "peg-generalization",
+            "--dec",
+            "force",
+            "--hole-noise-mm",
+            "2",
+            "--radii-mm",
+            "120",
+            "--angles-deg",
+            "225",
+            "--workers",
+            "1",
+            "--json",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["dec"] == "force" and data["settings"]["solver"] == "daqp"
+    hole = data["holes"][0]
+    assert hole["success"], hole
+    assert hole["force_phase"]["states"] == list(PATH)
+    assert data["success_rate"] == {"120": 1.0}
