@@ -104,7 +104,9 @@ def main() -> None:
 
 def trial_speed() -> None:
     """One execution of the tilt-in demonstration's path on its own recorded cell."""
-    settings = SpindleTableSettings(trials=1, workers=1, replanning="off", dispositions=())
+    settings = SpindleTableSettings(
+        trials=1, workers=1, replanning="off", dispositions=(), dec="replay"
+    )
     raw = read_task(TASK_FILE)
     logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
     automaton, segments, rows = build_rows(resolve_logs(raw, TASK_FILE.parent), logs, settings)

@@ -56,6 +56,9 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
     for cells in ("recorded", "randomised"):
         assert f"<!-- hds:spindle-results {cells} -->" in page
         table = hooks.spindle_results(PAGES, cells)
-        assert table.count("\n") == 20 + 2  # (5 demonstrations + 5 dispositions) × replanning
+        assert table.count("\n") == 40 + 2  # (5 demonstrations + 5 dispositions) × replanning × dec
     recorded = hooks.spindle_results(PAGES, "recorded")
-    assert "| tilt-in-seed0 | demonstrated | off | 1-2-3-1-4-5-6-7-8-9-10-11 | 18/20 |" in recorded
+    assert (
+        "| tilt-in-seed0 | demonstrated | replay | off | 1-2-3-1-4-5-6-7-8-9-10-11 | 18/20 |"
+        in recorded
+    )

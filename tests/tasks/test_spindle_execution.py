@@ -27,7 +27,7 @@ def table():
     raw = read_task(TASK_FILE)
     spec = resolve_logs(raw, TASK_FILE.parent)
     logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
-    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",))
+    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",), dec="replay")
     automaton, segments, rows = build_rows(spec, logs, settings)
     return spec, logs, automaton, segments, rows
 
@@ -65,11 +65,15 @@ def test_replay_segment_offsets_and_rate() -> None:
         np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.2], [0.1, 0.1, 0.2]]),
         np.zeros(4),
         1.5,
+        np.array([[0.0, 0.0], [2.0, 0.0], [4.0, 1.0]]),
+        np.array([0.0, 0.01, 0.03]),
     )
     offset, rate = segment.target_at(0.5)
     assert offset == pytest.approx([0.05, 0.0, 0.1]) and rate == pytest.approx([0.1, 0.0, 0.2])
     offset, rate = segment.target_at(5.0)
     assert offset == pytest.approx([0.1, 0.1, 0.2]) and not rate.any()
+    assert segment.forces_at(1.5) == pytest.approx([3.0, 0.5])
+    assert segment.compression_at(0.5) == pytest.approx(0.005)
 
 
 def test_a_demonstration_replayed_on_its_own_cell_reaches_the_goal(table) -> None:
@@ -146,6 +150,8 @@ def test_spindle_table_from_the_cli(tmp_path: Path) -> None:
             "on",
             "--cells",
             "recorded",
+            "--dec",
+            "force",
             "--json",
             "--plot",
             str(plot),
@@ -169,7 +175,7 @@ def test_spindle_table_from_the_cli(tmp_path: Path) -> None:
     }
     assert len(data["rows"]) == 6  # five demonstrations and one disposition
     for row in data["rows"]:
-        assert keys <= set(row) and row["dec"] == "replay" and row["replanning"] is True
+        assert keys <= set(row) and row["dec"] == "force" and row["replanning"] is True
         assert row["successes"] + sum(row["failures"].values()) == row["trials"] == 1
     assert data["settings"]["cells"] == "recorded"
     assert plot.stat().st_size > 10_000
@@ -190,3 +196,32 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
     result = CliRunner().invoke(app, ["experiment", "spindle-table", option, value])
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
+
+
+def test_the_force_dec_pushes_where_the_demonstrator_held_the_plunger_compressed(table) -> None:
+    from hds_tasks.spindle.force_replay import PUSH_COMPRESSION_M, ForceReplayController
+    from hds_tasks.spindle.scene import SpindleSample
+
+    from hds.planar import Pose2
+    from hds.runtime import RunContext
+
+    _, _, automaton, segments, rows = table
+    controller = ForceReplayController(segments)
+    context = RunContext.starting(automaton, 9, 11)
+    context.plan = _row(rows, "epp-reliable").planner.plan(9, 11)
+    candidate = next(s for s in segments if s.transition == (9, 10))
+    pose = Pose2(*(float(v) for v in candidate.entry[:3]))
+    context.state_entry_observation = SpindleSample(0.0, pose, 0.0, {"left": 0.0, "right": 0.0})
+    segment = controller.segment(context)
+    assert segment is not None and segment.transition == (9, 10)
+    pressed = int(np.argmax(segment.compression_m >= PUSH_COMPRESSION_M))
+    context.time_s = float(segment.time_s[pressed])
+    light = SpindleSample(context.time_s, pose, 0.0, {"left": 0.0, "right": 0.0})
+    reference = controller.reference(context, light)
+    axis = np.array([-np.cos(pose.theta_rad), -np.sin(pose.theta_rad), 0.0])
+    assert reference.normals == pytest.approx(axis[None])
+    assert reference.target_force_n[0] == pytest.approx(segment.forces_at(context.time_s)[0])
+    heavy = SpindleSample(context.time_s, pose, 0.0, {"left": 1e3, "right": 0.0})
+    assert controller.reference(context, heavy).normals.size == 0  # pushing hard enough
+    command = controller.command(context, light)
+    assert np.all(np.isfinite(command)) and not controller.controller.fallbacks

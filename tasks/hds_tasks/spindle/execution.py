@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -18,6 +19,7 @@ from hds.planar import Pose2
 from hds.planning import EventPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
 from hds_tasks.spindle.demonstrator import LOG_RATE_HZ
+from hds_tasks.spindle.force_replay import ForceReplayController
 from hds_tasks.spindle.monitor import SpindleDetector
 from hds_tasks.spindle.replay import Array, ReplayController, ReplaySegment
 from hds_tasks.spindle.scene import SpindleSample, SpindleScene
@@ -68,6 +70,8 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
+    dec: Literal["replay", "force"] = "replay"
+    """φ: the paper's replay, or the replay with the push force-controlled."""
 
 
 def execute(
@@ -83,7 +87,8 @@ def execute(
         scene.reset(Pose2(*trial.start_pose))
         every = max(1, round(1 / LOG_RATE_HZ / scene.sim.dt_s))
         monitor = ProcessMonitor(SpindleDetector(automaton, scene.parts_fixed, every))
-        system = HybridSystem(automaton, monitor, planner, ReplayController(segments, schedule))
+        kind = ForceReplayController if trial.dec == "force" else ReplayController
+        system = HybridSystem(automaton, monitor, planner, kind(segments, schedule))
         plant = SpindlePlant(scene)
         result = system.run(
             plant,

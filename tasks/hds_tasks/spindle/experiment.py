@@ -1,5 +1,5 @@
 """``spindle-table``: paper 1's Table 1 in simulation — demonstrated and planned paths executed
-by the robot with the replay DEC, each ``trials`` times.
+by the robot with the replay DEC (and the force DEC, side by side), each ``trials`` times.
 
 Rows: every demonstration's own state path (kind ``demonstrated``: the plan is the demonstrated
 path, each state replayed from that demonstration), and the EPP path of every disposition (kind
@@ -15,6 +15,7 @@ execution.
 
 from __future__ import annotations
 
+import itertools
 import os
 import time
 from collections import Counter
@@ -56,7 +57,11 @@ class SpindleTableSettings(BaseModel):
         0, description="Seed of the randomised cells (trial k: same cell in every row)."
     )
     trials: int = Field(20, ge=1, description="Executions per row.")
-    dec: Literal["replay"] = Field("replay", description="Controller: replay (paper 1).")
+    dec: Literal["replay", "force", "both"] = Field(
+        "both",
+        description="Controller: replay (paper 1), force (the replay with the push "
+        "force-controlled), or both side by side.",
+    )
     replanning: Literal["off", "on", "both"] = Field(
         "both", description="Rows without replanning (the paper), with it, or both."
     )
@@ -92,6 +97,7 @@ class Row:
     start_pose: tuple[float, float, float]
     recorded_seed: int
     """The seed of the cell the (first) replayed demonstration was recorded on."""
+    dec: Literal["replay", "force"] = "replay"
 
 
 @dataclass(frozen=True)
@@ -132,7 +138,8 @@ def build_rows(
     fallback = planners.get("balanced") or LeastCostPlanner.for_spec(spec, {})
     replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
     rows = []
-    for replan in replanning:
+    decs = ("replay", "force") if settings.dec == "both" else (settings.dec,)
+    for dec, replan in itertools.product(decs, replanning):
         for name, schedule in own.items():
             path = (schedule[0].source, *(s.target for s in schedule))
             rows.append(
@@ -146,6 +153,7 @@ def build_rows(
                     tuple(schedule),
                     _start(logs[name]),
                     int(logs[name].metadata.get("seed", 0)),  # type: ignore[call-overload]
+                    dec,  # type: ignore[arg-type]
                 )
             )
         for name, planner in planners.items():
@@ -165,6 +173,7 @@ def build_rows(
                     (),
                     _start(log),
                     int(log.metadata.get("seed", 0)),  # type: ignore[call-overload]
+                    dec,  # type: ignore[arg-type]
                 )
             )
     return automaton, segments, rows
@@ -190,6 +199,7 @@ def _trial(row_index: int, trial_index: int) -> dict[str, object]:
         row.replanning,
         job.skip_ahead,
         seed if recorded else None,
+        row.dec,
     )
     result, peak = execute(trial, job.automaton, row.planner, job.segments, row.schedule)
     desired = result.context.desired_event
@@ -250,7 +260,7 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
                 "kind": row.kind,
                 "disposition": row.disposition,
                 "path": list(row.path),
-                "dec": settings.dec,
+                "dec": row.dec,
                 "replanning": row.replanning,
                 "successes": sum(bool(o["success"]) for o in mine),
                 "trials": len(mine),

@@ -12,7 +12,8 @@ from hds.io import write_atomic
 
 
 def _label(row: Mapping[str, Any]) -> str:
-    return row["name"] if row["kind"] == "demonstrated" else f"EPP {row['disposition']}"
+    name = row["name"] if row["kind"] == "demonstrated" else f"EPP {row['disposition']}"
+    return name if row["dec"] == "replay" else f"{name} (force)"
 
 
 def report(result: Mapping[str, Any]) -> str:
@@ -27,7 +28,7 @@ def report(result: Mapping[str, Any]) -> str:
         failures = ", ".join(f"{k}: {v}" for k, v in row["failures"].items()) or "none"
         where = ", ".join(f"{k}: {v}" for k, v in row["failed_at"].items())
         lines.append(
-            f"{_label(row):<22} replanning {'on ' if row['replanning'] else 'off'} "
+            f"{_label(row):<30} replanning {'on ' if row['replanning'] else 'off'} "
             f"{row['successes']:>3}/{row['trials']:<3} {time_s:>8}  "
             f"path {'-'.join(map(str, row['path']))}  failures: {failures}"
             + (f" (at {where})" if where else "")
@@ -38,14 +39,15 @@ def report(result: Mapping[str, Any]) -> str:
 def markdown_table(result: Mapping[str, Any]) -> str:
     """The rows as a Markdown table, for the docs."""
     lines = [
-        "| path | kind | replanning | state path | successes | mean time (s) | failures |",
-        "| --- | --- | --- | --- | ---: | ---: | --- |",
+        "| path | kind | dec | replanning | state path | successes | mean time (s) | failures |",
+        "| --- | --- | --- | --- | --- | ---: | ---: | --- |",
     ]
     for row in result["rows"]:
         time_s = "—" if row["mean_time_s"] is None else f"{row['mean_time_s']:.2f}"
         failures = ", ".join(f"{k}: {v}" for k, v in row["failures"].items()) or "none"
         lines.append(
-            f"| {_label(row)} | {row['kind']} | {'on' if row['replanning'] else 'off'} | "
+            f"| {_label(row)} | {row['kind']} | {row['dec']} | "
+            f"{'on' if row['replanning'] else 'off'} | "
             f"{'-'.join(map(str, row['path']))} | {row['successes']}/{row['trials']} | "
             f"{time_s} | {failures} |"
         )

@@ -53,6 +53,8 @@ class ReplaySegment:
     offset: Array  # T × 3 pose minus the entry pose: x m, y m, θ rad
     entry: Array  # x m, y m, θ rad, compression m at entry
     event_s: float  # when the demonstration confirmed the event into ``target``
+    support_forces_n: Array  # T × 2: the left and right support loads the demonstrator caused
+    compression_m: Array  # T: the plunger's compression during the demonstration
 
     @property
     def transition(self) -> Transition:
@@ -62,6 +64,14 @@ class ReplaySegment:
     def duration_s(self) -> float:
         """The replayed time, tail included."""
         return float(self.time_s[-1])
+
+    def forces_at(self, elapsed_s: float) -> Array:
+        """The demonstrated support loads (left, right) ``elapsed_s`` after entry."""
+        return np.array([np.interp(elapsed_s, self.time_s, f) for f in self.support_forces_n.T])
+
+    def compression_at(self, elapsed_s: float) -> float:
+        """The demonstrated plunger compression ``elapsed_s`` after entry."""
+        return float(np.interp(elapsed_s, self.time_s, self.compression_m))
 
     def target_at(self, elapsed_s: float) -> tuple[Array, Array]:
         """The offset and its rate ``elapsed_s`` after entry (held after the end)."""
@@ -109,6 +119,8 @@ def segments_of(log: SpindleLog, name: str, automaton: Automaton) -> list[Replay
                 pose - pose[0],
                 entry_vector(samples[first]),
                 float(log.time_s[event] - log.time_s[first]),
+                log.support_forces_n[first:last],
+                log.compression_m[first:last],
             )
         )
     return segments
@@ -159,15 +171,18 @@ class ReplayController(DiscreteEventController[SpindleSample, Array]):
             self._chosen = (*key, chosen)
         return chosen
 
-    def command(self, context: RunContext, observation: SpindleSample) -> Array:
+    def nominal(self, context: RunContext, observation: SpindleSample) -> Array:
+        """The replay's velocity: the offsets' rate plus tracking of ``entry + offset(t)``."""
         segment = self.segment(context)
-        pose = entry_vector(observation)[:3]
         if segment is None:
             return np.zeros(3)
+        pose = entry_vector(observation)[:3]
         entry = entry_vector(context.state_entry_observation)[:3]  # type: ignore[arg-type]
         offset, rate = segment.target_at(context.time_s - context.state_entry_time_s)
-        velocity = rate + self.gain_per_s * (entry + offset - pose)
-        return np.clip(velocity, -MAX_VELOCITY, MAX_VELOCITY)
+        return rate + self.gain_per_s * (entry + offset - pose)
+
+    def command(self, context: RunContext, observation: SpindleSample) -> Array:
+        return np.clip(self.nominal(context, observation), -MAX_VELOCITY, MAX_VELOCITY)
 
     def failure(self, context: RunContext) -> str | None:
         segment = self.segment(context)
