@@ -120,8 +120,7 @@ class PositionControlledArm:
         twist = np.concatenate(
             [linear_velocity, orientation_gain_per_s * _orientation_error(orientation, quaternion)]
         )
-        jacobian = self.jacobian(link)
-        return jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping * np.eye(6), twist)
+        return _damped_least_squares(self.jacobian(link), twist, damping)
 
     def track(
         self,
@@ -149,11 +148,7 @@ class PositionControlledArm:
                     error = np.concatenate(
                         [position - reached, _orientation_error(orientation, quaternion)]
                     )
-                    jacobian = self.jacobian(link, q)
-                    step = jacobian.T @ np.linalg.solve(
-                        jacobian @ jacobian.T + damping * np.eye(6), error
-                    )
-                    q = q + step
+                    q = q + _damped_least_squares(self.jacobian(link, q), error, damping)
                 out[k] = q
             return out
 
@@ -209,6 +204,12 @@ class PositionControlledArm:
                 f"IK did not reach the pose (error {error * 1e3:.3f} mm, "
                 f"{np.degrees(angle):.3f} deg)"
             )
+
+
+def _damped_least_squares(jacobian: Array, twist: Array, damping: float) -> Array:
+    """Joint step ``Jᵀ (J Jᵀ + λ I)⁻¹ twist``: the least-squares step, damped near singularities."""
+    rows = jacobian.shape[0]
+    return jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping * np.eye(rows), twist)
 
 
 def _orientation_error(current: Sequence[float], target: Sequence[float]) -> Array:
