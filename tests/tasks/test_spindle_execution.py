@@ -13,10 +13,11 @@ import pytest
 from hds_tasks.spindle.demonstrator import SpindleLog
 from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
 from hds_tasks.spindle.replay import ReplaySegment
-from hds_tasks.spindle.segmentation import Debouncer, segment
+from hds_tasks.spindle.segmentation import segment
 from typer.testing import CliRunner
 
 from hds.cli import app
+from hds.debounce import Debouncer
 from hds.plugins import resolve_logs
 from hds.runtime import UNEXPECTED_EVENT
 from hds.spec import read_task
@@ -64,7 +65,6 @@ def test_replay_segment_offsets_and_rate() -> None:
         np.array([0.0, 1.0, 2.0]),
         np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.2], [0.1, 0.1, 0.2]]),
         np.zeros(4),
-        1.5,
         np.array([[0.0, 0.0], [2.0, 0.0], [4.0, 1.0]]),
         np.array([0.0, 0.01, 0.03]),
     )

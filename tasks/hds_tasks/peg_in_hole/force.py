@@ -23,6 +23,7 @@ from hds.automaton import Automaton
 from hds.contacts import ContactFormation
 from hds.control.force import Array, ForceController, ForceLimits
 from hds.control.strategies import ContactState, ForceDEC, strategy_from_spec
+from hds.debounce import Debouncer
 from hds.monitor import EventDetector, ProcessMonitor
 from hds.planning import FixedPathPlanner
 from hds.runtime import HybridSystem, Plant, RunContext, RunResult
@@ -100,8 +101,8 @@ class PegDetector(EventDetector[PegObservation]):
     """ψ from the applied force and the tip height; see the module docstring."""
 
     def __init__(self) -> None:
-        self.candidate: ContactFormation | None = None
-        self.run = 0
+        self.debouncer = Debouncer(samples=DEBOUNCE_SAMPLES)
+        self.samples = 0
 
     @staticmethod
     def formation(observation: PegObservation) -> ContactFormation:
@@ -117,12 +118,13 @@ class PegDetector(EventDetector[PegObservation]):
         return ContactFormation.free()
 
     def detect(self, observation: PegObservation, context: RunContext) -> ContactFormation | None:
-        formation = self.formation(observation)
-        if formation == self.candidate:
-            self.run += 1
-        else:
-            self.candidate, self.run = formation, 1
-        return formation if self.run >= DEBOUNCE_SAMPLES else None
+        if self.debouncer.current is None:  # the run starts in the context's state
+            self.debouncer.current = context.formation
+        self.samples += 1
+        visit = self.debouncer.update(
+            self.formation(observation), observation.sample.time_s, self.samples
+        )
+        return None if visit is None else visit.item
 
 
 def force_dec(spec: TaskSpec, goal_position: Array, *, solver: str = "daqp") -> ForceDEC:

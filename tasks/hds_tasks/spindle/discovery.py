@@ -21,13 +21,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hds.contacts import ContactFormation
+from hds.debounce import DEBOUNCE_SAMPLES
 from hds.planar import Pose2, classify, formation_dof
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import STRATEGIES, SpindleLog, strategy_program
 from hds_tasks.spindle.geometry import moving_parts, supports
 from hds_tasks.spindle.insertion import MAX_VELOCITY, Waypoint, follow, reference_insertion
 from hds_tasks.spindle.scene import SpindleSample, SpindleScene
-from hds_tasks.spindle.segmentation import DEBOUNCE_SAMPLES, debounce
+from hds_tasks.spindle.segmentation import debounce
 
 SAMPLE_PERIOD_S = 1 / 48
 PUSH_SPEED_M_S = 0.01

@@ -10,10 +10,11 @@ from typing import TYPE_CHECKING
 
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation
+from hds.debounce import Debouncer
 from hds.monitor import EventDetector
 from hds.planar import Part
 from hds_tasks.spindle.scene import SpindleSample, formation_at
-from hds_tasks.spindle.segmentation import Debouncer, free_dwell
+from hds_tasks.spindle.segmentation import free_dwell
 
 if TYPE_CHECKING:
     from hds.runtime import RunContext

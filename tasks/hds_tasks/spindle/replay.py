@@ -52,7 +52,6 @@ class ReplaySegment:
     time_s: Array  # from the entry, starting at 0, up to the event plus the tail
     offset: Array  # T × 3 pose minus the entry pose: x m, y m, θ rad
     entry: Array  # x m, y m, θ rad, compression m at entry
-    event_s: float  # when the demonstration confirmed the event into ``target``
     support_forces_n: Array  # T × 2: the left and right support loads the demonstrator caused
     compression_m: Array  # T: the plunger's compression during the demonstration
 
@@ -118,7 +117,6 @@ def segments_of(log: SpindleLog, name: str, automaton: Automaton) -> list[Replay
                 log.time_s[first:last] - log.time_s[first],
                 pose - pose[0],
                 entry_vector(samples[first]),
-                float(log.time_s[event] - log.time_s[first]),
                 log.support_forces_n[first:last],
                 log.compression_m[first:last],
             )

@@ -14,15 +14,15 @@ from __future__ import annotations
 import itertools
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
-from typing import Any, NamedTuple
+from typing import Any
 
 from hds.contacts import ContactFormation
+from hds.debounce import Debouncer, Visit
 from hds.spec.models import TaskSpec
 from hds_tasks.spindle.demonstrator import SpindleLog, SpindleLogError
 from hds_tasks.spindle.geometry import supports
 from hds_tasks.spindle.scene import flush_consistent, formation_at
 
-DEBOUNCE_SAMPLES = 3
 FREE_DWELL_S = 0.3
 """A return to free motion shorter than this is a contact blip, not a state of the path: the
 contact formation does not record the plunger's compression, so a blip would otherwise yield
@@ -47,45 +47,6 @@ def parse_formation(text: str) -> ContactFormation:
     if not inner:
         return ContactFormation.free()
     return ContactFormation.of(tuple(pair.split("-", 1)) for pair in inner.split(", "))
-
-
-class Visit(NamedTuple):
-    """A debounced visit: the item, when its run of samples began (time and sample index), and
-    the sample at which it was confirmed (what an online monitor sees as the event)."""
-
-    item: Any
-    entry_s: float
-    entry_index: int
-    confirmed_index: int
-
-
-class Debouncer:
-    """The debounce rule, one sample at a time (the same rule online and on logs): an item
-    counts once seen in ``DEBOUNCE_SAMPLES`` consecutive samples (``None``, an unknown item, is
-    skipped without breaking the run) and, if ``dwell_s(item)`` says so, for that long; on
-    logs a return to free motion must last ``FREE_DWELL_S``."""
-
-    def __init__(self, dwell_s: Callable[[Any], float]) -> None:
-        self.dwell_s = dwell_s
-        self.candidate: Any = None
-        self.run = 0
-        self.first = (0.0, 0)
-        self.current: Any = None
-
-    def update(self, item: Hashable | None, time_s: float, index: int) -> Visit | None:
-        """The visit that ``item`` (sample ``index`` at ``time_s``) confirms, if any."""
-        if item is None:
-            return None
-        if item == self.candidate:
-            self.run += 1
-        else:
-            self.candidate, self.run, self.first = item, 1, (time_s, index)
-        if self.run < DEBOUNCE_SAMPLES or item == self.current:
-            return None
-        if self.current is not None and time_s - self.first[0] < self.dwell_s(item):
-            return None
-        self.current = item
-        return Visit(item, *self.first, index)
 
 
 def free_dwell(is_free: Callable[[Any], bool]) -> Callable[[Any], float]:
