@@ -619,6 +619,63 @@ def segment(
         out.print(f"{key}: {value}", markup=False)
 
 
+@app.command()
+@_handled
+def run(
+    task: Annotated[
+        str,
+        typer.Argument(
+            help="An installed task plugin, or a task file naming one in 'task:'.",
+            show_default=False,
+        ),
+    ],
+    disposition: DispositionOption = None,
+    dec: Annotated[
+        str, typer.Option("--dec", help="The discrete event controller (replay or force).")
+    ] = "replay",
+    trials: Annotated[int, typer.Option("--trials", min=1, help="Executions.")] = 1,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the randomised cells.")] = 0,
+    replan: Annotated[
+        bool, typer.Option("--replan/--no-replan", help="Replan after an unexpected event.")
+    ] = False,
+    as_json: JsonOption = False,
+) -> None:
+    """Execute the planned event path in simulation: successes, times, failure reasons."""
+    from hds.errors import UsageError
+
+    file = Path(task)
+    if file.suffix in (".yaml", ".yml") or file.is_file():
+        spec = _load(file).spec
+        if spec.task is None:
+            raise UsageError(f"{file}: name the task plugin in 'task:' to run it in simulation")
+        plugin = _plugin_offering(spec.task, "run", "cannot run plans in simulation")
+    else:
+        plugin = _plugin_offering(task, "run", "cannot run plans in simulation")
+        if plugin.task_file is None:
+            raise UsageError(f"task {task!r} ships no task file: give a task file instead")
+        file = plugin.task_file
+    result = dict(plugin.run(file, disposition, dec, trials, seed, replan))  # type: ignore[misc]
+    if as_json:
+        sys.stdout.write(json.dumps(result, indent=2) + "\n")
+        return
+    out.print(
+        f"{result.get('task', task)} · {dec} · disposition {disposition or 'balanced'} · "
+        f"replanning {'on' if replan else 'off'} · seed {seed}",
+        markup=False,
+    )
+    out.print(f"path: {' → '.join(str(s) for s in result['path'])}", markup=False)
+    mean = result.get("mean_time_s")
+    out.print(
+        f"successes: {result['successes']}/{result['trials']}"
+        + (f", mean time {mean:.2f} s" if mean is not None else ""),
+        markup=False,
+    )
+    for reason, count in result.get("failures", {}).items():
+        out.print(f"failure {reason}: {count}", markup=False)
+    for index, path in enumerate(result.get("executed_paths", [])):
+        out.print(f"trial {index}: {' → '.join(str(s) for s in path)}", markup=False)
+
+
 def main() -> None:
     """Console-script entry point."""
     app()

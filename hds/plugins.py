@@ -74,6 +74,11 @@ class TaskPlugin:
     """``segment(log, spec)`` → ``(path, durations, report)``: ψ and α on a recorded log."""
     task_file: Path | None = None
     """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
+    run: Callable[[Path, str | None, str, int, int, bool], Mapping[str, Any]] | None = field(
+        default=None
+    )
+    """``run(task_file, disposition, dec, trials, seed, replan)`` executes the planned path in
+    simulation; returns successes, mean time, failure reasons and the executed state paths."""
 
 
 def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any:

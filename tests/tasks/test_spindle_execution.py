@@ -225,3 +225,23 @@ def test_the_force_dec_pushes_where_the_demonstrator_held_the_plunger_compressed
     assert controller.reference(context, heavy).normals.size == 0  # pushing hard enough
     command = controller.command(context, light)
     assert np.all(np.isfinite(command)) and not controller.controller.fallbacks
+
+
+def test_hds_run_executes_the_planned_path() -> None:
+    runner = CliRunner()
+    result = runner.invoke(
+        app, ["run", str(TASK_FILE), "-d", "reliable", "--trials", "1", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["path"] == [1, 9, 10, 11] and data["kind"] == "epp" and data["trials"] == 1
+    assert data["successes"] + sum(data["failures"].values()) == 1
+    assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == 1
+    for args, message in [
+        (["run", "peg_in_hole"], "cannot run plans in simulation"),
+        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus'"),
+        (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
+        (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
+    ]:
+        failed = runner.invoke(app, args)
+        assert failed.exit_code == 2 and message in failed.output, failed.output

@@ -101,6 +101,12 @@ def _report(result):  # type: ignore[no-untyped-def]
     return report(result)
 
 
+def _run_plan(task_file, disposition, dec, trials, seed, replan):  # type: ignore[no-untyped-def]
+    from hds_tasks.spindle.experiment import run_plan
+
+    return run_plan(task_file, disposition, dec, trials, seed, replan)
+
+
 plugin = TaskPlugin(
     name="spindle",
     summary="Compressible spindle inserted between two supports on a planar stage (paper 1)",
@@ -120,4 +126,5 @@ plugin = TaskPlugin(
     strategies=("tilt-in", "steep", "wasteful-loop", "slide-in", "shallow"),
     demonstrate=_demonstrate,
     task_file=Path(__file__).with_name("spindle.yaml"),
+    run=_run_plan,
 )

@@ -215,11 +215,8 @@ def _trial(row_index: int, trial_index: int) -> dict[str, object]:
     }
 
 
-def run(settings: SpindleTableSettings) -> dict[str, object]:
-    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
-    global _JOB
-    started = time.perf_counter()
-    task_file = Path(settings.task_file) if settings.task_file else TASK_FILE
+def load(task_file: Path) -> tuple[TaskSpec, dict[str, SpindleLog]]:
+    """The task (its logs segmented) and its demonstration logs by name."""
     raw = read_task(task_file)
     logs = {
         demo.name: SpindleLog.load(task_file.parent / demo.log)
@@ -228,8 +225,18 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
     }
     if not logs:
         raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
-    spec = resolve_logs(raw, task_file.parent)
-    automaton, segments, rows = build_rows(spec, logs, settings)
+    return resolve_logs(raw, task_file.parent), logs
+
+
+def run_rows(
+    spec: TaskSpec,
+    automaton: Automaton,
+    segments: list[ReplaySegment],
+    rows: list[Row],
+    settings: SpindleTableSettings,
+) -> list[dict[str, object]]:
+    """``settings.trials`` trials of every row, on ``settings.workers`` processes."""
+    global _JOB
     _JOB = _Job(
         automaton,
         tuple(segments),
@@ -244,34 +251,45 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
     jobs = [(r, k) for r in range(len(rows)) for k in range(settings.trials)]
     try:
         if settings.workers == 1:
-            outcomes = [_trial(*job) for job in jobs]
-        else:  # fork: workers inherit the job; each trial builds its own cell
-            with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
-                outcomes = list(pool.map(_trial, *zip(*jobs, strict=True), chunksize=4))
+            return [_trial(*job) for job in jobs]
+        with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
+            # fork: workers inherit the job; each trial builds its own cell
+            return list(pool.map(_trial, *zip(*jobs, strict=True), chunksize=4))
     finally:
         _JOB = None
-    table = []
-    for index, row in enumerate(rows):
-        mine = [o for o in outcomes if o["row"] == index]
-        times = [float(o["time_s"]) for o in mine if o["success"]]  # type: ignore[arg-type]
-        table.append(
-            {
-                "name": row.name,
-                "kind": row.kind,
-                "disposition": row.disposition,
-                "path": list(row.path),
-                "dec": row.dec,
-                "replanning": row.replanning,
-                "successes": sum(bool(o["success"]) for o in mine),
-                "trials": len(mine),
-                "mean_time_s": round(float(np.mean(times)), 3) if times else None,
-                "failures": dict(Counter(str(o["reason"]) for o in mine if not o["success"])),
-                "failed_at": dict(Counter(str(o["failed_at"]) for o in mine if o["failed_at"])),
-                "mean_replans": round(float(np.mean([o["replans"] for o in mine])), 2),
-                "peak_force_n": round(max(float(o["peak_force_n"]) for o in mine), 1),  # type: ignore[arg-type]
-                "executed_paths": [o["visited"] for o in mine],
-            }
-        )
+
+
+def summarise(row: Row, outcomes: list[dict[str, object]]) -> dict[str, object]:
+    """A row of the table from its trials' outcomes."""
+    times = [float(o["time_s"]) for o in outcomes if o["success"]]  # type: ignore[arg-type]
+    return {
+        "name": row.name,
+        "kind": row.kind,
+        "disposition": row.disposition,
+        "path": list(row.path),
+        "dec": row.dec,
+        "replanning": row.replanning,
+        "successes": sum(bool(o["success"]) for o in outcomes),
+        "trials": len(outcomes),
+        "mean_time_s": round(float(np.mean(times)), 3) if times else None,
+        "failures": dict(Counter(str(o["reason"]) for o in outcomes if not o["success"])),
+        "failed_at": dict(Counter(str(o["failed_at"]) for o in outcomes if o["failed_at"])),
+        "mean_replans": round(float(np.mean([o["replans"] for o in outcomes])), 2),
+        "peak_force_n": round(max(float(o["peak_force_n"]) for o in outcomes), 1),  # type: ignore[arg-type]
+        "executed_paths": [o["visited"] for o in outcomes],
+    }
+
+
+def run(settings: SpindleTableSettings) -> dict[str, object]:
+    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
+    started = time.perf_counter()
+    task_file = Path(settings.task_file) if settings.task_file else TASK_FILE
+    spec, logs = load(task_file)
+    automaton, segments, rows = build_rows(spec, logs, settings)
+    outcomes = run_rows(spec, automaton, segments, rows, settings)
+    table = [
+        summarise(row, [o for o in outcomes if o["row"] == index]) for index, row in enumerate(rows)
+    ]
     return {
         "experiment": "spindle-table",
         "seed": settings.seed,
@@ -293,3 +311,26 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
         "rows": table,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }
+
+
+def run_plan(
+    task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
+) -> dict[str, object]:
+    """``hds run``: the EPP path of ``disposition`` executed ``trials`` times (randomised cells)."""
+    from hds.errors import UsageError
+
+    if dec not in ("replay", "force"):
+        raise UsageError(f"unknown DEC {dec!r} for the spindle: use replay or force")
+    spec, logs = load(task_file)
+    settings = SpindleTableSettings(
+        seed=seed,
+        trials=trials,
+        dec=dec,  # type: ignore[arg-type]
+        replanning="on" if replan else "off",
+        dispositions=(disposition or "balanced",),
+    )
+    automaton, segments, rows = build_rows(spec, logs, settings)
+    epp = [row for row in rows if row.kind == "epp"]
+    outcomes = run_rows(spec, automaton, segments, epp, settings)
+    summary = summarise(epp[0], outcomes)
+    return {"task": spec.name, "file": str(task_file), "seed": seed, **summary}
