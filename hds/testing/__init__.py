@@ -1,5 +1,7 @@
-"""Helpers for testing mappings and the runtime without a simulator."""
+"""Helpers for testing: the conformance checker for task plugins, and a toy plant for testing
+mappings and the runtime without a simulator."""
 
+from hds.testing.conformance import ConformanceError, ConformanceReport, check_task
 from hds.testing.point_plant import (
     ConstantVelocity,
     PointAmongWalls,
@@ -7,4 +9,12 @@ from hds.testing.point_plant import (
     WallContactDetector,
 )
 
-__all__ = ["ConstantVelocity", "PointAmongWalls", "PointObservation", "WallContactDetector"]
+__all__ = [
+    "ConformanceError",
+    "ConformanceReport",
+    "ConstantVelocity",
+    "PointAmongWalls",
+    "PointObservation",
+    "WallContactDetector",
+    "check_task",
+]
