@@ -98,3 +98,10 @@ def test_peg_generalization_with_the_force_dec() -> None:
     assert hole["success"], hole
     assert hole["force_phase"]["states"] == list(PATH)
     assert data["success_rate"] == {"120": 1.0}
+
+
+def test_an_unknown_solver_is_refused_before_anything_runs() -> None:
+    result = CliRunner().invoke(app, ["experiment", "peg-generalization", "--solver", "gurobi"])
+    assert (
+        result.exit_code == 2 and "'daqp', 'osqp', 'qpoases', 'proxqp' or 'highs'" in result.output
+    )

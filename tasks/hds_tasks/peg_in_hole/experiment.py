@@ -79,7 +79,9 @@ class PegGeneralizationSettings(BaseModel):
         description="With dec=force: hand over when the tip is this far above the plate.",
     )
     force_time_s: float = Field(30.0, gt=0, description="With dec=force: time allowed to insert.")
-    solver: str = Field("daqp", description="With dec=force: the QP solver (daqp, osqp, …).")
+    solver: Literal["daqp", "osqp", "qpoases", "proxqp", "highs"] = Field(
+        "daqp", description="With dec=force: the QP solver."
+    )
     hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
