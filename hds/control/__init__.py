@@ -9,6 +9,30 @@ supplies the force control the papers lacked.
   file's ``controllers:`` section — and :class:`ForceDEC`, which switches them on events.
 """
 
+from hds.control.force import ForceController, ForceLimits, ForceReference
 from hds.control.policies import DiscreteEventController, PolicyTable, TransitionPolicy
+from hds.control.strategies import (
+    CompliantInsertion,
+    ContactState,
+    ForceDEC,
+    ForceSlide,
+    ForceStrategy,
+    GuardedMove,
+    SpiralSearch,
+)
 
-__all__ = ["DiscreteEventController", "PolicyTable", "TransitionPolicy"]
+__all__ = [
+    "CompliantInsertion",
+    "ContactState",
+    "DiscreteEventController",
+    "ForceController",
+    "ForceDEC",
+    "ForceLimits",
+    "ForceReference",
+    "ForceSlide",
+    "ForceStrategy",
+    "GuardedMove",
+    "PolicyTable",
+    "SpiralSearch",
+    "TransitionPolicy",
+]
