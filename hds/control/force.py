@@ -130,22 +130,25 @@ class ForceController:
             self._failed_steps = 0
             self.previous = solution
             return solution
-        command = self._safe_command(reference)
+        velocity = self.limits.velocity
+        command = np.asarray(self.safe_command(reference, self._failed_steps), dtype=np.float64)
+        command = np.clip(np.nan_to_num(command, nan=0.0), -velocity, velocity)  # never NaN
         self.fallbacks.append(Fallback(time_s, reason, command))
         self._failed_steps += 1
         self.previous = command
         return command
 
-    def _safe_command(self, reference: ForceReference) -> Array:
-        """Hold, then back off against the direction the reference pushes in."""
-        if self._failed_steps < self.hold_steps or reference.normals.size == 0:
+    def safe_command(self, reference: ForceReference, failed_steps: int) -> Array:
+        """The command after ``failed_steps`` failed steps in a row (0 for the first): hold,
+        then back off against the direction the reference pushes in. Override to change the
+        fallback; whatever it returns is made finite and clipped to the velocity limits."""
+        if failed_steps < self.hold_steps or reference.normals.size == 0:
             return np.zeros(self.dof)
         pushing = reference.normals.T @ np.sign(np.nan_to_num(reference.target_force_n))
         norm = float(np.linalg.norm(pushing))
         if norm == 0.0:
             return np.zeros(self.dof)
-        command = -self.back_off_m_s * pushing / norm
-        return np.clip(command, -self.limits.velocity, self.limits.velocity)
+        return -self.back_off_m_s * pushing / norm
 
     def _problem(self, reference: ForceReference, force_n: Array) -> _QP:
         n, dt = self.dof, self.dt_s
