@@ -105,3 +105,32 @@ def test_an_unknown_solver_is_refused_before_anything_runs() -> None:
     assert (
         result.exit_code == 2 and "'daqp', 'osqp', 'qpoases', 'proxqp' or 'highs'" in result.output
     )
+
+
+def test_the_force_phase_options_take_effect() -> None:
+    result = CliRunner().invoke(
+        app,
+        [
+            "experiment",
+            "peg-generalization",
+            "--dec",
+            "force",
+            "--radii-mm",
+            "30",
+            "--angles-deg",
+            "0",
+            "--approach-clearance-m",
+            "0.03",
+            "--force-time-s",
+            "0.5",
+            "--workers",
+            "1",
+            "--json",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    hole = data["holes"][0]
+    assert data["settings"]["approach_clearance_m"] == 0.03
+    assert not hole["success"] and hole["failure"] == "timeout"  # 0.5 s cannot cover 30 mm
+    assert hole["force_phase"]["states"] == ["free"]

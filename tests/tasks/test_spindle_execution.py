@@ -245,3 +245,40 @@ def test_hds_run_executes_the_planned_path() -> None:
     ]:
         failed = runner.invoke(app, args)
         assert failed.exit_code == 2 and message in failed.output, failed.output
+
+
+def test_run_and_table_options_take_effect() -> None:
+    runner = CliRunner()
+    ran = runner.invoke(
+        app,
+        ["run", "spindle", "--dec", "force", "--replan", "--seed", "3", "--trials", "1", "--json"],
+    )
+    assert ran.exit_code == 0, ran.output
+    data = json.loads(ran.stdout)
+    assert (data["dec"], data["replanning"], data["seed"]) == ("force", True, 3)
+    table = runner.invoke(
+        app,
+        [
+            "experiment",
+            "spindle-table",
+            "--trials",
+            "1",
+            "--dispositions",
+            "short",
+            "--replanning",
+            "off",
+            "--dec",
+            "replay",
+            "--skip-ahead",
+            "false",
+            "--max-time-s",
+            "0.5",
+            "--workers",
+            "1",
+            "--json",
+        ],
+    )
+    assert table.exit_code == 0, table.output
+    result = json.loads(table.stdout)
+    assert result["settings"]["skip_ahead"] is False and result["settings"]["max_time_s"] == 0.5
+    assert all(row["failures"] == {"timeout": 1} for row in result["rows"])  # 0.5 s is too short
