@@ -27,6 +27,7 @@ the pushing direction, records why in :attr:`ForceController.fallbacks`, and nev
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Literal, get_args
 
 import numpy as np
 from numpy.typing import NDArray
@@ -35,7 +36,9 @@ from hds.errors import UsageError
 
 Array = NDArray[np.float64]
 
-SOLVERS = ("daqp", "osqp", "qpoases", "proxqp", "highs")
+Solver = Literal["daqp", "osqp", "qpoases", "proxqp", "highs"]
+"""The QP solvers that ship with CasADi and suit the per-step problem (typed settings use this)."""
+SOLVERS: tuple[str, ...] = get_args(Solver)
 _SOLVER_OPTIONS: dict[str, dict[str, object]] = {
     "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-7, "eps_rel": 1e-7}},
     "qpoases": {"printLevel": "none"},

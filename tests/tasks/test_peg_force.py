@@ -72,27 +72,23 @@ def test_a_strategy_timeout_ends_the_run(scene) -> None:
     assert result.path == ["free", "on-surface"]
 
 
-def test_peg_generalization_with_the_force_dec() -> None:
-    result = CliRunner().invoke(
-        app,
-        [
-            "experiment",
-            "peg-generalization",
-            "--dec",
-            "force",
-            "--hole-noise-mm",
-            "2",
-            "--radii-mm",
-            "120",
-            "--angles-deg",
-            "225",
-            "--workers",
-            "1",
-            "--json",
-        ],
-    )
+def _force_experiment(*options: str) -> dict:
+    """``peg-generalization --dec force`` on one worker with ``options``; its JSON."""
+    command = ["experiment", "peg-generalization", "--dec", "force", "--workers", "1", "--json"]
+    result = CliRunner().invoke(app, [*command, *options])
     assert result.exit_code == 0, result.output
-    data = json.loads(result.stdout)
+    return json.loads(result.stdout)
+
+
+def test_peg_generalization_with_the_force_dec() -> None:
+    data = _force_experiment(
+        "--hole-noise-mm",
+        "2",
+        "--radii-mm",
+        "120",
+        "--angles-deg",
+        "225",
+    )
     assert data["dec"] == "force" and data["settings"]["solver"] == "daqp"
     hole = data["holes"][0]
     assert hole["success"], hole
@@ -108,28 +104,16 @@ def test_an_unknown_solver_is_refused_before_anything_runs() -> None:
 
 
 def test_the_force_phase_options_take_effect() -> None:
-    result = CliRunner().invoke(
-        app,
-        [
-            "experiment",
-            "peg-generalization",
-            "--dec",
-            "force",
-            "--radii-mm",
-            "30",
-            "--angles-deg",
-            "0",
-            "--approach-clearance-m",
-            "0.03",
-            "--force-time-s",
-            "0.5",
-            "--workers",
-            "1",
-            "--json",
-        ],
+    data = _force_experiment(
+        "--radii-mm",
+        "30",
+        "--angles-deg",
+        "0",
+        "--approach-clearance-m",
+        "0.03",
+        "--force-time-s",
+        "0.5",
     )
-    assert result.exit_code == 0, result.output
-    data = json.loads(result.stdout)
     hole = data["holes"][0]
     assert data["settings"]["approach_clearance_m"] == 0.03
     assert not hole["success"] and hole["failure"] == "timeout"  # 0.5 s cannot cover 30 mm

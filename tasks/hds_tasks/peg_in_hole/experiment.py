@@ -25,6 +25,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial.transform import Rotation
 
+from hds.control.force import Solver
 from hds.learning.cartesian_dmp import fit_cartesian
 from hds.learning.dmp import Demonstration, fit
 from hds.plugins import CommaSeparated
@@ -79,9 +80,7 @@ class PegGeneralizationSettings(BaseModel):
         description="With dec=force: hand over when the tip is this far above the plate.",
     )
     force_time_s: float = Field(30.0, gt=0, description="With dec=force: time allowed to insert.")
-    solver: Literal["daqp", "osqp", "qpoases", "proxqp", "highs"] = Field(
-        "daqp", description="With dec=force: the QP solver."
-    )
+    solver: Solver = Field("daqp", description="With dec=force: the QP solver.")
     hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")

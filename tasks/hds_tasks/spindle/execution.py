@@ -1,8 +1,9 @@
 """Executing an event path on the simulated cell through :class:`~hds.runtime.HybridSystem`:
-the plant (stage velocity in, sensor channels out, a force limit), ψ/α online, ξ and the replay
-DEC φ. A trial ends in success (the goal state reached) or a failure reason: an unexpected event
-(without replanning), a formation the automaton lacks, no path after replanning, the replayed
-motion running out (``timeout``), or a support force over the limit (``force-limit``).
+the plant (stage velocity in, sensor channels out, a force limit), ψ/α online, ξ and the DEC φ
+(the paper's replay, or the replay with the push force-controlled). A trial ends in success
+(the goal state reached) or a failure reason: an unexpected event (without replanning), a
+formation the automaton lacks, no path after replanning, the replayed motion running out
+(``timeout``), or a support force over the limit (``force-limit``).
 """
 
 from __future__ import annotations

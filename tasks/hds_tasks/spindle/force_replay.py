@@ -69,11 +69,9 @@ class ForceReplayController(ReplayController):
         compressed = segment.compression_at(elapsed) >= PUSH_COMPRESSION_M
         if not compressed or observation.support_forces_n["left"] >= push:
             return ForceReference(nominal)  # pushing at least as hard as the demonstrator
-        theta = observation.pose.theta_rad
-        axis = np.array([-np.cos(theta), -np.sin(theta), 0.0])  # towards the plunger end
         return ForceReference(
             nominal,
-            axis[None],
+            _plunger_axis(observation)[None],
             np.array([push]),
             np.array([float(np.linalg.norm(MAX_VELOCITY[:2]))]),
             np.array([1.5 * push + 5.0]),
@@ -81,7 +79,11 @@ class ForceReplayController(ReplayController):
 
     def command(self, context: RunContext, observation: SpindleSample) -> Array:
         reference = self.reference(context, observation)
-        theta = observation.pose.theta_rad
-        axis = np.array([-np.cos(theta), -np.sin(theta), 0.0])
-        applied = axis * observation.support_forces_n["left"]
+        applied = _plunger_axis(observation) * observation.support_forces_n["left"]
         return self.controller(reference, applied, context.time_s)
+
+
+def _plunger_axis(observation: SpindleSample) -> Array:
+    """The spindle's axis towards its plunger end, in the stage's (x, y, θ) command frame."""
+    theta = observation.pose.theta_rad
+    return np.array([-np.cos(theta), -np.sin(theta), 0.0])

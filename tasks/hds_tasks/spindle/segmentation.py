@@ -2,7 +2,8 @@
 durations, by ψ (contact formation from pose, compression and support forces) then α (the
 automaton's state with that formation).
 
-A state counts once its formation has been read in ``DEBOUNCE_SAMPLES`` consecutive samples;
+A state counts once its formation has been read in ``hds.debounce.DEBOUNCE_SAMPLES`` consecutive
+samples;
 formations that are not states of the automaton are transients and are skipped (and counted).
 The duration of a transition i → j is the time from entering i to entering j. The same procedure
 on the simulator's ground-truth formations gives the reference path that the segmentation's
