@@ -132,16 +132,35 @@ def _main(
     _State.debug = debug
 
 
-def _load(file: Path) -> TaskDocument:
-    """Read a task file, print its warnings, and segment any demonstration logs it names."""
+def _load(file: Path, *, warn: bool = True) -> TaskDocument:
+    """Read a task file, print its warnings (unless printed already), and segment any
+    demonstration logs it names; the file must declare its automaton (a scene's is written by
+    ``hds discover``)."""
     from dataclasses import replace
 
+    from hds.errors import UsageError
     from hds.plugins import resolve_logs
 
     document = read_task_document(file)
-    for warning in document.warnings:
+    for warning in document.warnings if warn else ():
         err.print(str(warning), markup=False)
+    if not document.spec.discovered:
+        raise UsageError(
+            f"{file}: the task has no states yet; run 'hds discover {file} -o FILE' to explore "
+            "its scene and write them"
+        )
     return replace(document, spec=resolve_logs(document.spec, Path(file).parent))
+
+
+def _unrecorded(document: TaskDocument) -> list[str]:
+    """Waypoint demonstrations of a task file whose logs have not been recorded yet."""
+    folder = Path(document.file).parent
+    return [
+        demo.name
+        for demo in document.spec.demonstrations
+        if demo.waypoints is not None
+        and not (folder / str(demo.recording(document.spec.name))).exists()
+    ]
 
 
 def _state_arg(automaton: Automaton, text: str | None, default: StateId) -> StateId:
@@ -168,8 +187,22 @@ def _fmt(value: float) -> str:
 @_handled
 def validate(file: TaskFile) -> None:
     """Check a task file; print every problem as FILE:LINE:COL: field: message."""
-    document = _load(file)
+    document = read_task_document(file)
     spec = document.spec
+    unrecorded = _unrecorded(document)
+    if spec.discovered and not unrecorded:
+        document = _load(file)  # its logs segment against the automaton
+    else:
+        for warning in document.warnings:
+            err.print(str(warning), markup=False)
+    if not spec.discovered:
+        out.print(f"{file}: no states yet; 'hds discover {file} -o FILE' writes them", markup=False)
+    if unrecorded:
+        out.print(
+            f"{file}: demonstrations not recorded yet ({', '.join(unrecorded)}); "
+            f"'hds demonstrate {file} --all' records them",
+            markup=False,
+        )
     out.print(
         f"{file}: ok ({len(spec.states)} states, {len(spec.transitions)} transitions, "
         f"{len(spec.demonstrations)} demonstrations, {len(spec.dispositions)} "
@@ -499,61 +532,120 @@ def experiment(
         out.print(text, markup=False)
 
 
-def _plugin_offering(task: str, hook: str, missing: str) -> TaskPlugin:
-    """The installed plugin ``task``, which must provide ``hook`` (else: ``task … missing``)."""
+TaskArgument = Annotated[
+    str,
+    typer.Argument(
+        help="An installed task plugin, or a task file (one with a 'scene:' needs no plugin code).",
+        show_default=False,
+    ),
+]
+
+
+def _is_file(task: str) -> bool:
+    return Path(task).suffix in (".yaml", ".yml") or Path(task).is_file()
+
+
+def _plugin_offering(task: str, hook: str, missing: str) -> tuple[TaskPlugin, Path | None]:
+    """The plugin named ``task``, or the one that runs task file ``task`` (bound to the file);
+    it must provide ``hook`` (else: ``task … missing``). Also the task file, if one was given."""
     from hds.errors import UsageError
     from hds.plugins import load_task
 
-    plugin = load_task(task)
+    file = Path(task) if _is_file(task) else None
+    if file is not None:
+        document = read_task_document(file)
+        for warning in document.warnings:
+            err.print(str(warning), markup=False)
+        name = document.spec.plugin
+        if name is None:
+            raise UsageError(
+                f"{file}: name the task plugin in 'task:' (or declare a 'scene:') to simulate it"
+            )
+        plugin = load_task(name)
+        if plugin.bind is not None:
+            plugin = plugin.bind(file)
+    else:
+        plugin = load_task(task)
     if getattr(plugin, hook) is None:
         raise UsageError(f"task {task!r} {missing}")
-    return plugin
+    return plugin, file
 
 
 @app.command()
 @_handled
 def demonstrate(
-    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    task: TaskArgument,
     strategy: Annotated[
-        str,
-        typer.Option("--strategy", "-s", help="The demonstrator's strategy.", show_default=False),
-    ],
+        str | None,
+        typer.Option(
+            "--strategy",
+            "-s",
+            help="The demonstrator's strategy (for a task file: a demonstration's name).",
+            show_default=False,
+        ),
+    ] = None,
+    all_strategies: Annotated[
+        bool, typer.Option("--all", help="Record every strategy (every waypoint demonstration).")
+    ] = False,
     output: Annotated[
-        Path, typer.Option("-o", "--output", help="Folder for the log files.", show_default=False)
-    ],
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="Folder for the log files (for a task file: default where its "
+            "demonstrations are read from, log: or demos/TASK/NAME.npz).",
+            show_default=False,
+        ),
+    ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the demonstrator's variation.")] = 0,
 ) -> None:
-    """Record one (scripted) demonstration of a task as a log file."""
+    """Record (scripted) demonstrations of a task as log files."""
     import difflib
 
-    plugin = _plugin_offering(task, "demonstrate", "has no demonstrator")
-    if strategy not in plugin.strategies:
-        close = difflib.get_close_matches(strategy, list(plugin.strategies), n=1)
-        hint = f"; did you mean {close[0]!r}?" if close else ""
-        raise UnknownNameError(
-            f"unknown strategy {strategy!r} (known: {', '.join(plugin.strategies)}){hint}"
+    from hds.errors import UsageError
+
+    plugin, file = _plugin_offering(task, "demonstrate", "has no demonstrator")
+    if all_strategies == (strategy is not None):
+        raise UsageError("give --strategy NAME or --all")
+    if file is None and output is None:
+        raise UsageError("give -o DIR, the folder for the log files")
+    if file is not None and output is not None:
+        raise UsageError(
+            f"{file}: its demonstrations are recorded where the file reads them (log: or "
+            "demos/TASK/NAME.npz beside it); drop -o"
         )
-    path = plugin.demonstrate(strategy, output, seed)
-    out.print(f"wrote {path}", markup=False)
+    if all_strategies and not plugin.strategies:
+        raise UsageError(f"task {task!r} has no demonstrations to record (declare waypoints)")
+    names = list(plugin.strategies) if all_strategies else [strategy]
+    for name in names:
+        if name not in plugin.strategies:
+            close = difflib.get_close_matches(str(name), list(plugin.strategies), n=1)
+            hint = f"; did you mean {close[0]!r}?" if close else ""
+            raise UnknownNameError(
+                f"unknown strategy {name!r} (known: {', '.join(plugin.strategies)}){hint}"
+            )
+    for name in names:
+        path = plugin.demonstrate(name, output, seed)  # type: ignore[misc,arg-type]
+        out.print(f"wrote {path}", markup=False)
 
 
 @app.command()
 @_handled
 def render(
-    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    task: TaskArgument,
     output: Annotated[
         Path, typer.Option("-o", "--output", help="The PNG to write.", show_default=False)
     ],
 ) -> None:
-    """Write a picture of a task's simulated scene."""
-    plugin = _plugin_offering(task, "render", "draws no scene")
-    out.print(f"wrote {plugin.render(output)}", markup=False)
+    """Write a picture of a task's simulated scene, its features labelled."""
+    plugin, _ = _plugin_offering(task, "render", "draws no scene")
+    out.print(f"wrote {plugin.render(output)}", markup=False)  # type: ignore[misc]
 
 
 @app.command()
 @_handled
 def discover(
-    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    task: TaskArgument,
     output: Annotated[
         Path, typer.Option("-o", "--output", help="The task file to write.", show_default=False)
     ],
@@ -565,20 +657,26 @@ def discover(
         list[Path] | None,
         typer.Option(
             "--include",
-            help="A demonstration log whose formations and transitions to add (repeatable).",
+            help="A demonstration log whose formations and transitions to add (repeatable; "
+            "installed plugins).",
         ),
     ] = None,
 ) -> None:
-    """Explore a simulated task and write its automaton as a task file."""
+    """Explore a simulated task and write its automaton as a task file (for a task file: the
+    file with its states, transitions, start and goal filled in)."""
     from hds.errors import UsageError
     from hds.plugins import attach_logs
     from hds.spec.writer import write_task
 
-    plugin = _plugin_offering(task, "discover", "cannot be explored")
+    plugin, file = _plugin_offering(task, "discover", "cannot be explored")
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
     logs = list(include or [])
-    spec, report = plugin.discover(budget_s, seed, logs)
+    if file is not None and logs:
+        raise UsageError(
+            f"{file}: a task file's own waypoint demonstrations are explored; drop --include"
+        )
+    spec, report = plugin.discover(budget_s, seed, logs)  # type: ignore[misc]
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
         spec = attach_logs(spec, task, logs, output.parent)
     included = "".join(f" --include {log}" for log in logs)
@@ -592,7 +690,7 @@ def discover(
 @app.command()
 @_handled
 def segment(
-    task: Annotated[str, typer.Argument(help="An installed task plugin.", show_default=False)],
+    task: TaskArgument,
     log: Annotated[Path, typer.Argument(help="A demonstration log.", show_default=False)],
     automaton: Annotated[
         Path | None,
@@ -603,11 +701,11 @@ def segment(
     """Turn a demonstration log into a state path with durations (ψ, α)."""
     from hds.errors import UsageError
 
-    plugin = _plugin_offering(task, "segment", "cannot segment logs")
-    file = automaton or plugin.task_file
+    plugin, task_file = _plugin_offering(task, "segment", "cannot segment logs")
+    file = automaton or task_file or plugin.task_file
     if file is None:
         raise UsageError(f"task {task!r} ships no task file: give --automaton FILE")
-    spec = _load(file).spec
+    spec = _load(file, warn=automaton is not None or task_file is None).spec
     path, durations, report = plugin.segment(log, spec)
     result = {"log": str(log), "path": path, "durations": durations, **report}
     if as_json:
@@ -643,17 +741,15 @@ def run(
     """Execute the planned event path in simulation: successes, times, failure reasons."""
     from hds.errors import UsageError
 
-    file = Path(task)
-    if file.suffix in (".yaml", ".yml") or file.is_file():
-        spec = _load(file).spec
-        if spec.task is None:
-            raise UsageError(f"{file}: name the task plugin in 'task:' to run it in simulation")
-        plugin = _plugin_offering(spec.task, "run", "cannot run plans in simulation")
-    else:
-        plugin = _plugin_offering(task, "run", "cannot run plans in simulation")
+    plugin, task_file = _plugin_offering(task, "run", "cannot run plans in simulation")
+    file = task_file
+    if file is None:
         if plugin.task_file is None:
             raise UsageError(f"task {task!r} ships no task file: give a task file instead")
         file = plugin.task_file
+    if dec not in ("replay", "force"):
+        raise UsageError(f"unknown --dec {dec!r}: use replay or force")
+    _load(file, warn=task_file is None)  # the task's logs must segment before any trial runs
     result = dict(plugin.run(file, disposition, dec, trials, seed, replan))  # type: ignore[misc]
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")

@@ -79,6 +79,9 @@ class TaskPlugin:
     )
     """``run(task_file, disposition, dec, trials, seed, replan)`` executes the planned path in
     simulation; returns successes, mean time, failure reasons and the executed state paths."""
+    bind: Callable[[Path], TaskPlugin] | None = field(default=None)
+    """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
+    file, for example by a ``scene:`` section); its hooks then act on that file's task."""
 
 
 def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any:
@@ -102,20 +105,31 @@ def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any
 def resolve_logs(spec: Any, base: Path) -> Any:
     """The task with every ``log:`` demonstration segmented into a path with durations by the
     plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder)."""
-    from hds.errors import TaskSpecError
+    from hds.errors import TaskSpecError, UsageError
     from hds.spec.models import TaskSpec
 
-    if not any(demo.log for demo in spec.demonstrations):
+    if not any(demo.recording(spec.name) for demo in spec.demonstrations):
         return spec
-    plugin = load_task(spec.task)
+    if not spec.discovered:
+        raise UsageError(
+            f"{base}: the task has no states yet; run 'hds discover FILE -o FILE' to explore "
+            "its scene and write them"
+        )
+    plugin = load_task(spec.plugin)  # type: ignore[arg-type]
     if plugin.segment is None:
-        raise PluginError(f"task plugin {spec.task!r} cannot segment demonstration logs")
+        raise PluginError(f"task plugin {spec.plugin!r} cannot segment demonstration logs")
     demonstrations = []
     for demo in spec.demonstrations:
-        if demo.log is None:
+        recording = demo.recording(spec.name)
+        if recording is None:
             demonstrations.append(demo.model_dump())
             continue
-        path, durations, _ = plugin.segment(base / demo.log, spec)
+        if demo.waypoints is not None and not (base / recording).exists():
+            raise UsageError(
+                f"demonstration {demo.name!r} has not been recorded ({base / recording} is "
+                "missing); run 'hds demonstrate FILE --all'"
+            )
+        path, durations, _ = plugin.segment(base / recording, spec)
         demonstrations.append({"name": demo.name, "path": path, "durations": durations})
     data = spec.model_dump(exclude_none=True)
     data["demonstrations"] = demonstrations

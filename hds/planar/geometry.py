@@ -65,12 +65,15 @@ class Polygon:
         vertices = np.asarray(self.vertices, dtype=np.float64)
         if vertices.ndim != 2 or vertices.shape[1] != 2 or len(vertices) < 3:
             raise ValueError("a polygon needs at least 3 vertices given as [x, y] pairs")
-        if self.signed_area(vertices) < 0:  # keep counter-clockwise order
-            vertices = vertices[::-1].copy()
-        object.__setattr__(self, "vertices", vertices)
         n = len(vertices)
         vertex_labels = tuple(self.vertex_labels) or tuple(letters(n))
         edge_labels = tuple(self.edge_labels) or tuple(str(i + 1) for i in range(n))
+        if self.signed_area(vertices) < 0:  # keep counter-clockwise order, labels with them
+            vertices = vertices[::-1].copy()
+            vertex_labels = vertex_labels[::-1]
+            # reversed, edge k runs between old vertices n-1-k and n-2-k: old edge n-2-k
+            edge_labels = tuple(edge_labels[(n - 2 - k) % n] for k in range(n))
+        object.__setattr__(self, "vertices", vertices)
         if len(vertex_labels) != n or len(edge_labels) != n:
             raise ValueError(f"a polygon with {n} vertices needs {n} vertex and {n} edge labels")
         if len(set(vertex_labels) | set(edge_labels)) != 2 * n:

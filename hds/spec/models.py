@@ -34,6 +34,7 @@ from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
 from hds.spec.controllers import ControllerSpec
 from hds.spec.ids import StateId, check_state_id, describe
+from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec
 
 LANGUAGE_VERSION = 1
 
@@ -134,9 +135,29 @@ class StateSpec(_Strict):
         return ContactFormation.of(self.contacts)
 
 
+class WaypointSpec(PoseSpec):
+    """A pose of a scripted demonstration and how the stage gets there from the previous one."""
+
+    speed_m_s: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
+        None, description="Speed limit of this segment (default: the stage's)."
+    )
+    force_n: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
+        None,
+        description="The most the stage pushes with along this segment's direction of travel "
+        "(the x and y drive limits are that force's components; default: the stage's limit): "
+        "put the pose beyond a contact to press into it.",
+    )
+    duration_s: Duration | None = Field(
+        None,
+        description="How long to servo towards the pose (default: until it is reached or the "
+        "motion stalls against a contact).",
+    )
+
+
 class DemonstrationSpec(_Strict):
-    """One demonstration: a state path with the duration of each transition, or a log file that
-    the task's plugin segments into one (ψ, α on the recorded channels)."""
+    """One demonstration: a state path with the duration of each transition, a log file that
+    the task's plugin segments into one (ψ, α on the recorded channels), or waypoints that the
+    plugin executes in simulation and records as a log (``hds demonstrate FILE --all``)."""
 
     name: Name = Field(description="Unique name of the demonstration.")
     path: list[StateId] | None = Field(
@@ -148,7 +169,14 @@ class DemonstrationSpec(_Strict):
     log: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
         None,
         description="A recorded demonstration log, relative to the task file, instead of "
-        "path and durations; needs 'task' (the plugin that segments it).",
+        "path and durations; needs 'task' (the plugin that segments it). With waypoints: where "
+        "their recording goes (default demos/TASK-NAME/DEMO-NAME.npz).",
+    )
+    waypoints: list[WaypointSpec] | None = Field(
+        None,
+        min_length=2,
+        description="A scripted demonstration on the scene: the first pose is where it starts, "
+        "the stage then servos through the others.",
     )
 
     @field_validator("durations")
@@ -170,6 +198,14 @@ class DemonstrationSpec(_Strict):
 
     @model_validator(mode="after")
     def _path_or_log(self) -> DemonstrationSpec:
+        if self.waypoints is not None:
+            if self.path is not None or self.durations is not None:
+                raise PydanticCustomError(
+                    "task_spec",
+                    "{message}",
+                    {"message": "give either 'waypoints' or 'path' with 'durations', not both"},
+                )
+            return self
         if self.log is not None and (self.path is not None or self.durations is not None):
             raise PydanticCustomError(
                 "task_spec",
@@ -184,6 +220,15 @@ class DemonstrationSpec(_Strict):
                 {"message": f"{missing} is missing: give 'path' and 'durations', or a 'log'"},
             )
         return self
+
+    def recording(self, task_name: str) -> str | None:
+        """The log this demonstration is read from, relative to the task file: ``log``, or for
+        waypoints ``demos/TASK-NAME/DEMO-NAME.npz`` (None for a path with durations)."""
+        if self.log is not None:
+            return self.log
+        if self.waypoints is not None:
+            return f"demos/{task_name}/{self.name}.npz"
+        return None
 
     @property
     def steps(self) -> list[tuple[int | str, int | str]]:
@@ -209,18 +254,36 @@ Dispositions = dict[Name, dict[TermName, Weight]]
 class TaskSpec(_Strict):
     """A task: its automaton, default start and goal, demonstrations and dispositions."""
 
+    model_config = ConfigDict(
+        extra="forbid",
+        frozen=True,
+        json_schema_extra={
+            "anyOf": [{"required": ["states", "start", "goal"]}, {"required": ["scene"]}]
+        },
+    )
+
     hds: Literal[1] = Field(description="Language version; this hds reads version 1.")
     name: Name = Field(description="Name of the task.")
     description: Annotated[str, Strict()] | None = Field(None, description="Free text.")
     task: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
         None, description="The task plugin (see hds tasks) that segments demonstration logs."
     )
-    states: list[StateSpec] = Field(min_length=1, description="The states of the automaton.")
+    scene: SceneSpec | None = Field(
+        None,
+        description="A planar cell declared in the file (parts, stage, start, goal): run by "
+        f"the '{SCENE_PLUGIN}' plugin unless 'task' names another; 'hds discover' fills the "
+        "states and transitions.",
+    )
+    states: list[StateSpec] = Field(
+        default_factory=list,
+        description="The states of the automaton (at least one; with a scene, hds discover "
+        "writes them).",
+    )
     transitions: list[tuple[StateId, StateId]] = Field(
         default_factory=list, description="Arcs of the automaton, each [from, to]."
     )
-    start: StateId = Field(description="Default start state.")
-    goal: StateId = Field(description="Default goal state.")
+    start: StateId | None = Field(None, description="Default start state (required with states).")
+    goal: StateId | None = Field(None, description="Default goal state (required with states).")
     demonstrations: list[DemonstrationSpec] = Field(
         default_factory=list, description="Demonstrated state paths with durations."
     )
@@ -306,9 +369,9 @@ class TaskSpec(_Strict):
 
     @field_validator("start", "goal")
     @classmethod
-    def _check_declared(cls, state: int | str, info: ValidationInfo) -> int | str:
+    def _check_declared(cls, state: int | str | None, info: ValidationInfo) -> int | str | None:
         declared = _declared(info)
-        if declared is not None and state not in declared:
+        if state is not None and declared is not None and state not in declared:
             raise PydanticCustomError(
                 "task_spec", "{message}", {"message": _undeclared(state, declared)}
             )
@@ -323,14 +386,21 @@ class TaskSpec(_Strict):
         arcs = set(info.data["transitions"]) if "transitions" in info.data else None
         problems = _Problems()
         names: dict[str, int] = {}
-        if any(demo.log for demo in demonstrations) and not info.data.get("task"):
+        plain_logs = [i for i, d in enumerate(demonstrations) if d.log and d.waypoints is None]
+        if plain_logs and not info.data.get("task") and info.data.get("scene") is None:
             problems.add(
-                (next(i for i, d in enumerate(demonstrations) if d.log), "log"),
+                (plain_logs[0], "log"),
                 "a demonstration log needs the top-level field 'task' naming the plugin "
                 "that segments it (for example 'task: spindle')",
                 None,
             )
         for index, demo in enumerate(demonstrations):
+            if demo.waypoints is not None and info.data.get("scene") is None:
+                problems.add(
+                    (index, "waypoints"),
+                    "waypoint demonstrations run on a simulated scene: add a 'scene:' section",
+                    None,
+                )
             if demo.name in names:
                 problems.add(
                     (index, "name"),
@@ -391,8 +461,41 @@ class TaskSpec(_Strict):
         problems.raise_if_any("TaskSpec.controllers")
         return controllers
 
+    @property
+    def plugin(self) -> str | None:
+        """The task plugin that runs this file: ``task``, or the planar plugin for a scene."""
+        return self.task or (SCENE_PLUGIN if self.scene is not None else None)
+
+    @property
+    def discovered(self) -> bool:
+        """Whether the automaton is declared (a scene file has none until hds discover)."""
+        return bool(self.states)
+
     @model_validator(mode="after")
     def _check_goal_reachable(self) -> TaskSpec:
+        problems = _Problems()
+        if not self.states:
+            if self.scene is None:
+                problems.add(
+                    ("states",),
+                    "a task needs at least one state (or a 'scene:' section, from which "
+                    "'hds discover FILE -o FILE' writes them)",
+                    [],
+                )
+            for field in ("start", "goal"):
+                if getattr(self, field) is not None:
+                    problems.add((field,), f"'{field}' names a state, but none is declared", None)
+            problems.raise_if_any("TaskSpec")
+            return self
+        for field in ("start", "goal"):
+            if getattr(self, field) is None:
+                problems.add(
+                    (field,),
+                    f"required field {field!r} is missing; add it (for example "
+                    f"'{field}: {self.states[0].id!r}')",
+                    None,
+                )
+        problems.raise_if_any("TaskSpec")
         graph = nx.DiGraph(self.transitions)
         graph.add_nodes_from(state.id for state in self.states)
         if not nx.has_path(graph, self.start, self.goal):
@@ -415,6 +518,8 @@ class TaskSpec(_Strict):
 
     def warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
         """Located warnings: dead-end states and states the start cannot reach."""
+        if not self.states:
+            return []
         graph = nx.DiGraph(self.transitions)
         graph.add_nodes_from(state.id for state in self.states)
         reachable = nx.descendants(graph, self.start) | {self.start}

@@ -25,7 +25,15 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
         lines.append(f"description: {_flow(spec.description)}")
     if spec.task:
         lines.append(f"task: {_flow(spec.task)}")
-    lines.append("states:")
+    if spec.scene is not None:
+        scene = yaml.safe_dump(
+            {"scene": spec.scene.model_dump(mode="json", exclude_unset=True)},
+            default_flow_style=None,
+            width=100,
+            sort_keys=False,
+        )
+        lines += scene.rstrip("\n").splitlines()
+    lines.append("states:" if spec.states else "states: []")
     for state in spec.states:
         entry = {"id": state.id}
         if state.label:
@@ -35,11 +43,25 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
         lines.append(f"  - {_flow(entry)}")
     lines.append("transitions:" if spec.transitions else "transitions: []")
     lines += [f"  - {_flow(list(arc))}" for arc in spec.transitions]
-    lines += [f"start: {_flow(spec.start)}", f"goal: {_flow(spec.goal)}"]
+    lines += [
+        f"{field}: {_flow(getattr(spec, field))}"
+        for field in ("start", "goal")
+        if getattr(spec, field) is not None
+    ]
     if spec.demonstrations:
         lines.append("demonstrations:")
         for demo in spec.demonstrations:
-            lines.append(f"  - {_flow(demo.model_dump(exclude_none=True))}")
+            if demo.waypoints is None:
+                lines.append(f"  - {_flow(demo.model_dump(exclude_none=True))}")
+                continue
+            lines.append(f"  - name: {_flow(demo.name)}")
+            if demo.log is not None:
+                lines.append(f"    log: {_flow(demo.log)}")
+            lines.append("    waypoints:")
+            lines += [
+                f"      - {_flow(w.model_dump(mode='json', exclude_unset=True))}"
+                for w in demo.waypoints
+            ]
     if spec.dispositions:
         lines.append("dispositions:")
         lines += [

@@ -104,9 +104,9 @@ CASES = [
         "unknown_top_level_field.yaml",
         12,
         "demonstration",
-        "unknown field 'demonstration' (valid fields: hds, name, description, task, states, "
-        "transitions, start, goal, demonstrations, dispositions, controllers); did you mean "
-        "'demonstrations'?",
+        "unknown field 'demonstration' (valid fields: hds, name, description, task, scene, "
+        "states, transitions, start, goal, demonstrations, dispositions, controllers); did you "
+        "mean 'demonstrations'?",
     ),
     ("empty.yaml", 1, "", "the file is empty"),
 ]

@@ -80,7 +80,8 @@ def test_json_schema_describes_the_language(tmp_path: Path) -> None:
     schema = json_schema()
     json.dumps(schema)  # serialisable
     assert schema["additionalProperties"] is False
-    assert set(schema["required"]) == {"hds", "name", "states", "start", "goal"}
+    assert set(schema["required"]) == {"hds", "name"}
+    assert schema["anyOf"] == [{"required": ["states", "start", "goal"]}, {"required": ["scene"]}]
     state = schema["$defs"]["StateSpec"]
     assert state["properties"]["id"] == {
         "anyOf": [{"type": "integer"}, {"type": "string", "minLength": 1}],

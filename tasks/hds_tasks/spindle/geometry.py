@@ -53,8 +53,12 @@ def support_outline(side: int) -> np.ndarray:
 def supports(offsets_m: Mapping[str, Sequence[float]] | None = None) -> list[Part]:
     """The two fixed parts: ``left`` (vertices a–h, edges 1–8), ``right`` (i–p, 9–16), each
     displaced by its calibrated placement error ``offsets_m[name] = (dx, dy)`` when given."""
-    left = Polygon(support_outline(-1), tuple("abcdefgh"), tuple(str(i) for i in range(1, 9)))
-    right = Polygon(support_outline(+1), tuple("ijklmnop"), tuple(str(i) for i in range(9, 17)))
+
+    def ccw(outline: np.ndarray) -> np.ndarray:  # labels run counter-clockwise
+        return outline if Polygon.signed_area(outline) > 0 else outline[::-1].copy()
+
+    left = Polygon(ccw(support_outline(-1)), tuple("abcdefgh"), tuple(map(str, range(1, 9))))
+    right = Polygon(ccw(support_outline(+1)), tuple("ijklmnop"), tuple(map(str, range(9, 17))))
     offsets_m = offsets_m or {}
     return [
         Part(name, polygon, Pose2(*offsets_m.get(name, (0.0, 0.0))))

@@ -1,0 +1,93 @@
+"""The generic planar plugin: any planar assembly task declared in a task file's ``scene:``
+section — the cell in PyBullet, ψ/α from the pose and force channels, automaton discovery,
+scripted demonstrations from the file's waypoint lists, their segmentation, the replay and
+force DECs, and a picture of the scene. Bound to one task file by :func:`bind`."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from hds.plugins import TaskPlugin
+
+
+def _segment(log_path: Path, spec):  # type: ignore[no-untyped-def]
+    import difflib
+
+    from hds_tasks.planar.logs import PlanarLog, PlanarLogError
+    from hds_tasks.planar.segmentation import segment
+    from hds_tasks.planar.waypoints import digest
+
+    log = PlanarLog.load(log_path)
+    demo = next(
+        (d for d in spec.demonstrations if d.name == log.metadata.get("demonstration")), None
+    )
+    if (
+        demo is not None
+        and demo.waypoints is not None
+        and log.metadata.get("digest") != digest(spec.scene, demo)
+    ):
+        raise PlanarLogError(
+            f"{log_path}: recorded from another version of the scene or of the waypoints of "
+            f"{demo.name!r}; record it again with 'hds demonstrate FILE --all'"
+        )
+    result = segment(log, spec)
+    similarity = difflib.SequenceMatcher(a=result.path, b=result.truth_path).ratio()
+    report = {
+        "ground-truth path": result.truth_path,
+        "path similarity to ground truth": round(similarity, 3),
+        "samples agreeing with ground truth (exact)": round(result.exact_agreement, 3),
+        "samples agreeing up to the near-flush rule": round(result.consistent_agreement, 3),
+        "transient samples outside the automaton": result.unknown_samples,
+    }
+    return result.path, [round(d, 4) for d in result.durations], report
+
+
+def bind(task_file: Path) -> TaskPlugin:
+    """The plugin for one task file: its scene, its waypoint demonstrations."""
+    from hds.spec.loader import read_task
+
+    spec = read_task(task_file)
+    folder = Path(task_file).parent
+
+    def demonstrate(name: str, out_dir: Path | None, seed: int) -> Path:
+        from hds_tasks.planar.waypoints import record
+
+        demo = next(d for d in spec.demonstrations if d.name == name)
+        target = folder / demo.recording(spec.name) if out_dir is None else Path(out_dir) / name  # type: ignore[operator]
+        return record(spec, demo, seed).save(target.with_suffix(""))
+
+    def render(path: Path) -> Path:
+        from hds_tasks.planar.render import render_scene
+
+        return render_scene(spec.scene, path, title=spec.name)  # type: ignore[arg-type]
+
+    def discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
+        from hds_tasks.planar.discovery import discovered_spec, explore
+
+        found = explore(spec, budget_s, seed)
+        return discovered_spec(spec, found, budget_s), found.report()
+
+    def run(file, disposition, dec, trials, seed, replan):  # type: ignore[no-untyped-def]
+        from hds_tasks.planar.run import run_plan
+
+        return run_plan(Path(file), disposition, dec, trials, seed, replan)
+
+    return TaskPlugin(
+        name=spec.name,
+        summary=spec.description or f"planar task {spec.name}",
+        strategies=tuple(d.name for d in spec.demonstrations if d.waypoints is not None),
+        demonstrate=demonstrate,  # type: ignore[arg-type]
+        render=render,
+        discover=discover,
+        segment=_segment,
+        task_file=Path(task_file),
+        run=run,
+    )
+
+
+plugin = TaskPlugin(
+    name="planar",
+    summary="Any planar task declared in a task file's scene: section (give the file)",
+    segment=_segment,
+    bind=bind,
+)

@@ -1,0 +1,338 @@
+"""Automaton discovery for a declared planar cell: explore it in simulation and write the
+formations it visits, and the transitions between them, into the task file.
+
+Exploration alternates **scripted sweeps** — the task file's waypoint demonstrations with fresh
+variation (poses jittered by ``JITTER_M``/``JITTER_RAD``, speed scaled), and for a pose goal a
+straight servo towards the goal — with **contact-biased episodes**: from a start pose near the
+declared start, a guarded move brings the moving part towards a random point of a random fixed
+edge until a force sensor reads a load, then the stage keeps pushing gently into the contact
+while sliding and rotating at random, and makes contact again whenever it is lost (unbiased
+random motion finds few formations, DESIGN §7). Every formation is read by ψ from the recorded
+channels and must persist for ``DEBOUNCE_SAMPLES`` samples (the debounce of segmentation); every
+change between two such formations is a transition. A state's dof is computed from its
+contacts where it was first seen. The goal state is the goal formation, or for a pose goal the
+formation seen most often with the pose within the goal's tolerance.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hds.contacts import ContactFormation
+from hds.debounce import DEBOUNCE_SAMPLES
+from hds.errors import NoPathError
+from hds.planar import Pose2
+from hds.planning.weights import PAPER_DISPOSITIONS
+from hds.spec.models import TaskSpec, WaypointSpec
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.logs import LOG_RATE_HZ
+from hds_tasks.planar.waypoints import follow, segments
+from hds_tasks.planar.world import PlanarWorld, start_poses
+
+SAMPLE_PERIOD_S = 1 / LOG_RATE_HZ
+APPROACH_SPEED_M_S = 0.03
+PUSH_SPEED_M_S = 0.01
+SLIDE_SPEED_M_S = 0.02
+SPIN_RAD_S = 0.5
+CONTACT_FORCE_N = 0.05
+JITTER_M = 0.0007
+JITTER_RAD = 0.01
+START_SPREAD_M = 0.02
+START_SPREAD_RAD = 0.3
+PUSH_FORCE_FRACTION = 0.3
+"""Contact episodes push with at most this fraction of the stage's force limit."""
+
+
+@dataclass
+class Discovery:
+    """What exploration found: formations in order of discovery, their dof, transitions."""
+
+    formations: list[ContactFormation] = field(default_factory=list)
+    dof: dict[ContactFormation, int] = field(default_factory=dict)
+    transitions: dict[tuple[ContactFormation, ContactFormation], int] = field(default_factory=dict)
+    first_seen_s: list[float] = field(default_factory=list)
+    goal_hits: Counter[ContactFormation] = field(default_factory=Counter)
+    simulated_s: float = 0.0
+    wall_s: float = 0.0
+    in_contact_fraction: float = 0.0
+
+    def coverage(self, at_s: float) -> int:
+        """How many formations had been found after ``at_s`` simulated seconds."""
+        return sum(1 for t in self.first_seen_s if t <= at_s)
+
+    def coverage_table(self, points: int = 6) -> list[tuple[float, int]]:
+        """(simulated seconds, formations found) at evenly spaced times."""
+        times = np.linspace(self.simulated_s / points, self.simulated_s, points)
+        return [(float(t), self.coverage(float(t))) for t in times]
+
+    def goal(self, cell: PlanarCell) -> ContactFormation | None:
+        """The goal state's formation, if exploration reached it: the goal formation (for a
+        pose goal, the one geometry gives at the goal pose), else the formation seen most often
+        within a pose goal's tolerance."""
+        wanted = cell.goal_formation()
+        if wanted in self.dof:
+            return wanted
+        if cell.scene.goal.contacts is not None or not self.goal_hits:
+            return None
+        return max(self.goal_hits, key=lambda f: (self.goal_hits[f], len(f.pairs)))
+
+    def report(self) -> str:
+        return "\n".join(
+            [
+                f"{len(self.formations)} formations, {len(self.transitions)} transitions in "
+                f"{self.simulated_s:.0f} s simulated ({self.wall_s:.1f} s wall), in contact "
+                f"{100 * self.in_contact_fraction:.0f} % of the time",
+                "coverage (simulated s: formations): "
+                + ", ".join(f"{t:.0f}: {n}" for t, n in self.coverage_table()),
+            ]
+        )
+
+
+class _Recorder:
+    def __init__(self, world: PlanarWorld, found: Discovery) -> None:
+        self.world, self.found = world, found
+        self.current: ContactFormation | None = None
+        self.pending: ContactFormation | None = None
+        self.run = 0
+        self.samples = 0
+        self.in_contact = 0
+
+    def observe(self, sample: PlanarSample) -> None:
+        cell = self.world.cell
+        formation = cell.formation(sample)
+        self.samples += 1
+        self.in_contact += not formation.is_free
+        if formation != self.pending:
+            self.pending, self.run = formation, 1
+            return
+        self.run += 1
+        pose_goal = cell.scene.goal.pose is not None
+        if self.run >= DEBOUNCE_SAMPLES and pose_goal and cell.at_goal_pose(sample.pose):
+            self.found.goal_hits[formation] += 1
+        if self.run < DEBOUNCE_SAMPLES or formation == self.current:
+            return
+        found = self.found
+        if formation not in found.dof:
+            found.formations.append(formation)
+            found.first_seen_s.append(sample.time_s)
+            found.dof[formation] = cell.dof(sample)
+        if self.current is not None:
+            arc = (self.current, formation)
+            found.transitions[arc] = found.transitions.get(arc, 0) + 1
+        self.current = formation
+
+    def forget(self) -> None:
+        """After a teleport: the next formation starts a new chain of transitions."""
+        self.current = self.pending = None
+
+
+def _run(
+    world: PlanarWorld,
+    recorder: _Recorder,
+    velocity: np.ndarray,
+    duration_s: float,
+    force_n: float,
+    stop_on_contact: bool = False,
+) -> bool:
+    """Command ``velocity`` for ``duration_s``, sampling; return whether a part got loaded."""
+    steps_per_sample = max(1, round(SAMPLE_PERIOD_S / world.sim.dt_s))
+    for _ in range(max(1, round(duration_s / SAMPLE_PERIOD_S))):
+        world.command(velocity, force_n)
+        world.step(steps_per_sample)
+        sample = world.sense()
+        recorder.observe(sample)
+        if stop_on_contact and max(sample.support_forces_n.values()) > CONTACT_FORCE_N:
+            return True
+    return False
+
+
+def _free_start(world: PlanarWorld, rng: np.random.Generator, spread: bool) -> Pose2:
+    """A start pose near the declared start that overlaps no fixed part."""
+    scene = world.scene
+    base = start_poses(scene, rng, 1)[0]
+    for _ in range(50):
+        if not spread:
+            return base
+        pose = (
+            base.x_m + float(rng.uniform(-START_SPREAD_M, START_SPREAD_M)),
+            base.y_m + float(rng.uniform(-START_SPREAD_M, START_SPREAD_M)),
+            base.theta_rad + float(rng.uniform(-START_SPREAD_RAD, START_SPREAD_RAD)),
+        )
+        shape = scene.moving_shape(pose)
+        if all(shape.intersection(part.shape()).area < 1e-12 for part in scene.fixed):
+            return Pose2(*pose)
+    return base
+
+
+def _contact_episode(
+    world: PlanarWorld, recorder: _Recorder, rng: np.random.Generator, duration_s: float
+) -> float:
+    world.reset(_free_start(world, rng, spread=True), 0.0)
+    recorder.forget()
+    part = world.cell.fixed[int(rng.integers(len(world.cell.fixed)))]
+    corners = part.world_vertices()
+    edge = int(rng.integers(len(corners)))
+    target = corners[edge] + rng.uniform() * (corners[(edge + 1) % len(corners)] - corners[edge])
+    force = PUSH_FORCE_FRACTION * world.scene.robot.max_force_n
+    elapsed = 0.0
+    while elapsed < duration_s:
+        sample = world.sense()
+        parts = world.cell.moving_parts(sample.pose, sample.compression_m)
+        moving = parts[int(rng.integers(len(parts)))].world_vertices()
+        vertex = moving[int(rng.integers(len(moving)))]
+        direction = target - vertex
+        direction /= max(float(np.linalg.norm(direction)), 1e-9)
+        approach = np.array([*(direction * APPROACH_SPEED_M_S), rng.normal(0.0, 0.2)])
+        touched = _run(world, recorder, approach, 1.5, force, stop_on_contact=True)
+        elapsed += 1.5 if not touched else 0.3
+        if not touched:
+            continue
+        for _ in range(int(rng.integers(3, 9))):  # stay in contact: push, slide, rotate
+            tangent = np.array([-direction[1], direction[0]]) * rng.uniform(-1, 1)
+            push = direction * PUSH_SPEED_M_S * rng.uniform(0.5, 3.0)
+            velocity = np.array(
+                [*(push + tangent * SLIDE_SPEED_M_S), rng.uniform(-SPIN_RAD_S, SPIN_RAD_S)]
+            )
+            _run(world, recorder, velocity, 0.25, force)
+            elapsed += 0.25
+    return elapsed
+
+
+def _jittered(waypoints: list[WaypointSpec], rng: np.random.Generator) -> list[WaypointSpec]:
+    speed = float(rng.uniform(0.8, 1.25))
+    varied = []
+    for waypoint in waypoints:
+        x, y, theta = waypoint.as_tuple()
+        dx, dy = rng.normal(0.0, JITTER_M, 2)
+        varied.append(
+            waypoint.model_copy(
+                update={
+                    "x_m": x + float(dx),
+                    "y_m": y + float(dy),
+                    "theta_rad": theta + float(rng.normal(0.0, JITTER_RAD)),
+                    "theta_deg": None,
+                    "speed_m_s": None if waypoint.speed_m_s is None else waypoint.speed_m_s * speed,
+                }
+            )
+        )
+    return varied
+
+
+def _scripted_sweep(
+    world: PlanarWorld, recorder: _Recorder, rng: np.random.Generator, spec: TaskSpec, episode: int
+) -> None:
+    """A waypoint demonstration with fresh variation, or (pose goals) a servo to the goal."""
+    scene = world.scene
+    programs = [demo.waypoints for demo in spec.demonstrations if demo.waypoints]
+    if scene.goal.pose is not None:
+        start = _free_start(world, rng, spread=True)
+        goal = scene.goal.pose
+        programs.append(
+            [
+                WaypointSpec(x_m=start.x_m, y_m=start.y_m, theta_rad=start.theta_rad),
+                WaypointSpec(x_m=goal.x_m, y_m=goal.y_m, theta_rad=goal.theta, speed_m_s=0.02),
+            ]
+        )
+    program = programs[episode % len(programs)]
+    # each demonstration once as written (what hds demonstrate records), then varied
+    waypoints = program if episode < len(programs) else _jittered(program, rng)
+    world.reset(Pose2(*waypoints[0].as_tuple()), 0.0)
+    recorder.forget()
+    every = max(1, round(SAMPLE_PERIOD_S / world.sim.dt_s))
+    steps = [0]
+
+    def sample_now(sample: PlanarSample) -> None:
+        steps[0] += 1
+        if steps[0] % every == 0:
+            recorder.observe(sample)
+
+    follow(world, segments(scene, waypoints), sample_now)
+
+
+def explore(spec: TaskSpec, budget_s: float, seed: int = 0) -> Discovery:
+    """Explore the scene of ``spec`` for ``budget_s`` simulated seconds (deterministic for a
+    seed)."""
+    started = time.perf_counter()
+    found = Discovery()
+    world = PlanarWorld(spec.scene, seed=seed)  # type: ignore[arg-type]
+    scripted = bool([d for d in spec.demonstrations if d.waypoints]) or (
+        spec.scene.goal.pose is not None  # type: ignore[union-attr]
+    )
+    try:
+        rng = world.sim.rng
+        recorder = _Recorder(world, found)
+        episode = 0
+        while world.sim.time_s < budget_s:
+            if scripted and episode % 3 == 0:
+                _scripted_sweep(world, recorder, rng, spec, episode // 3)
+            else:
+                _contact_episode(world, recorder, rng, float(rng.uniform(3.0, 8.0)))
+            episode += 1
+        found.simulated_s = world.sim.time_s
+        found.in_contact_fraction = recorder.in_contact / max(recorder.samples, 1)
+    finally:
+        world.close()
+    found.wall_s = time.perf_counter() - started
+    return found
+
+
+def discovered_spec(spec: TaskSpec, found: Discovery, budget_s: float) -> TaskSpec:
+    """``spec`` with the discovered automaton (ids in order of discovery), its start (the
+    formation at the start pose) and goal; raises :class:`NoPathError` when exploration did not
+    reach the goal or found no way to it."""
+    cell = PlanarCell(spec.scene)  # type: ignore[arg-type]
+    goal = found.goal(cell)
+    if goal is None:
+        wanted = (
+            f"the goal formation {cell.goal_formation()}"
+            if spec.scene.goal.contacts is not None  # type: ignore[union-attr]
+            else "the goal pose"
+        )
+        raise NoPathError(
+            f"exploration did not reach {wanted} within {budget_s:g} simulated seconds; give a "
+            "larger --budget-s, or a waypoint demonstration that reaches the goal"
+        )
+    start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]  # type: ignore[arg-type]
+    start = _start_formation(cell, start_pose, found)
+    ids = {formation: index + 1 for index, formation in enumerate(found.formations)}
+    states = [
+        {
+            "id": ids[f],
+            "contacts": [list(p) for p in f.sorted_pairs()],
+            "dof": found.dof[f],
+            **({"label": "free"} if f.is_free else {}),
+            **({"label": "goal"} if f == goal else {}),
+        }
+        for f in found.formations
+    ]
+    data = spec.model_dump(mode="json", exclude_unset=True)
+    data.update(
+        states=states,
+        transitions=[[ids[a], ids[b]] for a, b in found.transitions],
+        start=ids[start],
+        goal=ids[goal],
+        dispositions=data.get("dispositions") or PAPER_DISPOSITIONS,
+    )
+    try:
+        return TaskSpec.model_validate(data)
+    except ValueError:
+        raise NoPathError(
+            f"exploration reached the goal but found no sequence of transitions from the start "
+            f"to it within {budget_s:g} simulated seconds; give a larger --budget-s"
+        ) from None
+
+
+def _start_formation(cell: PlanarCell, pose: Pose2, found: Discovery) -> ContactFormation:
+    """The formation at the start pose (geometry, ungated): free unless it starts in contact."""
+    formation = ContactFormation.of(
+        contact.pair for contact in cell.contacts(PlanarSample(0.0, pose, 0.0), gated=False)
+    )
+    if formation not in found.dof:
+        found.formations.append(formation)
+        found.first_seen_s.append(0.0)
+        found.dof[formation] = cell.dof(PlanarSample(0.0, pose, 0.0), gated=False)
+    return formation

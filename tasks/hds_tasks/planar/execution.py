@@ -1,0 +1,132 @@
+"""Executing an event path on a simulated planar cell through :class:`~hds.runtime.HybridSystem`:
+the plant (stage velocity in, sensor channels out, a force limit), ψ/α online, ξ and the DEC φ
+(the paper's replay, or the replay with the push force-controlled). A trial ends in success
+(the goal state reached, and for a pose goal the pose within its tolerance) or a failure reason:
+an unexpected event (without replanning), a formation the automaton lacks, no path after
+replanning, the replayed motion running out (``timeout``), a fixed part's load over the limit
+(``force-limit``), or a goal formation reached away from the goal pose (``goal-pose``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, replace
+from typing import Literal
+
+import numpy as np
+
+from hds.automaton import Automaton, StateId
+from hds.monitor import ProcessMonitor
+from hds.planar import Pose2
+from hds.planning import EventPathPlanner
+from hds.runtime import HybridSystem, Plant, RunResult
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.cell import Array, PlanarSample
+from hds_tasks.planar.force_replay import ForceReplayController, planar_force_controller
+from hds_tasks.planar.logs import LOG_RATE_HZ
+from hds_tasks.planar.monitor import PlanarDetector
+from hds_tasks.planar.replay import ReplayController, ReplaySegment
+from hds_tasks.planar.world import PlanarWorld
+
+FORCE_LIMIT_FACTOR = 5.0
+"""A fixed part's load (moving average over ``FORCE_FILTER_S``) above this many times the
+stage's force limit ends a trial."""
+FORCE_FILTER_S = 0.05
+FORCE_LIMIT = "force-limit"
+GOAL_POSE = "goal-pose"
+
+
+class PlanarPlant(Plant[PlanarSample, Array]):
+    """The cell as a plant: one physics step per control period."""
+
+    def __init__(self, world: PlanarWorld) -> None:
+        self.world = world
+        self.limit_n = FORCE_LIMIT_FACTOR * world.scene.robot.max_force_n
+        self._forces = np.zeros(max(1, round(FORCE_FILTER_S / world.sim.dt_s)))
+        self._steps = 0
+        self.peak_force_n = 0.0
+        self.last: PlanarSample | None = None
+
+    def sense(self) -> PlanarSample:
+        sample = self.world.sense()
+        self._forces[self._steps % len(self._forces)] = max(sample.support_forces_n.values())
+        self.peak_force_n = max(self.peak_force_n, float(self._forces.mean()))
+        self.last = sample
+        return sample
+
+    def command(self, command: Array) -> None:
+        self.world.command(command)
+
+    def step(self) -> float:
+        self._steps += 1
+        return self.world.step()
+
+    def fault(self) -> str | None:
+        return FORCE_LIMIT if self._forces.mean() > self.limit_n else None
+
+
+@dataclass(frozen=True)
+class Trial:
+    """One execution: the cell's seed, the start pose, and what drives it."""
+
+    seed: int
+    start_pose: tuple[float, float, float]
+    start: StateId
+    goal: StateId
+    max_time_s: float
+    replan: bool
+    skip_ahead: bool = True
+    noise_seed: int | None = None
+    """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
+    dec: Literal["replay", "force"] = "replay"
+    randomise: bool = True
+    """On a randomised cell (the scene's variation), or the nominal one."""
+
+
+def execute(
+    trial: Trial,
+    scene: SceneSpec,
+    automaton: Automaton,
+    planner: EventPathPlanner,
+    segments: Sequence[ReplaySegment],
+    schedule: Sequence[ReplaySegment] = (),
+) -> tuple[RunResult, float]:
+    """Run one trial on a fresh cell; the result and the peak filtered force (N)."""
+    world = PlanarWorld(
+        scene, seed=trial.seed, randomise=trial.randomise, noise_seed=trial.noise_seed
+    )
+    try:
+        world.reset(Pose2(*trial.start_pose))
+        every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
+        monitor = ProcessMonitor(PlanarDetector(automaton, world.cell, every))
+        if trial.dec == "force":
+            controller = planar_force_controller(
+                world.max_velocity,
+                world.sim.dt_s,
+                FORCE_LIMIT_FACTOR * scene.robot.max_force_n,
+                scene.contact_stiffness_n_m,
+            )
+            dec: ReplayController = ForceReplayController(
+                segments, schedule, max_velocity=world.max_velocity, controller=controller
+            )
+        else:
+            dec = ReplayController(segments, schedule, max_velocity=world.max_velocity)
+        system = HybridSystem(automaton, monitor, planner, dec)
+        plant = PlanarPlant(world)
+        result = system.run(
+            plant,
+            trial.start,
+            trial.goal,
+            max_time_s=trial.max_time_s,
+            replan=trial.replan,
+            skip_ahead=trial.skip_ahead,
+        )
+        if (
+            result.success
+            and plant.last is not None
+            and not world.cell.at_goal_pose(plant.last.pose)
+        ):
+            result = replace(result, success=False, reason=GOAL_POSE)
+        return result, plant.peak_force_n
+    finally:
+        world.close()

@@ -1,0 +1,112 @@
+"""Demonstration logs of a planar cell: the channels a real cell records at ``LOG_RATE_HZ`` —
+time, moving-part pose, compliant-joint compression, the horizontal force on every fixed part's
+sensor — plus, marked as ground truth for measuring ψ, the simulator's contact formation.
+
+A log is ``NAME.npz`` (arrays) and ``NAME.json`` (metadata: the fixed parts' names in the force
+columns' order, their placement in the recording cell, the seed, and a digest of the scene and
+the waypoints it was recorded from), each written atomically.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from hds.errors import HdsError
+from hds.io import read_log, write_log
+from hds.planar import Pose2
+from hds_tasks.planar.cell import Array, PlanarSample
+
+LOG_RATE_HZ = 48.0
+FORMAT = "hds-planar-log"
+
+
+class PlanarLogError(HdsError, ValueError):
+    """A planar demonstration log is missing, malformed or stale."""
+
+
+@dataclass(frozen=True)
+class PlanarLog:
+    """One recorded demonstration."""
+
+    time_s: Array
+    pose: Array  # T × 3: x m, y m, θ rad
+    compression_m: Array  # T
+    forces_n: Array  # T × P × 2: (fx, fy) on each fixed part's sensor
+    truth: tuple[str, ...]  # ground-truth formation per sample (simulator only)
+    metadata: dict[str, object]
+
+    @property
+    def part_names(self) -> list[str]:
+        return [str(name) for name in self.metadata["parts"]]  # type: ignore[attr-defined]
+
+    @property
+    def offsets_m(self) -> dict[str, list[float]] | None:
+        return self.metadata.get("placement_m")  # type: ignore[return-value]
+
+    def samples(self) -> list[PlanarSample]:
+        names = self.part_names
+        return [
+            PlanarSample(
+                float(t),
+                Pose2(*map(float, p)),
+                float(q),
+                {name: (float(f[k][0]), float(f[k][1])) for k, name in enumerate(names)},
+            )
+            for t, p, q, f in zip(
+                self.time_s, self.pose, self.compression_m, self.forces_n, strict=True
+            )
+        ]
+
+    def save(self, base: str | os.PathLike[str]) -> Path:
+        meta = {
+            **self.metadata,
+            "format": FORMAT,
+            "version": 1,
+            "channels": ["time_s", "pose", "compression_m", "forces_n"],
+            "ground_truth": "truth (simulator contact list; not a sensor channel)",
+        }
+        meta.pop("source", None)
+        arrays = {
+            "time_s": self.time_s,
+            "pose": self.pose,
+            "compression_m": self.compression_m,
+            "forces_n": self.forces_n,
+            "truth": np.array(self.truth),
+        }
+        return write_log(base, arrays, meta)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike[str]) -> PlanarLog:
+        npz = Path(path)
+        arrays, metadata = read_log(
+            npz, ("time_s", "pose", "compression_m", "forces_n"), PlanarLogError
+        )
+        if not isinstance(metadata.get("parts"), list):
+            raise PlanarLogError(
+                f"{npz}: its metadata ({npz.with_suffix('.json').name}) does not name the fixed "
+                "parts of the force columns; record it again with hds demonstrate"
+            )
+        samples = len(arrays["time_s"])
+        shapes = {
+            "pose": (samples, 3),
+            "compression_m": (samples,),
+            "forces_n": (samples, len(metadata["parts"]), 2),
+        }
+        for key, shape in shapes.items():
+            if arrays[key].shape != shape:
+                raise PlanarLogError(f"{npz}: {key} is {arrays[key].shape}, expected {shape}")
+        if samples < 2 or not np.all(np.diff(arrays["time_s"]) > 0):
+            raise PlanarLogError(f"{npz}: time_s must hold 2 or more increasing times")
+        truth = tuple(str(t) for t in arrays.get("truth", np.array([""] * samples)))
+        return cls(
+            arrays["time_s"].astype(float),
+            arrays["pose"].astype(float),
+            arrays["compression_m"].astype(float),
+            arrays["forces_n"].astype(float),
+            truth,
+            metadata,
+        )

@@ -1,0 +1,122 @@
+"""A picture of a declared planar cell seen from above, every feature labelled: fixed parts
+grey with their vertices and edges named, the moving part (and its compliant part) at the start
+pose, the start region and the goal pose dashed. Drawn with matplotlib from the scene's
+geometry — the same polygons PyBullet collides."""
+
+from __future__ import annotations
+
+import io
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from hds.io import write_atomic
+from hds.planar import Part, Pose2
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.cell import PlanarCell
+from hds_tasks.planar.world import start_poses
+
+FIXED_COLOUR = "#b8bcc4"
+MOVING_COLOUR = "#4a7fc1"
+COMPLIANT_COLOUR = "#e8913a"
+GOAL_COLOUR = "#2ca02c"
+
+
+def _draw_part(axes, part: Part, colour: str, text_colour: str, size_m: float) -> None:  # type: ignore[no-untyped-def]
+    from matplotlib.patches import Polygon as Patch
+
+    corners = part.world_vertices()
+    axes.add_patch(Patch(corners, closed=True, facecolor=colour, edgecolor="black", lw=0.8))
+    centre = corners.mean(axis=0)
+    offset = 0.025 * size_m
+    for label, corner in zip(part.polygon.vertex_labels, corners, strict=True):
+        away = corner - centre
+        away = away / max(float(np.linalg.norm(away)), 1e-12) * offset
+        axes.text(
+            *(corner + away),
+            label,
+            ha="center",
+            va="center",
+            fontsize=8,
+            weight="bold",
+            color=text_colour,
+        )
+    for label, (i, j) in zip(part.polygon.edge_labels, part.polygon.edges, strict=True):
+        middle = (corners[i] + corners[j]) / 2
+        direction = corners[j] - corners[i]
+        normal = np.array([direction[1], -direction[0]])
+        normal = normal / max(float(np.linalg.norm(normal)), 1e-12) * offset
+        axes.text(
+            *(middle + normal),
+            label,
+            ha="center",
+            va="center",
+            fontsize=7,
+            color=text_colour,
+            style="italic",
+        )
+
+
+def render_scene(scene: SceneSpec, path: str | os.PathLike[str], title: str = "") -> Path:
+    """Write the picture (PNG) atomically."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon as Patch
+    from matplotlib.patches import Rectangle
+
+    cell = PlanarCell(scene)
+    start = start_poses(scene, np.random.default_rng(0), 1)[0]
+    if scene.start.region is not None:
+        region = scene.start.region
+        start = Pose2(
+            sum(region.x_m) / 2, sum(region.y_m) / 2, math.radians(sum(region.theta_deg) / 2)
+        )
+    points = np.vstack([p.world_vertices() for p in [*cell.fixed, *cell.moving_parts(start)]])
+    size = float(np.ptp(points, axis=0).max())
+    figure, axes = plt.subplots(figsize=(8, 6))
+    for part in cell.fixed:
+        _draw_part(axes, part, FIXED_COLOUR, "#333333", size)
+    colours = [MOVING_COLOUR, COMPLIANT_COLOUR]
+    for part, colour in zip(cell.moving_parts(start), colours, strict=False):
+        _draw_part(axes, part, colour, "#0b2f66", size)
+    if scene.start.region is not None:
+        region = scene.start.region
+        axes.add_patch(
+            Rectangle(
+                (region.x_m[0], region.y_m[0]),
+                np.ptp(region.x_m),
+                np.ptp(region.y_m),
+                fill=False,
+                ls=":",
+                ec=MOVING_COLOUR,
+                label="start region",
+            )
+        )
+    if scene.goal.pose is not None:
+        goal = Pose2(*scene.goal.pose.as_tuple())
+        for part in cell.moving_parts(goal):
+            axes.add_patch(
+                Patch(
+                    part.world_vertices(), closed=True, fill=False, ls="--", ec=GOAL_COLOUR, lw=1.5
+                )
+            )
+        axes.plot([], [], ls="--", color=GOAL_COLOUR, label="goal pose")
+    else:
+        pairs = ", ".join("–".join(pair) for pair in scene.goal.pairs())
+        axes.plot([], [], ls="", label=f"goal formation: {pairs}")
+    axes.plot([], [], ls="", marker="s", color=MOVING_COLOUR, label="moving part at the start")
+    axes.set_aspect("equal")
+    axes.autoscale_view()
+    axes.margins(0.08)
+    axes.set_xlabel("x (m)")
+    axes.set_ylabel("y (m)")
+    axes.set_title(title or "scene")
+    axes.legend(loc="best", fontsize=8)
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
+    plt.close(figure)
+    return write_atomic(path, buffer.getvalue())

@@ -1,0 +1,114 @@
+"""The PbD process monitor on a log (paper 1, section 3): a demonstration log → a state path
+with durations, by ψ (the formation from pose, compression and forces) then α (the automaton's
+state with that formation).
+
+A state counts once its formation has been read in ``hds.debounce.DEBOUNCE_SAMPLES``
+consecutive samples, and a return to free motion once it has lasted ``FREE_DWELL_S``;
+formations that are not states of the automaton are transients, skipped and counted. The
+duration of a transition i → j is the time from entering i to entering j. The same procedure
+on the simulator's ground-truth formations gives the reference path the segmentation's accuracy
+is measured against.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable, Hashable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from hds.contacts import ContactFormation
+from hds.debounce import Debouncer, Visit
+from hds.planar.contacts import formation_of
+from hds.spec.models import TaskSpec
+from hds_tasks.planar.cell import PlanarCell
+from hds_tasks.planar.logs import PlanarLog, PlanarLogError
+
+FREE_DWELL_S = 0.3
+"""A return to free motion shorter than this is a contact blip, not a state of the path (the
+contact formation does not record a compliant joint's compression, so a blip would otherwise
+yield transitions out of the free state that only work while compressed)."""
+
+
+@dataclass(frozen=True)
+class Segmentation:
+    """The state path of a log, its durations, and how it compares with the ground truth."""
+
+    path: list[int | str]
+    durations: list[float]
+    truth_path: list[int | str]
+    exact_agreement: float
+    consistent_agreement: float
+    unknown_samples: int
+
+
+def parse_formation(text: str) -> ContactFormation:
+    """``"{14-B, 2-P}"`` (as printed) back into a formation."""
+    inner = text.strip().removeprefix("{").removesuffix("}").strip()
+    if not inner:
+        return ContactFormation.free()
+    return ContactFormation.of(tuple(pair.split("-", 1)) for pair in inner.split(", "))
+
+
+def free_dwell(is_free: Callable[[Any], bool]) -> Callable[[Any], float]:
+    """The dwell rule of logs: ``FREE_DWELL_S`` for a return to free motion, else none."""
+    return lambda item: FREE_DWELL_S if is_free(item) else 0.0
+
+
+def debounce(
+    items: Sequence[Hashable | None], times: Sequence[float], is_free: Callable[[Any], bool]
+) -> list[Visit]:
+    """The visits of a sampled sequence under the :class:`Debouncer` rule with the free dwell."""
+    debouncer = Debouncer(free_dwell(is_free))
+    updates = (
+        debouncer.update(item, time_s, index)
+        for index, (item, time_s) in enumerate(zip(items, times, strict=True))
+    )
+    return [visit for visit in updates if visit is not None]
+
+
+def flush_consistent(geometric: ContactFormation, truth: ContactFormation) -> bool:
+    """Whether two formations differ only by the near-flush naming rule: the geometric one holds
+    every simulator pair, and each extra pair is on a feature the simulator reports a contact
+    on (PyBullet often reports one corner of a flush face; geometry names both)."""
+    if not truth.pairs <= geometric.pairs:
+        return False
+    reported = {feature for pair in truth.pairs for feature in pair}
+    return all(pair & reported for pair in geometric.pairs - truth.pairs)
+
+
+def _states(
+    formations: list[ContactFormation], times: list[float], spec: TaskSpec
+) -> tuple[list[int | str], list[float], int]:
+    by_formation = {state.formation: state.id for state in spec.states}
+    ids = [by_formation.get(formation) for formation in formations]
+    free = {state.id for state in spec.states if state.formation.is_free}
+    visits = debounce(ids, times, lambda state: state in free)
+    entries = [visit.entry_s for visit in visits]
+    durations = [b - a for a, b in itertools.pairwise(entries)]
+    return [visit.item for visit in visits], durations, ids.count(None)
+
+
+def formations_of(log: PlanarLog, cell: PlanarCell) -> list[ContactFormation]:
+    """ψ on every sample of a log, with the fixed parts where the recording cell had them."""
+    return [formation_of(cell.contacts(sample)) for sample in log.samples()]
+
+
+def segment(log: PlanarLog, spec: TaskSpec) -> Segmentation:
+    """Segment one log against the automaton of ``spec`` (which has a scene)."""
+    cell = PlanarCell(spec.scene, log.offsets_m)  # type: ignore[arg-type]
+    samples = log.samples()
+    observed = formations_of(log, cell)
+    times = [sample.time_s for sample in samples]
+    path, durations, unknown = _states(observed, times, spec)
+    if len(path) < 2:
+        raise PlanarLogError(
+            f"{log.metadata.get('source', 'log')}: the log visits fewer than two states of the "
+            "automaton; nothing to learn from (does the demonstration make contact?)"
+        )
+    truth = [parse_formation(t) for t in log.truth] if all(log.truth) else observed
+    truth_path, _, _ = _states(truth, times, spec)
+    loaded = [i for i, s in enumerate(samples) if max(s.support_forces_n.values()) > 0.05]
+    exact = sum(observed[i] == truth[i] for i in loaded) / max(len(loaded), 1)
+    consistent = sum(flush_consistent(observed[i], truth[i]) for i in loaded) / max(len(loaded), 1)
+    return Segmentation(path, durations, truth_path, exact, consistent, unknown)
