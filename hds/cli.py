@@ -749,7 +749,7 @@ def run(
         file = plugin.task_file
     if dec not in ("replay", "force"):
         raise UsageError(f"unknown --dec {dec!r}: use replay or force")
-    _load(file, warn=task_file is None)  # the task's logs must segment before any trial runs
+    _load(file, warn=False)  # its logs must segment before any trial runs
     result = dict(plugin.run(file, disposition, dec, trials, seed, replan))  # type: ignore[misc]
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")

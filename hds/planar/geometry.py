@@ -66,13 +66,14 @@ class Polygon:
         if vertices.ndim != 2 or vertices.shape[1] != 2 or len(vertices) < 3:
             raise ValueError("a polygon needs at least 3 vertices given as [x, y] pairs")
         n = len(vertices)
-        vertex_labels = tuple(self.vertex_labels) or tuple(letters(n))
-        edge_labels = tuple(self.edge_labels) or tuple(str(i + 1) for i in range(n))
-        if self.signed_area(vertices) < 0:  # keep counter-clockwise order, labels with them
+        vertex_labels, edge_labels = tuple(self.vertex_labels), tuple(self.edge_labels)
+        if self.signed_area(vertices) < 0:  # keep counter-clockwise order, given labels with it
             vertices = vertices[::-1].copy()
             vertex_labels = vertex_labels[::-1]
             # reversed, edge k runs between old vertices n-1-k and n-2-k: old edge n-2-k
-            edge_labels = tuple(edge_labels[(n - 2 - k) % n] for k in range(n))
+            edge_labels = tuple(edge_labels[(n - 2 - k) % n] for k in range(len(edge_labels)))
+        vertex_labels = vertex_labels or tuple(letters(n))
+        edge_labels = edge_labels or tuple(str(i + 1) for i in range(n))
         object.__setattr__(self, "vertices", vertices)
         if len(vertex_labels) != n or len(edge_labels) != n:
             raise ValueError(f"a polygon with {n} vertices needs {n} vertex and {n} edge labels")

@@ -7,7 +7,19 @@ from pydantic.fields import FieldInfo
 
 from hds.planning.costs import cost_term_names
 from hds.spec.controllers import CONTROLLER_MODELS, STRATEGY_MODELS
-from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec
+from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec, WaypointSpec
+from hds.spec.scene import (
+    CompliantSpec,
+    FixedPartSpec,
+    GoalSpec,
+    MovingPartSpec,
+    PoseSpec,
+    RegionSpec,
+    RobotSpec,
+    SceneSpec,
+    StartSpec,
+    VariationSpec,
+)
 
 _TYPE_NAMES = {
     ("TaskSpec", "hds"): "the integer 1",
@@ -29,7 +41,48 @@ _TYPE_NAMES = {
     ("DemonstrationSpec", "durations"): "list of seconds > 0",
     ("DemonstrationSpec", "log"): "file path",
     ("TaskSpec", "controllers"): "list of [controllers](#controllers)",
+    ("TaskSpec", "scene"): "[scene](#scene)",
+    ("DemonstrationSpec", "waypoints"): "list of ≥ 2 [waypoints](#waypoints)",
 }
+SCENE_SECTIONS: list[tuple[str, type[BaseModel]]] = [
+    ("Scene", SceneSpec),
+    ("Fixed parts", FixedPartSpec),
+    ("Moving part", MovingPartSpec),
+    ("Compliant joint", CompliantSpec),
+    ("Robot", RobotSpec),
+    ("Start", StartSpec),
+    ("Start region", RegionSpec),
+    ("Goal", GoalSpec),
+    ("Poses", PoseSpec),
+    ("Variation", VariationSpec),
+    ("Waypoints", WaypointSpec),
+]
+_SCENE_TYPES = {
+    "fixed": "list of [fixed parts](#fixed-parts)",
+    "moving": "[moving part](#moving-part)",
+    "compliant": "[compliant joint](#compliant-joint)",
+    "robot": "[robot](#robot)",
+    "start": "[start](#start)",
+    "goal": "[goal](#goal)",
+    "variation": "[variation](#variation)",
+    "pose": "[pose](#poses)",
+    "region": "[start region](#start-region)",
+    "vertices": "list of ≥ 3 [x, y] (m)",
+    "vertex_labels": "list of labels",
+    "edge_labels": "list of labels",
+    "name": "text",
+    "axis": "[x, y]",
+    "contacts": "list of [feature, feature] pairs",
+    "friction": "number ≥ 0, or [low, high]",
+    "x_m": "metres, or [low, high]",
+    "y_m": "metres, or [low, high]",
+    "theta_deg": "degrees, or [low, high]",
+    "theta_rad": "radians",
+    "contact_stiffness_n_m": "N/m > 0, or null",
+}
+for _title, _model in SCENE_SECTIONS:
+    for _name in _model.model_fields:
+        _TYPE_NAMES.setdefault((_model.__name__, _name), _SCENE_TYPES.get(_name, "number"))
 _CONTROLLER_TYPES = {
     "transition": "[from, to] state-id pair",
     "timeout_s": "seconds > 0",
@@ -61,6 +114,11 @@ RULES = [
     "transition; its directions are non-zero vectors with the same number of components.",
     "The goal must be reachable from the start over the declared transitions. States with no "
     "way out (other than the goal) and states the start cannot reach are warnings.",
+    "A scene's polygons are simple (no crossing or touching edges, no repeated vertex, some "
+    "area); every feature label of the scene is unique; the moving part does not start inside a "
+    "fixed part (checked at the start pose, or the start region's centre and corners); a goal "
+    "contact pairs a vertex with an edge, one of the moving part and one of a fixed part, both "
+    "declared (or generated) labels. Waypoint demonstrations need a scene.",
     "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors; an "
     "alias expansion beyond 200,000 values is rejected as an alias bomb.",
 ]
@@ -98,6 +156,8 @@ def markdown_reference() -> str:
     ]
     for name, model in STRATEGY_MODELS.items():
         lines += [f"### `{name}`", "", (model.__doc__ or "").strip(), "", *_table(model), ""]
+    for title, model in SCENE_SECTIONS:
+        lines += [f"## {title}", "", (model.__doc__ or "").strip(), "", *_table(model), ""]
     terms = ", ".join(f"`{name}`" for name in cost_term_names())
     lines += ["## Cost terms", "", f"Registered cost terms a disposition may weigh: {terms}.", ""]
     lines += ["## Rules checked when a file is read", ""]

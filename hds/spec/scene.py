@@ -35,6 +35,8 @@ from pydantic import (
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
+from hds.spec.yaml_source import format_loc
+
 SCENE_PLUGIN = "planar"
 """The task plugin that runs a file with a ``scene:`` and no ``task:``."""
 
@@ -356,7 +358,7 @@ class SceneSpec(_Strict):
             for kind, labels in (("vertex_labels", vertices), ("edge_labels", edges)):
                 for index, label in enumerate(labels):
                     if label in seen:
-                        where = ".".join(str(p) for p in seen[label])
+                        where = "scene." + format_loc(seen[label])
                         errors.append(
                             (
                                 (*loc, kind, index),

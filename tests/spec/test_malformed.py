@@ -109,6 +109,38 @@ CASES = [
         "mean 'demonstrations'?",
     ),
     ("empty.yaml", 1, "", "the file is empty"),
+    ("no_states.yaml", 3, "states", "a task needs at least one state (or a 'scene:' section"),
+    (
+        "scene_self_intersecting.yaml",
+        6,
+        "scene.fixed[0].vertices",
+        "the polygon is not simple (Self-intersection[0.05 0.05]): its edges cross",
+    ),
+    (
+        "scene_starts_inside.yaml",
+        10,
+        "scene.start.pose",
+        "the moving part starts inside fixed part 'floor' (overlap 200.0 mm² at x = 0 m, "
+        "y = 0.01 m, θ = 0°); move the start clear of it",
+    ),
+    (
+        "scene_unknown_goal_feature.yaml",
+        12,
+        "scene.goal.contacts[1][0]",
+        "'Bb' is not a feature of the scene (features: a, b, c, d, 1, 2, 3, 4, A, B, C, D …)",
+    ),
+    (
+        "scene_duplicate_label.yaml",
+        9,
+        "scene.moving.vertex_labels[2]",
+        "feature label 'c' is already used (scene.fixed[0].vertex_labels[2])",
+    ),
+    (
+        "waypoints_without_scene.yaml",
+        12,
+        "demonstrations[0].waypoints",
+        "waypoint demonstrations run on a simulated scene: add a 'scene:' section",
+    ),
 ]
 
 

@@ -239,7 +239,7 @@ def test_hds_run_executes_the_planned_path() -> None:
     assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == 1
     for args, message in [
         (["run", "peg_in_hole"], "cannot run plans in simulation"),
-        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus'"),
+        (["run", "spindle", "--dec", "bogus"], "unknown --dec 'bogus'"),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
     ]:

@@ -1,0 +1,3 @@
+hds: 1
+name: nothing
+states: []

@@ -1,0 +1,210 @@
+"""The generic planar plugin on the two example tasks declared in YAML alone: discover →
+demonstrate → plan → run → render from the command line, and its parts from Python."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.waypoints import axis_force_limits, record
+from hds_tasks.planar.world import PlanarWorld
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.planar import Pose2
+from hds.spec import parse_task, read_task
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+BUDGETS_S = {"block_in_corner.yaml": 40, "peg_in_slot.yaml": 60}
+
+
+def _hds(*words: str) -> tuple[int, str]:
+    result = CliRunner().invoke(app, [str(w) for w in words])
+    if result.exception is not None and not isinstance(result.exception, SystemExit):
+        raise result.exception
+    return result.exit_code, result.output
+
+
+@pytest.fixture(scope="module", params=sorted(BUDGETS_S))
+def discovered(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """An example copied to a fresh folder, explored and its demonstrations recorded."""
+    folder = tmp_path_factory.mktemp("planar")
+    source = folder / request.param
+    shutil.copy(EXAMPLES / request.param, source)
+    target = folder / "discovered.yaml"
+    code, output = _hds("discover", source, "-o", target, "--budget-s", BUDGETS_S[request.param])
+    assert code == 0, output
+    assert "formations" in output and f"wrote {target}" in output
+    code, output = _hds("demonstrate", target, "--all")
+    assert code == 0, output
+    return target
+
+
+def test_discover_fills_the_automaton_and_keeps_the_scene(discovered: Path) -> None:
+    spec = read_task(discovered)
+    assert spec.discovered and spec.scene is not None
+    assert spec.state(spec.start).formation.is_free
+    goal = spec.state(spec.goal)
+    assert goal.label == "goal" and not goal.formation.is_free
+    assert all(demo.waypoints for demo in spec.demonstrations)
+    assert set(spec.dispositions) >= {"balanced", "fast", "reliable"}
+
+
+def test_recorded_demonstrations_segment_into_paths_to_the_goal(discovered: Path) -> None:
+    spec = read_task(discovered)
+    for demo in spec.demonstrations:
+        log = discovered.parent / str(demo.recording(spec.name))
+        code, output = _hds("segment", discovered, log, "--json")
+        assert code == 0, output
+        result = json.loads(output[output.index("{") :])
+        assert result["path"][0] == spec.start and result["path"][-1] == spec.goal
+        assert len(result["durations"]) == len(result["path"]) - 1
+        assert all(d > 0 for d in result["durations"])
+
+
+def test_plan_and_run_with_both_controllers(discovered: Path) -> None:
+    code, output = _hds("plan", discovered, "--disposition", "reliable", "--json")
+    assert code == 0, output
+    plan = json.loads(output[output.index("{") :])
+    for dec in ("replay", "force"):
+        code, output = _hds(
+            "run", discovered, "--disposition", "reliable", "--dec", dec, "--trials", "2", "--json"
+        )
+        assert code == 0, output
+        result = json.loads(output[output.index("{") :])
+        assert result["path"] == plan["path"] and result["dec"] == dec
+        assert result["trials"] == 2 and 0 <= result["successes"] <= 2
+        assert sum(result["failures"].values()) == 2 - result["successes"]
+        assert len(result["settings"]["cell_seeds"]) == 2
+        assert all(path[0] == plan["start"] for path in result["executed_paths"])
+
+
+def test_render_draws_the_labelled_scene(discovered: Path, tmp_path: Path) -> None:
+    code, output = _hds("render", discovered, "-o", tmp_path / "scene.png")
+    assert code == 0, output
+    assert (tmp_path / "scene.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_waypoint_demonstration_ends_at_the_goal() -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    log = record(spec, spec.demonstrations[0])
+    cell = PlanarCell(spec.scene)
+    last = log.samples()[-1]
+    assert cell.formation(last) == cell.goal_formation()
+    assert cell.at_goal_pose(last.pose)
+
+
+def test_commands_on_an_undiscovered_file_say_what_to_run_first(tmp_path: Path) -> None:
+    source = tmp_path / "corner.yaml"
+    shutil.copy(EXAMPLES / "block_in_corner.yaml", source)
+    code, output = _hds("validate", source)
+    assert code == 0
+    assert "no states yet" in output and "hds demonstrate" in output
+    code, output = _hds("plan", source)
+    assert code == 2 and "run 'hds discover" in output and "Traceback" not in output
+    code, output = _hds("demonstrate", source, "--strategy", "wall-frist")
+    assert code == 2 and "did you mean 'wall-first'?" in output
+    code, output = _hds("demonstrate", source, "--all", "-o", tmp_path)
+    assert code == 2 and "drop -o" in output
+
+
+def test_unrecorded_and_stale_demonstrations_are_reported(discovered: Path) -> None:
+    folder = discovered.parent
+    spec = read_task(discovered)
+    text = discovered.read_text()
+    stale = folder / "stale.yaml"
+    first = spec.demonstrations[0].waypoints[-1]  # type: ignore[index]
+    stale.write_text(text.replace(f"x_m: {first.x_m}", f"x_m: {first.x_m + 0.001}", 1))
+    code, output = _hds("plan", stale)
+    assert code == 2 and "record it again with 'hds demonstrate FILE --all'" in output
+    renamed = folder / "renamed.yaml"
+    renamed.write_text(text.replace(f"name: {spec.name}", f"name: {spec.name}-copy", 1))
+    code, output = _hds("run", renamed)
+    assert code == 2 and "has not been recorded" in output and "hds demonstrate" in output
+
+
+def test_an_unreachable_goal_is_a_clear_message_and_exit_1(tmp_path: Path) -> None:
+    text = (EXAMPLES / "peg_in_slot.yaml").read_text()
+    source = tmp_path / "slot.yaml"
+    source.write_text(text[: text.index("demonstrations:")])
+    code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "3")
+    assert code == 1
+    assert "exploration did not reach the goal formation {6-A, 6-B} within 3 simulated seconds" in (
+        output
+    )
+    assert not (tmp_path / "out.yaml").exists()
+
+
+def test_generated_labels_continue_across_parts_in_the_papers_style() -> None:
+    document = parse_task(
+        """
+hds: 1
+name: two-walls
+scene:
+  fixed:
+    - {name: left, vertices: [[-0.2, 0], [-0.1, 0], [-0.1, 0.1], [-0.2, 0.1]]}
+    - {name: right, vertices: [[0.1, 0], [0.2, 0], [0.2, 0.1], [0.1, 0.1]]}
+  moving:
+    vertices: [[-0.01, -0.01], [0.01, -0.01], [0.01, 0.01], [-0.01, 0.01]]
+    compliant: {vertices: [[-0.02, -0.005], [-0.01, -0.005], [-0.01, 0.005], [-0.02, 0.005]],
+                axis: [2, 0], stroke_m: 0.005, stiffness_n_m: 100}
+  start: {region: {x_m: [-0.01, 0.01], y_m: [0.05, 0.06], theta_deg: [-5, 5]}}
+  goal: {contacts: [[E, '4']]}
+"""
+    )
+    scene = document.spec.scene
+    assert scene is not None
+    labels = scene.part_labels()
+    assert labels["left"] == (list("abcd"), ["1", "2", "3", "4"])
+    assert labels["right"] == (list("efgh"), ["5", "6", "7", "8"])
+    assert labels["moving"] == (list("ABCD"), ["s1", "s2", "s3", "s4"])
+    assert labels["plunger"] == (list("EFGH"), ["c1", "c2", "c3", "c4"])
+    assert scene.moving.compliant is not None and scene.moving.compliant.axis == (1.0, 0.0)
+    assert document.spec.plugin == "planar" and not document.spec.discovered
+
+
+def test_a_goal_contact_pairs_a_moving_and_a_fixed_feature() -> None:
+    text = (EXAMPLES / "peg_in_slot.yaml").read_text()
+    with pytest.raises(ValueError, match=r"must pair a vertex with an edge, one of the moving"):
+        parse_task(text.replace("[[A, '6'], [B, '6']]", "[[A, B], [B, '6']]"))
+
+
+def test_the_cell_measures_contacts_where_the_polygons_are() -> None:
+    """A rectangle (a box) and a chamfer (an inset mesh) are both touched within ψ's tolerance."""
+    spec = read_task(EXAMPLES / "peg_in_slot.yaml")
+    world = PlanarWorld(spec.scene)  # type: ignore[arg-type]
+    try:
+        world.reset(Pose2(0.0035, 0.03, 0.0))
+        for _ in range(480):  # press the peg's corner B onto the chamfer (edge 4)
+            sample = world.sense()
+            world.command(np.array([5 * (0.0035 - sample.pose.x_m), -0.01, 0.0]), 3.0)
+            world.step()
+        sample = world.sense()
+        assert frozenset({"4", "B"}) in world.cell.formation(sample).pairs
+        assert world.ground_truth_formation(sample) == world.cell.formation(sample)
+    finally:
+        world.close()
+
+
+def test_pushing_force_is_split_along_the_direction_of_travel() -> None:
+    limits = axis_force_limits(3.0, np.array([0.0, -0.02]))
+    assert limits is not None
+    assert limits[1] == pytest.approx(3.0) and limits[0] == pytest.approx(0.2)
+    assert axis_force_limits(None, np.array([1.0, 0.0])) is None
+
+
+def test_logs_round_trip_and_samples_carry_every_force_channel(tmp_path: Path) -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    log = record(spec, spec.demonstrations[1])
+    path = log.save(tmp_path / "wall-first")
+    loaded = PlanarLog.load(path)
+    assert loaded.part_names == ["corner"]
+    assert np.array_equal(loaded.forces_n, log.forces_n)
+    sample = loaded.samples()[-1]
+    assert isinstance(sample, PlanarSample)
+    assert sample.support_forces_n["corner"] > 1.0
