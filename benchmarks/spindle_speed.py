@@ -26,13 +26,14 @@ import statistics
 import time
 from pathlib import Path
 
-from hds_tasks.spindle.demonstrator import SpindleLog
+from hds_tasks.planar.cell import PlanarSample
+from hds_tasks.planar.execution import Trial, execute
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.spindle.cell import world
 from hds_tasks.spindle.discovery import discover
-from hds_tasks.spindle.execution import Trial, execute
 from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows, run
 from hds_tasks.spindle.insertion import follow, reference_insertion
 from hds_tasks.spindle.plots import plot, report
-from hds_tasks.spindle.scene import SpindleSample, SpindleScene
 
 from hds.io import write_atomic
 from hds.planar import Pose2
@@ -53,11 +54,11 @@ def main() -> None:
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
         f"cores, python {platform.python_version()}"
     )
-    scene = SpindleScene()
+    scene = world()
     try:
         plan = reference_insertion()
         scene.reset(Pose2(*plan[0].pose))
-        samples: list[SpindleSample] = []
+        samples: list[PlanarSample] = []
         started = time.perf_counter()
         follow(scene, plan, samples.append)
         wall = time.perf_counter() - started
@@ -65,7 +66,7 @@ def main() -> None:
         detector, truth = [], []
         for sample in samples[::5]:
             t0 = time.perf_counter()
-            scene.geometric_formation(sample)
+            scene.cell.formation(sample)
             t1 = time.perf_counter()
             scene.ground_truth_formation(sample)
             truth.append(time.perf_counter() - t1)
@@ -80,7 +81,7 @@ def main() -> None:
         f"psi per sample: {statistics.median(detector) * 1e6:.0f} µs median "
         f"(ground truth from the contact list: {statistics.median(truth) * 1e6:.0f} µs)"
     )
-    found = discover(args.budget_s, 0)
+    _, found = discover(args.budget_s, 0)
     print(
         f"discovery: {len(found.formations)} formations, {len(found.transitions)} transitions "
         f"in {found.simulated_s:.0f} s simulated, {found.wall_s:.1f} s wall"
@@ -108,12 +109,13 @@ def trial_speed() -> None:
         trials=1, workers=1, replanning="off", dispositions=(), dec="replay"
     )
     raw = read_task(TASK_FILE)
-    logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
-    automaton, segments, rows = build_rows(resolve_logs(raw, TASK_FILE.parent), logs, settings)
+    logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
+    spec = resolve_logs(raw, TASK_FILE.parent)
+    automaton, segments, rows = build_rows(spec, logs, settings)
     row = rows[0]
     trial = Trial(row.recorded_seed, row.start_pose, row.path[0], row.path[-1], 40.0, False)
     started = time.perf_counter()
-    result, _ = execute(trial, automaton, row.planner, segments, row.schedule)
+    result, _ = execute(trial, spec.scene, automaton, row.planner, segments, row.schedule)  # type: ignore[arg-type]
     wall = time.perf_counter() - started
     print(
         f"execution trial ({row.name}, monitor online, replay DEC): {result.reason} after "

@@ -22,6 +22,7 @@ nav:
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
       - The spindle task from demonstration to execution: tutorials/spindle.md
       - Adding force control to a transition: tutorials/force-control.md
+      - Your own planar task in YAML: tutorials/planar-task-in-yaml.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
       - Spindle insertion (Table 1): results/spindle-table.md

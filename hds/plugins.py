@@ -93,7 +93,7 @@ def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any
     from hds.planning.weights import PAPER_DISPOSITIONS
     from hds.spec.models import TaskSpec
 
-    data = spec.model_dump(exclude_none=True)
+    data = spec.model_dump(mode="json", exclude_unset=True)
     data["task"] = task
     data["demonstrations"] = [
         {"name": log.stem, "log": os.path.relpath(log, folder)} for log in logs
@@ -122,7 +122,7 @@ def resolve_logs(spec: Any, base: Path) -> Any:
     for demo in spec.demonstrations:
         recording = demo.recording(spec.name)
         if recording is None:
-            demonstrations.append(demo.model_dump())
+            demonstrations.append(demo.model_dump(mode="json", exclude_unset=True))
             continue
         if demo.waypoints is not None and not (base / recording).exists():
             raise UsageError(
@@ -131,7 +131,7 @@ def resolve_logs(spec: Any, base: Path) -> Any:
             )
         path, durations, _ = plugin.segment(base / recording, spec)
         demonstrations.append({"name": demo.name, "path": path, "durations": durations})
-    data = spec.model_dump(exclude_none=True)
+    data = spec.model_dump(mode="json", exclude_unset=True)
     data["demonstrations"] = demonstrations
     try:
         return TaskSpec.model_validate(data)

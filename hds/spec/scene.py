@@ -268,6 +268,11 @@ class SceneSpec(_Strict):
     thickness_m: Positive = Field(0.02, description="Extent of every part in z (m).")
     friction: NonNegative = Field(0.5, description="Friction coefficient of the contacts.")
     physics_dt_s: Positive = Field(1 / 480, description="Time step of the simulation (s).")
+    contact_tolerance_m: Positive = Field(
+        3e-4,
+        description="How close a vertex must be to an edge to be in contact with it (m); ψ "
+        "reads contacts geometrically from the pose (0.1–0.5 mm agrees with the simulator).",
+    )
     contact_stiffness_n_m: Positive | None = Field(
         1e5,
         description="Stiffness of the moving part's contacts (N/m): the compliance of a real "
@@ -424,7 +429,8 @@ class SceneSpec(_Strict):
                     )
             for end, label in enumerate(pair):
                 if label not in labels:
-                    close = difflib.get_close_matches(label, list(labels), n=1)
+                    same = [known for known in labels if known.lower() == label.lower()]
+                    close = same or difflib.get_close_matches(label, list(labels), n=1)
                     hint = f"; did you mean {close[0]!r}?" if close else ""
                     shown = ", ".join(list(labels)[:12]) + (" …" if len(labels) > 12 else "")
                     errors.append(

@@ -9,11 +9,13 @@ from pathlib import Path
 import hds_tasks.spindle as spindle_package
 import numpy as np
 import pytest
-from hds_tasks.spindle.demonstrator import STRATEGIES, SpindleLog, SpindleLogError, demonstrate
-from hds_tasks.spindle.segmentation import debounce, parse_formation, segment
+from hds_tasks.planar.logs import PlanarLog, PlanarLogError
+from hds_tasks.planar.segmentation import debounce, parse_formation, segment
+from hds_tasks.spindle.demonstrator import STRATEGIES, demonstrate
 from typer.testing import CliRunner
 
 from hds.cli import app
+from hds.errors import UnknownNameError
 from hds.spec import read_task
 
 TASK = Path(spindle_package.__file__).with_name("spindle.yaml")
@@ -28,7 +30,7 @@ def spec():
 def test_five_strategies_each_reach_the_goal(spec) -> None:
     assert len(STRATEGIES) >= 5
     for name in STRATEGIES:
-        result = segment(SpindleLog.load(DEMOS / f"{name}-seed0.npz"), spec)
+        result = segment(PlanarLog.load(DEMOS / f"{name}-seed0.npz"), spec)
         assert result.path[0] == spec.start and result.path[-1] == spec.goal, name
         assert len(result.durations) == len(result.path) - 1
         assert all(d > 0 for d in result.durations)
@@ -36,7 +38,7 @@ def test_five_strategies_each_reach_the_goal(spec) -> None:
 
 
 def test_the_wasteful_loop_revisits_a_state(spec) -> None:
-    path = segment(SpindleLog.load(DEMOS / "wasteful-loop-seed0.npz"), spec).path
+    path = segment(PlanarLog.load(DEMOS / "wasteful-loop-seed0.npz"), spec).path
     assert len(path) > len(set(path))
 
 
@@ -52,8 +54,8 @@ def test_demonstrations_vary_with_the_seed_and_repeat() -> None:
 
 
 def test_logs_round_trip_and_bad_logs_are_clear(tmp_path: Path) -> None:
-    log = SpindleLog.load(DEMOS / "steep-seed0.npz")
-    copy = SpindleLog.load(log.save(tmp_path / "copy"))
+    log = PlanarLog.load(DEMOS / "steep-seed0.npz")
+    copy = PlanarLog.load(log.save(tmp_path / "copy"))
     np.testing.assert_array_equal(copy.pose, log.pose)
     assert json.loads((tmp_path / "copy.json").read_text())["strategy"] == "steep"
     np.savez(
@@ -61,13 +63,16 @@ def test_logs_round_trip_and_bad_logs_are_clear(tmp_path: Path) -> None:
         time_s=np.arange(3.0),
         pose=np.zeros((3, 2)),
         compression_m=np.zeros(3),
-        support_forces_n=np.zeros((3, 2)),
+        forces_n=np.zeros((3, 2, 2)),
     )
-    with pytest.raises(SpindleLogError, match=r"pose is \(3, 2\), expected \(3, 3\)"):
-        SpindleLog.load(tmp_path / "bad.npz")
-    with pytest.raises(SpindleLogError, match="no such file"):
-        SpindleLog.load(tmp_path / "missing.npz")
-    with pytest.raises(SpindleLogError, match="did you mean 'steep'"):
+    with pytest.raises(PlanarLogError, match="does not name the fixed parts"):
+        PlanarLog.load(tmp_path / "bad.npz")
+    (tmp_path / "bad.json").write_text('{"parts": ["left", "right"]}')
+    with pytest.raises(PlanarLogError, match=r"pose is \(3, 2\), expected \(3, 3\)"):
+        PlanarLog.load(tmp_path / "bad.npz")
+    with pytest.raises(PlanarLogError, match="no such file"):
+        PlanarLog.load(tmp_path / "missing.npz")
+    with pytest.raises(UnknownNameError, match="did you mean 'steep'"):
         demonstrate("stepe")
 
 
@@ -92,14 +97,15 @@ def test_a_task_file_can_reference_logs(tmp_path: Path) -> None:
     plan = json.loads(result.stdout)
     assert plan["path"][0] == 1 and plan["path"][-1] == read_task(TASK).goal
     demonstrated = {
-        tuple(segment(SpindleLog.load(p), read_task(TASK)).path)
-        for p in sorted(DEMOS.glob("*.npz"))
+        tuple(segment(PlanarLog.load(p), read_task(TASK)).path) for p in sorted(DEMOS.glob("*.npz"))
     }
     assert tuple(plan["path"]) not in demonstrated  # composed from pieces of demonstrations
+    # the spindle is an instance of the planar plugin: without 'task:' its scene still runs
     text = (tmp_path / "spindle.yaml").read_text().replace("task: spindle\n", "")
     (tmp_path / "no-task.yaml").write_text(text)
-    bad = runner.invoke(app, ["validate", str(tmp_path / "no-task.yaml")])
-    assert bad.exit_code == 2 and "needs the top-level field 'task'" in bad.output
+    same = runner.invoke(app, ["plan", str(tmp_path / "no-task.yaml"), "-d", "reliable", "--json"])
+    assert same.exit_code == 0, same.output
+    assert json.loads(same.stdout)["path"] == plan["path"]
 
 
 def test_cli_segment_and_demonstrate(tmp_path: Path) -> None:

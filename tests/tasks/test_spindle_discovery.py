@@ -5,34 +5,37 @@ from __future__ import annotations
 from pathlib import Path
 
 import hds_tasks.spindle as spindle_package
-from hds_tasks.spindle.discovery import SEATED, coverage_table, discover
+from hds_tasks.planar.discovery import explore
+from hds_tasks.spindle.cell import seated
+from hds_tasks.spindle.discovery import _sweep, discover, task_without_automaton
 from typer.testing import CliRunner
 
 from hds.cli import app
 from hds.spec import read_task_document
 
 SHIPPED = Path(spindle_package.__file__).with_name("spindle.yaml")
+SEATED = seated()
 
 
 def test_a_short_exploration_finds_the_insertion_and_is_deterministic() -> None:
-    found = discover(budget_s=25.0, seed=0)
+    spec, found = discover(budget_s=25.0, seed=0)
     assert SEATED in found.dof and found.formations[0].is_free
     assert len(found.formations) >= 10
     assert found.dof[found.formations[0]] == 3
     assert found.dof[SEATED] == 1  # both end faces flush on the recess bottoms: slides in y
     for source, target in found.transitions:
         assert source in found.dof and target in found.dof and source != target
-    counts = [n for _, n in coverage_table(found)]
+    counts = [n for _, n in found.coverage_table()]
     assert counts == sorted(counts) and counts[-1] == len(found.formations)
-    again = discover(budget_s=25.0, seed=0)
+    again = explore(task_without_automaton(), 25.0, 0, sweep=_sweep)
     assert again.formations == found.formations and again.transitions == found.transitions
-    spec = found.to_spec()
-    assert spec.state(spec.goal).label == "both ends seated"
+    assert spec.state(spec.goal).label == "goal" and spec.state(spec.goal).formation == SEATED
+    assert spec.scene is not None and spec.task == "spindle"
 
 
-def test_the_shipped_automaton_was_discovered_and_has_60_formations() -> None:
+def test_the_shipped_automaton_was_discovered_and_has_40_formations() -> None:
     document = read_task_document(SHIPPED)
-    assert len(document.spec.states) >= 60
+    assert len(document.spec.states) >= 40
     assert document.spec.state(document.spec.goal).formation == SEATED
     assert SHIPPED.read_text().startswith("# Written by: hds discover spindle")
 

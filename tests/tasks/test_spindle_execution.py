@@ -7,13 +7,13 @@ import itertools
 import json
 from pathlib import Path
 
-import hds_tasks.spindle.execution as execution
+import hds_tasks.planar.execution as execution
 import numpy as np
 import pytest
-from hds_tasks.spindle.demonstrator import SpindleLog
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.replay import ReplaySegment
+from hds_tasks.planar.segmentation import segment
 from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
-from hds_tasks.spindle.replay import ReplaySegment
-from hds_tasks.spindle.segmentation import segment
 from typer.testing import CliRunner
 
 from hds.cli import app
@@ -27,7 +27,7 @@ from hds.spec import read_task
 def table():
     raw = read_task(TASK_FILE)
     spec = resolve_logs(raw, TASK_FILE.parent)
-    logs = {d.name: SpindleLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
+    logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
     settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",), dec="replay")
     automaton, segments, rows = build_rows(spec, logs, settings)
     return spec, logs, automaton, segments, rows
@@ -37,8 +37,16 @@ def _row(rows, name: str, replanning: bool = False):
     return next(r for r in rows if r.name == name and r.replanning == replanning)
 
 
+GOAL = read_task(TASK_FILE).goal
+
+
 def _own_cell(row, replan: bool, max_time_s: float = 40.0) -> execution.Trial:
-    return execution.Trial(row.recorded_seed, row.start_pose, 1, 11, max_time_s, replan)
+    return execution.Trial(row.recorded_seed, row.start_pose, 1, GOAL, max_time_s, replan)
+
+
+def _execute(table, trial, row):  # type: ignore[no-untyped-def]
+    spec, _, automaton, segments, _ = table
+    return execution.execute(trial, spec.scene, automaton, row.planner, segments, row.schedule)
 
 
 def test_the_online_monitor_confirms_the_logged_states_like_segmentation(table) -> None:
@@ -65,59 +73,51 @@ def test_replay_segment_offsets_and_rate() -> None:
         np.array([0.0, 1.0, 2.0]),
         np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.2], [0.1, 0.1, 0.2]]),
         np.zeros(4),
-        np.array([[0.0, 0.0], [2.0, 0.0], [4.0, 1.0]]),
+        np.array([[[0.0, 0.0], [0.0, 0.0]], [[2.0, 0.0], [0.0, 0.0]], [[3.0, 1.0], [1.0, 0.0]]]),
         np.array([0.0, 0.01, 0.03]),
     )
     offset, rate = segment.target_at(0.5)
     assert offset == pytest.approx([0.05, 0.0, 0.1]) and rate == pytest.approx([0.1, 0.0, 0.2])
     offset, rate = segment.target_at(5.0)
     assert offset == pytest.approx([0.1, 0.1, 0.2]) and not rate.any()
-    assert segment.forces_at(1.5) == pytest.approx([3.0, 0.5])
-    assert segment.compression_at(0.5) == pytest.approx(0.005)
+    assert segment.force_at(1.5) == pytest.approx([3.0, 0.5])  # summed over the parts
+    assert segment.contact_s(1.0) == 1.0 and segment.contact_s(10.0) is None
+    assert segment.push_at(0.2, 1.0) == pytest.approx([2.0, 0.0])  # the nearest firm push
+    assert segment.approach_direction(1.0) == pytest.approx([1.0, 0.0])
 
 
 def test_a_demonstration_replayed_on_its_own_cell_reaches_the_goal(table) -> None:
-    _, _, automaton, segments, rows = table
+    rows = table[4]
     row = _row(rows, "tilt-in-seed0")
-    result, peak = execution.execute(
-        _own_cell(row, False), automaton, row.planner, segments, row.schedule
-    )
+    result, peak = _execute(table, _own_cell(row, False), row)
     assert result.success and result.reason == "goal", result.path
-    assert result.path[0] == 1 and result.path[-1] == 11
-    assert 0 < peak < execution.FORCE_LIMIT_N
+    assert result.path[0] == 1 and result.path[-1] == GOAL
+    assert 0 < peak < execution.FORCE_LIMIT_FACTOR * 30.0
     commands = np.array([r.command for r in result.context.trace if r.command is not None])
     assert np.isfinite(commands).all() and commands.shape[1] == 3
 
 
 def test_failure_reasons_and_the_replanning_switch(table, monkeypatch) -> None:
-    _, _, automaton, segments, rows = table
+    rows = table[4]
     shallow = _row(rows, "shallow-seed0")
-    strict, _ = execution.execute(
-        _own_cell(shallow, False), automaton, shallow.planner, segments, shallow.schedule
-    )
+    strict, _ = _execute(table, _own_cell(shallow, False), shallow)
     assert strict.reason == UNEXPECTED_EVENT and strict.context.replans == 0
-    replanned, _ = execution.execute(
-        _own_cell(shallow, True), automaton, shallow.planner, segments, shallow.schedule
-    )
+    replanned, _ = _execute(table, _own_cell(shallow, True), shallow)
     assert replanned.context.replans >= 1 and replanned.reason != UNEXPECTED_EVENT
     tilt = _row(rows, "tilt-in-seed0")
-    short, _ = execution.execute(
-        _own_cell(tilt, False, max_time_s=0.5), automaton, tilt.planner, segments, tilt.schedule
-    )
+    short, _ = _execute(table, _own_cell(tilt, False, max_time_s=0.5), tilt)
     assert short.reason == "timeout" and short.time_s == pytest.approx(0.5, abs=0.01)
-    monkeypatch.setattr(execution, "FORCE_LIMIT_N", 1.0)
-    pressed, peak = execution.execute(
-        _own_cell(tilt, False), automaton, tilt.planner, segments, tilt.schedule
-    )
+    monkeypatch.setattr(execution, "FORCE_LIMIT_FACTOR", 1.0 / 30.0)  # 1 N on a 30 N stage
+    pressed, peak = _execute(table, _own_cell(tilt, False), tilt)
     assert pressed.reason == "force-limit" and peak > 1.0
 
 
 def test_recorded_cells_keep_the_cell_and_draw_new_noise() -> None:
-    from hds_tasks.spindle.scene import SpindleScene
+    from hds_tasks.spindle.cell import world
 
-    cells = [SpindleScene(seed=0, randomise=True, noise_seed=n) for n in (None, 1, 2)]
+    cells = [world(0, randomise=True, noise_seed=n) for n in (None, 1, 2)]
     try:
-        assert len({(c.friction, str(c.support_offsets_m)) for c in cells}) == 1
+        assert len({(c.friction, str(c.offsets_m())) for c in cells}) == 1
         draws = {float(c._noise.normal()) for c in cells}
         assert len(draws) == 3
     finally:
@@ -198,32 +198,50 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
     assert message in result.output and "Traceback" not in result.output
 
 
-def test_the_force_dec_pushes_where_the_demonstrator_held_the_plunger_compressed(table) -> None:
-    from hds_tasks.spindle.force_replay import PUSH_COMPRESSION_M, ForceReplayController
-    from hds_tasks.spindle.scene import SpindleSample
+def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
+    from hds_tasks.planar.cell import PlanarSample
+    from hds_tasks.planar.force_replay import (
+        PUSH_FORCE_N,
+        ForceReplayController,
+        planar_force_controller,
+    )
+    from hds_tasks.spindle.cell import world
 
     from hds.planar import Pose2
     from hds.runtime import RunContext
 
-    _, _, automaton, segments, rows = table
-    controller = ForceReplayController(segments)
-    context = RunContext.starting(automaton, 9, 11)
-    context.plan = _row(rows, "epp-reliable").planner.plan(9, 11)
-    candidate = next(s for s in segments if s.transition == (9, 10))
+    spec, _, automaton, segments, rows = table
+    cell = world()
+    limits = cell.max_velocity
+    cell.close()
+    controller = ForceReplayController(
+        segments,
+        max_velocity=limits,
+        controller=planar_force_controller(limits, spec.scene.physics_dt_s, 150.0, None),
+    )
+    plan = _row(rows, "epp-reliable").planner.plan(spec.start, spec.goal)
+    source, target = next(
+        (a, b)
+        for a, b in itertools.pairwise(plan.states)
+        if not automaton.state(a).formation.is_free
+        and any(s.transition == (a, b) and s.contact_s(PUSH_FORCE_N) is not None for s in segments)
+    )
+    context = RunContext.starting(automaton, source, spec.goal)
+    context.plan = _row(rows, "epp-reliable").planner.plan(source, spec.goal)
+    candidate = next(s for s in segments if s.transition == (source, target))
     pose = Pose2(*(float(v) for v in candidate.entry[:3]))
-    context.state_entry_observation = SpindleSample(0.0, pose, 0.0, {"left": 0.0, "right": 0.0})
+    free = {"left": (0.0, 0.0), "right": (0.0, 0.0)}
+    context.state_entry_observation = PlanarSample(0.0, pose, 0.0, free)
     segment = controller.segment(context)
-    assert segment is not None and segment.transition == (9, 10)
-    pressed = int(np.argmax(segment.compression_m >= PUSH_COMPRESSION_M))
-    context.time_s = float(segment.time_s[pressed])
-    light = SpindleSample(context.time_s, pose, 0.0, {"left": 0.0, "right": 0.0})
-    reference = controller.reference(context, light)
-    axis = np.array([-np.cos(pose.theta_rad), -np.sin(pose.theta_rad), 0.0])
-    assert reference.normals == pytest.approx(axis[None])
-    assert reference.target_force_n[0] == pytest.approx(segment.forces_at(context.time_s)[0])
-    heavy = SpindleSample(context.time_s, pose, 0.0, {"left": 1e3, "right": 0.0})
-    assert controller.reference(context, heavy).normals.size == 0  # pushing hard enough
-    command = controller.command(context, light)
+    assert segment is not None and segment.transition == (source, target)
+    context.time_s = float(segment.contact_s(PUSH_FORCE_N))  # type: ignore[arg-type]
+    reference = controller.reference(context, PlanarSample(context.time_s, pose, 0.0, free))
+    push = segment.push_at(context.time_s, PUSH_FORCE_N)
+    assert push is not None
+    direction = np.array([*push, 0.0]) / np.linalg.norm(push)
+    assert reference.normals == pytest.approx(direction[None])
+    assert reference.target_force_n[0] == pytest.approx(np.linalg.norm(push))
+    command = controller.command(context, PlanarSample(context.time_s, pose, 0.0, free))
     assert np.all(np.isfinite(command)) and not controller.controller.fallbacks
 
 
@@ -234,7 +252,10 @@ def test_hds_run_executes_the_planned_path() -> None:
     )
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
-    assert data["path"] == [1, 9, 10, 11] and data["kind"] == "epp" and data["trials"] == 1
+    plan = json.loads(
+        runner.invoke(app, ["plan", str(TASK_FILE), "-d", "reliable", "--json"]).stdout
+    )
+    assert data["path"] == plan["path"] and data["kind"] == "epp" and data["trials"] == 1
     assert data["successes"] + sum(data["failures"].values()) == 1
     assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == 1
     for args, message in [

@@ -10,7 +10,8 @@ from pathlib import Path
 from hds.plugins import TaskPlugin
 
 
-def _segment(log_path: Path, spec):  # type: ignore[no-untyped-def]
+def segment_log(log_path: Path, spec):  # type: ignore[no-untyped-def]
+    """ψ and α on a recorded log: its state path, durations and agreement with the truth."""
     import difflib
 
     from hds_tasks.planar.logs import PlanarLog, PlanarLogError
@@ -79,7 +80,7 @@ def bind(task_file: Path) -> TaskPlugin:
         demonstrate=demonstrate,  # type: ignore[arg-type]
         render=render,
         discover=discover,
-        segment=_segment,
+        segment=segment_log,
         task_file=Path(task_file),
         run=run,
     )
@@ -88,6 +89,6 @@ def bind(task_file: Path) -> TaskPlugin:
 plugin = TaskPlugin(
     name="planar",
     summary="Any planar task declared in a task file's scene: section (give the file)",
-    segment=_segment,
+    segment=segment_log,
     bind=bind,
 )

@@ -23,9 +23,6 @@ from hds.spec.scene import SceneSpec
 
 Array = NDArray[np.float64]
 
-TOLERANCE_M = 3e-4
-"""Vertex–edge distance of a contact: 0.1–0.5 mm agreed with the simulator (DESIGN §7); 0.3 mm
-covers convex-mesh pieces (see ``hds_tasks.planar.world.MESH_INSET_M``)."""
 FORCE_THRESHOLD_N = 0.05
 
 
@@ -103,7 +100,7 @@ class PlanarCell:
         ]
         found = []
         for part in self.moving_parts(sample.pose, sample.compression_m):
-            found += classify(part, loaded, TOLERANCE_M)
+            found += classify(part, loaded, self.scene.contact_tolerance_m)
         return found
 
     def formation(self, sample: PlanarSample) -> ContactFormation:

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import time
 from collections import Counter
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -29,8 +30,9 @@ from hds.planar import Pose2
 from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
-from hds_tasks.planar.logs import LOG_RATE_HZ
-from hds_tasks.planar.waypoints import follow, segments
+from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
+from hds_tasks.planar.segmentation import debounce
+from hds_tasks.planar.waypoints import Segment, follow, segments
 from hds_tasks.planar.world import PlanarWorld, start_poses
 
 SAMPLE_PERIOD_S = 1 / LOG_RATE_HZ
@@ -223,10 +225,22 @@ def _jittered(waypoints: list[WaypointSpec], rng: np.random.Generator) -> list[W
 
 
 def _scripted_sweep(
-    world: PlanarWorld, recorder: _Recorder, rng: np.random.Generator, spec: TaskSpec, episode: int
+    world: PlanarWorld,
+    recorder: _Recorder,
+    rng: np.random.Generator,
+    spec: TaskSpec,
+    episode: int,
+    sweep: Sweep | None,
 ) -> None:
-    """A waypoint demonstration with fresh variation, or (pose goals) a servo to the goal."""
+    """A waypoint demonstration with fresh variation, or (pose goals) a servo to the goal; or
+    the plugin's own ``sweep``."""
     scene = world.scene
+    if sweep is not None:
+        start, plan = sweep(rng, episode)
+        world.reset(start, 0.0)
+        recorder.forget()
+        _follow_sampled(world, recorder, plan)
+        return
     programs = [demo.waypoints for demo in spec.demonstrations if demo.waypoints]
     if scene.goal.pose is not None:
         start = _free_start(world, rng, spread=True)
@@ -242,6 +256,10 @@ def _scripted_sweep(
     waypoints = program if episode < len(programs) else _jittered(program, rng)
     world.reset(Pose2(*waypoints[0].as_tuple()), 0.0)
     recorder.forget()
+    _follow_sampled(world, recorder, segments(scene, waypoints))
+
+
+def _follow_sampled(world: PlanarWorld, recorder: _Recorder, plan: list[Segment]) -> None:
     every = max(1, round(SAMPLE_PERIOD_S / world.sim.dt_s))
     steps = [0]
 
@@ -250,25 +268,63 @@ def _scripted_sweep(
         if steps[0] % every == 0:
             recorder.observe(sample)
 
-    follow(world, segments(scene, waypoints), sample_now)
+    follow(world, plan, sample_now)
 
 
-def explore(spec: TaskSpec, budget_s: float, seed: int = 0) -> Discovery:
+Sweep = Callable[[np.random.Generator, int], tuple[Pose2, list[Segment]]]
+"""A scripted sweep: from the generator and the sweep's number, a start pose and a program."""
+
+
+def _read_log(world: PlanarWorld, recorder: _Recorder, log: PlanarLog) -> None:
+    """Add a log's formations and transitions, debounced exactly as segmentation does, with the
+    fixed parts where the recording cell had them."""
+    cell = PlanarCell(world.scene, log.offsets_m)
+    samples = log.samples()
+    formations = [cell.formation(sample) for sample in samples]
+    visits = debounce(formations, [s.time_s for s in samples], lambda f: f.is_free)
+    found = recorder.found
+    previous = None
+    for visit in visits:
+        formation = visit.item
+        if formation not in found.dof:
+            found.formations.append(formation)
+            found.first_seen_s.append(0.0)
+            found.dof[formation] = cell.dof(samples[visit.entry_index])
+        if previous is not None:
+            arc = (previous, formation)
+            found.transitions[arc] = found.transitions.get(arc, 0) + 1
+        previous = formation
+
+
+def explore(
+    spec: TaskSpec,
+    budget_s: float,
+    seed: int = 0,
+    *,
+    logs: Sequence[PlanarLog] = (),
+    sweep: Sweep | None = None,
+) -> Discovery:
     """Explore the scene of ``spec`` for ``budget_s`` simulated seconds (deterministic for a
-    seed)."""
+    seed), after reading the formations and transitions of recorded demonstration ``logs``
+    (what a demonstrator did is exploration too). Scripted sweeps are the task file's waypoint
+    demonstrations, or ``sweep`` (a plugin's own demonstrator)."""
     started = time.perf_counter()
     found = Discovery()
     world = PlanarWorld(spec.scene, seed=seed)  # type: ignore[arg-type]
-    scripted = bool([d for d in spec.demonstrations if d.waypoints]) or (
-        spec.scene.goal.pose is not None  # type: ignore[union-attr]
+    scripted = (
+        sweep is not None
+        or bool([d for d in spec.demonstrations if d.waypoints])
+        or spec.scene.goal.pose is not None  # type: ignore[union-attr]
     )
     try:
         rng = world.sim.rng
         recorder = _Recorder(world, found)
+        for log in logs:
+            _read_log(world, recorder, log)
         episode = 0
         while world.sim.time_s < budget_s:
             if scripted and episode % 3 == 0:
-                _scripted_sweep(world, recorder, rng, spec, episode // 3)
+                _scripted_sweep(world, recorder, rng, spec, episode // 3, sweep)
             else:
                 _contact_episode(world, recorder, rng, float(rng.uniform(3.0, 8.0)))
             episode += 1

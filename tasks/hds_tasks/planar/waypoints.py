@@ -52,6 +52,7 @@ class Segment:
     force_limits_n: Array | None
     duration_s: float | None
     timeout_s: float
+    gain_per_s: float = GAIN_PER_S
 
 
 def axis_force_limits(force_n: float | None, travel: Array) -> Array | None:
@@ -107,7 +108,7 @@ def follow(
                     break
                 if stalled >= STALL_S:
                     break
-            velocity = np.clip(GAIN_PER_S * error, -speed_limit, speed_limit)
+            velocity = np.clip(segment.gain_per_s * error, -speed_limit, speed_limit)
             world.command(velocity, segment.force_limits_n)
             before = sample.pose_vector()
             world.step()

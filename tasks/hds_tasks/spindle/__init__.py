@@ -1,80 +1,36 @@
-"""The spindle insertion task of paper 1 on a simulated planar stage: the cell and its sensors,
-ψ, automaton discovery, scripted demonstrations and their segmentation, execution of event paths
-with the paper's replay DEC, and the Table 1 experiment (``spindle-table``)."""
+"""The spindle insertion task of paper 1, an instance of the generic planar plugin: its cell is
+the ``scene:`` section of ``spindle.yaml``, and ψ, segmentation, the replay and force DECs and
+execution are the planar plugin's. What is genuinely the spindle's: the scripted demonstrator's
+five human-like strategies (and the exploration sweeps built from them), and the Table 1
+experiment (``spindle-table``)."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from hds.plugins import Experiment, TaskPlugin
+from hds_tasks.planar import segment_log
 
 
 def _render(path: Path) -> Path:
-    from hds.planar import Pose2
-    from hds.sim import Camera, render_png
-    from hds_tasks.spindle.insertion import reference_insertion
-    from hds_tasks.spindle.scene import HEIGHT_M, SpindleScene
+    from hds_tasks.planar.render import render_scene
+    from hds_tasks.spindle.cell import scene
 
-    scene = SpindleScene()
-    try:
-        scene.reset(Pose2(*reference_insertion()[2].pose))
-        camera = Camera(
-            target_m=(0.0, 0.02, HEIGHT_M),
-            distance_m=0.45,
-            yaw_deg=0.0,
-            pitch_deg=-89.0,
-            width_px=800,
-            height_px=500,
-        )
-        return render_png(scene.sim, path, camera)
-    finally:
-        scene.close()
+    return render_scene(scene(), path, title="spindle insertion (paper 1)")
 
 
 def _discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
-    from hds.errors import NoPathError
-    from hds_tasks.spindle.demonstrator import SpindleLog
-    from hds_tasks.spindle.discovery import SEATED, coverage_table, discover
+    from hds_tasks.planar.logs import PlanarLog
+    from hds_tasks.spindle.discovery import discover
 
-    found = discover(budget_s, seed, [SpindleLog.load(path) for path in logs])
-    if SEATED not in found.dof:
-        raise NoPathError(
-            f"exploration did not reach the goal formation {SEATED} within "
-            f"{budget_s:g} simulated seconds; give a larger --budget-s"
-        )
-    lines = [
-        f"{len(found.formations)} formations, {len(found.transitions)} transitions in "
-        f"{found.simulated_s:.0f} s simulated ({found.wall_s:.1f} s wall), in contact "
-        f"{100 * found.in_contact_fraction:.0f} % of the time",
-        "coverage (simulated s: formations): "
-        + ", ".join(f"{t:.0f}: {n}" for t, n in coverage_table(found)),
-    ]
-    return found.to_spec(), "\n".join(lines)
-
-
-def _segment(log_path: Path, spec):  # type: ignore[no-untyped-def]
-    import difflib
-
-    from hds_tasks.spindle.demonstrator import SpindleLog
-    from hds_tasks.spindle.segmentation import segment
-
-    log = SpindleLog.load(log_path)
-    result = segment(log, spec)
-    similarity = difflib.SequenceMatcher(a=result.path, b=result.truth_path).ratio()
-    report = {
-        "ground-truth path": result.truth_path,
-        "path similarity to ground truth": round(similarity, 3),
-        "samples agreeing with ground truth (exact)": round(result.exact_agreement, 3),
-        "samples agreeing up to the near-flush rule": round(result.consistent_agreement, 3),
-        "transient samples outside the automaton": result.unknown_samples,
-    }
-    return result.path, [round(d, 4) for d in result.durations], report
+    spec, found = discover(budget_s, seed, [PlanarLog.load(path) for path in logs])
+    return spec, found.report()
 
 
 def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
-    from hds_tasks.spindle.demonstrator import demonstrate
+    from hds_tasks.spindle.demonstrator import demonstrate, save
 
-    return demonstrate(strategy, seed).save(Path(out_dir) / f"{strategy}-seed{seed}")
+    return save(demonstrate(strategy, seed), out_dir)
 
 
 def _run(settings):  # type: ignore[no-untyped-def]
@@ -122,7 +78,7 @@ plugin = TaskPlugin(
     ),
     render=_render,
     discover=_discover,
-    segment=_segment,
+    segment=segment_log,
     strategies=("tilt-in", "steep", "wasteful-loop", "slide-in", "shallow"),
     demonstrate=_demonstrate,
     task_file=Path(__file__).with_name("spindle.yaml"),

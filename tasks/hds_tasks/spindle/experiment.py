@@ -34,18 +34,12 @@ from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, r
 from hds.plugins import CommaSeparated, resolve_logs
 from hds.spec.loader import read_task
 from hds.spec.models import TaskSpec
-from hds_tasks.spindle.demonstrator import SpindleLog
-from hds_tasks.spindle.execution import FORCE_FILTER_S, FORCE_LIMIT_N, Trial, execute
-from hds_tasks.spindle.monitor import OFF_PLAN_DWELL_S
-from hds_tasks.spindle.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S, ReplaySegment, segments_of
-from hds_tasks.spindle.scene import (
-    ACTUATION_NOISE,
-    FRICTION_RANGE,
-    PHYSICS_DT_S,
-    SUPPORT_OFFSET_M,
-)
-
-TASK_FILE = Path(__file__).with_name("spindle.yaml")
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.execution import FORCE_FILTER_S, FORCE_LIMIT_FACTOR, Trial, execute
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
+from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S, ReplaySegment, segments_of
+from hds_tasks.spindle.cell import TASK_FILE
 
 
 class SpindleTableSettings(BaseModel):
@@ -102,6 +96,7 @@ class Row:
 
 @dataclass(frozen=True)
 class _Job:
+    scene: SceneSpec
     automaton: Automaton
     segments: tuple[ReplaySegment, ...]
     rows: tuple[Row, ...]
@@ -123,11 +118,11 @@ def cell_seed(seed: int, trial: int) -> int:
 
 
 def build_rows(
-    spec: TaskSpec, logs: dict[str, SpindleLog], settings: SpindleTableSettings
+    spec: TaskSpec, logs: dict[str, PlanarLog], settings: SpindleTableSettings
 ) -> tuple[Automaton, list[ReplaySegment], list[Row]]:
     """The automaton, every replay segment, and the rows of the table."""
     automaton = Automaton.from_spec(spec)
-    own = {name: segments_of(log, name, automaton) for name, log in logs.items()}
+    own = {name: segments_of(log, name, automaton, spec.scene) for name, log in logs.items()}  # type: ignore[arg-type]
     segments = [segment for name in own for segment in own[name]]
     names = settings.dispositions or tuple(spec.dispositions) or ("balanced",)
     planners = {}
@@ -179,7 +174,7 @@ def build_rows(
     return automaton, segments, rows
 
 
-def _start(log: SpindleLog) -> tuple[float, float, float]:
+def _start(log: PlanarLog) -> tuple[float, float, float]:
     x, y, theta = (float(v) for v in log.pose[0])
     return x, y, theta
 
@@ -201,7 +196,7 @@ def _trial(row_index: int, trial_index: int) -> dict[str, object]:
         seed if recorded else None,
         row.dec,
     )
-    result, peak = execute(trial, job.automaton, row.planner, job.segments, row.schedule)
+    result, peak = execute(trial, job.scene, job.automaton, row.planner, job.segments, row.schedule)
     desired = result.context.desired_event
     return {
         "row": row_index,
@@ -215,11 +210,11 @@ def _trial(row_index: int, trial_index: int) -> dict[str, object]:
     }
 
 
-def load(task_file: Path) -> tuple[TaskSpec, dict[str, SpindleLog]]:
+def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
     """The task (its logs segmented) and its demonstration logs by name."""
     raw = read_task(task_file)
     logs = {
-        demo.name: SpindleLog.load(task_file.parent / demo.log)
+        demo.name: PlanarLog.load(task_file.parent / demo.log)
         for demo in raw.demonstrations
         if demo.log is not None
     }
@@ -238,6 +233,7 @@ def run_rows(
     """``settings.trials`` trials of every row, on ``settings.workers`` processes."""
     global _JOB
     _JOB = _Job(
+        spec.scene,  # type: ignore[arg-type]
         automaton,
         tuple(segments),
         tuple(rows),
@@ -296,11 +292,9 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
         "settings": {
             **settings.model_dump(),
             "task_file": str(task_file),
-            "physics_dt_s": PHYSICS_DT_S,
-            "friction_range": list(FRICTION_RANGE),
-            "support_offset_m": SUPPORT_OFFSET_M,
-            "actuation_noise": ACTUATION_NOISE,
-            "force_limit_n": FORCE_LIMIT_N,
+            "physics_dt_s": spec.scene.physics_dt_s,  # type: ignore[union-attr]
+            "variation": spec.scene.variation.model_dump(),  # type: ignore[union-attr]
+            "force_limit_n": FORCE_LIMIT_FACTOR * spec.scene.robot.max_force_n,  # type: ignore[union-attr]
             "force_filter_s": FORCE_FILTER_S,
             "tracking_gain_per_s": TRACKING_GAIN_PER_S,
             "tail_s": TAIL_S,

@@ -3,30 +3,29 @@ its recess tilted, push to compress, swing the other end in line about the tip, 
 plunger push it home. Used to check the cell and as the backbone of scripted demonstrations.
 
 Waypoints are spindle poses ``(x_m, y_m, theta_rad)``; the stage follows each with a saturated
-proportional velocity command for a given time.
+proportional velocity command for a given time (:func:`hds_tasks.planar.waypoints.follow`).
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
-from hds_tasks.spindle.geometry import GAP_M, RECESS_DEPTH_M, plunger_tip_offset_m
-from hds_tasks.spindle.scene import SpindleSample, SpindleScene
-
-GAIN_PER_S = 5.0
-MAX_VELOCITY = np.array([0.08, 0.08, 0.8])
-"""Velocity limits of the stage: m/s, m/s, rad/s."""
+from hds_tasks.planar.cell import PlanarSample
+from hds_tasks.planar.waypoints import GAIN_PER_S, Segment
+from hds_tasks.planar.waypoints import follow as follow_segments
+from hds_tasks.planar.world import PlanarWorld
+from hds_tasks.spindle.cell import landmarks
 
 
 def pose_for_tip(
     tip_m: tuple[float, float], theta_rad: float, compression_m: float = 0.0
 ) -> tuple[float, float, float]:
     """The spindle pose that puts the plunger tip at ``tip_m`` with heading ``theta_rad``."""
-    d = plunger_tip_offset_m(compression_m)
+    d = landmarks().tip_offset_m - compression_m
     return (tip_m[0] + d * math.cos(theta_rad), tip_m[1] + d * math.sin(theta_rad), theta_rad)
 
 
@@ -41,8 +40,8 @@ class Waypoint:
 
 def reference_insertion(tilt_rad: float = 0.35) -> list[Waypoint]:
     """The insertion as a human does it, from a free start above the left recess."""
-    face = -GAP_M / 2
-    bottom = face - RECESS_DEPTH_M
+    marks = landmarks()
+    face, bottom = marks.face_x_m, marks.recess_bottom_x_m
     plan = [
         Waypoint(pose_for_tip((face + 0.01, 0.09), tilt_rad), 0.2),
         Waypoint(pose_for_tip((face + 0.01, 0.0), tilt_rad), 1.0),  # in front of the recess
@@ -58,21 +57,19 @@ def reference_insertion(tilt_rad: float = 0.35) -> list[Waypoint]:
     return plan
 
 
+def segments(world: PlanarWorld, plan: Sequence[Waypoint]) -> list[Segment]:
+    """The program as servo segments of the stage (fixed durations, the stage's limits)."""
+    speed = float(world.max_velocity[0])
+    return [
+        Segment(np.array(w.pose), speed, None, w.duration_s, w.duration_s, w.gain_per_s)
+        for w in plan
+    ]
+
+
 def follow(
-    scene: SpindleScene,
-    plan: list[Waypoint],
-    on_sample: Callable[[SpindleSample], None] | None = None,
-) -> SpindleSample:
+    world: PlanarWorld,
+    plan: Sequence[Waypoint],
+    on_sample: Callable[[PlanarSample], None] | None = None,
+) -> PlanarSample:
     """Servo the stage through ``plan``; call ``on_sample`` at every physics step."""
-    sample = scene.sense()
-    for waypoint in plan:
-        target = np.array(waypoint.pose)
-        for _ in range(round(waypoint.duration_s / scene.sim.dt_s)):
-            pose = np.array([sample.pose.x_m, sample.pose.y_m, sample.pose.theta_rad])
-            velocity = np.clip(waypoint.gain_per_s * (target - pose), -MAX_VELOCITY, MAX_VELOCITY)
-            scene.command(velocity)
-            scene.step()
-            sample = scene.sense()
-            if on_sample is not None:
-                on_sample(sample)
-    return sample
+    return follow_segments(world, segments(world, plan), on_sample)

@@ -1,0 +1,95 @@
+"""Speed of tasks declared in YAML alone (the generic planar plugin), on the bundled examples.
+
+Prints, measured in one run on this machine, for each example task:
+
+- its collision pieces (boxes and convex meshes after the polygons' convex decomposition);
+- the first waypoint demonstration's real-time factor and physics steps per second with sensing,
+  and the ratio to the block-in-corner task's (box-only: the baseline of the run);
+- ψ's time per sample (geometry at the sensed pose, gated by the force sensors);
+- ``hds discover``'s simulated seconds per wall second for ``--budget-s``.
+
+    python benchmarks/planar_speed.py [--budget-s 60]
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import os
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+from hds_tasks.planar.cell import PlanarSample
+from hds_tasks.planar.discovery import explore
+from hds_tasks.planar.waypoints import follow, segments
+from hds_tasks.planar.world import PlanarWorld
+
+from hds.planar import Pose2
+from hds.planar.decompose import as_rectangle, convex_pieces
+from hds.spec.loader import read_task
+
+EXAMPLES = Path(__file__).parents[1] / "examples"
+TASKS = ("block_in_corner.yaml", "peg_in_slot.yaml")
+
+
+def pieces(vertices: list[tuple[float, float]]) -> tuple[int, int]:
+    found = convex_pieces(np.asarray(vertices))
+    boxes = sum(as_rectangle(piece) is not None for piece in found)
+    return boxes, len(found) - boxes
+
+
+def measure(name: str, budget_s: float) -> float:
+    spec = read_task(EXAMPLES / name)
+    scene = spec.scene
+    if scene is None:
+        raise SystemExit(f"{name} declares no scene")
+    counts = [pieces(part.vertices) for part in scene.fixed] + [pieces(scene.moving.vertices)]
+    boxes, meshes = (sum(c[0] for c in counts), sum(c[1] for c in counts))
+    demo = spec.demonstrations[0]
+    world = PlanarWorld(scene)
+    try:
+        world.reset(Pose2(*demo.waypoints[0].as_tuple()))  # type: ignore[index]
+        samples: list[PlanarSample] = []
+        started = time.perf_counter()
+        follow(world, segments(scene, demo.waypoints), samples.append)  # type: ignore[arg-type]
+        wall = time.perf_counter() - started
+        simulated = world.sim.time_s
+        psi = []
+        for sample in samples[::5]:
+            t0 = time.perf_counter()
+            world.cell.formation(sample)
+            psi.append(time.perf_counter() - t0)
+    finally:
+        world.close()
+    rate = len(samples) / wall
+    found = explore(spec, budget_s, 0)
+    print(
+        f"{spec.name}: {boxes} boxes + {meshes} convex meshes; demonstration {demo.name!r}: "
+        f"{simulated:.1f} s simulated in {wall:.2f} s wall (real-time factor "
+        f"{simulated / wall:.0f}), {rate:,.0f} steps/s with sensing; psi "
+        f"{statistics.median(psi) * 1e6:.0f} µs per sample; discovery {found.simulated_s:.0f} s "
+        f"simulated in {found.wall_s:.1f} s wall ({found.simulated_s / found.wall_s:.0f}× real "
+        f"time), {len(found.formations)} formations"
+    )
+    return rate
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--budget-s", type=float, default=60.0)
+    args = parser.parse_args()
+    print(
+        f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
+        f"cores, python {platform.python_version()}"
+    )
+    rates = {name: measure(name, args.budget_s) for name in TASKS}
+    baseline = rates[TASKS[0]]
+    for name, rate in rates.items():
+        print(f"steps/s relative to {TASKS[0]} (boxes only): {name}: {rate / baseline:.2f}")
+
+
+if __name__ == "__main__":
+    main()
