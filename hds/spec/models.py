@@ -472,6 +472,27 @@ class TaskSpec(_Strict):
         return bool(self.states)
 
     @model_validator(mode="after")
+    def _check_scene_features(self) -> TaskSpec:
+        if self.scene is None:
+            return self
+        labels = self.scene.labels()
+        problems = _Problems()
+        for index, state in enumerate(self.states):
+            for pair_index, pair in enumerate(state.contacts):
+                for end, feature in enumerate(pair):
+                    if feature not in labels:
+                        same = [known for known in labels if known.lower() == feature.lower()]
+                        close = same or difflib.get_close_matches(feature, list(labels), n=1)
+                        hint = f"; did you mean {close[0]!r}?" if close else ""
+                        problems.add(
+                            ("states", index, "contacts", pair_index, end),
+                            f"{feature!r} is not a feature of the scene{hint}",
+                            feature,
+                        )
+        problems.raise_if_any("TaskSpec")
+        return self
+
+    @model_validator(mode="after")
     def _check_goal_reachable(self) -> TaskSpec:
         problems = _Problems()
         if not self.states:

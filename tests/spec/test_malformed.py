@@ -130,6 +130,12 @@ CASES = [
         "'Bb' is not a feature of the scene (features: a, b, c, d, 1, 2, 3, 4, A, B, C, D …)",
     ),
     (
+        "scene_unknown_state_feature.yaml",
+        15,
+        "states[1].contacts[1][0]",
+        "'Z' is not a feature of the scene",
+    ),
+    (
         "scene_duplicate_label.yaml",
         9,
         "scene.moving.vertex_labels[2]",

@@ -208,3 +208,15 @@ def test_logs_round_trip_and_samples_carry_every_force_channel(tmp_path: Path) -
     sample = loaded.samples()[-1]
     assert isinstance(sample, PlanarSample)
     assert sample.support_forces_n["corner"] > 1.0
+
+
+def test_a_goal_pose_just_off_the_contact_means_the_contact(tmp_path: Path) -> None:
+    text = (EXAMPLES / "block_in_corner.yaml").read_text()
+    source = tmp_path / "near.yaml"  # 1 mm above the floor: geometry alone says free motion
+    source.write_text(
+        text.replace("pose: {x_m: 0.02, y_m: 0.015,", "pose: {x_m: 0.02, y_m: 0.016,")
+    )
+    code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "20")
+    assert code == 0, output
+    spec = read_task(tmp_path / "out.yaml")
+    assert not spec.state(spec.goal).formation.is_free and spec.goal != spec.start

@@ -72,15 +72,19 @@ class Discovery:
         return [(float(t), self.coverage(float(t))) for t in times]
 
     def goal(self, cell: PlanarCell) -> ContactFormation | None:
-        """The goal state's formation, if exploration reached it: the goal formation (for a
-        pose goal, the one geometry gives at the goal pose), else the formation seen most often
-        within a pose goal's tolerance."""
+        """The goal state's formation, if exploration reached it: the goal formation; for a
+        pose goal the one geometry gives at the goal pose, or if that is free motion the
+        contact formation seen most often within the pose's tolerance (free motion only when
+        no contact was seen there)."""
         wanted = cell.goal_formation()
-        if wanted in self.dof:
+        if cell.scene.goal.contacts is not None:
+            return wanted if wanted in self.dof else None
+        if not wanted.is_free and wanted in self.dof:
             return wanted
-        if cell.scene.goal.contacts is not None or not self.goal_hits:
-            return None
-        return max(self.goal_hits, key=lambda f: (self.goal_hits[f], len(f.pairs)))
+        in_contact = [f for f in self.goal_hits if not f.is_free]
+        if in_contact:  # a goal pose a little off the contact it means
+            return max(in_contact, key=lambda f: (self.goal_hits[f], len(f.pairs)))
+        return wanted if self.goal_hits else None
 
     def report(self) -> str:
         return "\n".join(

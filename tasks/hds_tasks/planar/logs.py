@@ -10,8 +10,10 @@ the waypoints it was recorded from), each written atomically.
 from __future__ import annotations
 
 import os
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -19,6 +21,9 @@ from hds.errors import HdsError
 from hds.io import read_log, write_log
 from hds.planar import Pose2
 from hds_tasks.planar.cell import Array, PlanarSample
+
+if TYPE_CHECKING:
+    from hds_tasks.planar.world import PlanarWorld
 
 LOG_RATE_HZ = 48.0
 FORMAT = "hds-planar-log"
@@ -110,3 +115,48 @@ class PlanarLog:
             truth,
             metadata,
         )
+
+
+def record_on(
+    world: PlanarWorld,
+    start: Pose2,
+    drive: Callable[[Callable[[PlanarSample], None]], object],
+    metadata: Mapping[str, object],
+) -> PlanarLog:
+    """Record a demonstration on ``world``: reset it to ``start``, call ``drive(on_sample)``
+    (which moves the stage and calls ``on_sample`` after every physics step) and keep every
+    sample at ``LOG_RATE_HZ`` with the simulator's formation as ground truth. The metadata
+    gets the fixed parts' names, their placement in this cell and its friction. Closes
+    ``world``."""
+    try:
+        world.reset(start)
+        every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
+        first = world.sense()
+        rows: list[tuple[PlanarSample, str]] = [(first, str(world.ground_truth_formation(first)))]
+        count = [0]
+
+        def keep(sample: PlanarSample) -> None:
+            count[0] += 1
+            if count[0] % every == 0:
+                rows.append((sample, str(world.ground_truth_formation(sample))))
+
+        drive(keep)
+        placement, friction = world.offsets_m(), world.friction
+    finally:
+        world.close()
+    names = [part.name for part in world.scene.fixed]
+    samples = [sample for sample, _ in rows]
+    return PlanarLog(
+        np.array([s.time_s for s in samples]),
+        np.array([s.pose_vector() for s in samples]),
+        np.array([s.compression_m for s in samples]),
+        np.array([[s.forces_n[name] for name in names] for s in samples]),
+        tuple(truth for _, truth in rows),
+        {
+            **metadata,
+            "rate_hz": LOG_RATE_HZ,
+            "friction": friction,
+            "parts": names,
+            "placement_m": placement,
+        },
+    )

@@ -25,7 +25,7 @@ from hds.planar import Pose2
 from hds.spec.models import DemonstrationSpec, TaskSpec, WaypointSpec
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import Array, PlanarSample
-from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog, PlanarLogError
+from hds_tasks.planar.logs import PlanarLog, PlanarLogError, record_on
 from hds_tasks.planar.world import PlanarWorld
 
 GAIN_PER_S = 5.0
@@ -133,41 +133,18 @@ def digest(scene: SceneSpec, demonstration: DemonstrationSpec) -> str:
 
 def record(spec: TaskSpec, demonstration: DemonstrationSpec, seed: int = 0) -> PlanarLog:
     """Execute one waypoint demonstration on the nominal cell and record it at the log rate."""
-    scene = spec.scene
-    if scene is None or demonstration.waypoints is None:
+    scene, waypoints = spec.scene, demonstration.waypoints
+    if scene is None or waypoints is None:
         raise PlanarLogError(f"demonstration {demonstration.name!r} has no waypoints on a scene")
     world = PlanarWorld(scene, seed=seed)
-    try:
-        world.reset(Pose2(*demonstration.waypoints[0].as_tuple()))
-        every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
-        rows: list[tuple[PlanarSample, str]] = [(world.sense(), "")]
-        rows[0] = (rows[0][0], str(world.ground_truth_formation(rows[0][0])))
-        count = [0]
-
-        def keep(sample: PlanarSample) -> None:
-            count[0] += 1
-            if count[0] % every == 0:
-                rows.append((sample, str(world.ground_truth_formation(sample))))
-
-        follow(world, segments(scene, demonstration.waypoints), keep)
-        offsets = world.offsets_m()
-    finally:
-        world.close()
-    names = [part.name for part in scene.fixed]
-    samples = [sample for sample, _ in rows]
-    return PlanarLog(
-        np.array([s.time_s for s in samples]),
-        np.array([s.pose_vector() for s in samples]),
-        np.array([s.compression_m for s in samples]),
-        np.array([[s.forces_n[name] for name in names] for s in samples]),
-        tuple(truth for _, truth in rows),
+    return record_on(
+        world,
+        Pose2(*waypoints[0].as_tuple()),
+        lambda keep: follow(world, segments(scene, waypoints), keep),
         {
             "task": spec.name,
             "demonstration": demonstration.name,
             "seed": seed,
-            "rate_hz": LOG_RATE_HZ,
-            "parts": names,
-            "placement_m": offsets,
             "digest": digest(scene, demonstration),
         },
     )

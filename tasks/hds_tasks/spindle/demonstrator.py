@@ -28,9 +28,8 @@ import numpy as np
 
 from hds.errors import UnknownNameError
 from hds.planar import Pose2
-from hds_tasks.planar.cell import PlanarSample
-from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
-from hds_tasks.spindle.cell import landmarks, scene, world
+from hds_tasks.planar.logs import PlanarLog, record_on
+from hds_tasks.spindle.cell import landmarks, world
 from hds_tasks.spindle.insertion import Waypoint, follow, pose_for_tip
 
 STRATEGIES = ("tilt-in", "steep", "wasteful-loop", "slide-in", "shallow")
@@ -89,41 +88,14 @@ def demonstrate(name: str, seed: int = 0) -> PlanarLog:
         close = difflib.get_close_matches(name, STRATEGIES, n=1)
         hint = f"; did you mean {close[0]!r}?" if close else ""
         raise UnknownNameError(f"unknown strategy {name!r} (known: {', '.join(STRATEGIES)}){hint}")
+    rng = np.random.default_rng([seed, STRATEGIES.index(name)])
+    plan = strategy_program(name, rng)
     cell = world(seed, randomise=True)
-    try:
-        rng = np.random.default_rng([seed, STRATEGIES.index(name)])
-        plan = strategy_program(name, rng)
-        cell.reset(Pose2(*plan[0].pose))
-        every = max(1, round(1 / LOG_RATE_HZ / cell.sim.dt_s))
-        rows: list[tuple[PlanarSample, str]] = []
-        count = [0]
-
-        def record(sample: PlanarSample) -> None:
-            count[0] += 1
-            if count[0] % every == 0:
-                rows.append((sample, str(cell.ground_truth_formation(sample))))
-
-        follow(cell, plan, record)
-        friction, offsets = cell.friction, cell.offsets_m()
-    finally:
-        cell.close()
-    names = [part.name for part in scene().fixed]
-    samples = [sample for sample, _ in rows]
-    return PlanarLog(
-        np.array([s.time_s for s in samples]),
-        np.array([s.pose_vector() for s in samples]),
-        np.array([s.compression_m for s in samples]),
-        np.array([[s.forces_n[part] for part in names] for s in samples]),
-        tuple(truth for _, truth in rows),
-        {
-            "task": "spindle",
-            "strategy": name,
-            "seed": seed,
-            "rate_hz": LOG_RATE_HZ,
-            "friction": friction,
-            "parts": names,
-            "placement_m": offsets,
-        },
+    return record_on(
+        cell,
+        Pose2(*plan[0].pose),
+        lambda keep: follow(cell, plan, keep),
+        {"task": "spindle", "strategy": name, "seed": seed},
     )
 
 
