@@ -6,9 +6,12 @@ Prints, measured in one run on this machine, for each example task:
 - the first waypoint demonstration's real-time factor and physics steps per second with sensing,
   and the ratio to the block-in-corner task's (box-only: the baseline of the run);
 - ψ's time per sample (geometry at the sensed pose, gated by the force sensors);
-- ``hds discover``'s simulated seconds per wall second for ``--budget-s``.
+- ``hds discover``'s simulated seconds per wall second for ``--budget-s``;
+- with ``--execute``, the whole pipeline as a user runs it — discover (``--budget-s``),
+  record the demonstrations, then ``--trials`` executions of the balanced plan on randomised
+  cells with each DEC, replanning off and on — and the successes.
 
-    python benchmarks/planar_speed.py [--budget-s 60]
+    python benchmarks/planar_speed.py [--budget-s 60] [--execute [--trials 6]]
 """
 
 from __future__ import annotations
@@ -77,9 +80,41 @@ def measure(name: str, budget_s: float) -> float:
     return rate
 
 
+def execute(name: str, budget_s: float, trials: int) -> None:
+    """Discover, demonstrate and run one example in a temporary folder; print the successes."""
+    import shutil
+    import tempfile
+
+    from hds_tasks.planar.discovery import discovered_spec
+    from hds_tasks.planar.run import run_plan
+    from hds_tasks.planar.waypoints import record
+
+    from hds.spec.writer import write_task
+
+    with tempfile.TemporaryDirectory() as folder:
+        source = Path(folder) / name
+        shutil.copy(EXAMPLES / name, source)
+        spec = read_task(source)
+        task = Path(folder) / "discovered.yaml"
+        write_task(discovered_spec(spec, explore(spec, budget_s, 0), budget_s), task)
+        spec = read_task(task)
+        for demo in spec.demonstrations:
+            record(spec, demo).save((task.parent / str(demo.recording(spec.name))).with_suffix(""))
+        for dec in ("replay", "force"):
+            for replan in (False, True):
+                result = run_plan(task, None, dec, trials, 0, replan)
+                print(
+                    f"{spec.name}: {dec} DEC, replanning {'on' if replan else 'off'}: "
+                    f"{result['successes']}/{result['trials']} (path "
+                    f"{'-'.join(map(str, result['path']))}; failures {result['failures']})"
+                )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--budget-s", type=float, default=60.0)
+    parser.add_argument("--execute", action="store_true", help="also run the whole pipeline")
+    parser.add_argument("--trials", type=int, default=6)
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -89,6 +124,8 @@ def main() -> None:
     baseline = rates[TASKS[0]]
     for name, rate in rates.items():
         print(f"steps/s relative to {TASKS[0]} (boxes only): {name}: {rate / baseline:.2f}")
+    for name in TASKS if args.execute else ():
+        execute(name, args.budget_s, args.trials)
 
 
 if __name__ == "__main__":

@@ -61,8 +61,10 @@ class TaskPlugin:
     summary: str
     experiments: Sequence[Experiment] = ()
     strategies: Sequence[str] = ()
-    demonstrate: Callable[[str, Path, int], Path] | None = field(default=None)
-    """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path."""
+    demonstrate: Callable[[str, Path | None, int], Path] | None = field(default=None)
+    """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path
+    (a plugin bound to a task file writes it where the file reads it when ``out_dir`` is
+    None)."""
     render: Callable[[Path], Path] | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
     discover: Callable[[float, int, Sequence[Path]], tuple[Any, str]] | None = field(default=None)

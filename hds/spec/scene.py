@@ -268,6 +268,12 @@ class SceneSpec(_Strict):
     thickness_m: Positive = Field(0.02, description="Extent of every part in z (m).")
     friction: NonNegative = Field(0.5, description="Friction coefficient of the contacts.")
     physics_dt_s: Positive = Field(1 / 480, description="Time step of the simulation (s).")
+    force_filter_s: NonNegative = Field(
+        1 / 48,
+        description="The force channels are averaged over this long (s), as a sensor's "
+        "anti-aliasing filter does before the 48 Hz process monitor samples them; 0 for raw "
+        "readings.",
+    )
     contact_tolerance_m: Positive = Field(
         3e-4,
         description="How close a vertex must be to an edge to be in contact with it (m); ψ "

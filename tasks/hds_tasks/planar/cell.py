@@ -103,6 +103,29 @@ class PlanarCell:
             found += classify(part, loaded, self.scene.contact_tolerance_m)
         return found
 
+    def push_directions(self, sample: PlanarSample, formation: ContactFormation) -> list[Array]:
+        """For each contact of ``formation`` present at the sensed pose (geometry, ungated):
+        the unit direction in the plane in which the moving part presses into the fixed part
+        (against the outward normal of the edge touched)."""
+        parts = {
+            p.name: p for p in [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        }
+        moving = set(self.scene.moving_names())
+        found = []
+        for contact in self.contacts(sample, gated=False):
+            if frozenset(contact.pair) not in formation.pairs:
+                continue
+            edge_part = parts[contact.edge_part]
+            index = edge_part.polygon.edge_labels.index(contact.edge)
+            i, j = edge_part.polygon.edges[index]
+            corners = edge_part.world_vertices()
+            along = corners[j] - corners[i]
+            outward = np.array([along[1], -along[0]]) / np.linalg.norm(along)
+            # a moving vertex on a fixed edge presses against the edge's outward normal; a
+            # fixed vertex on a moving edge: the moving part presses along its edge's normal
+            found.append(outward if contact.edge_part in moving else -outward)
+        return found
+
     def formation(self, sample: PlanarSample) -> ContactFormation:
         """ψ: the formation the recorded channels show."""
         return formation_of(self.contacts(sample))

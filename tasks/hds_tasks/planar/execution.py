@@ -107,7 +107,11 @@ def execute(
                 scene.contact_stiffness_n_m,
             )
             dec: ReplayController = ForceReplayController(
-                segments, schedule, max_velocity=world.max_velocity, controller=controller
+                segments,
+                schedule,
+                max_velocity=world.max_velocity,
+                controller=controller,
+                cell=world.cell,
             )
         else:
             dec = ReplayController(segments, schedule, max_velocity=world.max_velocity)

@@ -1,18 +1,23 @@
 """The force DEC on a planar cell: the paper's replay, with the demonstrator's push.
 
 In every state the stage still replays the demonstrator's relative motion (:mod:`replay`), but
-through the :class:`~hds.control.force.ForceController`: where the demonstration shows the
-moving part pressing on the fixed parts (a total horizontal force of ``PUSH_FORCE_N`` or more;
-in a contact state, at the nearest moment of the segment it did), the direction of that force
-is force-controlled to the demonstrator's force at that moment of
-the segment — the robot pushes as the demonstrator did, wherever its entry happened and
-wherever the parts are in this cell; in the
-plane the replay then contributes its rate only (no position tracking), the heading is tracked.
-When the demonstrator had touched by this moment and the robot has not (the parts are
-elsewhere in this cell), a guarded move continues the demonstrator's approach direction at
-``GUARDED_SPEED_M_S`` until the sensors read the contact. Elsewhere the replay runs as is,
-within the velocity and acceleration limits. This is the force
-control paper 1's robot lacked.
+through the :class:`~hds.control.force.ForceController`:
+
+- in a contact state where the demonstration shows the moving part pressing on the fixed parts
+  (a total horizontal force of ``PUSH_FORCE_N`` or more, at this moment of the segment or the
+  nearest one), the directions the state's contacts constrain (their normals, from the geometry
+  at the sensed pose) are force-controlled to the demonstrated force's components along them:
+  the robot presses as the demonstrator did, wherever its entry happened and wherever the parts
+  are in this cell. The replay then contributes its rate only in the plane (no position
+  tracking) and tracks the heading; where the demonstrated push also pressed on a contact this
+  state lacks (the floor, while the robot still slides down the wall), a guarded move goes
+  that way;
+- in free motion, once the demonstrator had touched and the robot has not (the parts are
+  elsewhere in this cell), a guarded move continues the demonstrator's approach direction at
+  ``GUARDED_SPEED_M_S`` until the sensors read the contact, then presses as above;
+- elsewhere the replay runs as is, within the velocity and acceleration limits.
+
+This is the force control paper 1's robot lacked.
 """
 
 from __future__ import annotations
@@ -23,7 +28,7 @@ import numpy as np
 
 from hds.control.force import ForceController, ForceLimits, ForceReference
 from hds.runtime import RunContext
-from hds_tasks.planar.cell import Array, PlanarSample
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.replay import ReplayController, ReplaySegment
 
 PUSH_FORCE_N = 0.3
@@ -36,9 +41,14 @@ FORCE_HOLD_S = 2.0
 ``HOLD_S``)."""
 ACCELERATION_PER_S = 250.0
 """Acceleration limits: the velocity limits times this (1/s)."""
-ADMITTANCE_M_S_N = 0.001
+ADMITTANCE_M_S_N = 2.5e-4
+"""The force loop's gain: k_e·dt·K_a = 0.21 at 480 Hz with the contact stiffness below."""
 DEFAULT_STIFFNESS_N_M = 1e5
-"""The contact stiffness assumed for the one-step force cap when the scene's are rigid."""
+"""The contact stiffness assumed when the scene's contacts are rigid."""
+CONTACT_POINTS = 4
+"""PyBullet applies a link's contact stiffness at every contact point and a face pressed flush
+has up to four: the stiffness the force loop meets is up to this many times the scene's
+(measured: 10 N pressed a flush face 0.035 mm in at 1e5 N/m)."""
 
 
 def planar_force_controller(
@@ -55,7 +65,7 @@ def planar_force_controller(
         limits,
         solver=solver,
         admittance_m_s_n=ADMITTANCE_M_S_N,
-        stiffness_n_m=stiffness_n_m or DEFAULT_STIFFNESS_N_M,
+        stiffness_n_m=CONTACT_POINTS * (stiffness_n_m or DEFAULT_STIFFNESS_N_M),
     )
 
 
@@ -75,9 +85,11 @@ class ForceReplayController(ReplayController):
         *,
         max_velocity: Array,
         controller: ForceController,
+        cell: PlanarCell,
     ) -> None:
         super().__init__(segments, schedule, max_velocity=max_velocity, hold_s=FORCE_HOLD_S)
         self.controller = controller
+        self.cell = cell
 
     def reference(self, context: RunContext, observation: PlanarSample) -> ForceReference:
         """While pushing, the replay's rate without its position tracking in the plane (the
@@ -103,16 +115,43 @@ class ForceReplayController(ReplayController):
         push = segment.push_at(elapsed, PUSH_FORCE_N)  # in contact: press as demonstrated
         if push is None:
             return ForceReference(nominal)
-        magnitude = float(np.linalg.norm(push))
-        direction = np.array([push[0], push[1], 0.0]) / magnitude
-        applied = applied_force(observation)  # over the cap already: room to back off from it
+        rows, targets = self.constrained(context, observation, push)
+        motion = rate + heading_only
+        residual = push - rows.T @ (rows @ push)  # pressed on a contact the robot lacks yet
+        if float(np.linalg.norm(residual)) >= PUSH_FORCE_N:
+            towards = np.array([*residual, 0.0]) / float(np.linalg.norm(residual))
+            motion = motion - towards * float(towards @ motion) + towards * GUARDED_SPEED_M_S
+        applied = applied_force(observation)[:2]  # over the cap already: room to back off
+        speed = float(np.linalg.norm(self.max_velocity[:2]))
         return ForceReference(
-            rate + heading_only,
-            direction[None],
-            np.array([magnitude]),
-            np.array([float(np.linalg.norm(self.max_velocity[:2]))]),
-            np.array([max(1.5 * magnitude + 5.0, 1.1 * float(applied @ direction) + 1.0)]),
+            motion,
+            np.hstack([rows, np.zeros((len(rows), 1))]),
+            targets,
+            np.full(len(rows), speed),
+            np.maximum(1.5 * targets + 5.0, 1.1 * (rows @ applied) + 1.0),
         )
+
+    def constrained(
+        self, context: RunContext, observation: PlanarSample, push: Array
+    ) -> tuple[Array, Array]:
+        """The force-controlled directions (orthonormal rows in the plane) and their target
+        forces: the demonstrated push projected on the directions the current formation's
+        contacts constrain (their normals); the push's own direction where no contact of the
+        formation is found at the sensed pose."""
+        normals = self.cell.push_directions(observation, context.formation)
+        if normals:
+            _, values, basis = np.linalg.svd(np.array(normals))
+            span = basis[: int(np.sum(values > 1e-6 * values[0]))]
+            rows, targets = [], []
+            for row in span:
+                component = float(row @ push)
+                if abs(component) >= PUSH_FORCE_N / 2:
+                    rows.append(np.sign(component) * row)
+                    targets.append(abs(component))
+            if rows:
+                return np.array(rows), np.array(targets)
+        magnitude = float(np.linalg.norm(push))
+        return (push / magnitude)[None], np.array([magnitude])
 
     def command(self, context: RunContext, observation: PlanarSample) -> Array:
         reference = self.reference(context, observation)

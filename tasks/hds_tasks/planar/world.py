@@ -6,8 +6,10 @@ compliant part on a prismatic joint — driven by ``VELOCITY_CONTROL`` with forc
 keeps the motion in the plane (DESIGN §7). The compliant joint's motor is disabled and the
 spring force ``F0 + k q + c q̇`` applied with ``TORQUE_CONTROL`` every step (a position motor is
 no spring). Each fixed part hangs from the world on a fixed joint whose force-torque sensor is
-its load cell. Polygons are cut into convex pieces (:mod:`hds.planar.decompose`): rectangles as
-boxes, other pieces as convex meshes inset by the mesh collision margin. The URDF and mesh files
+its load cell; its reading is averaged over the scene's ``force_filter_s`` (an anti-aliasing
+filter ahead of the 48 Hz process monitor). Polygons are cut into convex pieces
+(:mod:`hds.planar.decompose`): rectangles as boxes, other pieces as convex meshes inset by the
+mesh collision margin. The URDF and mesh files
 are written once per geometry, atomically, to the temporary folder. The simulator's contact list
 serves only as ground truth.
 """
@@ -241,6 +243,9 @@ class PlanarWorld:
             [robot.max_speed_m_s, robot.max_speed_m_s, robot.max_rate_rad_s]
         )
         self._noise = self.sim.rng if noise_seed is None else np.random.default_rng(noise_seed)
+        window = max(1, round(scene.force_filter_s / scene.physics_dt_s))
+        self._force_window = np.zeros((window, len(self.force_sensors), 2))
+        self._force_samples = 0
         spring = scene.moving.compliant
         self._spring = (
             None
@@ -268,6 +273,7 @@ class PlanarWorld:
                 self.robot, self.compliant, compression_m, 0.0, physicsClientId=client
             )
         self.velocity = np.zeros(3)
+        self._force_samples = 0
 
     def command(
         self, velocity: Array, force_limit_n: float | Sequence[float] | None = None
@@ -309,7 +315,25 @@ class PlanarWorld:
                     physicsClientId=client,
                 )
             self.sim.step()
+            if len(self._force_window) > 1:
+                self._record_forces()
         return self.sim.time_s
+
+    def _readings(self) -> Array:
+        return np.array([sensor.read()[0][:2] for sensor in self.force_sensors.values()])
+
+    def _record_forces(self) -> None:
+        self._force_window[self._force_samples % len(self._force_window)] = self._readings()
+        self._force_samples += 1
+
+    def _forces(self) -> Array:
+        """Each fixed part's horizontal force, averaged over the filter window."""
+        if len(self._force_window) == 1:
+            return self._readings()
+        if self._force_samples == 0:
+            self._record_forces()
+        filled = min(self._force_samples, len(self._force_window))
+        return self._force_window[:filled].mean(axis=0)
 
     def sense(self) -> PlanarSample:
         joints = self.joint_sensor.read()
@@ -318,8 +342,7 @@ class PlanarWorld:
         theta = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
         forces = {
             name: (float(force[0]), float(force[1]))
-            for name, sensor in self.force_sensors.items()
-            for force in (sensor.read()[0],)
+            for name, force in zip(self.force_sensors, self._forces(), strict=True)
         }
         compression = float(joints.position[3]) if self.compliant is not None else 0.0
         pose = Pose2(float(position[0]), float(position[1]), theta)

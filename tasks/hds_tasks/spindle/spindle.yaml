@@ -68,6 +68,7 @@ scene:
   thickness_m: 0.02
   friction: 0.5
   physics_dt_s: 0.0020833333333333333
+  force_filter_s: 0.0
   contact_tolerance_m: 0.0002
   contact_stiffness_n_m: null
   variation:
