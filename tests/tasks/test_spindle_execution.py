@@ -199,7 +199,7 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
 
 
 def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
-    from hds_tasks.planar.cell import PlanarSample
+    from hds_tasks.planar.cell import PlanarCell, PlanarSample
     from hds_tasks.planar.force_replay import (
         PUSH_FORCE_N,
         ForceReplayController,
@@ -218,6 +218,7 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
         segments,
         max_velocity=limits,
         controller=planar_force_controller(limits, spec.scene.physics_dt_s, 150.0, None),
+        cell=PlanarCell(spec.scene),
     )
     plan = _row(rows, "epp-reliable").planner.plan(spec.start, spec.goal)
     source, target = next(
@@ -238,9 +239,11 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     reference = controller.reference(context, PlanarSample(context.time_s, pose, 0.0, free))
     push = segment.push_at(context.time_s, PUSH_FORCE_N)
     assert push is not None
-    direction = np.array([*push, 0.0]) / np.linalg.norm(push)
-    assert reference.normals == pytest.approx(direction[None])
-    assert reference.target_force_n[0] == pytest.approx(np.linalg.norm(push))
+    rows = reference.normals[:, :2]  # the directions the state's contacts constrain
+    assert rows @ rows.T == pytest.approx(np.eye(len(rows)))
+    assert reference.normals[:, 2] == pytest.approx(0.0)  # the heading is tracked, not pushed
+    assert rows @ push == pytest.approx(reference.target_force_n)  # the demonstrated push
+    assert np.all(reference.target_force_n > 0)
     command = controller.command(context, PlanarSample(context.time_s, pose, 0.0, free))
     assert np.all(np.isfinite(command)) and not controller.controller.fallbacks
 
