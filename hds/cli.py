@@ -545,9 +545,10 @@ def _is_file(task: str) -> bool:
     return Path(task).suffix in (".yaml", ".yml") or Path(task).is_file()
 
 
-def _plugin_offering(task: str, hook: str, missing: str) -> tuple[TaskPlugin, Path | None]:
-    """The plugin named ``task``, or the one that runs task file ``task`` (bound to the file);
-    it must provide ``hook`` (else: ``task … missing``). Also the task file, if one was given."""
+def _plugin_offering(task: str, hook: str, missing: str) -> tuple[TaskPlugin, Path | None, bool]:
+    """The plugin named ``task``, or the one that runs task file ``task`` (bound to the file
+    when it binds); it must provide ``hook`` (else: ``task … missing``). Also the task file, if
+    one was given, and whether the plugin was bound to it."""
     from hds.errors import UsageError
     from hds.plugins import load_task
 
@@ -562,13 +563,14 @@ def _plugin_offering(task: str, hook: str, missing: str) -> tuple[TaskPlugin, Pa
                 f"{file}: name the task plugin in 'task:' (or declare a 'scene:') to simulate it"
             )
         plugin = load_task(name)
+        bound = plugin.bind is not None
         if plugin.bind is not None:
             plugin = plugin.bind(file)
     else:
-        plugin = load_task(task)
+        plugin, bound = load_task(task), False
     if getattr(plugin, hook) is None:
         raise UsageError(f"task {task!r} {missing}")
-    return plugin, file
+    return plugin, file, bound
 
 
 @app.command()
@@ -604,12 +606,12 @@ def demonstrate(
 
     from hds.errors import UsageError
 
-    plugin, file = _plugin_offering(task, "demonstrate", "has no demonstrator")
+    plugin, file, bound = _plugin_offering(task, "demonstrate", "has no demonstrator")
     if all_strategies == (strategy is not None):
         raise UsageError("give --strategy NAME or --all")
-    if file is None and output is None:
+    if not bound and output is None:
         raise UsageError("give -o DIR, the folder for the log files")
-    if file is not None and output is not None:
+    if bound and output is not None:
         raise UsageError(
             f"{file}: its demonstrations are recorded where the file reads them (log: or "
             "demos/TASK/NAME.npz beside it); drop -o"
@@ -638,7 +640,7 @@ def render(
     ],
 ) -> None:
     """Write a picture of a task's simulated scene, its features labelled."""
-    plugin, _ = _plugin_offering(task, "render", "draws no scene")
+    plugin, _, _ = _plugin_offering(task, "render", "draws no scene")
     out.print(f"wrote {plugin.render(output)}", markup=False)  # type: ignore[misc]
 
 
@@ -668,17 +670,17 @@ def discover(
     from hds.plugins import attach_logs
     from hds.spec.writer import write_task
 
-    plugin, file = _plugin_offering(task, "discover", "cannot be explored")
+    plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored")
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
     logs = list(include or [])
-    if file is not None and logs:
+    if bound and logs:
         raise UsageError(
             f"{file}: a task file's own waypoint demonstrations are explored; drop --include"
         )
     spec, report = plugin.discover(budget_s, seed, logs)  # type: ignore[misc]
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
-        spec = attach_logs(spec, task, logs, output.parent)
+        spec = attach_logs(spec, plugin.name, logs, output.parent)
     included = "".join(f" --include {log}" for log in logs)
     header = (
         f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}\n{report}"
@@ -701,7 +703,7 @@ def segment(
     """Turn a demonstration log into a state path with durations (ψ, α)."""
     from hds.errors import UsageError
 
-    plugin, task_file = _plugin_offering(task, "segment", "cannot segment logs")
+    plugin, task_file, _ = _plugin_offering(task, "segment", "cannot segment logs")
     file = automaton or task_file or plugin.task_file
     if file is None:
         raise UsageError(f"task {task!r} ships no task file: give --automaton FILE")
@@ -741,7 +743,7 @@ def run(
     """Execute the planned event path in simulation: successes, times, failure reasons."""
     from hds.errors import UsageError
 
-    plugin, task_file = _plugin_offering(task, "run", "cannot run plans in simulation")
+    plugin, task_file, _ = _plugin_offering(task, "run", "cannot run plans in simulation")
     file = task_file
     if file is None:
         if plugin.task_file is None:
