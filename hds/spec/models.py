@@ -34,7 +34,7 @@ from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
 from hds.spec.controllers import ControllerSpec
 from hds.spec.ids import StateId, check_state_id, describe
-from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec
+from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec, unknown_feature
 
 LANGUAGE_VERSION = 1
 
@@ -481,12 +481,9 @@ class TaskSpec(_Strict):
             for pair_index, pair in enumerate(state.contacts):
                 for end, feature in enumerate(pair):
                     if feature not in labels:
-                        same = [known for known in labels if known.lower() == feature.lower()]
-                        close = same or difflib.get_close_matches(feature, list(labels), n=1)
-                        hint = f"; did you mean {close[0]!r}?" if close else ""
                         problems.add(
                             ("states", index, "contacts", pair_index, end),
-                            f"{feature!r} is not a feature of the scene{hint}",
+                            unknown_feature(feature, labels),
                             feature,
                         )
         problems.raise_if_any("TaskSpec")

@@ -19,7 +19,9 @@ default when a scene is given) builds the cell, explores it and executes plans o
 
 from __future__ import annotations
 
+import difflib
 import math
+from collections.abc import Iterable
 from typing import Annotated
 
 import numpy as np
@@ -60,6 +62,16 @@ def _raise(errors: list[tuple[tuple[str | int, ...], str, object]], title: str) 
                 for loc, message, value in errors
             ],
         )
+
+
+def unknown_feature(label: str, labels: Iterable[str]) -> str:
+    """``'E' is not a feature of the scene (features: a, b, …); did you mean 'e'?``"""
+    known = list(labels)
+    same = [feature for feature in known if feature.lower() == label.lower()]
+    close = same or difflib.get_close_matches(label, known, n=1)
+    hint = f"; did you mean {close[0]!r}?" if close else ""
+    shown = ", ".join(known[:12]) + (" …" if len(known) > 12 else "")
+    return f"{label!r} is not a feature of the scene (features: {shown}){hint}"
 
 
 class _Strict(BaseModel):
@@ -410,8 +422,6 @@ class SceneSpec(_Strict):
                     return
 
     def _check_goal(self, errors: list) -> None:  # type: ignore[type-arg]
-        import difflib
-
         labels = self.labels()
         moving = {
             label
@@ -435,14 +445,6 @@ class SceneSpec(_Strict):
                     )
             for end, label in enumerate(pair):
                 if label not in labels:
-                    same = [known for known in labels if known.lower() == label.lower()]
-                    close = same or difflib.get_close_matches(label, list(labels), n=1)
-                    hint = f"; did you mean {close[0]!r}?" if close else ""
-                    shown = ", ".join(list(labels)[:12]) + (" …" if len(labels) > 12 else "")
                     errors.append(
-                        (
-                            ("goal", "contacts", index, end),
-                            f"{label!r} is not a feature of the scene (features: {shown}){hint}",
-                            label,
-                        )
+                        (("goal", "contacts", index, end), unknown_feature(label, labels), label)
                     )
