@@ -12,6 +12,7 @@ naming its distribution and the import error.
 from __future__ import annotations
 
 import difflib
+import itertools
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib.metadata import EntryPoint, entry_points
@@ -132,6 +133,16 @@ def resolve_logs(spec: Any, base: Path) -> Any:
                 "missing); run 'hds demonstrate FILE --all'"
             )
         path, durations, _ = plugin.segment(base / recording, spec)
+        arcs = set(spec.transitions)
+        missing = [
+            f"{a} -> {b}" for a, b in itertools.pairwise(path) if (a, b) not in arcs
+        ]
+        if missing:
+            raise UsageError(
+                f"{base / recording}: demonstration {demo.name!r} makes transitions the "
+                f"automaton lacks ({', '.join(missing)}); run 'hds discover' again (it explores "
+                "the file's waypoint demonstrations) or add them to 'transitions'"
+            )
         demonstrations.append({"name": demo.name, "path": path, "durations": durations})
     data = spec.model_dump(mode="json", exclude_unset=True)
     data["demonstrations"] = demonstrations

@@ -17,7 +17,8 @@ from typer.testing import CliRunner
 
 from hds.cli import app
 from hds.planar import Pose2
-from hds.spec import parse_task, read_task
+from hds.spec import TaskSpec, parse_task, read_task
+from hds.spec.writer import write_task
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 BUDGETS_S = {"block_in_corner.yaml": 40, "peg_in_slot.yaml": 60}
@@ -220,3 +221,23 @@ def test_a_goal_pose_just_off_the_contact_means_the_contact(tmp_path: Path) -> N
     assert code == 0, output
     spec = read_task(tmp_path / "out.yaml")
     assert not spec.state(spec.goal).formation.is_free and spec.goal != spec.start
+
+
+def test_a_demonstration_the_automaton_cannot_hold_names_the_missing_transitions(
+    discovered: Path,
+) -> None:
+    spec = read_task(discovered)
+    demo = spec.demonstrations[0]
+    log = discovered.parent / str(demo.recording(spec.name))
+    code, output = _hds("segment", discovered, log, "--json")
+    first = tuple(json.loads(output[output.index("{") :])["path"][:2])
+    data = spec.model_dump(mode="json", exclude_unset=True)
+    data["transitions"] = [arc for arc in data["transitions"] if tuple(arc) != first]
+    if [first[0], spec.goal] not in data["transitions"]:
+        data["transitions"].append([first[0], spec.goal])  # the goal stays reachable
+    pruned = discovered.parent / "pruned.yaml"
+    write_task(TaskSpec.model_validate(data), pruned)
+    code, output = _hds("plan", pruned)
+    assert code == 2 and "Traceback" not in output
+    assert f"demonstration {demo.name!r} makes transitions the automaton lacks" in output
+    assert f"{first[0]} -> {first[1]}" in output and "run 'hds discover' again" in output

@@ -8,10 +8,12 @@ declared start, a guarded move brings the moving part towards a random point of 
 edge until a force sensor reads a load, then the stage keeps pushing gently into the contact
 while sliding and rotating at random, and makes contact again whenever it is lost (unbiased
 random motion finds few formations, DESIGN §7). Every formation is read by ψ from the recorded
-channels and must persist for ``DEBOUNCE_SAMPLES`` samples (the debounce of segmentation); every
-change between two such formations is a transition. A state's dof is computed from its
-contacts where it was first seen. The goal state is the goal formation, or for a pose goal the
-formation seen most often with the pose within the goal's tolerance.
+channels and is confirmed with the debounce of segmentation (``DEBOUNCE_SAMPLES`` samples, a
+return to free motion after its dwell), so a demonstration explored here and its recorded log
+name the same transitions; every change between two such formations is a transition. A state's
+dof is computed from its contacts where it was first seen. The goal state is the goal
+formation, or for a pose goal the formation seen most often with the pose within the goal's
+tolerance.
 """
 
 from __future__ import annotations
@@ -24,14 +26,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from hds.contacts import ContactFormation
-from hds.debounce import DEBOUNCE_SAMPLES
+from hds.debounce import DEBOUNCE_SAMPLES, Debouncer
 from hds.errors import NoPathError
 from hds.planar import Pose2
 from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
-from hds_tasks.planar.segmentation import debounce
+from hds_tasks.planar.segmentation import debounce, free_dwell
 from hds_tasks.planar.waypoints import Segment, follow, segments
 from hds_tasks.planar.world import PlanarWorld, start_poses
 
@@ -99,11 +101,12 @@ class Discovery:
 
 
 class _Recorder:
+    """Confirms formations with the debounce rule of segmentation (:func:`free_dwell`), so that
+    a demonstration explored here and its recorded log name the same transitions."""
+
     def __init__(self, world: PlanarWorld, found: Discovery) -> None:
         self.world, self.found = world, found
-        self.current: ContactFormation | None = None
-        self.pending: ContactFormation | None = None
-        self.run = 0
+        self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
         self.samples = 0
         self.in_contact = 0
 
@@ -112,28 +115,26 @@ class _Recorder:
         formation = cell.formation(sample)
         self.samples += 1
         self.in_contact += not formation.is_free
-        if formation != self.pending:
-            self.pending, self.run = formation, 1
-            return
-        self.run += 1
-        pose_goal = cell.scene.goal.pose is not None
-        if self.run >= DEBOUNCE_SAMPLES and pose_goal and cell.at_goal_pose(sample.pose):
+        debouncer = self.debouncer
+        previous = debouncer.current
+        visit = debouncer.update(formation, sample.time_s, self.samples)
+        settled = debouncer.candidate == formation and debouncer.run >= DEBOUNCE_SAMPLES
+        if settled and cell.scene.goal.pose is not None and cell.at_goal_pose(sample.pose):
             self.found.goal_hits[formation] += 1
-        if self.run < DEBOUNCE_SAMPLES or formation == self.current:
+        if visit is None:
             return
         found = self.found
         if formation not in found.dof:
             found.formations.append(formation)
             found.first_seen_s.append(sample.time_s)
             found.dof[formation] = cell.dof(sample)
-        if self.current is not None:
-            arc = (self.current, formation)
+        if previous is not None:
+            arc = (previous, formation)
             found.transitions[arc] = found.transitions.get(arc, 0) + 1
-        self.current = formation
 
     def forget(self) -> None:
         """After a teleport: the next formation starts a new chain of transitions."""
-        self.current = self.pending = None
+        self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
 
 
 def _run(
