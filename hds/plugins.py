@@ -134,9 +134,7 @@ def resolve_logs(spec: Any, base: Path) -> Any:
             )
         path, durations, _ = plugin.segment(base / recording, spec)
         arcs = set(spec.transitions)
-        missing = [
-            f"{a} -> {b}" for a, b in itertools.pairwise(path) if (a, b) not in arcs
-        ]
+        missing = [f"{a} -> {b}" for a, b in itertools.pairwise(path) if (a, b) not in arcs]
         if missing:
             raise UsageError(
                 f"{base / recording}: demonstration {demo.name!r} makes transitions the "
