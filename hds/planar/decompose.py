@@ -26,6 +26,7 @@ def _cross(a: Array, b: Array) -> float:
 
 
 def signed_area(vertices: Array) -> float:
+    """Twice-halved shoelace sum: positive for counter-clockwise vertices."""
     x, y = vertices[:, 0], vertices[:, 1]
     return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
 

@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
+from hds.planar.decompose import signed_area
+
 Array = NDArray[np.float64]
 
 
@@ -84,10 +86,7 @@ class Polygon:
         if self.self_intersecting():
             raise ValueError("the polygon's edges cross each other (self-intersecting)")
 
-    @staticmethod
-    def signed_area(vertices: Array) -> float:
-        x, y = vertices[:, 0], vertices[:, 1]
-        return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))
+    signed_area = staticmethod(signed_area)
 
     @property
     def edges(self) -> list[tuple[int, int]]:

@@ -241,3 +241,38 @@ def test_a_demonstration_the_automaton_cannot_hold_names_the_missing_transitions
     assert code == 2 and "Traceback" not in output
     assert f"demonstration {demo.name!r} makes transitions the automaton lacks" in output
     assert f"{first[0]} -> {first[1]}" in output and "run 'hds discover' again" in output
+
+
+def test_start_regions_and_timed_waypoints() -> None:
+    from hds_tasks.planar.waypoints import segments
+    from hds_tasks.planar.world import start_poses
+
+    text = (EXAMPLES / "block_in_corner.yaml").read_text()
+    region = "region: {x_m: [-0.07, -0.05], y_m: [0.04, 0.06], theta_deg: [-5, 5]}"
+    spec = parse_task(text.replace("pose: {x_m: -0.06, y_m: 0.05, theta_deg: 0}", region)).spec
+    assert spec.scene is not None and spec.scene.start.region is not None
+    poses = start_poses(spec.scene, np.random.default_rng(0), 20)
+    assert len({p.x_m for p in poses}) == 20
+    assert all(-0.07 <= p.x_m <= -0.05 and 0.04 <= p.y_m <= 0.06 for p in poses)
+    assert all(abs(np.degrees(p.theta_rad)) <= 5 for p in poses)
+    timed = text.replace(
+        "- {x_m: -0.06, y_m: 0.012, speed_m_s: 0.03, force_n: 4}",
+        "- {x_m: -0.06, y_m: 0.012, speed_m_s: 0.03, force_n: 4, duration_s: 0.5}",
+    )
+    spec = parse_task(timed).spec
+    demo = spec.demonstrations[0]
+    plan = segments(spec.scene, demo.waypoints)  # type: ignore[arg-type]
+    assert plan[0].duration_s == 0.5 and plan[1].duration_s is None
+    log = record(spec, demo)
+    lowered = np.flatnonzero(log.time_s <= 0.5)[-1]
+    assert log.pose[lowered, 1] > 0.05 - 0.5 * 0.03 - 1e-3  # half a second at 0.03 m/s at most
+    assert log.time_s[-1] > 0.5  # then the slide: the timed segment did not end the program
+
+
+def test_a_task_file_of_a_plugin_that_does_not_bind_keeps_its_options(tmp_path: Path) -> None:
+    shipped = Path(__file__).resolve().parents[2] / "tasks" / "hds_tasks" / "spindle"
+    code, output = _hds("demonstrate", shipped / "spindle.yaml", "-s", "shallow")
+    assert code == 2 and "give -o DIR" in output
+    code, output = _hds("demonstrate", shipped / "spindle.yaml", "-s", "shallow", "-o", tmp_path)
+    assert code == 0, output
+    assert (tmp_path / "shallow-seed0.npz").is_file()

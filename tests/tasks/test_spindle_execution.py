@@ -74,7 +74,6 @@ def test_replay_segment_offsets_and_rate() -> None:
         np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.2], [0.1, 0.1, 0.2]]),
         np.zeros(4),
         np.array([[[0.0, 0.0], [0.0, 0.0]], [[2.0, 0.0], [0.0, 0.0]], [[3.0, 1.0], [1.0, 0.0]]]),
-        np.array([0.0, 0.01, 0.03]),
     )
     offset, rate = segment.target_at(0.5)
     assert offset == pytest.approx([0.05, 0.0, 0.1]) and rate == pytest.approx([0.1, 0.0, 0.2])

@@ -29,32 +29,22 @@ def _draw_part(axes, part: Part, colour: str, text_colour: str, size_m: float) -
 
     corners = part.world_vertices()
     axes.add_patch(Patch(corners, closed=True, facecolor=colour, edgecolor="black", lw=0.8))
-    centre = corners.mean(axis=0)
     offset = 0.025 * size_m
-    for label, corner in zip(part.polygon.vertex_labels, corners, strict=True):
-        away = corner - centre
-        away = away / max(float(np.linalg.norm(away)), 1e-12) * offset
-        axes.text(
-            *(corner + away),
-            label,
-            ha="center",
-            va="center",
-            fontsize=8,
-            weight="bold",
-            color=text_colour,
-        )
-    for label, (i, j) in zip(part.polygon.edge_labels, part.polygon.edges, strict=True):
-        middle = (corners[i] + corners[j]) / 2
-        direction = corners[j] - corners[i]
-        normal = np.array([direction[1], -direction[0]])
-        normal = normal / max(float(np.linalg.norm(normal)), 1e-12) * offset
-        axes.text(
-            *(middle + normal),
-            label,
-            ha="center",
-            va="center",
+
+    def label(at: np.ndarray, away: np.ndarray, text: str, **style: object) -> None:
+        shift = away / max(float(np.linalg.norm(away)), 1e-12) * offset
+        axes.text(*(at + shift), text, ha="center", va="center", color=text_colour, **style)
+
+    centre = corners.mean(axis=0)
+    for text, corner in zip(part.polygon.vertex_labels, corners, strict=True):
+        label(corner, corner - centre, text, fontsize=8, weight="bold")
+    for text, (i, j) in zip(part.polygon.edge_labels, part.polygon.edges, strict=True):
+        along = corners[j] - corners[i]
+        label(
+            (corners[i] + corners[j]) / 2,
+            np.array([along[1], -along[0]]),
+            text,
             fontsize=7,
-            color=text_colour,
             style="italic",
         )
 

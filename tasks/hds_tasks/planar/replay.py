@@ -49,7 +49,6 @@ class ReplaySegment:
     offset: Array  # T × 3 pose minus the entry pose: x m, y m, θ rad
     entry: Array  # x m, y m, θ rad, compression m at entry
     forces_n: Array  # T × P × 2: the loads the demonstrator caused on each fixed part
-    compression_m: Array  # T: the compliant joint's compression during the demonstration
 
     @property
     def transition(self) -> Transition:
@@ -142,7 +141,6 @@ def segments_of(
                 pose - pose[0],
                 entry_vector(samples[first]),
                 log.forces_n[first:last],
-                log.compression_m[first:last],
             )
         )
     return found

@@ -18,9 +18,7 @@ from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.waypoints import Segment
 from hds_tasks.spindle.cell import TASK_FILE, scene
 from hds_tasks.spindle.demonstrator import STRATEGIES, strategy_program
-from hds_tasks.spindle.insertion import Waypoint, reference_insertion
-
-SPEED_M_S = 0.08
+from hds_tasks.spindle.insertion import Waypoint, reference_insertion, segments
 
 
 def _sweep(rng: np.random.Generator, episode: int) -> tuple[Pose2, list[Segment]]:
@@ -36,11 +34,7 @@ def _sweep(rng: np.random.Generator, episode: int) -> tuple[Pose2, list[Segment]
         ]
     else:
         plan = strategy_program(STRATEGIES[episode // 2 % len(STRATEGIES)], rng)
-    program = [
-        Segment(np.array(w.pose), SPEED_M_S, None, w.duration_s, w.duration_s, w.gain_per_s)
-        for w in plan
-    ]
-    return Pose2(*plan[0].pose), program
+    return Pose2(*plan[0].pose), segments(plan, scene().robot.max_speed_m_s)
 
 
 def task_without_automaton() -> TaskSpec:

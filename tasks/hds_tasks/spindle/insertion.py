@@ -57,11 +57,11 @@ def reference_insertion(tilt_rad: float = 0.35) -> list[Waypoint]:
     return plan
 
 
-def segments(world: PlanarWorld, plan: Sequence[Waypoint]) -> list[Segment]:
-    """The program as servo segments of the stage (fixed durations, the stage's limits)."""
-    speed = float(world.max_velocity[0])
+def segments(plan: Sequence[Waypoint], speed_m_s: float) -> list[Segment]:
+    """The program as servo segments of the stage: fixed durations, ``speed_m_s`` the linear
+    speed limit, the stage's force limits."""
     return [
-        Segment(np.array(w.pose), speed, None, w.duration_s, w.duration_s, w.gain_per_s)
+        Segment(np.array(w.pose), speed_m_s, None, w.duration_s, w.duration_s, w.gain_per_s)
         for w in plan
     ]
 
@@ -72,4 +72,4 @@ def follow(
     on_sample: Callable[[PlanarSample], None] | None = None,
 ) -> PlanarSample:
     """Servo the stage through ``plan``; call ``on_sample`` at every physics step."""
-    return follow_segments(world, segments(world, plan), on_sample)
+    return follow_segments(world, segments(plan, float(world.max_velocity[0])), on_sample)
