@@ -86,7 +86,7 @@ def execute(name: str, budget_s: float, trials: int) -> None:
     import tempfile
 
     from hds_tasks.planar.discovery import discovered_spec
-    from hds_tasks.planar.run import run_plan
+    from hds_tasks.planar.run import DECS, run_plan
     from hds_tasks.planar.waypoints import record
 
     from hds.spec.writer import write_task
@@ -100,7 +100,7 @@ def execute(name: str, budget_s: float, trials: int) -> None:
         spec = read_task(task)
         for demo in spec.demonstrations:
             record(spec, demo).save((task.parent / str(demo.recording(spec.name))).with_suffix(""))
-        for dec in ("replay", "force"):
+        for dec in DECS:
             for replan in (False, True):
                 result = run_plan(task, None, dec, trials, 0, replan)
                 print(

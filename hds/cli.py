@@ -32,6 +32,7 @@ from hds.planning import (
 from hds.spec import TaskDocument, json_schema, read_task_document
 
 if TYPE_CHECKING:
+    from hds.planning.diagnose import BandSuggestion
     from hds.plugins import TaskPlugin
 
 INTERNAL_ERROR = 3
@@ -232,10 +233,20 @@ def db(
     file: TaskFile,
     disposition: DispositionOption = None,
     weight: WeightOption = None,
+    diagnose: Annotated[
+        bool,
+        typer.Option(
+            "--diagnose",
+            help="Also report states whose demonstrated entries spread in a channel while "
+            "their exits depend on it, with the refine: band that would split them (the task "
+            "plugin reads the channels from the demonstration logs).",
+        ),
+    ] = False,
     as_json: JsonOption = False,
 ) -> None:
     """Print the demonstration database: N, T, R, L and the costs per demonstrated transition."""
     document = _load(file)
+    suggestions = _diagnosis(file) if diagnose else None
     weights = _weights(document, disposition, weight)
     planner = LeastCostPlanner.for_spec(document.spec, weights)
     database = planner.database
@@ -263,6 +274,11 @@ def db(
                     "weights": weights,
                     "N_max": database.max_count,
                     "transitions": rows,
+                    **(
+                        {}
+                        if suggestions is None
+                        else {"diagnosis": [_suggestion_json(s) for s in suggestions]}
+                    ),
                 },
                 indent=2,
             )
@@ -287,6 +303,62 @@ def db(
             _fmt(row["cost"]),
         )
     out.print(table)
+    if suggestions is not None:
+        _print_diagnosis(suggestions)
+
+
+def _diagnosis(file: Path) -> list[BandSuggestion]:
+    """The band suggestions of a task file, from its plugin's demonstrated entries."""
+    from hds.planning.diagnose import suggest_bands
+
+    plugin, _, _ = _plugin_offering(
+        str(file), "entries", "records no continuous channels to diagnose (no entries hook)"
+    )
+    return suggest_bands(plugin.entries(file))  # type: ignore[misc]
+
+
+def _suggestion_json(suggestion: BandSuggestion) -> dict[str, object]:
+    return {
+        "state": suggestion.state,
+        "channel": suggestion.channel,
+        "boundary": suggestion.boundary,
+        "gap": suggestion.gap,
+        "spread": list(suggestion.spread),
+        "exits_below": {str(k): v for k, v in suggestion.below.items()},
+        "exits_above": {str(k): v for k, v in suggestion.above.items()},
+    }
+
+
+def _print_diagnosis(suggestions: list[BandSuggestion]) -> None:
+    if not suggestions:
+        out.print("diagnosis: no state's exits are separated by a channel at its entries")
+        return
+    table = Table(title="diagnosis: states whose exits depend on a channel at entry")
+    for column in ("state", "channel", "entries", "exits below", "boundary", "exits above"):
+        table.add_column(column, justify="right" if column == "boundary" else "left")
+    for s in suggestions:
+        table.add_row(
+            str(s.state),
+            s.channel,
+            f"{_fmt(s.spread[0])} … {_fmt(s.spread[1])}",
+            ", ".join(f"{k} ×{v}" for k, v in s.below.items()),
+            _fmt(s.boundary),
+            ", ".join(f"{k} ×{v}" for k, v in s.above.items()),
+        )
+    out.print(table)
+    from hds.planning.diagnose import merged_boundaries
+
+    units = {"compression": "bands_m", "theta": "bands_deg"}
+    lines = [
+        f"  - {{channel: {channel}, {units.get(channel, 'bands')}: "
+        f"[{', '.join(f'{b:.4g}' for b in boundaries)}]}}"
+        for channel, boundaries in merged_boundaries(suggestions).items()
+    ]
+    out.print(
+        "to split them, refine by these boundaries (or the first rows' alone) and run "
+        "'hds discover' again:\nrefine:\n" + "\n".join(lines),
+        markup=False,
+    )
 
 
 def _weights_text(weights: Weights) -> str:
@@ -545,16 +617,19 @@ def _is_file(task: str) -> bool:
     return Path(task).suffix in (".yaml", ".yml") or Path(task).is_file()
 
 
-def _plugin_offering(task: str, hook: str, missing: str) -> tuple[TaskPlugin, Path | None, bool]:
+def _plugin_offering(
+    task: str, hook: str, missing: str, *, automaton: bool = True
+) -> tuple[TaskPlugin, Path | None, bool]:
     """The plugin named ``task``, or the one that runs task file ``task`` (bound to the file
     when it binds); it must provide ``hook`` (else: ``task … missing``). Also the task file, if
-    one was given, and whether the plugin was bound to it."""
+    one was given, and whether the plugin was bound to it. Without ``automaton`` the file's
+    automaton is not read (discovery replaces it)."""
     from hds.errors import UsageError
     from hds.plugins import load_task
 
     file = Path(task) if _is_file(task) else None
     if file is not None:
-        document = read_task_document(file)
+        document = read_task_document(file, without_automaton=not automaton)
         for warning in document.warnings:
             err.print(str(warning), markup=False)
         name = document.spec.plugin
@@ -670,7 +745,7 @@ def discover(
     from hds.plugins import attach_logs
     from hds.spec.writer import write_task
 
-    plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored")
+    plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored", automaton=False)
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
     logs = list(include or [])
@@ -731,8 +806,13 @@ def run(
     ],
     disposition: DispositionOption = None,
     dec: Annotated[
-        str, typer.Option("--dec", help="The discrete event controller (replay or force).")
-    ] = "replay",
+        str,
+        typer.Option(
+            "--dec",
+            help="The discrete event controller the plugin offers (the planar plugins: "
+            "feature, the feature-frame DEC; replay, paper 1's; force).",
+        ),
+    ] = "feature",
     trials: Annotated[int, typer.Option("--trials", min=1, help="Executions.")] = 1,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the randomised cells.")] = 0,
     replan: Annotated[
@@ -749,8 +829,6 @@ def run(
         if plugin.task_file is None:
             raise UsageError(f"task {task!r} ships no task file: give a task file instead")
         file = plugin.task_file
-    if dec not in ("replay", "force"):
-        raise UsageError(f"unknown --dec {dec!r}: use replay or force")
     _load(file, warn=False)  # its logs must segment before any trial runs
     result = dict(plugin.run(file, disposition, dec, trials, seed, replan))  # type: ignore[misc]
     if as_json:

@@ -82,6 +82,10 @@ class TaskPlugin:
     )
     """``run(task_file, disposition, dec, trials, seed, replan)`` executes the planned path in
     simulation; returns successes, mean time, failure reasons and the executed state paths."""
+    entries: Callable[[Path], Sequence[Any]] | None = field(default=None)
+    """``entries(task_file)`` → every demonstrated entry into a state with its channel values
+    and the exit taken (:class:`hds.planning.diagnose.Entry`): what ``hds db --diagnose``
+    reads to suggest a ``refine:`` band."""
     bind: Callable[[Path], TaskPlugin] | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""

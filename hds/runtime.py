@@ -79,6 +79,9 @@ class RunContext:
     replans: int = 0
     skipped: int = 0
     """Desired events passed over when an event reached a later state of the plan."""
+    course_error_m: float | None = None
+    """How far the plant is from the demonstrated course φ follows (in φ's metric, m), or None
+    when φ follows none; φ writes it, ψ may read it (a graze near the course is no event)."""
 
     @classmethod
     def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
@@ -146,7 +149,8 @@ class HybridSystem(Generic[ObservationT, CommandT]):
 
         With ``skip_ahead`` an event into a later state of the plan is progress along it, not
         an unexpected event (the desired events in between were too brief for the monitor to
-        see): the plan advances to that state. Otherwise only the desired event τ_d(k+1) is.
+        see), when the controller :meth:`admits` the plant there: the plan advances to that
+        state. Otherwise only the desired event τ_d(k+1) is.
         """
         context = RunContext.starting(self.automaton, start, goal)
         observation = plant.sense()
@@ -192,6 +196,8 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             context.plan = EventPath((report.state,))
             return report.event, GOAL
         ahead = _steps_ahead(context.plan, report.state) if skip_ahead else None
+        if ahead is not None and not self.controller.admits(report.state, observation, context):
+            ahead = None
         if report.expected or ahead is not None:
             steps = 1 if report.expected else ahead
             context.plan = _advance(context.plan, steps)  # type: ignore[arg-type]

@@ -13,7 +13,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, ClassVar, Generic, TypeVar
 
-from hds.automaton import Transition
+from hds.automaton import StateId, Transition
 from hds.errors import MappingContractError
 
 if TYPE_CHECKING:
@@ -49,6 +49,13 @@ class DiscreteEventController(ABC, Generic[ObservationT, CommandT]):
         when a replayed motion has run out without the event), else None. Checked by
         :class:`~hds.runtime.HybridSystem` before every command."""
         return None
+
+    def admits(self, state: StateId, observation: ObservationT, context: RunContext) -> bool:
+        """Whether an event into ``state``, a later state of the plan than the next one, is
+        progress along the plan (skip-ahead; :meth:`~hds.runtime.HybridSystem.run`): the
+        controller can tell whether the plant is where the plan's path would bring it (for
+        example inside the demonstrated entries of that state). By default always."""
+        return True
 
 
 def _type_names(kinds: type | tuple[type, ...]) -> str:

@@ -31,6 +31,24 @@ class Pose2:
         """Body-frame points (N × 2) in the world frame."""
         return np.asarray(points) @ self.rotation().T + np.array([self.x_m, self.y_m])
 
+    def compose(self, other: Pose2) -> Pose2:
+        """``self ∘ other``: ``other`` (a pose in this pose's frame) in the world frame."""
+        x, y = self.apply(np.array([[other.x_m, other.y_m]]))[0]
+        return Pose2(float(x), float(y), self.theta_rad + other.theta_rad)
+
+    def inverse(self) -> Pose2:
+        """The world frame seen from this pose's frame (``p.inverse().compose(p)`` is 0)."""
+        x, y = -self.rotation().T @ np.array([self.x_m, self.y_m])
+        return Pose2(float(x), float(y), -self.theta_rad)
+
+    @classmethod
+    def about(cls, centre_m: Array, dx_m: float, dy_m: float, dtheta_rad: float) -> Pose2:
+        """The rigid motion that turns by ``dtheta_rad`` about ``centre_m`` and then shifts by
+        ``(dx_m, dy_m)`` (a part's placement error about its own centroid)."""
+        c, s = math.cos(dtheta_rad), math.sin(dtheta_rad)
+        cx, cy = float(centre_m[0]), float(centre_m[1])
+        return cls(cx - (c * cx - s * cy) + dx_m, cy - (s * cx + c * cy) + dy_m, dtheta_rad)
+
 
 def letters(count: int) -> list[str]:
     """``a, b, …, z, aa, ab, …``: the paper's vertex labels."""

@@ -26,9 +26,21 @@ class TaskDocument:
     source: YamlDocument
 
 
-def parse_task(text: str, file: str = "<string>") -> TaskDocument:
-    """Validate task-language text; raise :class:`TaskSpecError` listing every problem."""
+AUTOMATON_FIELDS = ("states", "transitions", "start", "goal")
+"""What ``hds discover`` writes into a task file with a scene (and replaces when run again)."""
+
+
+def parse_task(
+    text: str, file: str = "<string>", *, without_automaton: bool = False
+) -> TaskDocument:
+    """Validate task-language text; raise :class:`TaskSpecError` listing every problem. With
+    ``without_automaton`` the file's states, transitions, start and goal are left out (what
+    discovery reads: an automaton discovered under another ``refine:`` section is replaced,
+    not checked)."""
     document = read_yaml(text, file)
+    if without_automaton and isinstance(document.data, dict):
+        for field in AUTOMATON_FIELDS:
+            document.data.pop(field, None)
     if not isinstance(document.data, dict):
         raise TaskSpecError(
             [
@@ -56,7 +68,9 @@ def parse_task(text: str, file: str = "<string>") -> TaskDocument:
     return TaskDocument(spec, file, tuple(warnings), document)
 
 
-def read_task_document(path: str | os.PathLike[str]) -> TaskDocument:
+def read_task_document(
+    path: str | os.PathLike[str], *, without_automaton: bool = False
+) -> TaskDocument:
     """Read and validate a task file (see :func:`parse_task`)."""
     file = os.fspath(path)
     try:
@@ -89,9 +103,9 @@ def read_task_document(path: str | os.PathLike[str]) -> TaskDocument:
         raise TaskSpecError(
             [Diagnostic(file, 0, 0, "", f"cannot read: {error.strerror}")]
         ) from None
-    return parse_task(text, file)
+    return parse_task(text, file, without_automaton=without_automaton)
 
 
-def read_task(path: str | os.PathLike[str]) -> TaskSpec:
+def read_task(path: str | os.PathLike[str], *, without_automaton: bool = False) -> TaskSpec:
     """Read a task file and return its validated :class:`TaskSpec`."""
-    return read_task_document(path).spec
+    return read_task_document(path, without_automaton=without_automaton).spec

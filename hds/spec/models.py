@@ -34,6 +34,7 @@ from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
 from hds.spec.controllers import ControllerSpec
 from hds.spec.ids import StateId, check_state_id, describe
+from hds.spec.refinement import RefinementSpec, refine_applies
 from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec, unknown_feature
 
 LANGUAGE_VERSION = 1
@@ -110,6 +111,11 @@ class StateSpec(_Strict):
     dof: Annotated[int, Strict()] = Field(
         ge=0, description="Degrees of freedom A_i of the moving part in this state."
     )
+    bands: list[Annotated[str, Strict(), Field(min_length=1)]] = Field(
+        default_factory=list,
+        description="With a 'refine:' section: the band of each refinement that splits this "
+        "formation, in declaration order (for example [c1]); [] for an unsplit state.",
+    )
 
     @field_validator("contacts")
     @classmethod
@@ -132,7 +138,7 @@ class StateSpec(_Strict):
 
     @property
     def formation(self) -> ContactFormation:
-        return ContactFormation.of(self.contacts)
+        return ContactFormation.of(self.contacts, self.bands)
 
 
 class WaypointSpec(PoseSpec):
@@ -273,6 +279,11 @@ class TaskSpec(_Strict):
         description="A planar cell declared in the file (parts, stage, start, goal): run by "
         f"the '{SCENE_PLUGIN}' plugin unless 'task' names another; 'hds discover' fills the "
         "states and transitions.",
+    )
+    refine: list[RefinementSpec] = Field(
+        default_factory=list,
+        description="Channels whose bands split the states (compression, theta, region): a "
+        "state is then a contact formation in one band of each.",
     )
     states: list[StateSpec] = Field(
         default_factory=list,
@@ -487,6 +498,60 @@ class TaskSpec(_Strict):
                             feature,
                         )
         problems.raise_if_any("TaskSpec")
+        return self
+
+    @model_validator(mode="after")
+    def _check_refinement(self) -> TaskSpec:
+        problems = _Problems()
+        channels: dict[str, int] = {}
+        for index, refinement in enumerate(self.refine):
+            if refinement.channel in channels:
+                problems.add(
+                    ("refine", index, "channel"),
+                    f"channel {refinement.channel!r} is already refined at "
+                    f"refine[{channels[refinement.channel]}]; give all its bands there",
+                    refinement.channel,
+                )
+            channels.setdefault(refinement.channel, index)
+            compliant = self.scene is not None and self.scene.moving.compliant is not None
+            if refinement.channel == "compression" and self.scene is not None and not compliant:
+                problems.add(
+                    ("refine", index, "channel"),
+                    "channel 'compression' needs a compliant joint (scene.moving.compliant)",
+                    refinement.channel,
+                )
+        for index, state in enumerate(self.states):
+            splitting = [r for r in self.refine if refine_applies(r, state.formation)]
+            if not state.bands:
+                continue
+            if not self.refine:
+                problems.add(
+                    ("states", index, "bands"),
+                    "the state names bands but the task declares no 'refine:' section",
+                    state.bands,
+                )
+            elif len(state.bands) != len(splitting):
+                problems.add(
+                    ("states", index, "bands"),
+                    f"{len(state.bands)} bands for {len(splitting)} refinement"
+                    f"{'s' * (len(splitting) != 1)} splitting this formation; give one band "
+                    "of each, in the order of 'refine:', or none (after changing 'refine:', "
+                    "run 'hds discover FILE -o FILE' again)",
+                    state.bands,
+                )
+            else:
+                for step, (band, refinement) in enumerate(zip(state.bands, splitting, strict=True)):
+                    labels = refinement.band_labels()
+                    if band not in labels:
+                        close = difflib.get_close_matches(band, labels, n=1)
+                        hint = f"; did you mean {close[0]!r}?" if close else ""
+                        problems.add(
+                            ("states", index, "bands", step),
+                            f"{band!r} is not a band of channel {refinement.channel!r} "
+                            f"(bands: {', '.join(labels)}){hint}",
+                            band,
+                        )
+        problems.raise_if_any("TaskSpec.refine")
         return self
 
     @model_validator(mode="after")

@@ -8,6 +8,7 @@ from pydantic.fields import FieldInfo
 from hds.planning.costs import cost_term_names
 from hds.spec.controllers import CONTROLLER_MODELS, STRATEGY_MODELS
 from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec, WaypointSpec
+from hds.spec.refinement import BoxSpec, RefinementSpec
 from hds.spec.scene import (
     CompliantSpec,
     FixedPartSpec,
@@ -43,6 +44,18 @@ _TYPE_NAMES = {
     ("TaskSpec", "controllers"): "list of [controllers](#controllers)",
     ("TaskSpec", "scene"): "[scene](#scene)",
     ("DemonstrationSpec", "waypoints"): "list of ≥ 2 [waypoints](#waypoints)",
+    ("TaskSpec", "refine"): "list of [refinements](#refinements)",
+    ("StateSpec", "bands"): "list of band names",
+    ("RefinementSpec", "channel"): "`compression`, `theta` or `region`",
+    ("RefinementSpec", "bands_m"): "list of metres, increasing",
+    ("RefinementSpec", "hysteresis_m"): "metres ≥ 0",
+    ("RefinementSpec", "bands_deg"): "list of degrees, increasing",
+    ("RefinementSpec", "hysteresis_deg"): "degrees ≥ 0",
+    ("RefinementSpec", "regions"): "mapping: name → [region](#regions)",
+    ("RefinementSpec", "margin_m"): "metres ≥ 0",
+    ("RefinementSpec", "states"): "`all`, `contact` or `free`",
+    ("BoxSpec", "x_m"): "[low, high] metres",
+    ("BoxSpec", "y_m"): "[low, high] metres",
 }
 SCENE_SECTIONS: list[tuple[str, type[BaseModel]]] = [
     ("Scene", SceneSpec),
@@ -79,6 +92,7 @@ _SCENE_TYPES = {
     "theta_deg": "degrees, or [low, high]",
     "theta_rad": "radians",
     "contact_stiffness_n_m": "N/m > 0, or null",
+    "localise_from_contacts": "true or false",
 }
 for _title, _model in SCENE_SECTIONS:
     for _name in _model.model_fields:
@@ -119,6 +133,10 @@ RULES = [
     "fixed part (checked at the start pose, or the start region's centre and corners); a goal "
     "contact pairs a vertex with an edge, one of the moving part and one of a fixed part, both "
     "declared (or generated) labels. Waypoint demonstrations need a scene.",
+    "A `refine:` section refines each channel once (compression needs the scene's compliant "
+    "joint); band boundaries increase strictly and the hysteresis is under half the narrowest "
+    "band; a state's `bands` name one band of each refinement that splits its formation, in the "
+    "order of `refine:` (or none, for an unsplit state such as the goal).",
     "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors; an "
     "alias expansion beyond 200,000 values is rejected as an alias bomb.",
 ]
@@ -142,6 +160,8 @@ def markdown_reference() -> str:
         ("Top level", TaskSpec),
         ("States", StateSpec),
         ("Demonstrations", DemonstrationSpec),
+        ("Refinements", RefinementSpec),
+        ("Regions", BoxSpec),
     ]
     lines: list[str] = []
     for title, model in sections:

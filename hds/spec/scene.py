@@ -267,6 +267,15 @@ class VariationSpec(_Strict):
     actuation_noise: NonNegative = Field(
         0.02, description="Relative Gaussian noise on every stage velocity command."
     )
+    calibration_error_m: NonNegative = Field(
+        0.0002,
+        description="σ of the robot's calibration of each fixed part's position (m; x and y, "
+        "drawn per trial): where the robot believes the parts are, as a camera from above "
+        "would tell it. The controllers and ψ use this belief, never the true placement.",
+    )
+    calibration_error_deg: NonNegative = Field(
+        0.2, description="σ of the calibration of each fixed part's orientation (°)."
+    )
 
 
 class SceneSpec(_Strict):
@@ -301,6 +310,20 @@ class SceneSpec(_Strict):
     )
     variation: VariationSpec = Field(
         default_factory=VariationSpec, description="Randomisation of execution cells."
+    )
+    localise_from_contacts: bool = Field(
+        True,
+        description="Refine the calibrated placement of a fixed part online from contact "
+        "events: while its force sensor is loaded, the touching features locate it.",
+    )
+    graze_tube_m: Positive = Field(
+        0.003,
+        description="While the robot is within this of the demonstrated course it follows (m; "
+        "headings at 0.1 m per radian), a formation off the plan is a graze: it counts as an "
+        "event only after lasting graze_dwell_s.",
+    )
+    graze_dwell_s: Positive = Field(
+        0.5, description="How long a graze must last to count as an event (s)."
     )
 
     @model_validator(mode="after")

@@ -13,7 +13,9 @@ from hds.spec.models import TaskSpec
 
 
 def _flow(value: object) -> str:
-    text = yaml.safe_dump(value, default_flow_style=True, width=10_000, sort_keys=False)
+    text = yaml.safe_dump(
+        value, default_flow_style=True, width=10_000, sort_keys=False, allow_unicode=True
+    )
     return text.removesuffix("\n...\n").strip()  # a bare scalar ends its document
 
 
@@ -33,6 +35,11 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
             sort_keys=False,
         )
         lines += scene.rstrip("\n").splitlines()
+    if spec.refine:
+        lines.append("refine:")
+        lines += [
+            f"  - {_flow(r.model_dump(mode='json', exclude_unset=True))}" for r in spec.refine
+        ]
     lines.append("states:" if spec.states else "states: []")
     for state in spec.states:
         entry = {"id": state.id}
@@ -40,6 +47,8 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
             entry["label"] = state.label
         entry["contacts"] = [list(pair) for pair in state.contacts]
         entry["dof"] = state.dof
+        if state.bands:
+            entry["bands"] = list(state.bands)
         lines.append(f"  - {_flow(entry)}")
     lines.append("transitions:" if spec.transitions else "transitions: []")
     lines += [f"  - {_flow(list(arc))}" for arc in spec.transitions]

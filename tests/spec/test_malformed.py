@@ -19,7 +19,8 @@ CASES = [
         "unknown_field.yaml",
         5,
         "states[1].lable",
-        "unknown field 'lable' (valid fields: id, label, contacts, dof); did you mean 'label'?",
+        "unknown field 'lable' (valid fields: id, label, contacts, dof, bands); "
+        "did you mean 'label'?",
     ),
     ("duplicate_id.yaml", 6, "states[2].id", "duplicate state id 5 (first declared at states[1])"),
     ("duplicate_formation.yaml", 7, "states[3].contacts", "is already state 1 (states[2])"),
@@ -105,7 +106,8 @@ CASES = [
         12,
         "demonstration",
         "unknown field 'demonstration' (valid fields: hds, name, description, task, scene, "
-        "states, transitions, start, goal, demonstrations, dispositions, controllers); did you "
+        "refine, states, transitions, start, goal, demonstrations, dispositions, controllers); "
+        "did you "
         "mean 'demonstrations'?",
     ),
     ("empty.yaml", 1, "", "the file is empty"),

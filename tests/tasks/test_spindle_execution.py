@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import hds_tasks.planar.execution as execution
@@ -13,7 +14,7 @@ import pytest
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.replay import ReplaySegment
 from hds_tasks.planar.segmentation import segment
-from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
+from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows, cell_seed
 from typer.testing import CliRunner
 
 from hds.cli import app
@@ -29,8 +30,8 @@ def table():
     spec = resolve_logs(raw, TASK_FILE.parent)
     logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
     settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",), dec="replay")
-    automaton, segments, rows = build_rows(spec, logs, settings)
-    return spec, logs, automaton, segments, rows
+    automaton, skills, rows = build_rows(spec, logs, settings)
+    return spec, logs, automaton, skills, rows
 
 
 def _row(rows, name: str, replanning: bool = False):
@@ -40,21 +41,31 @@ def _row(rows, name: str, replanning: bool = False):
 GOAL = read_task(TASK_FILE).goal
 
 
-def _own_cell(row, replan: bool, max_time_s: float = 40.0) -> execution.Trial:
-    return execution.Trial(row.recorded_seed, row.start_pose, 1, GOAL, max_time_s, replan)
+def _own_cell(row, replan: bool, max_time_s: float = 40.0, **fields) -> execution.Trial:
+    """Trial on the cell the row's demonstration was recorded on (feature-frame DEC)."""
+    return execution.Trial(
+        row.recorded_seed,
+        row.start_pose,
+        row.path[0],
+        GOAL,
+        max_time_s,
+        replan,
+        **{"dec": "feature", **fields},
+    )
 
 
 def _execute(table, trial, row):  # type: ignore[no-untyped-def]
-    spec, _, automaton, segments, _ = table
-    return execution.execute(trial, spec.scene, automaton, row.planner, segments, row.schedule)
+    spec, _, automaton, skills, _ = table
+    return execution.execute(trial, spec, automaton, row.planner, skills, row.demonstration)
 
 
 def test_the_online_monitor_confirms_the_logged_states_like_segmentation(table) -> None:
-    spec, logs, _, _, rows = table
+    spec, logs, _, skills, rows = table
     for name, log in logs.items():
         row = _row(rows, name)
         assert list(row.path) == segment(log, spec).path
-        assert [s.transition for s in row.schedule] == list(itertools.pairwise(row.path))
+        for kind in (skills.replay, skills.feature):
+            assert [s.transition for s in kind[name]] == list(itertools.pairwise(row.path))
 
 
 def test_debouncer_dwell_rule() -> None:
@@ -85,12 +96,12 @@ def test_replay_segment_offsets_and_rate() -> None:
     assert segment.approach_direction(1.0) == pytest.approx([1.0, 0.0])
 
 
-def test_a_demonstration_replayed_on_its_own_cell_reaches_the_goal(table) -> None:
+def test_a_demonstration_copied_on_its_own_cell_reaches_the_goal(table) -> None:
     rows = table[4]
     row = _row(rows, "tilt-in-seed0")
     result, peak = _execute(table, _own_cell(row, False), row)
     assert result.success and result.reason == "goal", result.path
-    assert result.path[0] == 1 and result.path[-1] == GOAL
+    assert result.path[0] == row.path[0] and result.path[-1] == GOAL
     assert 0 < peak < execution.FORCE_LIMIT_FACTOR * 30.0
     commands = np.array([r.command for r in result.context.trace if r.command is not None])
     assert np.isfinite(commands).all() and commands.shape[1] == 3
@@ -98,10 +109,11 @@ def test_a_demonstration_replayed_on_its_own_cell_reaches_the_goal(table) -> Non
 
 def test_failure_reasons_and_the_replanning_switch(table, monkeypatch) -> None:
     rows = table[4]
-    shallow = _row(rows, "shallow-seed0")
-    strict, _ = _execute(table, _own_cell(shallow, False), shallow)
+    wasteful = _row(rows, "wasteful-loop-seed0")
+    cell = cell_seed(0, 0)  # a randomised cell on which its 4·c1 → 12·c1 goes elsewhere
+    strict, _ = _execute(table, replace(_own_cell(wasteful, False), seed=cell), wasteful)
     assert strict.reason == UNEXPECTED_EVENT and strict.context.replans == 0
-    replanned, _ = _execute(table, _own_cell(shallow, True), shallow)
+    replanned, _ = _execute(table, replace(_own_cell(wasteful, True), seed=cell), wasteful)
     assert replanned.context.replans >= 1 and replanned.reason != UNEXPECTED_EVENT
     tilt = _row(rows, "tilt-in-seed0")
     short, _ = _execute(table, _own_cell(tilt, False, max_time_s=0.5), tilt)
@@ -198,6 +210,7 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
 
 
 def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
+    from hds_tasks.planar.calibration import CellModel
     from hds_tasks.planar.cell import PlanarCell, PlanarSample
     from hds_tasks.planar.force_replay import (
         PUSH_FORCE_N,
@@ -209,7 +222,8 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     from hds.planar import Pose2
     from hds.runtime import RunContext
 
-    spec, _, automaton, segments, rows = table
+    spec, _, automaton, skills, rows = table
+    segments, _ = skills.replay_segments()
     cell = world()
     limits = cell.max_velocity
     cell.close()
@@ -217,7 +231,7 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
         segments,
         max_velocity=limits,
         controller=planar_force_controller(limits, spec.scene.physics_dt_s, 150.0, None),
-        cell=PlanarCell(spec.scene),
+        cell=CellModel.known(PlanarCell(spec.scene)),
     )
     plan = _row(rows, "epp-reliable").planner.plan(spec.start, spec.goal)
     source, target = next(
@@ -259,10 +273,11 @@ def test_hds_run_executes_the_planned_path() -> None:
     )
     assert data["path"] == plan["path"] and data["kind"] == "epp" and data["trials"] == 1
     assert data["successes"] + sum(data["failures"].values()) == 1
-    assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == 1
+    assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == plan["start"]
+    assert data["dec"] == "feature"  # the default DEC
     for args, message in [
         (["run", "peg_in_hole"], "cannot run plans in simulation"),
-        (["run", "spindle", "--dec", "bogus"], "unknown --dec 'bogus'"),
+        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use feature, replay, force"),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
     ]:

@@ -43,11 +43,45 @@ def segment_log(log_path: Path, spec):  # type: ignore[no-untyped-def]
     return result.path, [round(d, 4) for d in result.durations], report
 
 
+def demonstrated_entries(task_file: Path):  # type: ignore[no-untyped-def]
+    """Every demonstrated entry into a state: the compliant joint's compression (m) and the
+    heading (°) at the moment ψ confirmed the state, and the state the demonstrator left it
+    for (``hds db --diagnose``)."""
+    import itertools
+    import math
+
+    from hds.automaton import Automaton
+    from hds.planning.diagnose import Entry
+    from hds_tasks.planar.replay import log_visits
+    from hds_tasks.planar.run import load
+
+    spec, logs = load(Path(task_file))
+    automaton = Automaton.from_spec(spec)
+    found = []
+    for name, log in logs.items():
+        visits = log_visits(log, automaton, spec)
+        for visit, following in itertools.pairwise(visits):
+            index = visit.confirmed_index
+            channels = {"theta": math.degrees(math.remainder(log.pose[index, 2], math.tau))}
+            if spec.scene is not None and spec.scene.moving.compliant is not None:
+                channels["compression"] = float(log.compression_m[index])
+            found.append(
+                Entry(
+                    automaton.by_formation(visit.item).id,  # type: ignore[union-attr]
+                    automaton.by_formation(following.item).id,  # type: ignore[union-attr]
+                    channels,
+                    name,
+                )
+            )
+    return found
+
+
 def bind(task_file: Path) -> TaskPlugin:
-    """The plugin for one task file: its scene, its waypoint demonstrations."""
+    """The plugin for one task file: its scene, its waypoint demonstrations (its automaton is
+    not read here: discovery replaces it, and the hooks that plan read the file again)."""
     from hds.spec.loader import read_task
 
-    spec = read_task(task_file)
+    spec = read_task(task_file, without_automaton=True)
     folder = Path(task_file).parent
 
     def demonstrate(name: str, out_dir: Path | None, seed: int) -> Path:
@@ -83,6 +117,7 @@ def bind(task_file: Path) -> TaskPlugin:
         segment=segment_log,
         task_file=Path(task_file),
         run=run,
+        entries=demonstrated_entries,
     )
 
 
@@ -90,5 +125,6 @@ plugin = TaskPlugin(
     name="planar",
     summary="Any planar task declared in a task file's scene: section (give the file)",
     segment=segment_log,
+    entries=demonstrated_entries,
     bind=bind,
 )

@@ -11,7 +11,7 @@ for the vertex–edge rule and how near-flush faces are named.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from hds.contacts import ContactFormation
 from hds.planar import Part, Polygon, Pose2, classify, formation_dof, formation_of
+from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
 
 Array = NDArray[np.float64]
@@ -49,6 +50,24 @@ def _polygon(vertices: Sequence[Sequence[float]], labels: tuple[list[str], list[
     return Polygon(np.asarray(vertices, dtype=np.float64), tuple(labels[0]), tuple(labels[1]))
 
 
+def centroid(vertices: Sequence[Sequence[float]]) -> Array:
+    """The area centroid of a polygon."""
+    v = np.asarray(vertices, dtype=np.float64)
+    x, y = v[:, 0], v[:, 1]
+    xn, yn = np.roll(x, -1), np.roll(y, -1)
+    cross = x * yn - xn * y
+    return np.array([((x + xn) * cross).sum(), ((y + yn) * cross).sum()]) / (3 * cross.sum())
+
+
+def placement(vertices: Sequence[Sequence[float]], offset: Sequence[float]) -> Pose2:
+    """The placement of a fixed part declared at ``vertices`` (world frame) displaced by
+    ``offset`` = ``(dx, dy)`` or ``(dx, dy, dθ)`` (turned about its centroid)."""
+    dx, dy, *turn = offset
+    if not turn or turn[0] == 0.0:
+        return Pose2(float(dx), float(dy))
+    return Pose2.about(centroid(vertices), float(dx), float(dy), float(turn[0]))
+
+
 class PlanarCell:
     """The parts of a scene, placed: fixed ones at their (calibrated) positions, the moving part
     and its compliant part at a pose and compression."""
@@ -56,15 +75,19 @@ class PlanarCell:
     def __init__(
         self, scene: SceneSpec, offsets_m: Mapping[str, Sequence[float]] | None = None
     ) -> None:
-        """``offsets_m[name] = (dx, dy)`` is a fixed part's placement error in this cell."""
+        """``offsets_m[name] = (dx, dy)`` or ``(dx, dy, dθ)`` is a fixed part's placement error
+        in this cell: shifted by (dx, dy) m after turning by dθ rad about its centroid."""
         self.scene = scene
         labels = scene.part_labels()
-        offsets_m = offsets_m or {}
+        self._offsets = {
+            part.name: [float(v) for v in (offsets_m or {}).get(part.name, (0.0, 0.0))]
+            for part in scene.fixed
+        }
         self.fixed = [
             Part(
                 part.name,
                 _polygon(part.vertices, labels[part.name]),
-                Pose2(*offsets_m.get(part.name, (0.0, 0.0))),
+                placement(part.vertices, self._offsets[part.name]),
             )
             for part in scene.fixed
         ]
@@ -79,7 +102,21 @@ class PlanarCell:
         self.fixed_names = [part.name for part in self.fixed]
 
     def offsets_m(self) -> dict[str, list[float]]:
-        return {part.name: [part.pose.x_m, part.pose.y_m] for part in self.fixed}
+        """Each fixed part's placement error as given: ``[dx, dy]`` or ``[dx, dy, dθ]``."""
+        return {name: list(offset) for name, offset in self._offsets.items()}
+
+    def placement(self, name: str) -> Pose2:
+        """Where fixed part ``name`` is: the motion from its declared (nominal) place."""
+        return next(part.pose for part in self.fixed if part.name == name)
+
+    def frame_pose(self, position: str, heading: str) -> Pose2:
+        """A frame that moves with fixed part ``position`` but turns with part ``heading``: the
+        motion that displaces ``position``'s centroid as ``position`` is displaced, turning by
+        ``heading``'s orientation error."""
+        dx, dy, *_ = self._offsets[position]
+        turn = [*self._offsets[heading][2:], 0.0][0]
+        vertices = next(part.vertices for part in self.scene.fixed if part.name == position)
+        return Pose2.about(centroid(vertices), dx, dy, turn)
 
     def moving_parts(self, pose: Pose2, compression_m: float = 0.0) -> list[Part]:
         """The moving part (and its compliant part, ``compression_m`` along the axis)."""
@@ -126,9 +163,50 @@ class PlanarCell:
             found.append(outward if contact.edge_part in moving else -outward)
         return found
 
-    def formation(self, sample: PlanarSample) -> ContactFormation:
-        """ψ: the formation the recorded channels show."""
-        return formation_of(self.contacts(sample))
+    def press_directions(
+        self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
+    ) -> list[Array]:
+        """For each vertex–edge pair (in contact or not), the unit direction in the plane in
+        which the moving part at the sensed pose must move to close it: into a fixed edge
+        (against its outward normal), or with a moving edge towards a fixed vertex (along the
+        edge's outward normal)."""
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        moving = set(self.scene.moving_names())
+        edges = {
+            label: (part, index)
+            for part in parts
+            for index, label in enumerate(part.polygon.edge_labels)
+        }
+        found = []
+        for pair in pairs:
+            edge = next((label for label in pair if label in edges), None)
+            if edge is None:
+                continue
+            part, index = edges[edge]
+            i, j = part.polygon.edges[index]
+            corners = part.world_vertices()
+            along = corners[j] - corners[i]
+            outward = np.array([along[1], -along[0]]) / np.linalg.norm(along)
+            found.append(outward if part.name in moving else -outward)
+        return found
+
+    @staticmethod
+    def channels(sample: PlanarSample) -> dict[str, float | tuple[float, float]]:
+        """The continuous channels a ``refine:`` section can band (:mod:`hds.refinement`)."""
+        pose = sample.pose
+        return {
+            "compression": sample.compression_m,
+            "theta": math.remainder(pose.theta_rad, math.tau),
+            "position": (pose.x_m, pose.y_m),
+        }
+
+    def formation(
+        self, sample: PlanarSample, refiner: Refiner | None = None, *, gated: bool = True
+    ) -> ContactFormation:
+        """ψ: the formation the recorded channels show, in its bands when a ``refiner`` of the
+        task's refined channels is given (it keeps the bands' hysteresis: one per sequence)."""
+        formation = formation_of(self.contacts(sample, gated=gated))
+        return formation if refiner is None else refiner.refine(formation, self.channels(sample))
 
     def dof(self, sample: PlanarSample, *, gated: bool = True) -> int:
         """``A_i`` of the formation in ``sample``, from its contact constraints."""

@@ -30,6 +30,7 @@ from hds.debounce import DEBOUNCE_SAMPLES, Debouncer
 from hds.errors import NoPathError
 from hds.planar import Pose2
 from hds.planning.weights import PAPER_DISPOSITIONS
+from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
@@ -100,19 +101,28 @@ class Discovery:
         )
 
 
-class _Recorder:
-    """Confirms formations with the debounce rule of segmentation (:func:`free_dwell`), so that
-    a demonstration explored here and its recorded log name the same transitions."""
+def discovery_refiner(spec: TaskSpec) -> Refiner:
+    """The refiner of exploration: the file's ``refine:`` section, a declared goal formation
+    unsplit."""
+    goal = spec.scene.goal if spec.scene is not None else None
+    unsplit = [] if goal is None or goal.contacts is None else [ContactFormation.of(goal.pairs())]
+    return Refiner(spec.refine, unsplit)
 
-    def __init__(self, world: PlanarWorld, found: Discovery) -> None:
-        self.world, self.found = world, found
+
+class _Recorder:
+    """Confirms (refined) formations with the debounce rule of segmentation
+    (:func:`free_dwell`), so that a demonstration explored here and its recorded log name the
+    same transitions."""
+
+    def __init__(self, world: PlanarWorld, found: Discovery, refiner: Refiner) -> None:
+        self.world, self.found, self.refiner = world, found, refiner
         self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
         self.samples = 0
         self.in_contact = 0
 
     def observe(self, sample: PlanarSample) -> None:
         cell = self.world.cell
-        formation = cell.formation(sample)
+        formation = cell.formation(sample, self.refiner)
         self.samples += 1
         self.in_contact += not formation.is_free
         debouncer = self.debouncer
@@ -135,6 +145,7 @@ class _Recorder:
     def forget(self) -> None:
         """After a teleport: the next formation starts a new chain of transitions."""
         self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
+        self.refiner.reset()
 
 
 def _run(
@@ -285,7 +296,8 @@ def _read_log(world: PlanarWorld, recorder: _Recorder, log: PlanarLog) -> None:
     fixed parts where the recording cell had them."""
     cell = PlanarCell(world.scene, log.offsets_m)
     samples = log.samples()
-    formations = [cell.formation(sample) for sample in samples]
+    recorder.refiner.reset()
+    formations = [cell.formation(sample, recorder.refiner) for sample in samples]
     visits = debounce(formations, [s.time_s for s in samples], lambda f: f.is_free)
     found = recorder.found
     previous = None
@@ -323,7 +335,7 @@ def explore(
     )
     try:
         rng = world.sim.rng
-        recorder = _Recorder(world, found)
+        recorder = _Recorder(world, found, discovery_refiner(spec))
         for log in logs:
             _read_log(world, recorder, log)
         episode = 0
@@ -358,14 +370,18 @@ def discovered_spec(spec: TaskSpec, found: Discovery, budget_s: float) -> TaskSp
             "larger --budget-s, or a waypoint demonstration that reaches the goal"
         )
     start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]  # type: ignore[arg-type]
-    start = _start_formation(cell, start_pose, found)
-    ids = {formation: index + 1 for index, formation in enumerate(found.formations)}
+    start = _start_formation(cell, start_pose, found, discovery_refiner(spec))
+    numbers: dict[ContactFormation, int] = {}
+    for formation in found.formations:  # refined formations of the same contacts share one
+        numbers.setdefault(formation.unrefined, len(numbers) + 1)
+    ids = {f: state_id(numbers[f.unrefined], f) for f in found.formations}
     states = [
         {
             "id": ids[f],
             "contacts": [list(p) for p in f.sorted_pairs()],
             "dof": found.dof[f],
-            **({"label": "free"} if f.is_free else {}),
+            **({"bands": list(f.bands)} if f.bands else {}),
+            **({"label": "·".join(("free", *f.bands))} if f.is_free else {}),
             **({"label": "goal"} if f == goal else {}),
         }
         for f in found.formations
@@ -387,11 +403,11 @@ def discovered_spec(spec: TaskSpec, found: Discovery, budget_s: float) -> TaskSp
         ) from None
 
 
-def _start_formation(cell: PlanarCell, pose: Pose2, found: Discovery) -> ContactFormation:
+def _start_formation(
+    cell: PlanarCell, pose: Pose2, found: Discovery, refiner: Refiner
+) -> ContactFormation:
     """The formation at the start pose (geometry, ungated): free unless it starts in contact."""
-    formation = ContactFormation.of(
-        contact.pair for contact in cell.contacts(PlanarSample(0.0, pose, 0.0), gated=False)
-    )
+    formation = cell.formation(PlanarSample(0.0, pose, 0.0), refiner, gated=False)
     if formation not in found.dof:
         found.formations.append(formation)
         found.first_seen_s.append(0.0)

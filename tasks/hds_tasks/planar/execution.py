@@ -9,23 +9,31 @@ replanning, the replayed motion running out (``timeout``), a fixed part's load o
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
 
 from hds.automaton import Automaton, StateId
+from hds.control import DiscreteEventController
 from hds.monitor import ProcessMonitor
 from hds.planar import Pose2
 from hds.planning import EventPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
-from hds.spec.scene import SceneSpec
+from hds.spec.models import TaskSpec
+from hds_tasks.planar.calibration import CellModel, calibrate
 from hds_tasks.planar.cell import Array, PlanarSample
+from hds_tasks.planar.feature_frame import (
+    FeatureFrameController,
+    FeatureSegment,
+    feature_segments_of,
+)
 from hds_tasks.planar.force_replay import ForceReplayController, planar_force_controller
-from hds_tasks.planar.logs import LOG_RATE_HZ
+from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.monitor import PlanarDetector
-from hds_tasks.planar.replay import ReplayController, ReplaySegment
+from hds_tasks.planar.replay import ReplayController, ReplaySegment, segments_of
+from hds_tasks.planar.segmentation import task_refiner
 from hds_tasks.planar.world import PlanarWorld
 
 FORCE_LIMIT_FACTOR = 5.0
@@ -33,6 +41,9 @@ FORCE_LIMIT_FACTOR = 5.0
 stage's force limit ends a trial."""
 FORCE_FILTER_S = 0.05
 FORCE_LIMIT = "force-limit"
+CALIBRATION_STREAM = 7
+"""The random stream of a trial's calibration (its own, so that the cell and the noise of a
+trial do not change with the calibration error)."""
 GOAL_POSE = "goal-pose"
 
 
@@ -78,43 +89,107 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
-    dec: Literal["replay", "force"] = "replay"
+    dec: Literal["feature", "replay", "force"] = "replay"
     randomise: bool = True
     """On a randomised cell (the scene's variation), or the nominal one."""
+    placement_m: tuple[tuple[str, float, float], ...] | None = None
+    """The fixed parts' true placement errors ``(name, dx, dy)`` instead of the randomised ones."""
+    calibration_m: tuple[tuple[str, float, float, float], ...] | None = None
+    """What the robot believes the placement errors are, ``(name, dx, dy, dθ)``, instead of a
+    calibration drawn with the scene's calibration errors."""
+
+
+@dataclass(frozen=True)
+class Skills:
+    """What the DECs replay, per demonstration: the paper's entry-relative replay segments (the
+    ``replay`` and ``force`` DECs) and the feature-frame segments (the ``feature`` DEC)."""
+
+    replay: Mapping[str, Sequence[ReplaySegment]]
+    feature: Mapping[str, Sequence[FeatureSegment]]
+
+    @classmethod
+    def of(cls, spec: TaskSpec, logs: Mapping[str, PlanarLog], automaton: Automaton) -> Skills:
+        """Every demonstration log's segments, both kinds."""
+        return cls(
+            {name: segments_of(log, name, automaton, spec) for name, log in logs.items()},
+            {name: feature_segments_of(log, name, automaton, spec) for name, log in logs.items()},
+        )
+
+    def replay_segments(
+        self, own: str | None = None
+    ) -> tuple[list[ReplaySegment], list[ReplaySegment]]:
+        """Every replay segment, and demonstration ``own``'s in order (none without one)."""
+        every = [segment for segments in self.replay.values() for segment in segments]
+        return every, [] if own is None else list(self.replay[own])
+
+    def feature_segments(
+        self, own: str | None = None
+    ) -> tuple[list[FeatureSegment], list[FeatureSegment]]:
+        """Every feature-frame segment, and demonstration ``own``'s in order."""
+        every = [segment for segments in self.feature.values() for segment in segments]
+        return every, [] if own is None else list(self.feature[own])
 
 
 def execute(
     trial: Trial,
-    scene: SceneSpec,
+    spec: TaskSpec,
     automaton: Automaton,
     planner: EventPathPlanner,
-    segments: Sequence[ReplaySegment],
-    schedule: Sequence[ReplaySegment] = (),
+    skills: Skills,
+    demonstration: str | None = None,
 ) -> tuple[RunResult, float]:
-    """Run one trial on a fresh cell; the result and the peak filtered force (N)."""
+    """Run one trial on a fresh cell; the result and the peak filtered force (N). With
+    ``demonstration`` the DEC copies that demonstration's own segments along its path (until
+    the first replanning)."""
+    scene = spec.scene
+    if scene is None:
+        raise ValueError(f"task {spec.name!r} declares no scene")
+    placement = None if trial.placement_m is None else {n: (x, y) for n, x, y in trial.placement_m}
     world = PlanarWorld(
-        scene, seed=trial.seed, randomise=trial.randomise, noise_seed=trial.noise_seed
+        scene,
+        seed=trial.seed,
+        randomise=trial.randomise,
+        noise_seed=trial.noise_seed,
+        offsets_m=placement,
     )
     try:
         world.reset(Pose2(*trial.start_pose))
         every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
-        monitor = ProcessMonitor(PlanarDetector(automaton, world.cell, every))
-        if trial.dec == "force":
-            controller = planar_force_controller(
-                world.max_velocity,
-                world.sim.dt_s,
-                FORCE_LIMIT_FACTOR * scene.robot.max_force_n,
-                scene.contact_stiffness_n_m,
-            )
-            dec: ReplayController = ForceReplayController(
+        stream = trial.seed if trial.noise_seed is None else trial.noise_seed
+        believed = (
+            calibrate(scene, world.offsets_m(), np.random.default_rng([stream, CALIBRATION_STREAM]))
+            if trial.calibration_m is None
+            else {name: [x, y, turn] for name, x, y, turn in trial.calibration_m}
+        )
+        model = CellModel(scene, believed)
+        monitor = ProcessMonitor(PlanarDetector(automaton, model, task_refiner(spec), every))
+        limit_n = FORCE_LIMIT_FACTOR * scene.robot.max_force_n
+        dec: DiscreteEventController[PlanarSample, Array]
+        if trial.dec == "feature":
+            segments, schedule = skills.feature_segments(demonstration)
+            dec = FeatureFrameController(
                 segments,
                 schedule,
+                model=model,
+                controller=planar_force_controller(
+                    world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
+                ),
                 max_velocity=world.max_velocity,
-                controller=controller,
-                cell=world.cell,
             )
         else:
-            dec = ReplayController(segments, schedule, max_velocity=world.max_velocity)
+            replay, own = skills.replay_segments(demonstration)
+            if trial.dec == "force":
+                dec = ForceReplayController(
+                    replay,
+                    own,
+                    max_velocity=world.max_velocity,
+                    controller=planar_force_controller(
+                        world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
+                    ),
+                    cell=model,
+                )
+            else:
+                dec = ReplayController(replay, own, max_velocity=world.max_velocity)
         system = HybridSystem(automaton, monitor, planner, dec)
         plant = PlanarPlant(world)
         result = system.run(

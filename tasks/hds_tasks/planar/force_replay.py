@@ -28,7 +28,8 @@ import numpy as np
 
 from hds.control.force import ForceController, ForceLimits, ForceReference
 from hds.runtime import RunContext
-from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
+from hds_tasks.planar.calibration import CellModel
+from hds_tasks.planar.cell import Array, PlanarSample
 from hds_tasks.planar.replay import ReplayController, ReplaySegment
 
 PUSH_FORCE_N = 0.3
@@ -85,8 +86,9 @@ class ForceReplayController(ReplayController):
         *,
         max_velocity: Array,
         controller: ForceController,
-        cell: PlanarCell,
+        cell: CellModel,
     ) -> None:
+        """``cell`` is the robot's belief of the cell (its contacts' normals are read there)."""
         super().__init__(segments, schedule, max_velocity=max_velocity, hold_s=FORCE_HOLD_S)
         self.controller = controller
         self.cell = cell
@@ -138,7 +140,7 @@ class ForceReplayController(ReplayController):
         forces: the demonstrated push projected on the directions the current formation's
         contacts constrain (their normals); the push's own direction where no contact of the
         formation is found at the sensed pose."""
-        normals = self.cell.push_directions(observation, context.formation)
+        normals = self.cell.cell.push_directions(observation, context.formation)
         if normals:
             _, values, basis = np.linalg.svd(np.array(normals))
             span = basis[: int(np.sum(values > 1e-6 * values[0]))]

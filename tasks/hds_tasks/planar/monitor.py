@@ -1,6 +1,10 @@
-"""ψ online for a planar cell: the contact formation from the channels a real cell records,
-sampled at the log rate and debounced with the rule the segmentation of logs uses, so that a
-state is entered at the same moment online as in a recorded demonstration.
+"""ψ online for a planar cell: the (refined) contact formation from the channels a real cell
+records, sampled at the log rate and debounced with the rule the segmentation of logs uses, so
+that a state is entered at the same moment online as in a recorded demonstration.
+
+The cell ψ reads is the robot's model of the cell (:class:`~hds_tasks.planar.calibration.
+CellModel`: its calibrated placements, refined online from contacts before each sample is
+classified); offline, on a log, it is the recording cell, known exactly.
 """
 
 from __future__ import annotations
@@ -9,9 +13,11 @@ from typing import TYPE_CHECKING
 
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation
-from hds.debounce import Debouncer
+from hds.debounce import Debouncer, Visit
 from hds.monitor import EventDetector
-from hds.planar.contacts import formation_of
+from hds.refinement import Refiner
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.calibration import CellModel
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.segmentation import free_dwell
 
@@ -23,33 +29,51 @@ OFF_PLAN_DWELL_S = 0.25
 
 
 class PlanarDetector(EventDetector[PlanarSample]):
-    """ψ: the debounced formation, read from every ``sample_every``-th observation.
+    """ψ: the debounced (refined) formation, read from every ``sample_every``-th observation.
 
     Formations that are not states of ``automaton`` are transients (skipped, as on logs); a
     return to free motion counts once it has lasted the segmentation's free dwell. During a run
-    the monitor knows the plan σ: a formation of a state on the plan counts after the debounce,
+    the monitor knows the plan σ: a formation of a state on the plan counts after the debounce;
     one off the plan only after ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is
-    no event, as for the paper's human monitor, who entered the states he was watching for).
+    no event, as for the paper's human monitor, who entered the states he was watching for),
+    and while the controller reports the robot within the scene's ``graze_tube_m`` of the
+    demonstrated course (``context.course_error_m``), only after ``graze_dwell_s``: a graze of
+    a neighbouring formation that the demonstrated motion itself passes by.
     """
 
-    def __init__(self, automaton: Automaton, cell: PlanarCell, sample_every: int = 1) -> None:
+    def __init__(
+        self,
+        automaton: Automaton,
+        cell: PlanarCell | CellModel,
+        refiner: Refiner,
+        sample_every: int = 1,
+    ) -> None:
         self.automaton = automaton
-        self.cell = cell
+        self.model = cell if isinstance(cell, CellModel) else CellModel.known(cell)
+        self.refiner = refiner
         self.sample_every = sample_every
         self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
         self.observations = 0
 
+    @property
+    def scene(self) -> SceneSpec:
+        return self.model.scene
+
     def watch(self, context: RunContext) -> None:
         """Use the dwell rule of a run (on-plan formations after the debounce, free ones after
-        the free dwell, off-plan ones after ``OFF_PLAN_DWELL_S``)."""
+        the free dwell, off-plan ones after ``OFF_PLAN_DWELL_S``, grazes after the scene's
+        ``graze_dwell_s``)."""
         on_plan = free_dwell(lambda formation: formation.is_free)
+        scene = self.scene
 
         def dwell_s(formation: ContactFormation) -> float:
             planned = () if context.plan is None else context.plan.states
             state = self.automaton.by_formation(formation)
             if state is not None and state.id in planned:
                 return on_plan(formation)
-            return max(OFF_PLAN_DWELL_S, on_plan(formation))
+            error = context.course_error_m
+            grazing = error is not None and error <= scene.graze_tube_m
+            return max(OFF_PLAN_DWELL_S, scene.graze_dwell_s * grazing, on_plan(formation))
 
         self.debouncer.dwell_s = dwell_s
 
@@ -65,6 +89,12 @@ class PlanarDetector(EventDetector[PlanarSample]):
         return None if visit is None else visit.item
 
     def known_formation(self, observation: PlanarSample) -> ContactFormation | None:
-        """The formation in one observation, or None when it is no state of the automaton."""
-        formation = formation_of(self.cell.contacts(observation))
+        """The (refined) formation in one observation, or None when it is no state of the
+        automaton."""
+        self.model.observe(observation)
+        formation = self.model.cell.formation(observation, self.refiner)
         return formation if self.automaton.by_formation(formation) is not None else None
+
+    def update(self, observation: PlanarSample, index: int) -> Visit | None:
+        """Offline, on sample ``index`` of a log: the visit it confirms, if any."""
+        return self.debouncer.update(self.known_formation(observation), observation.time_s, index)

@@ -25,11 +25,13 @@ import numpy as np
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.control import DiscreteEventController
+from hds.debounce import Visit
 from hds.runtime import TIMEOUT, RunContext
-from hds.spec.scene import SceneSpec
+from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import PlanarDetector
+from hds_tasks.planar.segmentation import task_refiner
 
 TRACKING_GAIN_PER_S = 20.0
 TAIL_S = 0.5
@@ -108,23 +110,24 @@ def entry_vector(sample: PlanarSample) -> Array:
     return np.array([sample.pose.x_m, sample.pose.y_m, sample.pose.theta_rad, sample.compression_m])
 
 
+def log_visits(log: PlanarLog, automaton: Automaton, spec: TaskSpec) -> list[Visit]:
+    """The visits of a log's states, confirmed by ψ and the debounce exactly as online (so
+    entries are confirmed at the same moments), on the recording cell."""
+    detector = PlanarDetector(
+        automaton,
+        PlanarCell(spec.scene, log.offsets_m),
+        task_refiner(spec),  # type: ignore[arg-type]
+    )
+    updates = (detector.update(sample, index) for index, sample in enumerate(log.samples()))
+    return [visit for visit in updates if visit is not None]
+
+
 def segments_of(
-    log: PlanarLog, name: str, automaton: Automaton, scene: SceneSpec
+    log: PlanarLog, name: str, automaton: Automaton, spec: TaskSpec
 ) -> list[ReplaySegment]:
-    """The replay segments of one demonstration log, one per step of its state path (ψ and the
-    debounce exactly as online, so entries are confirmed at the same moments)."""
+    """The replay segments of one demonstration log, one per step of its state path."""
     samples = log.samples()
-    detector = PlanarDetector(automaton, PlanarCell(scene, log.offsets_m))
-    visits = [
-        visit
-        for index, sample in enumerate(samples)
-        if (
-            visit := detector.debouncer.update(
-                detector.known_formation(sample), sample.time_s, index
-            )
-        )
-        is not None
-    ]
+    visits = log_visits(log, automaton, spec)
     found = []
     for step, (visit, following) in enumerate(itertools.pairwise(visits)):
         # online the run starts in its first state: the log's first visit starts at its start

@@ -2,8 +2,8 @@
 
 Trial ``k`` runs on the randomised cell of seed ``cell_seed(seed, k)`` (the scene's
 ``variation``), starting at rest at the start pose (or a pose drawn from the start region),
-with the replay DEC (paper 1) or the force DEC; the replay segments come from the task file's
-recorded demonstrations (``hds demonstrate FILE --all``).
+with the feature-frame DEC (the default), paper 1's replay DEC or the force DEC; the segments come
+from the task file's recorded demonstrations (``hds demonstrate FILE --all``).
 """
 
 from __future__ import annotations
@@ -20,14 +20,15 @@ from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import resolve_logs
 from hds.spec.loader import read_task
 from hds.spec.models import TaskSpec
-from hds_tasks.planar.execution import Trial, execute
+from hds_tasks.planar.execution import Skills, Trial, execute
 from hds_tasks.planar.logs import PlanarLog
-from hds_tasks.planar.replay import ReplaySegment, segments_of
 from hds_tasks.planar.world import start_poses
 
 MAX_TIME_S = 30.0
 """Simulated time limit of one trial."""
-DECS = ("replay", "force")
+DECS = ("feature", "replay", "force")
+"""The DECs: the feature-frame DEC (default), paper 1's entry-relative replay, and the replay
+with the push force-controlled."""
 
 
 def cell_seed(seed: int, trial: int) -> int:
@@ -54,16 +55,6 @@ def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
     return resolved, logs
 
 
-def replay_segments(
-    spec: TaskSpec, logs: dict[str, PlanarLog], automaton: Automaton
-) -> list[ReplaySegment]:
-    return [
-        segment
-        for name, log in logs.items()
-        for segment in segments_of(log, name, automaton, spec.scene)  # type: ignore[arg-type]
-    ]
-
-
 def run_plan(
     task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
 ) -> dict[str, object]:
@@ -77,7 +68,7 @@ def run_plan(
     weights = resolve_weights(spec.dispositions, None if implicit else disposition)
     planner = LeastCostPlanner.for_spec(spec, weights)
     path = planner.plan(spec.start, spec.goal).states  # type: ignore[arg-type]
-    segments = replay_segments(spec, logs, automaton)
+    skills = Skills.of(spec, logs, automaton)
     outcomes = []
     for k in range(trials):
         cell = cell_seed(seed, k)
@@ -91,7 +82,7 @@ def run_plan(
             replan,
             dec=dec,  # type: ignore[arg-type]
         )
-        result, peak = execute(trial, spec.scene, automaton, planner, segments)  # type: ignore[arg-type]
+        result, peak = execute(trial, spec, automaton, planner, skills)
         outcomes.append((result, peak))
     times = [result.time_s for result, _ in outcomes if result.success]
     return {

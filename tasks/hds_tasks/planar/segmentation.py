@@ -19,7 +19,7 @@ from typing import Any
 
 from hds.contacts import ContactFormation
 from hds.debounce import Debouncer, Visit
-from hds.planar.contacts import formation_of
+from hds.refinement import Refiner
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import PlanarCell
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
@@ -89,16 +89,23 @@ def _states(
     return [visit.item for visit in visits], durations, ids.count(None)
 
 
-def formations_of(log: PlanarLog, cell: PlanarCell) -> list[ContactFormation]:
+def task_refiner(spec: TaskSpec) -> Refiner:
+    """A refiner of a task's states (its ``refine:`` section), the goal formation unsplit
+    unless the goal state is itself a refined one. One per sequence of samples."""
+    goal = [] if spec.goal is None or not spec.states else [spec.state(spec.goal).formation]
+    return Refiner(spec.refine, [formation for formation in goal if not formation.bands])
+
+
+def formations_of(log: PlanarLog, cell: PlanarCell, refiner: Refiner) -> list[ContactFormation]:
     """ψ on every sample of a log, with the fixed parts where the recording cell had them."""
-    return [formation_of(cell.contacts(sample)) for sample in log.samples()]
+    return [cell.formation(sample, refiner) for sample in log.samples()]
 
 
 def segment(log: PlanarLog, spec: TaskSpec) -> Segmentation:
     """Segment one log against the automaton of ``spec`` (which has a scene)."""
     cell = PlanarCell(spec.scene, log.offsets_m)  # type: ignore[arg-type]
     samples = log.samples()
-    observed = formations_of(log, cell)
+    observed = formations_of(log, cell, task_refiner(spec))
     times = [sample.time_s for sample in samples]
     path, durations, unknown = _states(observed, times, spec)
     if len(path) < 2:
@@ -106,9 +113,17 @@ def segment(log: PlanarLog, spec: TaskSpec) -> Segmentation:
             f"{log.metadata.get('source', 'log')}: the log visits fewer than two states of the "
             "automaton; nothing to learn from (does the demonstration make contact?)"
         )
-    truth = [parse_formation(t) for t in log.truth] if all(log.truth) else observed
+    if all(log.truth):
+        refiner = task_refiner(spec)
+        truth = [
+            refiner.refine(parse_formation(text), cell.channels(sample))
+            for text, sample in zip(log.truth, samples, strict=True)
+        ]
+    else:
+        truth = observed
     truth_path, _, _ = _states(truth, times, spec)
     loaded = [i for i, s in enumerate(samples) if max(s.support_forces_n.values()) > 0.05]
-    exact = sum(observed[i] == truth[i] for i in loaded) / max(len(loaded), 1)
-    consistent = sum(flush_consistent(observed[i], truth[i]) for i in loaded) / max(len(loaded), 1)
+    contacts = [(observed[i].unrefined, truth[i].unrefined) for i in loaded]
+    exact = sum(seen == true for seen, true in contacts) / max(len(loaded), 1)
+    consistent = sum(flush_consistent(seen, true) for seen, true in contacts) / max(len(loaded), 1)
     return Segmentation(path, durations, truth_path, exact, consistent, unknown)

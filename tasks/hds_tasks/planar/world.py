@@ -19,7 +19,7 @@ from __future__ import annotations
 import hashlib
 import math
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +40,10 @@ by its collision margin, measured (3.2.7, a box against a mesh): 1.0 mm for a fa
 on the mesh's face, 0.62 mm for a corner pressed on it, at any face angle. Insetting by 0.8 mm
 leaves both within ±0.2 mm of the polygon, inside ψ's tolerance; rectangles are exact boxes."""
 GROUND_TRUTH_DISTANCE_M = 1e-4
+MOVING_FRICTION = 1.0
+"""PyBullet's contact friction is the product of the two bodies' coefficients (measured: 0.3,
+0.5, 0.8 set on both gave 0.09, 0.25, 0.64). The moving part's links carry 1 and each fixed part
+its declared coefficient, so the simulated coefficient is the declared one."""
 SLIDER_MASS_KG = 0.05
 
 
@@ -177,11 +181,14 @@ class PlanarWorld:
         seed: int = 0,
         randomise: bool = False,
         noise_seed: int | None = None,
+        offsets_m: Mapping[str, Sequence[float]] | None = None,
         gui: bool = False,
     ) -> None:
         """``randomise`` draws friction, placement errors of the fixed parts and actuation noise
-        from ``seed`` within the scene's ``variation``; the placement is known to the geometric
-        model (a calibrated cell). ``noise_seed`` gives the actuation noise its own stream."""
+        from ``seed`` within the scene's ``variation``; ``offsets_m`` (``(dx, dy)`` per part)
+        places the parts instead. ``noise_seed`` gives the actuation noise its own stream.
+        :attr:`cell` is the cell as it is (the simulator's truth): what the robot knows of it
+        is :mod:`hds_tasks.planar.calibration`'s."""
         self.scene = scene
         self.sim = Simulation(dt_s=scene.physics_dt_s, seed=seed, gui=gui)
         rng = self.sim.rng
@@ -192,6 +199,8 @@ class PlanarWorld:
             part.name: rng.uniform(-error, error, 2) if randomise else np.zeros(2)
             for part in scene.fixed
         }
+        if offsets_m is not None:
+            offsets = {name: np.asarray(offsets_m.get(name, (0.0, 0.0))) for name in offsets}
         self.actuation_noise = variation.actuation_noise if randomise else 0.0
         self.cell = PlanarCell(scene, offsets)
         files = _Files(scene.model_dump_json())
@@ -217,7 +226,7 @@ class PlanarWorld:
             )
             joints.append(self.compliant)
         for link in [names["theta"], *([self.compliant] if self.compliant is not None else [])]:
-            self.sim.set_friction(self.robot, link, self.friction)
+            self.sim.set_friction(self.robot, link, MOVING_FRICTION)
             if scene.contact_stiffness_n_m is not None:
                 self.sim.set_contact_compliance(
                     self.robot, link, scene.contact_stiffness_n_m, scene.contact_damping_n_s_m

@@ -9,7 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from hds.plugins import Experiment, TaskPlugin
-from hds_tasks.planar import segment_log
+from hds_tasks.planar import demonstrated_entries, segment_log
 
 
 def _render(path: Path) -> Path:
@@ -83,4 +83,5 @@ plugin = TaskPlugin(
     demonstrate=_demonstrate,
     task_file=Path(__file__).with_name("spindle.yaml"),
     run=_run_plan,
+    entries=demonstrated_entries,
 )

@@ -23,7 +23,7 @@ TASK_FILE = Path(__file__).with_name("spindle.yaml")
 @functools.cache
 def scene() -> SceneSpec:
     """The cell declared in the shipped task file."""
-    spec = read_task(TASK_FILE)
+    spec = read_task(TASK_FILE, without_automaton=True)
     if spec.scene is None:
         raise ValueError(f"{TASK_FILE} declares no scene")
     return spec.scene

@@ -39,7 +39,7 @@ def _sweep(rng: np.random.Generator, episode: int) -> tuple[Pose2, list[Segment]
 
 def task_without_automaton() -> TaskSpec:
     """The shipped task file's scene and dispositions, before any automaton."""
-    shipped = read_task(TASK_FILE)
+    shipped = read_task(TASK_FILE, without_automaton=True)
     return TaskSpec.model_validate(
         {
             "hds": 1,
@@ -49,6 +49,7 @@ def task_without_automaton() -> TaskSpec:
             "task": "spindle",
             "scene": scene().model_dump(mode="json", exclude_unset=True),
             "dispositions": shipped.dispositions,
+            "refine": [r.model_dump(mode="json", exclude_unset=True) for r in shipped.refine],
         }
     )
 

@@ -23,7 +23,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -34,12 +34,19 @@ from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, r
 from hds.plugins import CommaSeparated, resolve_logs
 from hds.spec.loader import read_task
 from hds.spec.models import TaskSpec
-from hds.spec.scene import SceneSpec
-from hds_tasks.planar.execution import FORCE_FILTER_S, FORCE_LIMIT_FACTOR, Trial, execute
+from hds_tasks.planar.execution import (
+    FORCE_FILTER_S,
+    FORCE_LIMIT_FACTOR,
+    Skills,
+    Trial,
+    execute,
+)
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
-from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S, ReplaySegment, segments_of
+from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
 from hds_tasks.spindle.cell import TASK_FILE
+
+Dec = Literal["feature", "replay", "force"]
 
 
 class SpindleTableSettings(BaseModel):
@@ -51,10 +58,12 @@ class SpindleTableSettings(BaseModel):
         0, description="Seed of the randomised cells (trial k: same cell in every row)."
     )
     trials: int = Field(20, ge=1, description="Executions per row.")
-    dec: Literal["replay", "force", "both"] = Field(
-        "both",
-        description="Controller: replay (paper 1), force (the replay with the push "
-        "force-controlled), or both side by side.",
+    dec: Annotated[tuple[Dec, ...], CommaSeparated] = Field(
+        ("feature",),
+        min_length=1,
+        description="Controllers, comma-separated, side by side: feature (the feature-frame "
+        "DEC, the default), replay (paper 1's entry-relative replay, the baseline), force "
+        "(the replay with the push force-controlled).",
     )
     replanning: Literal["off", "on", "both"] = Field(
         "both", description="Rows without replanning (the paper), with it, or both."
@@ -87,21 +96,20 @@ class Row:
     path: tuple[StateId, ...]
     replanning: bool
     planner: EventPathPlanner
-    schedule: tuple[ReplaySegment, ...]
+    demonstration: str | None
+    """The demonstration whose own segments a demonstrated row copies (None: planned)."""
     start_pose: tuple[float, float, float]
     recorded_seed: int
     """The seed of the cell the (first) replayed demonstration was recorded on."""
-    dec: Literal["replay", "force"] = "replay"
+    dec: Dec = "feature"
 
 
 @dataclass(frozen=True)
 class _Job:
-    scene: SceneSpec
+    spec: TaskSpec
     automaton: Automaton
-    segments: tuple[ReplaySegment, ...]
+    skills: Skills
     rows: tuple[Row, ...]
-    goal: StateId
-    start: StateId
     seed: int
     max_time_s: float
     skip_ahead: bool
@@ -119,11 +127,10 @@ def cell_seed(seed: int, trial: int) -> int:
 
 def build_rows(
     spec: TaskSpec, logs: dict[str, PlanarLog], settings: SpindleTableSettings
-) -> tuple[Automaton, list[ReplaySegment], list[Row]]:
-    """The automaton, every replay segment, and the rows of the table."""
+) -> tuple[Automaton, Skills, list[Row]]:
+    """The automaton, every demonstration's segments, and the rows of the table."""
     automaton = Automaton.from_spec(spec)
-    own = {name: segments_of(log, name, automaton, spec.scene) for name, log in logs.items()}  # type: ignore[arg-type]
-    segments = [segment for name in own for segment in own[name]]
+    skills = Skills.of(spec, logs, automaton)
     names = settings.dispositions or tuple(spec.dispositions) or ("balanced",)
     planners = {}
     for name in names:
@@ -133,8 +140,8 @@ def build_rows(
     fallback = planners.get("balanced") or LeastCostPlanner.for_spec(spec, {})
     replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
     rows = []
-    decs = ("replay", "force") if settings.dec == "both" else (settings.dec,)
-    for dec, replan in itertools.product(decs, replanning):
+    own = skills.replay
+    for dec, replan in itertools.product(settings.dec, replanning):
         for name, schedule in own.items():
             path = (schedule[0].source, *(s.target for s in schedule))
             rows.append(
@@ -145,18 +152,17 @@ def build_rows(
                     path,
                     replan,
                     FixedPathPlanner(automaton, path, fallback),
-                    tuple(schedule),
+                    name,
                     _start(logs[name]),
-                    int(logs[name].metadata.get("seed", 0)),  # type: ignore[call-overload]
-                    dec,  # type: ignore[arg-type]
+                    _recorded_seed(logs[name]),
+                    dec,
                 )
             )
         for name, planner in planners.items():
-            path = planner.plan(spec.start, spec.goal).states
+            path = planner.plan(spec.start, spec.goal).states  # type: ignore[arg-type]
             first = next(
                 (n for n, s in own.items() if s and s[0].transition == path[:2]), next(iter(own))
             )
-            log = logs[first]
             rows.append(
                 Row(
                     f"epp-{name}",
@@ -165,13 +171,18 @@ def build_rows(
                     path,
                     replan,
                     planner,
-                    (),
-                    _start(log),
-                    int(log.metadata.get("seed", 0)),  # type: ignore[call-overload]
-                    dec,  # type: ignore[arg-type]
+                    None,
+                    _start(logs[first]),
+                    _recorded_seed(logs[first]),
+                    dec,
                 )
             )
-    return automaton, segments, rows
+    return automaton, skills, rows
+
+
+def _recorded_seed(log: PlanarLog) -> int:
+    seed = log.metadata.get("seed", 0)
+    return seed if isinstance(seed, int) else 0
 
 
 def _start(log: PlanarLog) -> tuple[float, float, float]:
@@ -181,22 +192,25 @@ def _start(log: PlanarLog) -> tuple[float, float, float]:
 
 def _trial(row_index: int, trial_index: int) -> dict[str, object]:
     job = _JOB
-    assert job is not None, "the experiment's job is set before trials run"
+    if job is None:
+        raise RuntimeError("the experiment's job is set before trials run")
     row = job.rows[row_index]
     seed = cell_seed(job.seed, trial_index)
     recorded = job.cells == "recorded"
     trial = Trial(
         row.recorded_seed if recorded else seed,
         row.start_pose,
-        job.start,
-        job.goal,
+        row.path[0],
+        row.path[-1],
         job.max_time_s,
         row.replanning,
         job.skip_ahead,
         seed if recorded else None,
         row.dec,
     )
-    result, peak = execute(trial, job.scene, job.automaton, row.planner, job.segments, row.schedule)
+    result, peak = execute(
+        trial, job.spec, job.automaton, row.planner, job.skills, row.demonstration
+    )
     desired = result.context.desired_event
     return {
         "row": row_index,
@@ -226,19 +240,17 @@ def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
 def run_rows(
     spec: TaskSpec,
     automaton: Automaton,
-    segments: list[ReplaySegment],
+    skills: Skills,
     rows: list[Row],
     settings: SpindleTableSettings,
 ) -> list[dict[str, object]]:
     """``settings.trials`` trials of every row, on ``settings.workers`` processes."""
     global _JOB
     _JOB = _Job(
-        spec.scene,  # type: ignore[arg-type]
+        spec,
         automaton,
-        tuple(segments),
+        skills,
         tuple(rows),
-        spec.goal,
-        spec.start,
         settings.seed,
         settings.max_time_s,
         settings.skip_ahead,
@@ -281,8 +293,8 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
     started = time.perf_counter()
     task_file = Path(settings.task_file) if settings.task_file else TASK_FILE
     spec, logs = load(task_file)
-    automaton, segments, rows = build_rows(spec, logs, settings)
-    outcomes = run_rows(spec, automaton, segments, rows, settings)
+    automaton, skills, rows = build_rows(spec, logs, settings)
+    outcomes = run_rows(spec, automaton, skills, rows, settings)
     table = [
         summarise(row, [o for o in outcomes if o["row"] == index]) for index, row in enumerate(rows)
     ]
@@ -313,18 +325,18 @@ def run_plan(
     """``hds run``: the EPP path of ``disposition`` executed ``trials`` times (randomised cells)."""
     from hds.errors import UsageError
 
-    if dec not in ("replay", "force"):
-        raise UsageError(f"unknown DEC {dec!r} for the spindle: use replay or force")
+    if dec not in get_args(Dec):
+        raise UsageError(f"unknown DEC {dec!r}: use {', '.join(get_args(Dec))}")
     spec, logs = load(task_file)
     settings = SpindleTableSettings(
         seed=seed,
         trials=trials,
-        dec=dec,  # type: ignore[arg-type]
+        dec=(dec,),  # type: ignore[arg-type]
         replanning="on" if replan else "off",
         dispositions=(disposition or "balanced",),
     )
-    automaton, segments, rows = build_rows(spec, logs, settings)
+    automaton, skills, rows = build_rows(spec, logs, settings)
     epp = [row for row in rows if row.kind == "epp"]
-    outcomes = run_rows(spec, automaton, segments, epp, settings)
+    outcomes = run_rows(spec, automaton, skills, epp, settings)
     summary = summarise(epp[0], outcomes)
     return {"task": spec.name, "file": str(task_file), "seed": seed, **summary}

@@ -1,6 +1,6 @@
-# Written by: hds discover spindle --budget-s 300 --seed 0 --include demos/tilt-in-seed0.npz --include demos/steep-seed0.npz --include demos/wasteful-loop-seed0.npz --include demos/slide-in-seed0.npz --include demos/shallow-seed0.npz
-# 45 formations, 100 transitions in 308 s simulated (19.0 s wall), in contact 51 % of the time
-# coverage (simulated s: formations): 51: 26, 103: 27, 154: 32, 205: 41, 256: 45, 308: 45
+# Written by: hds discover spindle --budget-s 300 --seed 0 --include demos/tilt-in-seed0.npz --include demos/steep-seed2.npz --include demos/wasteful-loop-seed0.npz --include demos/slide-in-seed0.npz --include demos/shallow-seed0.npz
+# 63 formations, 134 transitions in 305 s simulated (26.8 s wall), in contact 55 % of the time
+# coverage (simulated s: formations): 51: 36, 102: 41, 153: 45, 204: 54, 254: 60, 305: 63
 hds: 1
 name: spindle
 description: 'Spindle insertion (paper 1): automaton discovered by exploration in simulation (hds discover spindle).'
@@ -68,165 +68,218 @@ scene:
   thickness_m: 0.02
   friction: 0.5
   physics_dt_s: 0.0020833333333333333
-  force_filter_s: 0.0
   contact_tolerance_m: 0.0002
-  contact_stiffness_n_m: null
   variation:
     friction: [0.3, 0.7]
     placement_error_m: 0.001
     actuation_noise: 0.02
+refine:
+  - {channel: compression, bands_m: [0.015]}
+  - {channel: theta, bands_deg: [18.0], states: contact}
 states:
-  - {id: 1, label: free, contacts: [], dof: 3}
-  - {id: 2, contacts: [['4', S]], dof: 2}
-  - {id: 3, contacts: [['4', S], [d, p4]], dof: 1}
-  - {id: 4, contacts: [['2', S], [d, p3]], dof: 1}
-  - {id: 5, contacts: [[d, p3]], dof: 2}
-  - {id: 6, contacts: [['2', S], ['4', D], [d, p3]], dof: 0}
-  - {id: 7, contacts: [['2', S], ['4', D], [d, p3], [d, s4]], dof: 0}
-  - {id: 8, contacts: [['2', S], ['4', D], [d, s4]], dof: 0}
-  - {id: 9, contacts: [['2', S]], dof: 2}
-  - {id: 10, contacts: [['2', P], ['2', S]], dof: 1}
+  - {id: 1·c0, label: free·c0, contacts: [], dof: 3, bands: [c0]}
+  - {id: 2·c0·t1, contacts: [['4', S]], dof: 2, bands: [c0, t1]}
+  - {id: 3·c0·t1, contacts: [['4', S], [d, p4]], dof: 1, bands: [c0, t1]}
+  - {id: 4·c0·t1, contacts: [['2', S], [d, p3]], dof: 1, bands: [c0, t1]}
+  - {id: 4·c1·t1, contacts: [['2', S], [d, p3]], dof: 1, bands: [c1, t1]}
+  - {id: 5·c1·t1, contacts: [['4', D], [d, p3]], dof: 1, bands: [c1, t1]}
+  - {id: 6·c1·t1, contacts: [['2', S], ['4', D], [d, p3]], dof: 0, bands: [c1, t1]}
+  - {id: 7·c1·t0, contacts: [['2', S], ['4', D], [d, p3], [d, s4]], dof: 0, bands: [c1, t0]}
+  - {id: 8·c1·t0, contacts: [['2', S], ['4', D], [d, s4]], dof: 0, bands: [c1, t0]}
+  - {id: 9·c1·t0, contacts: [['2', S]], dof: 2, bands: [c1, t0]}
+  - {id: 10·c1·t0, contacts: [['2', P], ['2', S]], dof: 1, bands: [c1, t0]}
+  - {id: 10·c0·t0, contacts: [['2', P], ['2', S]], dof: 1, bands: [c0, t0]}
   - {id: 11, label: goal, contacts: [['14', B], ['14', C], ['2', P], ['2', S]], dof: 1}
-  - {id: 12, contacts: [['12', B], ['4', S], [d, p4]], dof: 0}
-  - {id: 13, contacts: [['12', B], ['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
-  - {id: 14, contacts: [['12', B]], dof: 2}
-  - {id: 15, contacts: [['4', D], [d, p3]], dof: 1}
-  - {id: 16, contacts: [['2', S], [d, s3]], dof: 1}
-  - {id: 17, contacts: [['2', S], ['3', D], [d, s3]], dof: 0}
-  - {id: 18, contacts: [['2', S], ['3', D], ['4', D], [d, s3], [d, s4]], dof: 0}
-  - {id: 19, contacts: [['4', S], [l, s1]], dof: 1}
-  - {id: 20, contacts: [[l, s1]], dof: 2}
-  - {id: 21, contacts: [['2', S], ['4', D]], dof: 1}
-  - {id: 22, contacts: [['3', S], ['4', S], [d, p3], [d, p4]], dof: 0}
-  - {id: 23, contacts: [[k, s1]], dof: 2}
-  - {id: 24, contacts: [[e, p4]], dof: 2}
-  - {id: 25, contacts: [['5', P]], dof: 2}
-  - {id: 26, contacts: [[e, p1]], dof: 2}
-  - {id: 27, contacts: [[f, p1]], dof: 2}
-  - {id: 28, contacts: [[a, p4]], dof: 2}
-  - {id: 29, contacts: [['8', S]], dof: 2}
-  - {id: 30, contacts: [[e, s1]], dof: 2}
-  - {id: 31, contacts: [['5', A]], dof: 2}
-  - {id: 32, contacts: [['5', A], [e, s1]], dof: 1}
-  - {id: 33, contacts: [[f, s1]], dof: 2}
-  - {id: 34, contacts: [[d, p3], [l, s1]], dof: 1}
-  - {id: 35, contacts: [['2', S], [d, p3], [l, s1]], dof: 0}
-  - {id: 36, contacts: [[l, s2]], dof: 2}
-  - {id: 37, contacts: [['12', C]], dof: 2}
-  - {id: 38, contacts: [['11', B]], dof: 2}
-  - {id: 39, contacts: [['11', B], [e, p4], [l, s1]], dof: 0}
-  - {id: 40, contacts: [['11', B], ['4', P], [e, p4], [l, s1]], dof: 0}
-  - {id: 41, contacts: [['5', P], [e, p1]], dof: 1}
-  - {id: 42, contacts: [['1', P], ['2', S]], dof: 1}
-  - {id: 43, contacts: [['1', P], ['2', S], [a, p1]], dof: 0}
-  - {id: 44, contacts: [['1', P], ['2', P], ['2', S], [a, p1], [b, p1], [b, p4]], dof: 0}
-  - {id: 45, contacts: [['1', P], ['16', B], ['2', P], ['2', S], [a, p1], [b, p1], [b, p4], [p, s2]], dof: 0}
+  - {id: 12·c0·t1, contacts: [[d, p3]], dof: 2, bands: [c0, t1]}
+  - {id: 12·c1·t1, contacts: [[d, p3]], dof: 2, bands: [c1, t1]}
+  - {id: 9·c1·t1, contacts: [['2', S]], dof: 2, bands: [c1, t1]}
+  - {id: 13·c1·t1, contacts: [['2', S], [d, s3]], dof: 1, bands: [c1, t1]}
+  - {id: 14·c1·t1, contacts: [['2', S], ['3', D], [d, s3]], dof: 0, bands: [c1, t1]}
+  - {id: 14·c1·t0, contacts: [['2', S], ['3', D], [d, s3]], dof: 0, bands: [c1, t0]}
+  - {id: 15·c0·t1, contacts: [['4', S], [l, s1]], dof: 1, bands: [c0, t1]}
+  - {id: 16·c0·t1, contacts: [['4', S], [d, p4], [l, s1]], dof: 0, bands: [c0, t1]}
+  - {id: 17·c0·t1, contacts: [[l, s1]], dof: 2, bands: [c0, t1]}
+  - {id: 9·c0·t1, contacts: [['2', S]], dof: 2, bands: [c0, t1]}
+  - {id: 6·c1·t0, contacts: [['2', S], ['4', D], [d, p3]], dof: 0, bands: [c1, t0]}
+  - {id: 4·c1·t0, contacts: [['2', S], [d, p3]], dof: 1, bands: [c1, t0]}
+  - {id: 15·c0·t0, contacts: [['4', S], [l, s1]], dof: 1, bands: [c0, t0]}
+  - {id: 15·c1·t0, contacts: [['4', S], [l, s1]], dof: 1, bands: [c1, t0]}
+  - {id: 2·c1·t0, contacts: [['4', S]], dof: 2, bands: [c1, t0]}
+  - {id: 3·c1·t0, contacts: [['4', S], [d, p4]], dof: 1, bands: [c1, t0]}
+  - {id: 17·c0·t0, contacts: [[l, s1]], dof: 2, bands: [c0, t0]}
+  - {id: 18·c0·t0, contacts: [[k, s1]], dof: 2, bands: [c0, t0]}
+  - {id: 19·c0·t1, contacts: [[e, p4]], dof: 2, bands: [c0, t1]}
+  - {id: 20·c0·t1, contacts: [['5', P]], dof: 2, bands: [c0, t1]}
+  - {id: 21·c0·t0, contacts: [[e, p1]], dof: 2, bands: [c0, t0]}
+  - {id: 20·c0·t0, contacts: [['5', P]], dof: 2, bands: [c0, t0]}
+  - {id: 12·c1·t0, contacts: [[d, p3]], dof: 2, bands: [c1, t0]}
+  - {id: 22·c0·t0, contacts: [[e, s1]], dof: 2, bands: [c0, t0]}
+  - {id: 23·c0·t0, contacts: [['5', A], [e, s1]], dof: 1, bands: [c0, t0]}
+  - {id: 24·c0·t0, contacts: [['5', A]], dof: 2, bands: [c0, t0]}
+  - {id: 25·c1·t0, contacts: [['12', B], ['4', S], [d, p4]], dof: 0, bands: [c1, t0]}
+  - {id: 26·c1·t0, contacts: [['12', B], ['3', S], ['4', S], [d, p3], [d, p4]], dof: 0, bands: [c1, t0]}
+  - {id: 2·c1·t1, contacts: [['4', S]], dof: 2, bands: [c1, t1]}
+  - {id: 27·c1·t0, contacts: [['4', S], [d, p4], [m, s2]], dof: 0, bands: [c1, t0]}
+  - {id: 28·c0·t1, contacts: [[a, p4]], dof: 2, bands: [c0, t1]}
+  - {id: 29·c0·t1, contacts: [['8', S]], dof: 2, bands: [c0, t1]}
+  - {id: 30·c0·t1, contacts: [['3', S], ['4', S], [d, p3], [d, p4], [l, s1]], dof: 0, bands: [c0, t1]}
+  - {id: 31·c0·t1, contacts: [[d, p3], [l, s1]], dof: 1, bands: [c0, t1]}
+  - {id: 5·c1·t0, contacts: [['4', D], [d, p3]], dof: 1, bands: [c1, t0]}
+  - {id: 32·c1·t0, contacts: [['4', D], [d, p3], [d, s4]], dof: 0, bands: [c1, t0]}
+  - {id: 33·c1·t0, contacts: [['2', S], ['3', D], ['4', D], [d, s3], [d, s4]], dof: 0, bands: [c1, t0]}
+  - {id: 34·c0·t0, contacts: [['11', B]], dof: 2, bands: [c0, t0]}
+  - {id: 2·c0·t0, contacts: [['4', S]], dof: 2, bands: [c0, t0]}
+  - {id: 35·c0·t1, contacts: [['1', P]], dof: 2, bands: [c0, t1]}
+  - {id: 36·c0·t1, contacts: [['2', S], [d, p3], [l, s1]], dof: 0, bands: [c0, t1]}
+  - {id: 19·c1·t1, contacts: [[e, p4]], dof: 2, bands: [c1, t1]}
+  - {id: 19·c1·t0, contacts: [[e, p4]], dof: 2, bands: [c1, t0]}
+  - {id: 19·c0·t0, contacts: [[e, p4]], dof: 2, bands: [c0, t0]}
+  - {id: 37·c0·t0, contacts: [['4', A], [e, p1]], dof: 1, bands: [c0, t0]}
+  - {id: 38·c0·t1, contacts: [['1', P], ['2', S], ['8', P], [a, p1], [a, p4]], dof: 0, bands: [c0, t1]}
+  - {id: 39·c0·t1, contacts: [['1', P], ['2', S]], dof: 1, bands: [c0, t1]}
+  - {id: 20·c1·t0, contacts: [['5', P]], dof: 2, bands: [c1, t0]}
+  - {id: 40·c0·t0, contacts: [['11', B], [l, s1]], dof: 1, bands: [c0, t0]}
+  - {id: 41·c1·t0, contacts: [['2', S], [d, p3], [d, s4]], dof: 0, bands: [c1, t0]}
 transitions:
-  - [1, 2]
-  - [2, 3]
-  - [3, 1]
-  - [1, 4]
-  - [4, 5]
-  - [5, 6]
-  - [6, 7]
-  - [7, 8]
-  - [8, 9]
-  - [9, 10]
-  - [10, 11]
-  - [2, 12]
-  - [12, 13]
-  - [13, 14]
-  - [14, 13]
-  - [13, 9]
-  - [6, 15]
-  - [15, 9]
-  - [9, 16]
-  - [16, 17]
-  - [17, 18]
-  - [18, 17]
-  - [17, 9]
-  - [2, 19]
-  - [19, 20]
-  - [20, 9]
-  - [9, 4]
-  - [6, 4]
-  - [4, 6]
-  - [8, 21]
-  - [21, 9]
-  - [1, 19]
-  - [19, 2]
-  - [3, 22]
-  - [22, 9]
-  - [1, 20]
-  - [20, 19]
-  - [22, 1]
-  - [1, 9]
-  - [1, 23]
-  - [23, 1]
-  - [1, 24]
-  - [24, 25]
-  - [25, 1]
-  - [1, 26]
-  - [26, 25]
-  - [1, 25]
-  - [2, 1]
-  - [7, 9]
-  - [11, 10]
-  - [20, 1]
-  - [1, 5]
-  - [5, 4]
-  - [4, 9]
-  - [25, 24]
-  - [12, 4]
-  - [1, 27]
-  - [3, 5]
-  - [4, 8]
-  - [23, 20]
-  - [9, 28]
-  - [28, 29]
-  - [1, 30]
-  - [30, 31]
-  - [31, 32]
-  - [32, 30]
-  - [30, 1]
-  - [1, 33]
-  - [2, 20]
-  - [20, 34]
-  - [34, 35]
-  - [35, 4]
-  - [8, 18]
-  - [18, 9]
-  - [1, 36]
-  - [36, 1]
-  - [1, 37]
-  - [37, 1]
-  - [3, 4]
-  - [1, 38]
-  - [38, 1]
-  - [24, 2]
-  - [2, 24]
-  - [2, 39]
-  - [39, 40]
-  - [40, 1]
-  - [26, 41]
-  - [41, 26]
-  - [41, 25]
-  - [2, 5]
-  - [6, 8]
-  - [18, 16]
-  - [16, 9]
-  - [9, 42]
-  - [42, 43]
-  - [43, 44]
-  - [44, 45]
-  - [20, 38]
-  - [5, 15]
-  - [15, 6]
-start: 1
+  - [1·c0, 2·c0·t1]
+  - [2·c0·t1, 3·c0·t1]
+  - [3·c0·t1, 1·c0]
+  - [1·c0, 4·c0·t1]
+  - [4·c0·t1, 4·c1·t1]
+  - [4·c1·t1, 5·c1·t1]
+  - [5·c1·t1, 6·c1·t1]
+  - [6·c1·t1, 7·c1·t0]
+  - [7·c1·t0, 8·c1·t0]
+  - [8·c1·t0, 9·c1·t0]
+  - [9·c1·t0, 10·c1·t0]
+  - [10·c1·t0, 10·c0·t0]
+  - [10·c0·t0, 11]
+  - [2·c0·t1, 1·c0]
+  - [4·c0·t1, 12·c0·t1]
+  - [12·c0·t1, 12·c1·t1]
+  - [12·c1·t1, 5·c1·t1]
+  - [7·c1·t0, 9·c1·t0]
+  - [4·c1·t1, 12·c1·t1]
+  - [5·c1·t1, 9·c1·t1]
+  - [9·c1·t1, 13·c1·t1]
+  - [13·c1·t1, 14·c1·t1]
+  - [14·c1·t1, 14·c1·t0]
+  - [14·c1·t0, 9·c1·t0]
+  - [2·c0·t1, 15·c0·t1]
+  - [15·c0·t1, 16·c0·t1]
+  - [16·c0·t1, 17·c0·t1]
+  - [17·c0·t1, 9·c0·t1]
+  - [9·c0·t1, 4·c0·t1]
+  - [4·c1·t1, 6·c1·t1]
+  - [6·c1·t1, 6·c1·t0]
+  - [6·c1·t0, 4·c1·t0]
+  - [4·c1·t0, 7·c1·t0]
+  - [1·c0, 15·c0·t0]
+  - [15·c0·t0, 15·c1·t0]
+  - [15·c1·t0, 2·c1·t0]
+  - [2·c1·t0, 3·c1·t0]
+  - [3·c1·t0, 9·c1·t0]
+  - [1·c0, 17·c0·t0]
+  - [17·c0·t0, 15·c0·t0]
+  - [1·c0, 18·c0·t0]
+  - [18·c0·t0, 1·c0]
+  - [1·c0, 19·c0·t1]
+  - [19·c0·t1, 20·c0·t1]
+  - [20·c0·t1, 1·c0]
+  - [1·c0, 21·c0·t0]
+  - [21·c0·t0, 20·c0·t0]
+  - [20·c0·t0, 1·c0]
+  - [1·c0, 20·c0·t0]
+  - [1·c0, 17·c0·t1]
+  - [17·c0·t1, 1·c0]
+  - [17·c0·t0, 1·c0]
+  - [17·c0·t1, 17·c0·t0]
+  - [1·c0, 12·c0·t1]
+  - [12·c1·t1, 12·c1·t0]
+  - [12·c1·t0, 4·c1·t0]
+  - [4·c1·t0, 9·c1·t0]
+  - [20·c0·t0, 20·c0·t1]
+  - [20·c0·t1, 19·c0·t1]
+  - [1·c0, 20·c0·t1]
+  - [8·c1·t0, 14·c1·t0]
+  - [1·c0, 22·c0·t0]
+  - [22·c0·t0, 23·c0·t0]
+  - [23·c0·t0, 24·c0·t0]
+  - [24·c0·t0, 22·c0·t0]
+  - [22·c0·t0, 24·c0·t0]
+  - [24·c0·t0, 1·c0]
+  - [3·c1·t0, 25·c1·t0]
+  - [25·c1·t0, 26·c1·t0]
+  - [26·c1·t0, 4·c1·t0]
+  - [1·c0, 9·c0·t1]
+  - [13·c1·t1, 14·c1·t0]
+  - [3·c0·t1, 2·c0·t1]
+  - [2·c0·t1, 2·c1·t1]
+  - [2·c1·t1, 2·c1·t0]
+  - [2·c1·t0, 25·c1·t0]
+  - [25·c1·t0, 27·c1·t0]
+  - [27·c1·t0, 9·c1·t0]
+  - [1·c0, 28·c0·t1]
+  - [28·c0·t1, 4·c0·t1]
+  - [4·c0·t1, 28·c0·t1]
+  - [28·c0·t1, 29·c0·t1]
+  - [29·c0·t1, 1·c0]
+  - [19·c0·t1, 2·c0·t1]
+  - [2·c1·t0, 2·c1·t1]
+  - [2·c0·t1, 30·c0·t1]
+  - [30·c0·t1, 31·c0·t1]
+  - [31·c0·t1, 12·c0·t1]
+  - [5·c1·t1, 5·c1·t0]
+  - [5·c1·t0, 32·c1·t0]
+  - [32·c1·t0, 7·c1·t0]
+  - [8·c1·t0, 33·c1·t0]
+  - [33·c1·t0, 9·c1·t0]
+  - [1·c0, 34·c0·t0]
+  - [34·c0·t0, 1·c0]
+  - [2·c0·t1, 2·c0·t0]
+  - [2·c0·t0, 1·c0]
+  - [17·c0·t1, 31·c0·t1]
+  - [31·c0·t1, 35·c0·t1]
+  - [35·c0·t1, 9·c0·t1]
+  - [9·c0·t1, 36·c0·t1]
+  - [3·c1·t0, 26·c1·t0]
+  - [26·c1·t0, 9·c1·t0]
+  - [2·c0·t1, 19·c0·t1]
+  - [2·c1·t1, 19·c1·t1]
+  - [19·c1·t1, 19·c1·t0]
+  - [19·c1·t0, 20·c0·t0]
+  - [3·c1·t0, 4·c1·t0]
+  - [7·c1·t0, 14·c1·t0]
+  - [2·c1·t1, 2·c0·t1]
+  - [1·c0, 29·c0·t1]
+  - [1·c0, 19·c0·t0]
+  - [19·c0·t0, 20·c0·t0]
+  - [21·c0·t0, 1·c0]
+  - [21·c0·t0, 37·c0·t0]
+  - [37·c0·t0, 1·c0]
+  - [33·c1·t0, 14·c1·t0]
+  - [28·c0·t1, 38·c0·t1]
+  - [38·c0·t1, 39·c0·t1]
+  - [39·c0·t1, 28·c0·t1]
+  - [9·c0·t1, 39·c0·t1]
+  - [39·c0·t1, 9·c0·t1]
+  - [4·c0·t1, 9·c0·t1]
+  - [39·c0·t1, 9·c1·t1]
+  - [19·c0·t1, 19·c1·t1]
+  - [19·c1·t1, 2·c1·t1]
+  - [19·c1·t1, 20·c1·t0]
+  - [20·c1·t0, 20·c0·t0]
+  - [17·c0·t0, 34·c0·t0]
+  - [34·c0·t0, 40·c0·t0]
+  - [40·c0·t0, 34·c0·t0]
+  - [4·c0·t1, 12·c1·t1]
+  - [7·c1·t0, 41·c1·t0]
+  - [41·c1·t0, 7·c1·t0]
+start: 1·c0
 goal: 11
 demonstrations:
   - {name: tilt-in-seed0, log: demos/tilt-in-seed0.npz}
-  - {name: steep-seed0, log: demos/steep-seed0.npz}
+  - {name: steep-seed2, log: demos/steep-seed2.npz}
   - {name: wasteful-loop-seed0, log: demos/wasteful-loop-seed0.npz}
   - {name: slide-in-seed0, log: demos/slide-in-seed0.npz}
   - {name: shallow-seed0, log: demos/shallow-seed0.npz}

@@ -1,0 +1,241 @@
+"""What the robot knows of where the fixed parts are: a calibration with a declared error,
+refined online from contact events.
+
+A trial's cell places every fixed part with a random error (the scene's
+``variation.placement_error_m``); the robot does not know that placement. It knows a
+**calibration** of it — the true placement seen through a camera from above, as in paper 1 —
+with Gaussian errors of ``variation.calibration_error_m`` per axis and
+``variation.calibration_error_deg`` in orientation (:func:`calibrate`). :class:`CellModel`
+holds that belief as a :class:`~hds_tasks.planar.cell.PlanarCell`, which ψ and the controllers
+read; the simulator's placement is used only to draw the calibration.
+
+With the scene's ``localise_from_contacts`` the belief improves from contact events: while a
+fixed part's force sensor is loaded, the moving part touches it, and the vertex–edge pairs
+nearest each other (within a gate of the belief's uncertainty) must be at zero distance. Each
+such sample is a measurement of the part's position error ``(dx, dy)`` with a Kalman update
+(prior: the calibration's covariance), so a part touched along two directions is known to a few
+hundredths of a millimetre. The candidate pairs that carry the sensed force are told apart by
+their contact normals (a non-negative split of the force over the friction cones); pairs that
+push the same way cannot be told apart, so only the nearest is taken, and a part's orientation
+stays as calibrated (which corner of an almost flush face touches is exactly what a force
+cannot tell).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import scipy.optimize
+
+from hds.planar import Part
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample, placement
+
+Pair = tuple[Part, int, bool, int]
+"""A moving part, its feature index, whether that feature is the vertex, and the fixed part's
+feature index (the edge, or the vertex)."""
+LOADED_N = 0.5
+"""A fixed part's sensor reading above this means it is being touched (a firmer gate than ψ's,
+so that a measurement is a contact and not a graze)."""
+MEASUREMENT_SIGMA_M = 1e-4
+"""How far a touching vertex may be from the edge it touches (penetration of compliant
+contacts, edge rounding of meshes)."""
+GATE_SIGMAS = 3.0
+"""Pairs farther apart than this many standard deviations of the belief (plus the contact
+tolerance) are not taken as the contact."""
+FLOOR_SIGMA_M = 2e-5
+"""The belief never becomes more certain than this (the measurements are not independent)."""
+STEP_M = 1e-5
+"""Finite-difference step of the measurement Jacobian."""
+CARRYING_FRACTION = 0.2
+"""A candidate pair is taken as a contact when its share of the sensed force (a non-negative
+least-squares split over the candidates' normals) is at least this fraction of it."""
+PARALLEL_COS = math.cos(math.radians(10.0))
+"""Candidate pairs whose contact normals are within 10° of each other push the part the same
+way: the sensed force cannot tell which of them touches, so only the nearest is taken (two
+corners of a face that is almost flush: the nearer one touches)."""
+INTERIOR = 0.02
+"""Only a vertex whose projection lies inside the edge (not within this fraction of its ends)
+measures the edge's position: at a corner the normal is ambiguous."""
+
+
+def calibrate(
+    scene: SceneSpec, true_offsets_m: Mapping[str, Sequence[float]], rng: np.random.Generator
+) -> dict[str, list[float]]:
+    """The robot's calibration of the fixed parts: the true placement with the scene's
+    calibration errors drawn from ``rng`` (``[dx, dy, dθ]`` per part)."""
+    sigma_m = scene.variation.calibration_error_m
+    sigma_rad = math.radians(scene.variation.calibration_error_deg)
+    believed = {}
+    for part in scene.fixed:
+        dx, dy, *turn = [*true_offsets_m.get(part.name, (0.0, 0.0))]
+        error = rng.normal(0.0, 1.0, 3) * (sigma_m, sigma_m, sigma_rad)
+        believed[part.name] = [
+            float(dx + error[0]),
+            float(dy + error[1]),
+            float((turn[0] if turn else 0.0) + error[2]),
+        ]
+    return believed
+
+
+def _edge_frame(part: Part, edge: int) -> tuple[Array, Array, float]:
+    """An edge's start corner, unit outward normal and length (world frame)."""
+    corners = part.world_vertices()
+    i, j = part.polygon.edges[edge]
+    along = corners[j] - corners[i]
+    length = float(np.linalg.norm(along))
+    return corners[i], np.array([along[1], -along[0]]) / length, length
+
+
+def _signed_distance(vertex_part: Part, vertex: int, edge_part: Part, edge: int) -> float | None:
+    """The signed distance of a vertex from an edge's line (positive outside the edge's part),
+    or None when the vertex does not project inside the edge."""
+    point = vertex_part.world_vertices()[vertex]
+    start, outward, length = _edge_frame(edge_part, edge)
+    along = np.array([-outward[1], outward[0]])
+    t = float((point - start) @ along) / length
+    if not INTERIOR <= t <= 1 - INTERIOR:
+        return None
+    return float((point - start) @ outward)
+
+
+class CellModel:
+    """The robot's belief of the cell: calibrated placements, refined from contacts."""
+
+    def __init__(
+        self,
+        scene: SceneSpec,
+        offsets_m: Mapping[str, Sequence[float]],
+        *,
+        localise: bool | None = None,
+    ) -> None:
+        """``offsets_m`` is the calibration (``[dx, dy, dθ]`` per part); ``localise`` (default:
+        the scene's ``localise_from_contacts``) switches the online refinement."""
+        self.scene = scene
+        self.localise = scene.localise_from_contacts if localise is None else localise
+        self.estimate = {
+            part.name: np.array([*offsets_m.get(part.name, (0.0, 0.0)), 0.0][:3], dtype=float)
+            for part in scene.fixed
+        }
+        variance = max(scene.variation.calibration_error_m, FLOOR_SIGMA_M) ** 2
+        self.covariance = {name: np.eye(2) * variance for name in self.estimate}
+        """Of each part's position error (dx, dy); its orientation stays as calibrated."""
+        self.friction = max(scene.friction, *scene.variation.friction)
+        """The friction coefficient contact forces are explained with (the most the scene's
+        variation allows: the robot does not know a cell's friction)."""
+        self.updates = 0
+        self.cell = self._cell()
+
+    @classmethod
+    def known(cls, cell: PlanarCell) -> CellModel:
+        """A cell known exactly, never refined (a demonstration log's recording cell)."""
+        return cls(cell.scene, cell.offsets_m(), localise=False)
+
+    def _cell(self) -> PlanarCell:
+        return PlanarCell(self.scene, {name: list(v) for name, v in self.estimate.items()})
+
+    def offsets_m(self) -> dict[str, list[float]]:
+        """The current belief of every part's placement error ``[dx, dy, dθ]``."""
+        return {name: [float(v) for v in value] for name, value in self.estimate.items()}
+
+    def observe(self, sample: PlanarSample) -> None:
+        """Refine the belief from one sample (a no-op without localisation)."""
+        if not self.localise:
+            return
+        changed = False
+        for name, force in sample.support_forces_n.items():
+            if force > LOADED_N:
+                changed |= self._update(name, sample)
+        if changed:
+            self.cell = self._cell()
+
+    def _part(self, name: str, offset: Array) -> Part:
+        spec = next(part for part in self.scene.fixed if part.name == name)
+        nominal = next(part for part in self.cell.fixed if part.name == name)
+        return nominal.at(placement(spec.vertices, offset))
+
+    def _pairs(self, name: str, sample: PlanarSample) -> list[Pair]:
+        """The vertex–edge pairs between the moving parts and part ``name`` that carry the
+        measured load: of the pairs within the gate of the belief, those whose contact normals
+        a non-negative combination of explains the sensed force (the nearest pair always)."""
+        fixed = self._part(name, self.estimate[name])
+        sigma = math.sqrt(float(np.max(np.diag(self.covariance[name]))))
+        gate = GATE_SIGMAS * sigma + self.scene.contact_tolerance_m
+        candidates: list[tuple[float, Pair, Array]] = []
+        for moving in self.cell.moving_parts(sample.pose, sample.compression_m):
+            for v in range(len(moving.polygon.vertices)):
+                for e in range(len(fixed.polygon.edges)):
+                    distance = _signed_distance(moving, v, fixed, e)
+                    if distance is not None and abs(distance) <= gate:
+                        # the moving vertex pushes the part inwards, against the edge's normal
+                        push = -_edge_frame(fixed, e)[1]
+                        candidates.append((abs(distance), (moving, v, True, e), push))
+            for v in range(len(fixed.polygon.vertices)):
+                for e in range(len(moving.polygon.edges)):
+                    distance = _signed_distance(fixed, v, moving, e)
+                    if distance is not None and abs(distance) <= gate:
+                        push = _edge_frame(moving, e)[1]  # the moving edge pushes the vertex out
+                        candidates.append((abs(distance), (moving, e, False, v), push))
+        if not candidates:
+            return []
+        candidates.sort(key=lambda c: c[0])
+        distinct: list[tuple[float, Pair, Array]] = []
+        for candidate in candidates:  # a force cannot tell apart pairs pushing the same way
+            if all(float(candidate[2] @ kept[2]) < PARALLEL_COS for kept in distinct):
+                distinct.append(candidate)
+        candidates = distinct
+        force = np.asarray(sample.forces_n[name], dtype=float)
+        # each contact transmits a force within its friction cone: two generators per pair
+        mu = self.friction
+        generators = [
+            push + side * mu * np.array([-push[1], push[0]])
+            for _, _, push in candidates
+            for side in (-1.0, 1.0)
+        ]
+        weights, _ = scipy.optimize.nnls(np.array(generators).T, force)
+        normal = weights.reshape(-1, 2).sum(axis=1)
+        carrying = max(LOADED_N, CARRYING_FRACTION * float(np.linalg.norm(force)))
+        return [
+            pair
+            for index, (_, pair, _) in enumerate(candidates)
+            if index == 0 or normal[index] >= carrying
+        ]
+
+    def _residuals(self, name: str, offset: Array, pairs: list[Pair]) -> Array:
+        fixed = self._part(name, offset)
+        values = []
+        for moving, moving_index, moving_vertex, fixed_index in pairs:
+            if moving_vertex:
+                distance = _signed_distance(moving, moving_index, fixed, fixed_index)
+            else:
+                distance = _signed_distance(fixed, fixed_index, moving, moving_index)
+            values.append(0.0 if distance is None else distance)
+        return np.array(values)
+
+    def _update(self, name: str, sample: PlanarSample) -> bool:
+        pairs = self._pairs(name, sample)
+        if not pairs:
+            return False
+        estimate, covariance = self.estimate[name], self.covariance[name]
+        predicted = self._residuals(name, estimate, pairs)
+        jacobian = np.zeros((len(pairs), 2))
+        for k in range(2):
+            shifted = estimate.copy()
+            shifted[k] += STEP_M
+            jacobian[:, k] = (self._residuals(name, shifted, pairs) - predicted) / STEP_M
+        noise = np.eye(len(pairs)) * MEASUREMENT_SIGMA_M**2
+        gain = covariance @ jacobian.T @ np.linalg.inv(jacobian @ covariance @ jacobian.T + noise)
+        self.estimate[name] = estimate - np.append(gain @ predicted, 0.0)
+        updated = (np.eye(2) - gain @ jacobian) @ covariance
+        self.covariance[name] = _floored(updated)
+        self.updates += 1
+        return True
+
+
+def _floored(covariance: Array) -> Array:
+    """A covariance whose variances are at least the floor's (correlations kept)."""
+    variances = np.diag(covariance)
+    scale = np.sqrt(np.maximum(FLOOR_SIGMA_M**2, variances) / np.maximum(variances, 1e-30))
+    return covariance * np.outer(scale, scale)

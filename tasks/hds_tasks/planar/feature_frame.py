@@ -1,0 +1,447 @@
+"""φ in the frame of the parts a transition touches: the feature-frame DEC.
+
+A :class:`FeatureSegment` is the demonstrator's motion in state i until the event into j (and
+``TAIL_S`` past it), stored relative to the **feature frame**: the placement of the fixed part
+whose features the transition's contacts involve (the part the event makes contact with, else
+the one the state touches; the world for free-to-free transitions). At execution the segment is
+placed with that part's placement **as the robot knows it** (:mod:`hds_tasks.planar.calibration`:
+a calibration with a declared error, refined online from contact events), never the
+simulator's truth, so a demonstration recorded on one cell reproduces its contacts on another.
+
+:class:`FeatureFrameController` enters each segment at its sample nearest the robot's state
+(the pose in the segment's frame and every compliant channel), not at its start, and tracks
+the demonstrated poses from there with their rate as feed-forward. Once the demonstrated event
+time has passed without the event, the **closing press** takes over: along the normals of the
+contacts the target formation adds (from the robot's model of the cell), the force/impedance
+controller (:mod:`hds.control.force`) holds the push the demonstrator applied there, while the
+other directions hold the event pose, until ψ confirms the event or ``PRESS_S`` has passed.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from hds.automaton import Automaton, StateId, Transition
+from hds.contacts import ContactFormation
+from hds.control import DiscreteEventController
+from hds.control.force import ForceController, ForceReference
+from hds.planar import Pose2
+from hds.runtime import TIMEOUT, RunContext
+from hds.spec.models import TaskSpec
+from hds.spec.scene import SceneSpec
+from hds_tasks.planar.calibration import CellModel
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.replay import (
+    HEADING_SCALE_M,
+    HOLD_S,
+    TAIL_S,
+    TRACKING_GAIN_PER_S,
+    log_visits,
+)
+
+PRESS_S = 3.0
+"""How long the closing press holds the demonstrated push before the DEC gives up."""
+PRESS_MIN_N = 1.0
+"""The closing press pushes with at least this much along each contact normal it closes."""
+PRESS_SPEED_M_S = 0.01
+"""Speed cap along the press normals: the approach to a contact not yet made is guarded."""
+WORLD = ""
+"""The frame name of a free-to-free transition's segment: the world."""
+
+
+@dataclass(frozen=True)
+class FeatureSegment:
+    """The demonstrator's motion in state ``source`` until the event into ``target``, in the
+    frame of fixed part ``frame`` (its placement in the demonstrator's cell removed)."""
+
+    demonstration: str
+    source: StateId
+    target: StateId
+    frame: Frame
+    """The fixed parts whose placement carries the segment."""
+    time_s: Array  # T, from the segment's first sample (0)
+    pose: Array  # T × 3: x m, y m, θ rad of the moving part in the frame
+    channels: Array  # T × C: the compliant channels (compression m)
+    push_n: Array  # T × 2: the demonstrator's load on the frame part, in the frame
+    event_index: int
+    """The sample at which the monitor confirmed the event into ``target``."""
+
+    @property
+    def transition(self) -> Transition:
+        return (self.source, self.target)
+
+    @property
+    def event_s(self) -> float:
+        return float(self.time_s[self.event_index])
+
+    @property
+    def duration_s(self) -> float:
+        """The demonstrated time, tail included."""
+        return float(self.time_s[-1])
+
+    def pose_at(self, time_s: float) -> tuple[Array, Array]:
+        """The pose in the frame ``time_s`` into the segment, and its rate (held after the end)."""
+        t = self.time_s
+        pose = np.array([np.interp(time_s, t, column) for column in self.pose.T])
+        if time_s >= t[-1] or len(t) < 2:
+            return pose, np.zeros(3)
+        k = min(max(int(np.searchsorted(t, time_s, side="right")), 1), len(t) - 1)
+        return pose, (self.pose[k] - self.pose[k - 1]) / (t[k] - t[k - 1])
+
+    def push_at_event(self) -> Array:
+        """The demonstrator's load on the frame part from the event to the end of the tail:
+        the strongest sample (frame coordinates, N)."""
+        tail = self.push_n[self.event_index :]
+        return tail[int(np.argmax(np.linalg.norm(tail, axis=1)))]
+
+    def distance_from(self, state: Array) -> float:
+        """How far a pose in the frame is from the demonstrated course (m; headings weigh
+        ``HEADING_SCALE_M`` per radian): the nearest sample's pose."""
+        difference = self.pose - state[:3]
+        difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
+        difference[:, 2] *= HEADING_SCALE_M
+        return float(np.sqrt(np.min(np.einsum("ij,ij->i", difference, difference))))
+
+    def nearest_sample(self, state: Array) -> tuple[int, float]:
+        """The sample up to the event nearest ``state`` (pose in the frame, then the channels)
+        and its distance (m; headings weigh ``HEADING_SCALE_M`` per radian)."""
+        rows = np.hstack([self.pose, self.channels])[: self.event_index + 1]
+        difference = rows - state
+        difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
+        difference[:, 2] *= HEADING_SCALE_M
+        distances = np.linalg.norm(difference, axis=1)
+        index = int(np.argmin(distances))
+        return index, float(distances[index])
+
+
+def _touched(pairs: frozenset[frozenset[str]], part_of: Mapping[str, str]) -> str | None:
+    """The fixed part most of ``pairs`` touch, or None."""
+    parts = [part_of[f] for pair in pairs for f in pair if f in part_of]
+    return max(dict.fromkeys(parts), key=parts.count) if parts else None
+
+
+def feature_part(path: Sequence[ContactFormation], step: int, part_of: Mapping[str, str]) -> str:
+    """The fixed part a segment moves with, for step ``step`` (``path[step] → path[step + 1]``)
+    of a demonstrated path of formations: the one the contacts the event makes touch (the most
+    of them); for an event that makes no contact (a contact lost, a band changed), the one the
+    demonstrator touched next (the part the motion was heading for); else the one the source's
+    contacts touch; ``WORLD`` when no contact is involved."""
+    for later in range(step, len(path) - 1):
+        made = _touched(path[later + 1].pairs - path[later].pairs, part_of)
+        if made is not None:
+            return made
+    return _touched(path[step].pairs, part_of) or _touched(path[step + 1].pairs, part_of) or WORLD
+
+
+def fixed_part_of_features(scene: SceneSpec) -> dict[str, str]:
+    """Every fixed part's feature labels, mapped to the part's name."""
+    moving = set(scene.moving_names())
+    return {
+        label: name
+        for name, (vertices, edges) in scene.part_labels().items()
+        if name not in moving
+        for label in (*vertices, *edges)
+    }
+
+
+def in_frame(pose: Pose2, frame: Pose2) -> Pose2:
+    """A world pose seen from ``frame``."""
+    return frame.inverse().compose(pose)
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Where a segment is anchored: it moves with fixed part ``position`` (the part the motion
+    heads for) and turns with fixed part ``heading`` (the part the source state's contacts hold
+    the moving part against, whose orientation the motion must keep); ``WORLD`` for none."""
+
+    position: str
+    heading: str
+
+    def pose(self, cell: PlanarCell) -> Pose2:
+        """The frame in ``cell`` (identity for the world)."""
+        if self.position == WORLD:
+            return Pose2()
+        return cell.frame_pose(self.position, self.heading)
+
+
+def channel_vector(sample: PlanarSample) -> Array:
+    """The compliant channels of a sample (the compression, m)."""
+    return np.array([sample.compression_m])
+
+
+def feature_segments_of(
+    log: PlanarLog, name: str, automaton: Automaton, spec: TaskSpec
+) -> list[FeatureSegment]:
+    """The feature-frame segments of one demonstration log, one per step of its state path
+    (ψ and the debounce exactly as online), each in the frame of its transition's part with the
+    recording cell's placement removed."""
+    scene = spec.scene
+    if scene is None:
+        raise ValueError(f"task {spec.name!r} declares no scene")
+    samples = log.samples()
+    cell = PlanarCell(scene, log.offsets_m)
+    visits = log_visits(log, automaton, spec)
+    part_of = fixed_part_of_features(scene)
+    parts = log.part_names
+    found = []
+    for step, (visit, following) in enumerate(itertools.pairwise(visits)):
+        first = visit.entry_index if step == 0 else visit.confirmed_index
+        event = following.confirmed_index
+        last = int(np.searchsorted(log.time_s, log.time_s[event] + TAIL_S, side="right"))
+        source, target = visit.item, following.item
+        formations = [v.item for v in visits]
+        position = feature_part(formations, step, part_of)
+        frame = Frame(position, _touched(source.pairs, part_of) or position)
+        placed = frame.pose(cell)
+        poses = [in_frame(s.pose, placed) for s in samples[first:last]]
+        turn = placed.rotation().T
+        push = (
+            np.zeros((last - first, 2))
+            if position == WORLD
+            else log.forces_n[first:last, parts.index(position)] @ turn.T
+        )
+        found.append(
+            FeatureSegment(
+                name,
+                automaton.by_formation(source).id,  # type: ignore[union-attr]
+                automaton.by_formation(target).id,  # type: ignore[union-attr]
+                frame,
+                log.time_s[first:last] - log.time_s[first],
+                _unwrapped(np.array([[p.x_m, p.y_m, p.theta_rad] for p in poses])),
+                np.array([channel_vector(s) for s in samples[first:last]]),
+                push,
+                event - first,
+            )
+        )
+    return found
+
+
+EntryRegion = tuple[Frame, Array, Array]
+"""A frame and the low and high corners of a box of state vectors (pose in the frame,
+channels)."""
+
+
+def entry_regions(
+    segments: Sequence[FeatureSegment], margin_m: float
+) -> dict[StateId, list[EntryRegion]]:
+    """Per state, per frame: the box spanned by the first samples of the segments that leave
+    it, widened by ``margin_m`` (headings by ``margin_m / HEADING_SCALE_M`` rad)."""
+    entries: dict[tuple[StateId, Frame], list[Array]] = {}
+    for segment in segments:
+        first = np.hstack([segment.pose[0], segment.channels[0]])
+        entries.setdefault((segment.source, segment.frame), []).append(first)
+    regions: dict[StateId, list[EntryRegion]] = {}
+    for (state, frame), vectors in entries.items():
+        stacked = np.array(vectors)
+        margin = np.full(stacked.shape[1], margin_m)
+        margin[2] = margin_m / HEADING_SCALE_M
+        low, high = stacked.min(axis=0) - margin, stacked.max(axis=0) + margin
+        regions.setdefault(state, []).append((frame, low, high))
+    return regions
+
+
+def _unwrapped(poses: Array) -> Array:
+    """Poses with a continuous heading (no jumps of 2π), for interpolation."""
+    poses[:, 2] = np.unwrap(poses[:, 2])
+    return poses
+
+
+@dataclass(frozen=True)
+class _Entry:
+    """The segment chosen on entering a state, and where in it the robot entered."""
+
+    key: tuple[float, Transition]
+    segment: FeatureSegment
+    start_s: float
+    """The segment time the robot entered at (its nearest sample)."""
+
+
+class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
+    """φ: the desired transition's demonstrated motion in its feature frame, placed with the
+    robot's model of the cell, entered at the nearest sample, closed by a force-held press."""
+
+    command_type = np.ndarray
+
+    def __init__(
+        self,
+        segments: Sequence[FeatureSegment],
+        schedule: Sequence[FeatureSegment] = (),
+        *,
+        model: CellModel,
+        controller: ForceController,
+        max_velocity: Array,
+        gain_per_s: float = TRACKING_GAIN_PER_S,
+    ) -> None:
+        """``segments`` are every demonstrated transition's candidates; ``schedule`` (a
+        demonstrated path's own segments) is followed until the first replanning; ``model``
+        is the robot's belief of the cell (calibrated placements, refined from contacts; the
+        one ψ reads); ``controller`` is the force/impedance QP of the closing press."""
+        self.candidates: dict[Transition, list[FeatureSegment]] = {}
+        for segment in segments:
+            self.candidates.setdefault(segment.transition, []).append(segment)
+        self.schedule = list(schedule)
+        self.model = model
+        self.controller = controller
+        self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
+        self.gain_per_s = gain_per_s
+        self._entry: _Entry | None = None
+        self.pressing = False
+        self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
+
+    def state_vector(self, observation: PlanarSample, frame: Frame) -> Array:
+        """The robot's pose in ``frame`` (as it knows the frame) and its channels."""
+        pose = in_frame(observation.pose, frame.pose(self.model.cell))
+        return np.array([pose.x_m, pose.y_m, pose.theta_rad, *channel_vector(observation)])
+
+    def options(self, context: RunContext) -> list[FeatureSegment]:
+        """The segments that may drive the desired event: a demonstrated path's own (until the
+        first replanning), else every demonstration's."""
+        desired = context.desired_event
+        if desired is None:
+            return []
+        step = len(self.schedule) - len(context.plan.events)  # type: ignore[union-attr]
+        if context.replans == 0 and 0 <= step < len(self.schedule):
+            return [self.schedule[step]]
+        return self.candidates.get(desired, [])
+
+    def entry(self, context: RunContext, observation: PlanarSample) -> _Entry | None:
+        """The segment (and its entry time) for the desired event in the current state: of
+        the options, the one with the sample nearest the robot's state at entry."""
+        key = (context.state_entry_time_s, context.desired_event)
+        if self._entry is not None and self._entry.key == key:
+            return self._entry
+        options = self.options(context)
+        if not options:
+            return None
+        entered = context.state_entry_observation
+        reference = entered if isinstance(entered, PlanarSample) else observation
+        scored = []
+        for segment in options:
+            state = self.state_vector(reference, segment.frame)
+            index, distance = segment.nearest_sample(state)
+            remaining = segment.event_s - float(segment.time_s[index])
+            scored.append((distance, remaining, segment, index))
+        tube = self.model.scene.graze_tube_m
+        within = [item for item in scored if item[0] <= tube]
+        _, _, segment, index = (
+            min(within, key=lambda item: item[1])  # on course with several: the quickest
+            if within
+            else min(scored, key=lambda item: item[0])
+        )
+        self._entry = _Entry(key, segment, float(segment.time_s[index]))  # type: ignore[arg-type]
+        self.pressing = False
+        return self._entry
+
+    def elapsed(self, context: RunContext, entry: _Entry) -> float:
+        """The segment time now."""
+        return entry.start_s + context.time_s - context.state_entry_time_s
+
+    def tracking(self, entry: _Entry, time_s: float, observation: PlanarSample) -> Array:
+        """The velocity that tracks the placed segment at segment time ``time_s``."""
+        placed = entry.segment.frame.pose(self.model.cell)
+        pose, rate = entry.segment.pose_at(time_s)
+        target = placed.compose(Pose2(*pose))
+        turn = placed.rotation()
+        feedforward = np.array([*(turn @ rate[:2]), rate[2]])
+        error = np.array(
+            [
+                target.x_m - observation.pose.x_m,
+                target.y_m - observation.pose.y_m,
+                math.remainder(target.theta_rad - observation.pose.theta_rad, math.tau),
+            ]
+        )
+        return feedforward + self.gain_per_s * error
+
+    def closing_normals(self, context: RunContext, observation: PlanarSample) -> Array:
+        """The unit directions (world, in the plane) the moving part presses along to close
+        the contacts the desired event adds (from the robot's model of the cell)."""
+        desired = context.desired_event
+        if desired is None:
+            return np.zeros((0, 2))
+        automaton = context.automaton
+        source = automaton.state(desired[0]).formation
+        target = automaton.state(desired[1]).formation
+        closing = target.pairs - source.pairs
+        if not closing:
+            return np.zeros((0, 2))
+        return np.array(self.model.cell.press_directions(observation, closing))
+
+    def press(self, context: RunContext, observation: PlanarSample, entry: _Entry) -> Array | None:
+        """The closing press's command, or None when the event adds no contact."""
+        normals = self.closing_normals(context, observation)
+        if len(normals) == 0:
+            return None
+        _, values, basis = np.linalg.svd(normals)
+        span = basis[: int(np.sum(values > 1e-6 * values[0]))]
+        mean = normals.mean(axis=0)
+        rows = np.array([row if row @ mean >= 0 else -row for row in span])
+        segment = entry.segment
+        placed = segment.frame.pose(self.model.cell)
+        push = placed.rotation() @ segment.push_at_event()  # world frame, on the frame part
+        targets = np.maximum(rows @ push, PRESS_MIN_N)
+        hold = self.tracking(entry, segment.event_s, observation)
+        reference = ForceReference(
+            hold,
+            np.hstack([rows, np.zeros((len(rows), 1))]),
+            targets,
+            np.full(len(rows), PRESS_SPEED_M_S),
+            np.maximum(2.0 * targets + 5.0, 1.0),
+        )
+        applied = self._applied(observation, segment.frame)
+        return self.controller(reference, applied, context.time_s)
+
+    @staticmethod
+    def _applied(observation: PlanarSample, frame: Frame) -> Array:
+        """The force the stage applies through the moving part on the frame part (world)."""
+        if frame.position == WORLD:
+            total = np.sum([force for force in observation.forces_n.values()], axis=0)
+        else:
+            total = np.asarray(observation.forces_n[frame.position])
+        return np.array([total[0], total[1], 0.0])
+
+    def admits(self, state: StateId, observation: PlanarSample, context: RunContext) -> bool:
+        """Skip-ahead into ``state`` only inside its demonstrated entries: the robot's pose and
+        channels within the spread of the entries of the segments that leave it (in each
+        segment's frame), widened by the scene's ``graze_tube_m``."""
+        for frame, low, high in self.entry_regions.get(state, ()):
+            vector = self.state_vector(observation, frame)
+            if np.all((vector >= low) & (vector <= high)):
+                return True
+        return False
+
+    def command(self, context: RunContext, observation: PlanarSample) -> Array:
+        entry = self.entry(context, observation)
+        if entry is None:
+            context.course_error_m = None
+            return np.zeros(3)
+        context.course_error_m = entry.segment.distance_from(
+            self.state_vector(observation, entry.segment.frame)
+        )
+        time_s = self.elapsed(context, entry)
+        if time_s >= entry.segment.event_s:
+            pressed = self.press(context, observation, entry)
+            if pressed is not None:
+                self.pressing = True
+                return pressed
+        self.controller.previous = np.zeros(3)
+        velocity = self.tracking(entry, time_s, observation)
+        return np.clip(velocity, -self.max_velocity, self.max_velocity)
+
+    def failure(self, context: RunContext) -> str | None:
+        if context.desired_event is None:
+            return None
+        if not self.options(context):
+            return "no-demonstration"
+        entry = self._entry
+        if entry is None or entry.key != (context.state_entry_time_s, context.desired_event):
+            return None  # entered now: the next command chooses the segment
+        segment = entry.segment
+        limit = segment.event_s + PRESS_S if self.pressing else segment.duration_s + HOLD_S
+        return TIMEOUT if self.elapsed(context, entry) > limit else None
