@@ -138,6 +138,30 @@ def test_skip_ahead_advances_the_plan_to_a_later_state() -> None:
     assert strict.reason == UNEXPECTED_EVENT and strict.context.skipped == 0
 
 
+class _Doubtful(hds.PolicyTable):
+    """A controller that admits no skip-ahead (the plant is outside every entry region)."""
+
+    def admits(self, state, observation, context) -> bool:  # type: ignore[no-untyped-def]
+        self.asked = (state, observation, context.state)
+        return False
+
+
+def test_skip_ahead_needs_the_controller_to_admit_the_state() -> None:
+    automaton = hds.Automaton.from_spec(hds.read_task(TASK))
+    controller = _Doubtful(SKIPPING)
+    system = hds.HybridSystem(
+        automaton,
+        hds.ProcessMonitor(WallContactDetector()),
+        hds.FixedPathPlanner(automaton, DETOUR),
+        controller,
+    )
+    result = system.run(
+        PointAmongWalls((0.5, 0.1)), "free", "corner", max_time_s=5.0, replan=False, skip_ahead=True
+    )
+    assert result.reason == UNEXPECTED_EVENT and result.context.skipped == 0
+    assert controller.asked[0] == "bottom" and controller.asked[2] == "bottom"
+
+
 def test_fixed_path_planner_and_its_fallback() -> None:
     spec = hds.read_task(TASK)
     automaton = hds.Automaton.from_spec(spec)

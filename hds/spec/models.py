@@ -543,7 +543,8 @@ class TaskSpec(_Strict):
                 for step, (band, refinement) in enumerate(zip(state.bands, splitting, strict=True)):
                     labels = refinement.band_labels()
                     if band not in labels:
-                        close = difflib.get_close_matches(band, labels, n=1)
+                        same = [label for label in labels if label.lower() == band.lower()]
+                        close = same or difflib.get_close_matches(band, labels, n=1)
                         hint = f"; did you mean {close[0]!r}?" if close else ""
                         problems.add(
                             ("states", index, "bands", step),

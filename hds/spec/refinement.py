@@ -116,14 +116,14 @@ class RefinementSpec(BaseModel):
     def _fields_of_channel(self) -> RefinementSpec:
         wanted = {"compression": "bands_m", "theta": "bands_deg", "region": "regions"}
         own = wanted[self.channel]
-        if getattr(self, own) is None:
-            raise _error(f"channel {self.channel!r} needs '{own}'")
         for channel, field in wanted.items():
             if channel != self.channel and getattr(self, field) is not None:
                 raise _error(
                     f"'{field}' belongs to channel {channel!r}; channel {self.channel!r} takes "
                     f"'{own}'"
                 )
+        if getattr(self, own) is None:
+            raise _error(f"channel {self.channel!r} needs '{own}'")
         if self.channel == "region":
             if not self.regions:
                 raise _error("give at least one region")

@@ -149,6 +149,38 @@ CASES = [
         "demonstrations[0].waypoints",
         "waypoint demonstrations run on a simulated scene: add a 'scene:' section",
     ),
+    (
+        "refine_unknown_channel.yaml",
+        10,
+        "refine[0].channel",
+        "unknown channel 'compresion' (known: compression, theta, region); did you mean "
+        "'compression'?",
+    ),
+    (
+        "refine_unsorted_bands.yaml",
+        10,
+        "refine[0]",
+        "'bands_deg' must increase strictly, got [20.0, 10.0]; sort them (for example "
+        "[10.0, 20.0])",
+    ),
+    (
+        "refine_wrong_field.yaml",
+        10,
+        "refine[0]",
+        "'bands_m' belongs to channel 'compression'; channel 'theta' takes 'bands_deg'",
+    ),
+    (
+        "refine_unknown_band.yaml",
+        7,
+        "states[1].bands[0]",
+        "'C1' is not a band of channel 'compression' (bands: c0, c1); did you mean 'c1'?",
+    ),
+    (
+        "refine_compression_without_joint.yaml",
+        14,
+        "refine[0].channel",
+        "channel 'compression' needs a compliant joint (scene.moving.compliant)",
+    ),
 ]
 
 

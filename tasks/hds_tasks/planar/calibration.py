@@ -30,6 +30,7 @@ import numpy as np
 import scipy.optimize
 
 from hds.planar import Part
+from hds.planar.decompose import as_rectangle, convex_pieces
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample, placement
 
@@ -40,11 +41,14 @@ LOADED_N = 0.5
 """A fixed part's sensor reading above this means it is being touched (a firmer gate than ψ's,
 so that a measurement is a contact and not a graze)."""
 MEASUREMENT_SIGMA_M = 1e-4
-"""How far a touching vertex may be from the edge it touches (penetration of compliant
-contacts, edge rounding of meshes)."""
+"""How far a touching vertex may read from the edge it touches (penetration of compliant
+contacts)."""
+MESH_SIGMA_M = 2e-4
+"""... and in addition on a part built with convex mesh pieces: they collide within about
+±0.2 mm of the polygon (:data:`hds_tasks.planar.world.MESH_INSET_M`)."""
 GATE_SIGMAS = 3.0
-"""Pairs farther apart than this many standard deviations of the belief (plus the contact
-tolerance) are not taken as the contact."""
+"""Pairs farther apart than this many standard deviations of the belief, plus the contact
+tolerance, are not taken as the contact."""
 FLOOR_SIGMA_M = 2e-5
 """The belief never becomes more certain than this (the measurements are not independent)."""
 STEP_M = 1e-5
@@ -56,9 +60,9 @@ PARALLEL_COS = math.cos(math.radians(10.0))
 """Candidate pairs whose contact normals are within 10° of each other push the part the same
 way: the sensed force cannot tell which of them touches, so only the nearest is taken (two
 corners of a face that is almost flush: the nearer one touches)."""
-INTERIOR = 0.02
-"""Only a vertex whose projection lies inside the edge (not within this fraction of its ends)
-measures the edge's position: at a corner the normal is ambiguous."""
+CORNER_MARGIN_M = 0.0
+"""Only a vertex whose projection lies this far inside the edge (from both its ends) measures
+the edge's position: a vertex at a corner may touch the corner, whose normal is ambiguous."""
 
 
 def calibrate(
@@ -80,6 +84,12 @@ def calibrate(
     return believed
 
 
+def _has_mesh(vertices: Sequence[Sequence[float]]) -> bool:
+    """Whether a part's convex decomposition has a piece that is no rectangle (a mesh)."""
+    pieces = convex_pieces(np.asarray(vertices, dtype=np.float64))
+    return any(as_rectangle(piece) is None for piece in pieces)
+
+
 def _edge_frame(part: Part, edge: int) -> tuple[Array, Array, float]:
     """An edge's start corner, unit outward normal and length (world frame)."""
     corners = part.world_vertices()
@@ -91,12 +101,13 @@ def _edge_frame(part: Part, edge: int) -> tuple[Array, Array, float]:
 
 def _signed_distance(vertex_part: Part, vertex: int, edge_part: Part, edge: int) -> float | None:
     """The signed distance of a vertex from an edge's line (positive outside the edge's part),
-    or None when the vertex does not project inside the edge."""
+    or None when the vertex does not project inside the edge (``CORNER_MARGIN_M`` from its
+    ends)."""
     point = vertex_part.world_vertices()[vertex]
     start, outward, length = _edge_frame(edge_part, edge)
     along = np.array([-outward[1], outward[0]])
-    t = float((point - start) @ along) / length
-    if not INTERIOR <= t <= 1 - INTERIOR:
+    position = float((point - start) @ along)
+    if not CORNER_MARGIN_M <= position <= length - CORNER_MARGIN_M:
         return None
     return float((point - start) @ outward)
 
@@ -125,6 +136,11 @@ class CellModel:
         self.friction = max(scene.friction, *scene.variation.friction)
         """The friction coefficient contact forces are explained with (the most the scene's
         variation allows: the robot does not know a cell's friction)."""
+        self.measurement_sigma_m = {
+            part.name: MEASUREMENT_SIGMA_M + (MESH_SIGMA_M if _has_mesh(part.vertices) else 0.0)
+            for part in scene.fixed
+        }
+        """How far a touching vertex may read from each part's edges."""
         self.updates = 0
         self.cell = self._cell()
 
@@ -151,6 +167,10 @@ class CellModel:
         if changed:
             self.cell = self._cell()
 
+    def _sigma(self, name: str) -> float:
+        """The belief's standard deviation of part ``name``'s position (its larger axis)."""
+        return math.sqrt(float(np.max(np.linalg.eigvalsh(self.covariance[name]))))
+
     def _part(self, name: str, offset: Array) -> Part:
         spec = next(part for part in self.scene.fixed if part.name == name)
         nominal = next(part for part in self.cell.fixed if part.name == name)
@@ -161,8 +181,7 @@ class CellModel:
         measured load: of the pairs within the gate of the belief, those whose contact normals
         a non-negative combination of explains the sensed force (the nearest pair always)."""
         fixed = self._part(name, self.estimate[name])
-        sigma = math.sqrt(float(np.max(np.diag(self.covariance[name]))))
-        gate = GATE_SIGMAS * sigma + self.scene.contact_tolerance_m
+        gate = GATE_SIGMAS * self._sigma(name) + self.scene.contact_tolerance_m
         candidates: list[tuple[float, Pair, Array]] = []
         for moving in self.cell.moving_parts(sample.pose, sample.compression_m):
             for v in range(len(moving.polygon.vertices)):
@@ -225,7 +244,7 @@ class CellModel:
             shifted = estimate.copy()
             shifted[k] += STEP_M
             jacobian[:, k] = (self._residuals(name, shifted, pairs) - predicted) / STEP_M
-        noise = np.eye(len(pairs)) * MEASUREMENT_SIGMA_M**2
+        noise = np.eye(len(pairs)) * self.measurement_sigma_m[name] ** 2
         gain = covariance @ jacobian.T @ np.linalg.inv(jacobian @ covariance @ jacobian.T + noise)
         self.estimate[name] = estimate - np.append(gain @ predicted, 0.0)
         updated = (np.eye(2) - gain @ jacobian) @ covariance

@@ -140,10 +140,12 @@ class PlanarCell:
             found += classify(part, loaded, self.scene.contact_tolerance_m)
         return found
 
-    def push_directions(self, sample: PlanarSample, formation: ContactFormation) -> list[Array]:
-        """For each contact of ``formation`` present at the sensed pose (geometry, ungated):
-        the unit direction in the plane in which the moving part presses into the fixed part
-        (against the outward normal of the edge touched)."""
+    def push_directions(
+        self, sample: PlanarSample, formation: ContactFormation, part: str | None = None
+    ) -> list[Array]:
+        """For each contact of ``formation`` (with fixed part ``part``, or any) present at the
+        sensed pose (geometry, ungated): the unit direction in the plane in which the moving
+        part presses into the fixed part (against the outward normal of the edge touched)."""
         parts = {
             p.name: p for p in [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
         }
@@ -151,6 +153,9 @@ class PlanarCell:
         found = []
         for contact in self.contacts(sample, gated=False):
             if frozenset(contact.pair) not in formation.pairs:
+                continue
+            fixed = contact.vertex_part if contact.edge_part in moving else contact.edge_part
+            if part is not None and fixed != part:
                 continue
             edge_part = parts[contact.edge_part]
             index = edge_part.polygon.edge_labels.index(contact.edge)

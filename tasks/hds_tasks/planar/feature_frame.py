@@ -49,6 +49,17 @@ PRESS_S = 3.0
 """How long the closing press holds the demonstrated push before the DEC gives up."""
 PRESS_MIN_N = 1.0
 """The closing press pushes with at least this much along each contact normal it closes."""
+ENTRY_SLACK_M = 0.001
+"""Segments whose nearest sample is within this of the nearest one's (and within the graze
+tube) are entered alike; of them the one that reaches its event soonest is replayed."""
+HOLD_MIN_N = 0.1
+"""A contact the state keeps is force-held where the demonstrator pressed on it with at least
+this much along its normal."""
+HOLD_SPEED_M_S = 0.002
+"""... and where the demonstrated motion along that normal was slower than this: a contact the
+demonstrator slid along, not one it drove into (compressing a compliant joint)."""
+MONITOR_PERIOD_S = 1 / 48
+"""How often the held contacts' normals are read from the geometry (the monitor's rate)."""
 PRESS_SPEED_M_S = 0.01
 """Speed cap along the press normals: the approach to a contact not yet made is guarded."""
 WORLD = ""
@@ -93,6 +104,10 @@ class FeatureSegment:
             return pose, np.zeros(3)
         k = min(max(int(np.searchsorted(t, time_s, side="right")), 1), len(t) - 1)
         return pose, (self.pose[k] - self.pose[k - 1]) / (t[k] - t[k - 1])
+
+    def push_at(self, time_s: float) -> Array:
+        """The demonstrator's load on the frame part ``time_s`` into the segment (frame, N)."""
+        return np.array([np.interp(time_s, self.time_s, column) for column in self.push_n.T])
 
     def push_at_event(self) -> Array:
         """The demonstrator's load on the frame part from the event to the end of the tail:
@@ -292,6 +307,7 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
         self.gain_per_s = gain_per_s
         self._entry: _Entry | None = None
+        self._held: tuple[float, Array] | None = None
         self.pressing = False
         self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
 
@@ -328,10 +344,11 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             index, distance = segment.nearest_sample(state)
             remaining = segment.event_s - float(segment.time_s[index])
             scored.append((distance, remaining, segment, index))
-        tube = self.model.scene.graze_tube_m
-        within = [item for item in scored if item[0] <= tube]
+        nearest = min(item[0] for item in scored)
+        reach = min(nearest + ENTRY_SLACK_M, self.model.scene.graze_tube_m)
+        within = [item for item in scored if item[0] <= reach]
         _, _, segment, index = (
-            min(within, key=lambda item: item[1])  # on course with several: the quickest
+            min(within, key=lambda item: item[1])  # entered alike by several: the quickest
             if within
             else min(scored, key=lambda item: item[0])
         )
@@ -345,6 +362,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
 
     def tracking(self, entry: _Entry, time_s: float, observation: PlanarSample) -> Array:
         """The velocity that tracks the placed segment at segment time ``time_s``."""
+        feedforward, correction = self._tracking_parts(entry, time_s, observation)
+        return feedforward + correction
+
+    def _tracking_parts(
+        self, entry: _Entry, time_s: float, observation: PlanarSample
+    ) -> tuple[Array, Array]:
+        """The tracking velocity's feed-forward (the segment's rate) and its correction
+        (``gain × (target − pose)``), both in the world frame."""
         placed = entry.segment.frame.pose(self.model.cell)
         pose, rate = entry.segment.pose_at(time_s)
         target = placed.compose(Pose2(*pose))
@@ -357,7 +382,52 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
                 math.remainder(target.theta_rad - observation.pose.theta_rad, math.tau),
             ]
         )
-        return feedforward + self.gain_per_s * error
+        return feedforward, self.gain_per_s * error
+
+    def held_contacts(
+        self, context: RunContext, observation: PlanarSample, segment: FeatureSegment
+    ) -> Array:
+        """The directions (world, in the plane) the current formation's contacts with the
+        frame part constrain, at the sensed pose (from the robot's model of the cell; read at
+        the monitor's rate, ``MONITOR_PERIOD_S``)."""
+        cached = self._held
+        if cached is not None and context.time_s - cached[0] < MONITOR_PERIOD_S:
+            return cached[1]
+        if context.formation.is_free or segment.frame.position == WORLD:
+            normals = np.zeros((0, 2))
+        else:
+            found = self.model.cell.push_directions(
+                observation, context.formation, segment.frame.position
+            )
+            normals = np.array(found) if found else np.zeros((0, 2))
+        self._held = (context.time_s, normals)
+        return normals
+
+    def hold(
+        self, context: RunContext, observation: PlanarSample, entry: _Entry, time_s: float
+    ) -> Array | None:
+        """Where the demonstrator pressed on a contact the state keeps while sliding along it,
+        the force/impedance controller holds that push along the contact's normal (at least
+        ``PRESS_MIN_N``) and the segment is tracked in the other directions; None elsewhere (the
+        segment is tracked as it is)."""
+        normals = self.held_contacts(context, observation, entry.segment)
+        if len(normals) == 0:
+            return None
+        segment = entry.segment
+        turn = segment.frame.pose(self.model.cell).rotation()
+        push = turn @ segment.push_at(time_s)  # world frame, on the frame part
+        _, values, basis = np.linalg.svd(normals)
+        span = basis[: int(np.sum(values > 1e-6 * values[0]))]
+        rows = [row if row @ push >= 0 else -row for row in span]
+        rate = turn @ segment.pose_at(time_s)[1][:2]  # the demonstrated motion (world)
+        pushed = [  # pressed on, but not driven along (a compliant joint being compressed)
+            row for row in rows if row @ push >= HOLD_MIN_N and abs(row @ rate) <= HOLD_SPEED_M_S
+        ]
+        if not pushed:
+            return None
+        constrained = np.array(pushed)
+        targets = np.maximum(constrained @ push, PRESS_MIN_N)
+        return self._force_controlled(context, observation, entry, time_s, constrained, targets)
 
     def closing_normals(self, context: RunContext, observation: PlanarSample) -> Array:
         """The unit directions (world, in the plane) the moving part presses along to close
@@ -374,7 +444,9 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         return np.array(self.model.cell.press_directions(observation, closing))
 
     def press(self, context: RunContext, observation: PlanarSample, entry: _Entry) -> Array | None:
-        """The closing press's command, or None when the event adds no contact."""
+        """The closing press's command, or None when the event adds no contact: along the
+        normals of the contacts to close, the demonstrated push (at least ``PRESS_MIN_N``);
+        in the other directions the event's pose held."""
         normals = self.closing_normals(context, observation)
         if len(normals) == 0:
             return None
@@ -383,18 +455,36 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         mean = normals.mean(axis=0)
         rows = np.array([row if row @ mean >= 0 else -row for row in span])
         segment = entry.segment
-        placed = segment.frame.pose(self.model.cell)
-        push = placed.rotation() @ segment.push_at_event()  # world frame, on the frame part
+        push = segment.frame.pose(self.model.cell).rotation() @ segment.push_at_event()
         targets = np.maximum(rows @ push, PRESS_MIN_N)
-        hold = self.tracking(entry, segment.event_s, observation)
+        return self._force_controlled(context, observation, entry, segment.event_s, rows, targets)
+
+    def _force_controlled(
+        self,
+        context: RunContext,
+        observation: PlanarSample,
+        entry: _Entry,
+        time_s: float,
+        rows: Array,
+        targets: Array,
+    ) -> Array:
+        """Hybrid force/position control: the force/impedance QP holds ``targets`` along the
+        orthonormal ``rows`` (world, in the plane) and tracks the segment at ``time_s`` in the
+        other directions (past the event: its pose, held still)."""
+        feedforward, correction = self._tracking_parts(entry, time_s, observation)
+        if time_s >= entry.segment.event_s:
+            feedforward = np.zeros(3)  # past the event: its pose, held still
+        along = rows @ correction[:2]  # position tracking may press, never pull off a contact
+        planar = correction[:2] - rows.T @ (along - np.maximum(along, 0.0))
+        nominal = feedforward + np.array([*planar, correction[2]])
         reference = ForceReference(
-            hold,
+            nominal,
             np.hstack([rows, np.zeros((len(rows), 1))]),
             targets,
             np.full(len(rows), PRESS_SPEED_M_S),
             np.maximum(2.0 * targets + 5.0, 1.0),
         )
-        applied = self._applied(observation, segment.frame)
+        applied = self._applied(observation, entry.segment.frame)
         return self.controller(reference, applied, context.time_s)
 
     @staticmethod
@@ -430,9 +520,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             if pressed is not None:
                 self.pressing = True
                 return pressed
-        self.controller.previous = np.zeros(3)
-        velocity = self.tracking(entry, time_s, observation)
-        return np.clip(velocity, -self.max_velocity, self.max_velocity)
+        held = self.hold(context, observation, entry, time_s)
+        if held is not None:
+            return held
+        velocity = np.clip(
+            self.tracking(entry, time_s, observation), -self.max_velocity, self.max_velocity
+        )
+        self.controller.previous = velocity  # the force loop takes over from this motion
+        return velocity
 
     def failure(self, context: RunContext) -> str | None:
         if context.desired_event is None:

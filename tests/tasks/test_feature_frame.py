@@ -1,0 +1,230 @@
+"""The feature-frame DEC on the spindle and the planar cell model: segments placed in the frame
+of the parts they touch reproduce a demonstration on a shifted cell, the controller acts on
+the robot's calibrated belief (never the simulator's placement), skip-ahead needs the entry
+region, a graze near the demonstrated course is no event, contacts localise a part, and the
+simulated friction is the declared one."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hds_tasks.planar import execution
+from hds_tasks.planar.calibration import CellModel, calibrate
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.feature_frame import WORLD, FeatureFrameController
+from hds_tasks.planar.force_replay import planar_force_controller
+from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S, PlanarDetector
+from hds_tasks.planar.segmentation import segment, task_refiner
+from hds_tasks.planar.world import PlanarWorld
+from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
+
+from hds.planar import Pose2
+from hds.plugins import resolve_logs
+from hds.runtime import RunContext
+from hds.spec import read_task
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+DEMO = "tilt-in-seed0"
+
+
+@pytest.fixture(scope="module")
+def table():
+    raw = read_task(TASK_FILE)
+    spec = resolve_logs(raw, TASK_FILE.parent)
+    logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
+    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",))
+    automaton, skills, rows = build_rows(spec, logs, settings)
+    return spec, logs, automaton, skills, rows
+
+
+def _copy_on(table, placement, calibration):  # type: ignore[no-untyped-def]
+    """The demonstration copied with the feature-frame DEC on a nominal cell (no noise) whose
+    parts are at ``placement``, the robot believing them at ``calibration``."""
+    spec, _, automaton, skills, rows = table
+    row = next(r for r in rows if r.name == DEMO and not r.replanning)
+    trial = execution.Trial(
+        0,
+        row.start_pose,
+        row.path[0],
+        row.path[-1],
+        20.0,
+        False,
+        dec="feature",
+        randomise=False,
+        placement_m=tuple((name, *offset) for name, offset in placement.items()),
+        calibration_m=tuple((name, *offset) for name, offset in calibration.items()),
+    )
+    result, _ = execution.execute(trial, spec, automaton, row.planner, skills, row.demonstration)
+    return result
+
+
+def _shifted(table, left=(0.0008, -0.0007), right=(-0.0009, 0.0006)):  # type: ignore[no-untyped-def]
+    """The demonstration's recording cell with its parts moved by about a millimetre."""
+    recorded = table[1][DEMO].offsets_m
+    shift = {"left": left, "right": right}
+    return {name: (x + shift[name][0], y + shift[name][1]) for name, (x, y) in recorded.items()}
+
+
+def _exactly(placement):  # type: ignore[no-untyped-def]
+    return {name: (x, y, 0.0) for name, (x, y) in placement.items()}
+
+
+def _in_order(path: list, within: list) -> bool:
+    """Whether ``path`` visits states of ``within`` only, in its order (skipping some)."""
+    position = 0
+    for state in path:
+        try:
+            position = within.index(state, position)
+        except ValueError:
+            return False
+    return True
+
+
+def test_a_segment_in_its_feature_frame_reproduces_the_log_on_a_shifted_cell(table) -> None:
+    spec, logs = table[0], table[1]
+    demonstrated = segment(logs[DEMO], spec).path
+    own = _shifted(table, (0.0, 0.0), (0.0, 0.0))
+    on_its_cell = _copy_on(table, own, _exactly(own))
+    assert on_its_cell.success and _in_order(on_its_cell.path, demonstrated)
+    # both supports moved alike: the copy is the same relative to them, formation by formation
+    moved = _shifted(table, (0.0008, -0.0007), (0.0008, -0.0007))
+    assert _copy_on(table, moved, _exactly(moved)).path == on_its_cell.path
+    # moved apart: the parts' relative placement changed by 1.7 and 1.3 mm, still seated along
+    # the demonstrated formations
+    apart = _shifted(table)
+    result = _copy_on(table, apart, _exactly(apart))
+    assert result.success and _in_order(result.path, demonstrated), result.path
+
+
+def test_the_controller_acts_on_the_belief_not_on_the_true_placement(table) -> None:
+    placement = _shifted(table)
+    wrong = {n: (x, y + (0.004 if n == "left" else 0.0), 0.0) for n, (x, y) in placement.items()}
+    result = _copy_on(table, placement, wrong)  # believes the left support 4 mm higher
+    assert not result.success and result.reason != "goal"
+
+
+def test_calibration_draws_the_declared_error_about_the_truth() -> None:
+    scene = read_task(TASK_FILE).scene
+    truth = {"left": [0.001, -0.0005], "right": [0.0, 0.0]}
+    rng = np.random.default_rng(0)
+    draws = np.array([calibrate(scene, truth, rng)["left"] for _ in range(400)])
+    assert draws[:, :2].mean(axis=0) == pytest.approx(truth["left"], abs=3e-5)
+    sigma = scene.variation.calibration_error_m
+    assert draws[:, :2].std(axis=0) == pytest.approx([sigma, sigma], rel=0.15)
+    assert math.degrees(draws[:, 2].std()) == pytest.approx(
+        scene.variation.calibration_error_deg, rel=0.15
+    )
+
+
+def _controller(table) -> FeatureFrameController:  # type: ignore[no-untyped-def]
+    spec, _, _, skills, _ = table
+    segments, _ = skills.feature_segments()
+    scene = spec.scene
+    limits = np.array([0.08, 0.08, 0.8])
+    return FeatureFrameController(
+        segments,
+        model=CellModel.known(PlanarCell(scene)),
+        controller=planar_force_controller(limits, scene.physics_dt_s, 150.0, 1e5),
+        max_velocity=limits,
+    )
+
+
+def _at_entry(controller: FeatureFrameController, segment, dx_m: float = 0.0) -> PlanarSample:  # type: ignore[no-untyped-def]
+    world = segment.frame.pose(controller.model.cell).compose(Pose2(*segment.pose[0]))
+    pose = Pose2(world.x_m + dx_m, world.y_m, world.theta_rad)
+    return PlanarSample(0.0, pose, float(segment.channels[0][0]), {"left": (0, 0), "right": (0, 0)})
+
+
+def test_skip_ahead_is_refused_outside_the_demonstrated_entries(table) -> None:
+    spec, _, automaton, _, _ = table
+    controller = _controller(table)
+    segment = next(  # a contact state's (its entries spread little)
+        s
+        for candidates in controller.candidates.values()
+        for s in candidates
+        if s.frame.position != WORLD and not automaton.state(s.source).formation.is_free
+    )
+    context = RunContext.starting(automaton, spec.start, spec.goal)
+    assert controller.admits(segment.source, _at_entry(controller, segment), context)
+    far = _at_entry(controller, segment, dx_m=0.01)  # 10 mm beside every demonstrated entry
+    assert not controller.admits(segment.source, far, context)
+    assert not controller.admits(spec.goal, far, context)  # no segment leaves the goal
+
+
+def test_a_graze_near_the_demonstrated_course_is_no_event(table) -> None:
+    spec, _, automaton, _, _ = table
+    detector = PlanarDetector(automaton, PlanarCell(spec.scene), task_refiner(spec))
+    plan_state = spec.state(spec.start)
+    off_plan = next(s for s in automaton if s.id not in (spec.start, spec.goal))
+    context = RunContext.starting(automaton, spec.start, spec.goal)
+    from hds.planning.planner import EventPath
+
+    context.plan = EventPath((spec.start, spec.goal))
+    detector.watch(context)
+    dwell = detector.debouncer.dwell_s
+    scene = spec.scene
+    context.course_error_m = scene.graze_tube_m / 2  # on course
+    assert dwell(off_plan.formation) == scene.graze_dwell_s
+    context.course_error_m = 2 * scene.graze_tube_m  # off course
+    assert dwell(off_plan.formation) == OFF_PLAN_DWELL_S
+    context.course_error_m = None
+    assert dwell(off_plan.formation) == OFF_PLAN_DWELL_S
+    assert dwell(plan_state.formation) == 0.3  # on the plan: the free dwell of segmentation
+
+    def confirmed(error_m: float, lasting_s: float) -> bool:
+        context.course_error_m = error_m
+        detector.debouncer.current, detector.debouncer.candidate = plan_state.formation, None
+        steps = int(lasting_s * 48)
+        visits = [detector.debouncer.update(off_plan.formation, k / 48, k) for k in range(steps)]
+        return any(v is not None for v in visits)
+
+    assert not confirmed(scene.graze_tube_m / 2, 0.4)  # a 0.4 s graze inside the tube
+    assert confirmed(scene.graze_tube_m * 2, 0.4)  # the same outside it is an event
+    assert confirmed(scene.graze_tube_m / 2, scene.graze_dwell_s + 0.1)  # a graze that lasts
+
+
+def test_contacts_localise_a_fixed_part() -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    scene = spec.scene
+    believed = {"corner": [0.0002, 0.0003, 0.0]}  # 0.3 mm too high, 0.2 mm to the right
+    model = CellModel(scene, believed)
+    assert model.localise  # the scene's default
+    resting = PlanarSample(0.0, Pose2(-0.06, 0.015, 0.0), 0.0, {"corner": (0.0, -5.0)})
+    for _ in range(20):
+        model.observe(resting)
+    dx, dy, turn = model.offsets_m()["corner"]
+    assert abs(dy) < 3e-5  # the floor the block rests on is located
+    assert dx == pytest.approx(0.0002) and turn == 0.0  # not observable from this contact
+    assert model.cell.formation(resting) == PlanarCell(scene).formation(resting)
+    frozen = CellModel(scene, believed, localise=False)
+    frozen.observe(resting)
+    assert frozen.offsets_m()["corner"] == pytest.approx(believed["corner"])
+    light = CellModel(scene, believed)
+    light.observe(replace(resting, forces_n={"corner": (0.0, -0.1)}))  # no firm contact
+    assert light.offsets_m()["corner"] == pytest.approx(believed["corner"])
+
+
+@pytest.mark.parametrize("friction", [0.3, 0.8])
+def test_the_simulated_friction_is_the_declared_one(friction: float) -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    scene = spec.scene.model_copy(
+        update={"friction": friction, "contact_stiffness_n_m": None, "force_filter_s": 0.0}
+    )
+    world = PlanarWorld(scene)
+    try:
+        world.reset(Pose2(-0.08, 0.0152, 0.0))  # just above the floor
+        ratios = []
+        for step in range(360):  # press down with 5 N at most while sliding along x
+            world.command(np.array([0.01, -0.02, 0.0]), [30.0, 5.0])
+            world.step()
+            fx, fy = world.sense().forces_n["corner"]
+            if step > 120 and abs(fy) > 0.5:
+                ratios.append(abs(fx / fy))
+        assert len(ratios) > 100 and np.mean(ratios) == pytest.approx(friction, abs=0.01)
+    finally:
+        world.close()
