@@ -7,12 +7,13 @@ Prints, measured in one run on this machine:
 - ψ's time per sample (geometry at the sensed pose, gated by the support forces), and the
   simulator ground truth's for comparison;
 - the wall time and coverage of ``hds discover spindle`` for a given budget;
-- one execution trial through ``HybridSystem`` (monitor online, replay DEC): its real-time factor;
-- with ``--experiment``, the whole ``spindle-table`` experiment (20 trials per row, every row,
-  on this machine's cores) on randomised and on recorded cells, written as JSON and PNG to
-  ``--out`` (the docs' copy by default).
+- one execution trial through ``HybridSystem`` (monitor online) per DEC: its real-time factor;
+- with ``--experiment``: the wall time of ``spindle-table`` with the default (feature-frame) DEC
+  alone; the whole table (20 trials per row, every row, the feature-frame DEC and the baselines
+  replay and force) on randomised and on recorded cells; and the default DEC on further seeds,
+  each written as JSON and PNG to ``--out`` (the docs' copy by default).
 
-    python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR]]
+    python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR] [--seeds 1,2]]
 """
 
 from __future__ import annotations
@@ -49,6 +50,12 @@ def main() -> None:
     parser.add_argument("--experiment", action="store_true", help="also run spindle-table")
     parser.add_argument("--trials", type=int, default=20)
     parser.add_argument("--out", type=Path, default=DOCS_IMAGES)
+    parser.add_argument(
+        "--seeds",
+        type=lambda text: [int(s) for s in text.split(",") if s],
+        default=[1, 2],
+        help="further seeds of the randomised cells for the default DEC (comma-separated)",
+    )
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -86,39 +93,60 @@ def main() -> None:
         f"discovery: {len(found.formations)} formations, {len(found.transitions)} transitions "
         f"in {found.simulated_s:.0f} s simulated, {found.wall_s:.1f} s wall"
     )
-    trial_speed()
-    for cells in ("randomised", "recorded") if args.experiment else ():
+    for dec in ("feature", "replay", "force"):
+        trial_speed(dec)
+    if not args.experiment:
+        return
+    timed = run(
+        SpindleTableSettings(trials=args.trials, workers=os.cpu_count() or 1, dec=("feature",))
+    )
+    print(
+        f"spindle-table, feature DEC only (randomised cells, {args.trials} trials per row, "
+        f"replanning off and on): {sum(r['trials'] for r in timed['rows'])} trials in "
+        f"{timed['wall_time_s']:.1f} s wall on {os.cpu_count()} workers"
+    )
+    for cells in ("randomised", "recorded"):
         settings = SpindleTableSettings(
-            trials=args.trials, workers=os.cpu_count() or 1, cells=cells
+            trials=args.trials,
+            workers=os.cpu_count() or 1,
+            cells=cells,
+            dec=("feature", "replay", "force"),
         )
-        result = run(settings)
-        args.out.mkdir(parents=True, exist_ok=True)
-        png = args.out / f"spindle-table-{cells}.png"
-        plot(result, png)
-        write_atomic(png.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
-        print(report(result))
-        print(
-            f"spindle-table ({cells} cells): {sum(r['trials'] for r in result['rows'])} trials "
-            f"in {result['wall_time_s']:.1f} s wall on {settings.workers} workers; wrote {png}"
+        _write(run(settings), args.out / f"spindle-table-{cells}.png")
+    for seed in args.seeds:  # the default DEC on other seeds: does the result depend on seed 0?
+        settings = SpindleTableSettings(
+            trials=args.trials, workers=os.cpu_count() or 1, seed=seed, dec=("feature",)
         )
+        _write(run(settings), args.out / f"spindle-table-randomised-seed{seed}.png")
 
 
-def trial_speed() -> None:
+def _write(result: dict[str, object], png: Path) -> None:
+    png.parent.mkdir(parents=True, exist_ok=True)
+    plot(result, png)
+    write_atomic(png.with_suffix(".json"), json.dumps(result, indent=1) + "\n")
+    print(report(result))
+    trials = sum(r["trials"] for r in result["rows"])  # type: ignore[attr-defined]
+    print(f"{trials} trials in {result['wall_time_s']:.1f} s wall; wrote {png}")
+
+
+def trial_speed(dec: str) -> None:
     """One execution of the tilt-in demonstration's path on its own recorded cell."""
     settings = SpindleTableSettings(
-        trials=1, workers=1, replanning="off", dispositions=(), dec="replay"
+        trials=1, workers=1, replanning="off", dispositions=(), dec=(dec,)
     )
     raw = read_task(TASK_FILE)
     logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
     spec = resolve_logs(raw, TASK_FILE.parent)
-    automaton, segments, rows = build_rows(spec, logs, settings)
+    automaton, skills, rows = build_rows(spec, logs, settings)
     row = rows[0]
-    trial = Trial(row.recorded_seed, row.start_pose, row.path[0], row.path[-1], 40.0, False)
+    trial = Trial(
+        row.recorded_seed, row.start_pose, row.path[0], row.path[-1], 40.0, False, dec=row.dec
+    )
     started = time.perf_counter()
-    result, _ = execute(trial, spec.scene, automaton, row.planner, segments, row.schedule)  # type: ignore[arg-type]
+    result, _ = execute(trial, spec, automaton, row.planner, skills, row.demonstration)
     wall = time.perf_counter() - started
     print(
-        f"execution trial ({row.name}, monitor online, replay DEC): {result.reason} after "
+        f"execution trial ({row.name}, monitor online, {dec} DEC): {result.reason} after "
         f"{result.time_s:.1f} s simulated in {wall:.2f} s wall: real-time factor "
         f"{result.time_s / wall:.1f}"
     )

@@ -35,14 +35,31 @@ def peg_results(docs_dir: Path) -> str:
     return results_table([json.loads((folder / f"{v}.json").read_text()) for v in PEG_VARIANTS])
 
 
-SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results (\w+) -->")
+SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results ([\w-]+) -->")
+SPINDLE_SUMMARY = "<!-- hds:spindle-summary -->"
+SPINDLE_RUNS = {
+    "randomised cells, seed 0": "randomised",
+    "recorded cells, seed 0": "recorded",
+    "randomised cells, seed 1": "randomised-seed1",
+    "randomised cells, seed 2": "randomised-seed2",
+}
 
 
-def spindle_results(docs_dir: Path, cells: str) -> str:
+def _spindle_run(docs_dir: Path, name: str) -> dict[str, Any]:
+    path = docs_dir / "images" / "spindle" / f"spindle-table-{name}.json"
+    return json.loads(path.read_text())
+
+
+def spindle_results(docs_dir: Path, name: str) -> str:
     from hds_tasks.spindle.plots import markdown_table
 
-    path = docs_dir / "images" / "spindle" / f"spindle-table-{cells}.json"
-    return markdown_table(json.loads(path.read_text()))
+    return markdown_table(_spindle_run(docs_dir, name))
+
+
+def spindle_summary(docs_dir: Path) -> str:
+    from hds_tasks.spindle.plots import summary_table
+
+    return summary_table({run: _spindle_run(docs_dir, name) for run, name in SPINDLE_RUNS.items()})
 
 
 def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
@@ -54,6 +71,8 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
             )
     if PEG_RESULTS in markdown:
         markdown = markdown.replace(PEG_RESULTS, peg_results(Path(config["docs_dir"])))
+    if SPINDLE_SUMMARY in markdown:
+        markdown = markdown.replace(SPINDLE_SUMMARY, spindle_summary(Path(config["docs_dir"])))
     return SPINDLE_RESULTS.sub(
         lambda match: spindle_results(Path(config["docs_dir"]), match[1]), markdown
     )

@@ -309,12 +309,16 @@ def db(
 
 def _diagnosis(file: Path) -> list[BandSuggestion]:
     """The band suggestions of a task file, from its plugin's demonstrated entries."""
+    from hds.errors import UsageError
     from hds.planning.diagnose import suggest_bands
 
     plugin, _, _ = _plugin_offering(
         str(file), "entries", "records no continuous channels to diagnose (no entries hook)"
     )
-    return suggest_bands(plugin.entries(file))  # type: ignore[misc]
+    entries = plugin.entries
+    if entries is None:  # _plugin_offering checked it
+        raise UsageError(f"task {file} records no continuous channels to diagnose")
+    return suggest_bands(entries(file))
 
 
 def _suggestion_json(suggestion: BandSuggestion) -> dict[str, object]:

@@ -56,9 +56,15 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
     for cells in ("recorded", "randomised"):
         assert f"<!-- hds:spindle-results {cells} -->" in page
         table = hooks.spindle_results(PAGES, cells)
-        assert table.count("\n") == 40 + 2  # (5 demonstrations + 5 dispositions) × replanning × dec
-    recorded = hooks.spindle_results(PAGES, "recorded")
-    assert (
-        "| tilt-in-seed0 | demonstrated | replay | off | 1-2-3-1-4-5-6-7-8-9-10-11 | 18/20 |"
-        in recorded
+        # (5 demonstrations + 5 dispositions) × replanning off/on × 3 DECs
+        assert table.count("\n") == 60 + 2
+    for seed in (1, 2):
+        assert hooks.spindle_results(PAGES, f"randomised-seed{seed}").count("\n") == 20 + 2
+    assert hooks.SPINDLE_SUMMARY in page
+    summary = hooks.spindle_summary(PAGES)
+    # one line per run, DEC and replanning setting: 2 runs × 3 DECs × 2 + 2 seeds × 1 × 2
+    assert summary.count("\n") == 12 + 4 + 2
+    randomised = hooks.spindle_results(PAGES, "randomised")
+    assert "| EPP reliable | feature | off |" in randomised and "| EPP reliable (replay) |" in (
+        randomised
     )

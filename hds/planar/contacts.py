@@ -42,30 +42,33 @@ class PlanarContact:
         return (self.vertex, self.edge)
 
 
-def _point_segment_distance(points: Array, a: Array, b: Array) -> Array:
-    ab = b - a
-    t = np.clip(((points - a) @ ab) / max(float(ab @ ab), 1e-18), 0.0, 1.0)
-    closest = a + t[:, None] * ab
-    return np.linalg.norm(points - closest, axis=1)
+def _vertex_edge_distances(
+    points: Array, corners: Array, edges: Sequence[tuple[int, int]]
+) -> Array:
+    """The distance of every point from every edge segment (edges × points)."""
+    starts = corners[[i for i, _ in edges]]
+    alongs = corners[[j for _, j in edges]] - starts
+    relative = points[None, :, :] - starts[:, None, :]
+    squared = np.maximum(np.einsum("ek,ek->e", alongs, alongs), 1e-18)
+    t = np.clip(np.einsum("epk,ek->ep", relative, alongs) / squared[:, None], 0.0, 1.0)
+    closest = starts[:, None, :] + t[:, :, None] * alongs[:, None, :]
+    return np.linalg.norm(points[None, :, :] - closest, axis=2)
 
 
 def _contacts(vertex_part: Part, edge_part: Part, tolerance_m: float) -> list[PlanarContact]:
-    vertices = vertex_part.world_vertices()
-    corners = edge_part.world_vertices()
-    found = []
-    for edge_index, (i, j) in enumerate(edge_part.polygon.edges):
-        distances = _point_segment_distance(vertices, corners[i], corners[j])
-        for vertex_index in np.flatnonzero(distances <= tolerance_m):
-            found.append(
-                PlanarContact(
-                    vertex_part.name,
-                    vertex_part.polygon.vertex_labels[vertex_index],
-                    edge_part.name,
-                    edge_part.polygon.edge_labels[edge_index],
-                    float(distances[vertex_index]),
-                )
-            )
-    return found
+    distances = _vertex_edge_distances(
+        vertex_part.world_vertices(), edge_part.world_vertices(), edge_part.polygon.edges
+    )
+    return [
+        PlanarContact(
+            vertex_part.name,
+            vertex_part.polygon.vertex_labels[vertex_index],
+            edge_part.name,
+            edge_part.polygon.edge_labels[edge_index],
+            float(distances[edge_index, vertex_index]),
+        )
+        for edge_index, vertex_index in zip(*np.nonzero(distances <= tolerance_m), strict=True)
+    ]
 
 
 def classify(

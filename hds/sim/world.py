@@ -198,6 +198,9 @@ class Simulation:
         )
 
     def set_friction(self, body: int, link: int, friction: float) -> None:
+        """Set a link's lateral friction coefficient. PyBullet's coefficient of a contact is the
+        product of the two links' (measured: 0.3, 0.5 and 0.8 on both sides gave 0.09, 0.25 and
+        0.64): to simulate a contact coefficient μ, give one side μ and the other 1."""
         pybullet.changeDynamics(body, link, lateralFriction=friction, physicsClientId=self.client)
 
     def set_contact_compliance(

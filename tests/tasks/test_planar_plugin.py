@@ -68,11 +68,11 @@ def test_recorded_demonstrations_segment_into_paths_to_the_goal(discovered: Path
         assert all(d > 0 for d in result["durations"])
 
 
-def test_plan_and_run_with_both_controllers(discovered: Path) -> None:
+def test_plan_and_run_with_every_controller(discovered: Path) -> None:
     code, output = _hds("plan", discovered, "--disposition", "reliable", "--json")
     assert code == 0, output
     plan = json.loads(output[output.index("{") :])
-    for dec in ("replay", "force"):
+    for dec in ("feature", "replay", "force"):
         code, output = _hds(
             "run", discovered, "--disposition", "reliable", "--dec", dec, "--trials", "2", "--json"
         )
@@ -276,3 +276,55 @@ def test_a_task_file_of_a_plugin_that_does_not_bind_keeps_its_options(tmp_path: 
     code, output = _hds("demonstrate", shipped / "spindle.yaml", "-s", "shallow", "-o", tmp_path)
     assert code == 0, output
     assert (tmp_path / "shallow-seed0.npz").is_file()
+
+
+def test_regions_of_free_space_refine_discovery_and_rediscovery_replaces_the_automaton(
+    tmp_path: Path,
+) -> None:
+    source = tmp_path / "slot.yaml"
+    text = (EXAMPLES / "peg_in_slot.yaml").read_text()
+    refine = (
+        "refine:\n  - {channel: region, regions: {above: {x_m: [-0.02, 0.02], "
+        "y_m: [0.0, 0.035]}}}\n"
+    )
+    source.write_text(text + refine)
+    code, output = _hds("discover", source, "-o", source, "--budget-s", 30)
+    assert code == 0, output
+    spec = read_task(source)
+    free = [s for s in spec.states if s.formation.is_free]
+    assert {tuple(s.bands) for s in free} == {("above",), ("elsewhere",)}
+    assert {s.id for s in free} == {"1·elsewhere", "1·above"}  # one formation, two regions
+    assert all(not s.bands for s in spec.states if not s.formation.is_free)  # free space only
+    assert spec.state(spec.start).bands == ["elsewhere"]  # the peg starts high above the slot
+    # a changed refine: makes the discovered states stale; validate says so, discover replaces
+    source.write_text(source.read_text().replace("y_m: [0.0, 0.035]", "y_m: [0.0, 0.03]"))
+    assert _hds("validate", source)[0] == 0  # band names unchanged: still a valid automaton
+    stale = source.read_text().replace(
+        "refine:\n  - {channel: region",
+        "refine:\n  - {channel: theta, bands_deg: [5]}\n  - {channel: region",
+        1,
+    )
+    source.write_text(stale)
+    code, output = _hds("validate", source)
+    assert code == 2 and "run 'hds discover FILE -o FILE' again" in output
+    code, output = _hds("discover", source, "-o", source, "--budget-s", 10)
+    assert code == 0, output
+    assert any(s.bands[:1] == ["t0"] for s in read_task(source).states)
+
+
+def test_diagnose_suggests_the_band_that_separates_exits() -> None:
+    spindle = Path(__file__).resolve().parents[2] / "tasks" / "hds_tasks" / "spindle"
+    code, output = _hds("db", spindle / "spindle.yaml", "--diagnose")
+    assert code == 0, output
+    assert "diagnosis: states whose exits depend on a channel at entry" in output
+    assert "refine:\n  - {channel:" in output
+    code, output = _hds("db", spindle / "spindle.yaml", "--diagnose", "--json")
+    assert code == 0, output
+    data = json.loads(output[output.index("{") :])
+    assert data["diagnosis"] and {"state", "channel", "boundary", "exits_below"} <= set(
+        data["diagnosis"][0]
+    )
+    for item in data["diagnosis"]:  # every suggestion separates the exits it names
+        assert not set(item["exits_below"]) & set(item["exits_above"])
+    code, output = _hds("db", EXAMPLES / "spindle_like.yaml", "--diagnose")
+    assert code == 2 and "name the task plugin in 'task:'" in output

@@ -320,3 +320,32 @@ def test_run_and_table_options_take_effect() -> None:
     result = json.loads(table.stdout)
     assert result["settings"]["skip_ahead"] is False and result["settings"]["max_time_s"] == 0.5
     assert all(row["failures"] == {"timeout": 1} for row in result["rows"])  # 0.5 s is too short
+
+
+def test_the_summary_reads_the_claims_off_the_rows() -> None:
+    from hds_tasks.spindle.plots import summary_table
+
+    def row(name, kind, disposition, successes, time_s):  # type: ignore[no-untyped-def]
+        return {
+            "name": name,
+            "kind": kind,
+            "disposition": disposition,
+            "dec": "feature",
+            "replanning": False,
+            "successes": successes,
+            "trials": 20,
+            "mean_time_s": time_s,
+        }
+
+    result = {
+        "rows": [
+            row("a", "demonstrated", None, 10, 6.0),
+            row("b", "demonstrated", None, 0, None),
+            row("epp-reliable", "epp", "reliable", 18, 6.5),
+            row("epp-fast", "epp", "fast", 20, 5.5),
+        ]
+    }
+    line = summary_table({"run": result}).splitlines()[2]
+    assert line == (
+        "| run | feature | off | 18–20/20 | 95 % | 25 % | 18/20 vs 10/20 (a) | EPP fast (5.50 s) |"
+    )

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from hds.planning.diagnose import Entry
 from hds.plugins import TaskPlugin
 
 
@@ -43,7 +44,7 @@ def segment_log(log_path: Path, spec):  # type: ignore[no-untyped-def]
     return result.path, [round(d, 4) for d in result.durations], report
 
 
-def demonstrated_entries(task_file: Path):  # type: ignore[no-untyped-def]
+def demonstrated_entries(task_file: Path) -> list[Entry]:
     """Every demonstrated entry into a state: the compliant joint's compression (m) and the
     heading (°) at the moment ψ confirmed the state, and the state the demonstrator left it
     for (``hds db --diagnose``)."""
@@ -51,8 +52,7 @@ def demonstrated_entries(task_file: Path):  # type: ignore[no-untyped-def]
     import math
 
     from hds.automaton import Automaton
-    from hds.planning.diagnose import Entry
-    from hds_tasks.planar.replay import log_visits
+    from hds_tasks.planar.replay import log_visits, visited_state
     from hds_tasks.planar.run import load
 
     spec, logs = load(Path(task_file))
@@ -67,8 +67,8 @@ def demonstrated_entries(task_file: Path):  # type: ignore[no-untyped-def]
                 channels["compression"] = float(log.compression_m[index])
             found.append(
                 Entry(
-                    automaton.by_formation(visit.item).id,  # type: ignore[union-attr]
-                    automaton.by_formation(following.item).id,  # type: ignore[union-attr]
+                    visited_state(automaton, visit),
+                    visited_state(automaton, following),
                     channels,
                     name,
                 )

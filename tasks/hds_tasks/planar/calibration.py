@@ -99,6 +99,24 @@ def _edge_frame(part: Part, edge: int) -> tuple[Array, Array, float]:
     return corners[i], np.array([along[1], -along[0]]) / length, length
 
 
+def _distances(vertex_part: Part, edge_part: Part) -> tuple[Array, Array]:
+    """The signed distance of every vertex of one part from every edge's line of another
+    (vertices × edges; NaN where the vertex does not project inside the edge, ``CORNER_MARGIN_M``
+    from its ends), and the edges' unit outward normals."""
+    points = vertex_part.world_vertices()
+    corners = edge_part.world_vertices()
+    starts = corners[[i for i, _ in edge_part.polygon.edges]]
+    alongs = corners[[j for _, j in edge_part.polygon.edges]] - starts
+    lengths = np.linalg.norm(alongs, axis=1)
+    tangents = alongs / lengths[:, None]
+    normals = np.column_stack([tangents[:, 1], -tangents[:, 0]])
+    relative = points[:, None, :] - starts[None, :, :]
+    position = np.einsum("vek,ek->ve", relative, tangents)
+    distance = np.einsum("vek,ek->ve", relative, normals)
+    inside = (position >= CORNER_MARGIN_M) & (position <= lengths[None, :] - CORNER_MARGIN_M)
+    return np.where(inside, distance, np.nan), normals
+
+
 def _signed_distance(vertex_part: Part, vertex: int, edge_part: Part, edge: int) -> float | None:
     """The signed distance of a vertex from an edge's line (positive outside the edge's part),
     or None when the vertex does not project inside the edge (``CORNER_MARGIN_M`` from its
@@ -174,7 +192,7 @@ class CellModel:
     def _part(self, name: str, offset: Array) -> Part:
         spec = next(part for part in self.scene.fixed if part.name == name)
         nominal = next(part for part in self.cell.fixed if part.name == name)
-        return nominal.at(placement(spec.vertices, offset))
+        return nominal.at(placement(spec.vertices, [float(v) for v in offset]))
 
     def _pairs(self, name: str, sample: PlanarSample) -> list[Pair]:
         """The vertex–edge pairs between the moving parts and part ``name`` that carry the
@@ -184,19 +202,21 @@ class CellModel:
         gate = GATE_SIGMAS * self._sigma(name) + self.scene.contact_tolerance_m
         candidates: list[tuple[float, Pair, Array]] = []
         for moving in self.cell.moving_parts(sample.pose, sample.compression_m):
-            for v in range(len(moving.polygon.vertices)):
-                for e in range(len(fixed.polygon.edges)):
-                    distance = _signed_distance(moving, v, fixed, e)
-                    if distance is not None and abs(distance) <= gate:
-                        # the moving vertex pushes the part inwards, against the edge's normal
-                        push = -_edge_frame(fixed, e)[1]
-                        candidates.append((abs(distance), (moving, v, True, e), push))
-            for v in range(len(fixed.polygon.vertices)):
-                for e in range(len(moving.polygon.edges)):
-                    distance = _signed_distance(fixed, v, moving, e)
-                    if distance is not None and abs(distance) <= gate:
-                        push = _edge_frame(moving, e)[1]  # the moving edge pushes the vertex out
-                        candidates.append((abs(distance), (moving, e, False, v), push))
+            # the moving vertices push the part inwards, against its edges' normals; the moving
+            # edges push the part's vertices outwards, along their own normals
+            for vertex_part, edge_part, moving_vertex in (
+                (moving, fixed, True),
+                (fixed, moving, False),
+            ):
+                distances, normals = _distances(vertex_part, edge_part)
+                for v, e in zip(*np.nonzero(np.abs(distances) <= gate), strict=True):
+                    pair = (
+                        (moving, int(v), True, int(e))
+                        if moving_vertex
+                        else (moving, int(e), False, int(v))
+                    )
+                    push = -normals[e] if moving_vertex else normals[e]
+                    candidates.append((abs(float(distances[v, e])), pair, push))
         if not candidates:
             return []
         candidates.sort(key=lambda c: c[0])

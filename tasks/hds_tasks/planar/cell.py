@@ -100,6 +100,7 @@ class PlanarCell:
         )
         self.axis = np.zeros(2) if moving.compliant is None else np.asarray(moving.compliant.axis)
         self.fixed_names = [part.name for part in self.fixed]
+        self._frames: dict[tuple[str, str], Pose2] = {}
 
     def offsets_m(self) -> dict[str, list[float]]:
         """Each fixed part's placement error as given: ``[dx, dy]`` or ``[dx, dy, dθ]``."""
@@ -113,10 +114,13 @@ class PlanarCell:
         """A frame that moves with fixed part ``position`` but turns with part ``heading``: the
         motion that displaces ``position``'s centroid as ``position`` is displaced, turning by
         ``heading``'s orientation error."""
-        dx, dy, *_ = self._offsets[position]
-        turn = [*self._offsets[heading][2:], 0.0][0]
-        vertices = next(part.vertices for part in self.scene.fixed if part.name == position)
-        return Pose2.about(centroid(vertices), dx, dy, turn)
+        key = (position, heading)
+        if key not in self._frames:
+            dx, dy, *_ = self._offsets[position]
+            turn = [*self._offsets[heading][2:], 0.0][0]
+            vertices = next(part.vertices for part in self.scene.fixed if part.name == position)
+            self._frames[key] = Pose2.about(centroid(vertices), dx, dy, turn)
+        return self._frames[key]
 
     def moving_parts(self, pose: Pose2, compression_m: float = 0.0) -> list[Part]:
         """The moving part (and its compliant part, ``compression_m`` along the axis)."""
@@ -146,27 +150,15 @@ class PlanarCell:
         """For each contact of ``formation`` (with fixed part ``part``, or any) present at the
         sensed pose (geometry, ungated): the unit direction in the plane in which the moving
         part presses into the fixed part (against the outward normal of the edge touched)."""
-        parts = {
-            p.name: p for p in [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
-        }
         moving = set(self.scene.moving_names())
-        found = []
-        for contact in self.contacts(sample, gated=False):
-            if frozenset(contact.pair) not in formation.pairs:
-                continue
-            fixed = contact.vertex_part if contact.edge_part in moving else contact.edge_part
-            if part is not None and fixed != part:
-                continue
-            edge_part = parts[contact.edge_part]
-            index = edge_part.polygon.edge_labels.index(contact.edge)
-            i, j = edge_part.polygon.edges[index]
-            corners = edge_part.world_vertices()
-            along = corners[j] - corners[i]
-            outward = np.array([along[1], -along[0]]) / np.linalg.norm(along)
-            # a moving vertex on a fixed edge presses against the edge's outward normal; a
-            # fixed vertex on a moving edge: the moving part presses along its edge's normal
-            found.append(outward if contact.edge_part in moving else -outward)
-        return found
+        present = [
+            frozenset(contact.pair)
+            for contact in self.contacts(sample, gated=False)
+            if frozenset(contact.pair) in formation.pairs
+            and part
+            in (None, contact.vertex_part if contact.edge_part in moving else contact.edge_part)
+        ]
+        return self.press_directions(sample, present)
 
     def press_directions(
         self, sample: PlanarSample, pairs: Iterable[frozenset[str]]

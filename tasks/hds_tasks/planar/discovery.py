@@ -90,9 +90,15 @@ class Discovery:
         return wanted if self.goal_hits else None
 
     def report(self) -> str:
+        contacts = len({formation.unrefined for formation in self.formations})
+        found = (
+            f"{len(self.formations)} formations"
+            if contacts == len(self.formations)
+            else f"{len(self.formations)} refined states of {contacts} formations"
+        )
         return "\n".join(
             [
-                f"{len(self.formations)} formations, {len(self.transitions)} transitions in "
+                f"{found}, {len(self.transitions)} transitions in "
                 f"{self.simulated_s:.0f} s simulated ({self.wall_s:.1f} s wall), in contact "
                 f"{100 * self.in_contact_fraction:.0f} % of the time",
                 "coverage (simulated s: formations): "

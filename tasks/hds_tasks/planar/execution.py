@@ -89,7 +89,7 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
-    dec: Literal["feature", "replay", "force"] = "replay"
+    dec: Literal["feature", "replay", "force"] = "feature"
     randomise: bool = True
     """On a randomised cell (the scene's variation), or the nominal one."""
     placement_m: tuple[tuple[str, float, float], ...] | None = None

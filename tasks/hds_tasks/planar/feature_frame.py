@@ -1,20 +1,26 @@
 """φ in the frame of the parts a transition touches: the feature-frame DEC.
 
 A :class:`FeatureSegment` is the demonstrator's motion in state i until the event into j (and
-``TAIL_S`` past it), stored relative to the **feature frame**: the placement of the fixed part
-whose features the transition's contacts involve (the part the event makes contact with, else
-the one the state touches; the world for free-to-free transitions). At execution the segment is
-placed with that part's placement **as the robot knows it** (:mod:`hds_tasks.planar.calibration`:
-a calibration with a declared error, refined online from contact events), never the
-simulator's truth, so a demonstration recorded on one cell reproduces its contacts on another.
+``TAIL_S`` past it), stored relative to its :class:`Frame`: it moves with the fixed part the
+event touches (for an event that makes no contact, the part the demonstrator touched next:
+the one the motion was heading for) and turns with the part the state's contacts hold the
+moving part against; the world for free-to-free transitions. At execution the segment is placed
+with those parts **as the robot knows them** (:mod:`hds_tasks.planar.calibration`: a
+calibration with a declared error, refined online from contact events), never the simulator's
+truth, so a demonstration recorded on one cell reproduces its contacts on another.
 
 :class:`FeatureFrameController` enters each segment at its sample nearest the robot's state
-(the pose in the segment's frame and every compliant channel), not at its start, and tracks
-the demonstrated poses from there with their rate as feed-forward. Once the demonstrated event
-time has passed without the event, the **closing press** takes over: along the normals of the
-contacts the target formation adds (from the robot's model of the cell), the force/impedance
-controller (:mod:`hds.control.force`) holds the push the demonstrator applied there, while the
-other directions hold the event pose, until ψ confirms the event or ``PRESS_S`` has passed.
+(the pose in the segment's frame and the compliant joint's compression), not at its start (of
+segments entered alike, the one that reaches its event soonest), and tracks the demonstrated
+poses from there with their rate as feed-forward, except along the normal of a contact the
+demonstrator slid along while pressing on it: there the force/impedance controller
+(:mod:`hds.control.force`) holds the demonstrated push. Once the demonstrated event time has
+passed without the event, the **closing press** takes over: along the normals of the contacts
+the target formation adds (from the robot's model of the cell) it holds the push the
+demonstrator applied there, the other directions holding the event pose, until ψ confirms the
+event or ``PRESS_S`` has passed. It reports how far the robot is from the demonstrated course
+(``RunContext.course_error_m``, for ψ's graze rule) and admits a skip-ahead into a state only
+inside the spread of the demonstrated entries into it (:meth:`FeatureFrameController.admits`).
 """
 
 from __future__ import annotations
@@ -43,6 +49,7 @@ from hds_tasks.planar.replay import (
     TAIL_S,
     TRACKING_GAIN_PER_S,
     log_visits,
+    visited_state,
 )
 
 PRESS_S = 3.0
@@ -68,8 +75,8 @@ WORLD = ""
 
 @dataclass(frozen=True)
 class FeatureSegment:
-    """The demonstrator's motion in state ``source`` until the event into ``target``, in the
-    frame of fixed part ``frame`` (its placement in the demonstrator's cell removed)."""
+    """The demonstrator's motion in state ``source`` until the event into ``target``, in its
+    ``frame`` (the parts' placement in the demonstrator's cell removed)."""
 
     demonstration: str
     source: StateId
@@ -118,21 +125,24 @@ class FeatureSegment:
     def distance_from(self, state: Array) -> float:
         """How far a pose in the frame is from the demonstrated course (m; headings weigh
         ``HEADING_SCALE_M`` per radian): the nearest sample's pose."""
-        difference = self.pose - state[:3]
-        difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
-        difference[:, 2] *= HEADING_SCALE_M
-        return float(np.sqrt(np.min(np.einsum("ij,ij->i", difference, difference))))
+        return float(np.min(_distances(self.pose, state[:3])))
 
     def nearest_sample(self, state: Array) -> tuple[int, float]:
         """The sample up to the event nearest ``state`` (pose in the frame, then the channels)
         and its distance (m; headings weigh ``HEADING_SCALE_M`` per radian)."""
         rows = np.hstack([self.pose, self.channels])[: self.event_index + 1]
-        difference = rows - state
-        difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
-        difference[:, 2] *= HEADING_SCALE_M
-        distances = np.linalg.norm(difference, axis=1)
+        distances = _distances(rows, state)
         index = int(np.argmin(distances))
         return index, float(distances[index])
+
+
+def _distances(rows: Array, state: Array) -> Array:
+    """The distance of ``state`` from each row (pose, then channels): headings wrapped and
+    weighed ``HEADING_SCALE_M`` per radian."""
+    difference = rows - state
+    difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
+    difference[:, 2] *= HEADING_SCALE_M
+    return np.sqrt(np.einsum("ij,ij->i", difference, difference))
 
 
 def _touched(pairs: frozenset[frozenset[str]], part_of: Mapping[str, str]) -> str | None:
@@ -206,12 +216,12 @@ def feature_segments_of(
     part_of = fixed_part_of_features(scene)
     parts = log.part_names
     found = []
+    formations = [visit.item for visit in visits]
     for step, (visit, following) in enumerate(itertools.pairwise(visits)):
         first = visit.entry_index if step == 0 else visit.confirmed_index
         event = following.confirmed_index
         last = int(np.searchsorted(log.time_s, log.time_s[event] + TAIL_S, side="right"))
-        source, target = visit.item, following.item
-        formations = [v.item for v in visits]
+        source = visit.item
         position = feature_part(formations, step, part_of)
         frame = Frame(position, _touched(source.pairs, part_of) or position)
         placed = frame.pose(cell)
@@ -225,8 +235,8 @@ def feature_segments_of(
         found.append(
             FeatureSegment(
                 name,
-                automaton.by_formation(source).id,  # type: ignore[union-attr]
-                automaton.by_formation(target).id,  # type: ignore[union-attr]
+                visited_state(automaton, visit),
+                visited_state(automaton, following),
                 frame,
                 log.time_s[first:last] - log.time_s[first],
                 _unwrapped(np.array([[p.x_m, p.y_m, p.theta_rad] for p in poses])),
@@ -272,7 +282,7 @@ def _unwrapped(poses: Array) -> Array:
 class _Entry:
     """The segment chosen on entering a state, and where in it the robot entered."""
 
-    key: tuple[float, Transition]
+    key: tuple[float, Transition | None]
     segment: FeatureSegment
     start_s: float
     """The segment time the robot entered at (its nearest sample)."""
@@ -322,7 +332,9 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         desired = context.desired_event
         if desired is None:
             return []
-        step = len(self.schedule) - len(context.plan.events)  # type: ignore[union-attr]
+        if context.plan is None:
+            return []
+        step = len(self.schedule) - len(context.plan.events)
         if context.replans == 0 and 0 <= step < len(self.schedule):
             return [self.schedule[step]]
         return self.candidates.get(desired, [])
@@ -352,7 +364,7 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             if within
             else min(scored, key=lambda item: item[0])
         )
-        self._entry = _Entry(key, segment, float(segment.time_s[index]))  # type: ignore[arg-type]
+        self._entry = _Entry(key, segment, float(segment.time_s[index]))
         self.pressing = False
         return self._entry
 

@@ -1,7 +1,8 @@
-"""A picture of a declared planar cell seen from above, every feature labelled: fixed parts
-grey with their vertices and edges named, the moving part (and its compliant part) at the start
-pose, the start region and the goal pose dashed. Drawn with matplotlib from the scene's
-geometry — the same polygons PyBullet collides."""
+"""Pictures of a declared planar cell seen from above, drawn with matplotlib from the scene's
+geometry (the same polygons PyBullet collides): the scene with every feature labelled (fixed
+parts grey with their vertices and edges named, the moving part and its compliant part at the
+start pose, the start region and the goal pose dashed), and a feature-frame segment placed in
+several cells."""
 
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ from hds.io import write_atomic
 from hds.planar import Part, Pose2
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import PlanarCell
+from hds_tasks.planar.feature_frame import FeatureSegment
 from hds_tasks.planar.world import start_poses
 
 FIXED_COLOUR = "#b8bcc4"
@@ -108,5 +110,76 @@ def render_scene(scene: SceneSpec, path: str | os.PathLike[str], title: str = ""
     axes.legend(loc="best", fontsize=8)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
+    plt.close(figure)
+    return write_atomic(path, buffer.getvalue())
+
+
+def render_segment(
+    scene: SceneSpec,
+    segment: FeatureSegment,
+    cells: dict[str, PlanarCell],
+    path: str | os.PathLike[str],
+    samples: int = 6,
+) -> Path:
+    """A feature-frame segment placed in several cells (one panel each, ``cells`` by title):
+    the fixed parts where each cell has them, and the moving part at ``samples`` moments of
+    the segment placed with its frame there (light to dark; the event's pose outlined). The
+    motion moves with the part it is stored relative to."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon as Patch
+
+    figure, panels = plt.subplots(
+        1, len(cells), figsize=(6 * len(cells), 5), sharex=True, sharey=True, squeeze=False
+    )
+    moments = np.linspace(0, len(segment.time_s) - 1, samples).round().astype(int)
+    for axes, (title, cell) in zip(panels[0], cells.items(), strict=True):
+        frame = segment.frame.pose(cell)
+        for part in cell.fixed:
+            highlight = part.name == segment.frame.position
+            axes.add_patch(
+                Patch(
+                    part.world_vertices(),
+                    closed=True,
+                    facecolor="#8c96a8" if highlight else FIXED_COLOUR,
+                    edgecolor="black",
+                    lw=0.8,
+                )
+            )
+        for shade, index in enumerate(moments):
+            pose = frame.compose(Pose2(*segment.pose[index]))
+            compression = float(segment.channels[index][0])
+            alpha = 0.2 + 0.7 * shade / max(len(moments) - 1, 1)
+            for part, colour in zip(
+                cell.moving_parts(pose, compression),
+                [MOVING_COLOUR, COMPLIANT_COLOUR],
+                strict=False,
+            ):
+                axes.add_patch(
+                    Patch(part.world_vertices(), closed=True, facecolor=colour, alpha=alpha, lw=0)
+                )
+        event = frame.compose(Pose2(*segment.pose[segment.event_index]))
+        for part in cell.moving_parts(event, float(segment.channels[segment.event_index][0])):
+            axes.add_patch(
+                Patch(part.world_vertices(), closed=True, fill=False, ec=GOAL_COLOUR, lw=1.5)
+            )
+        offsets = ", ".join(
+            f"{name} ({1e3 * dx:+.1f}, {1e3 * dy:+.1f}) mm"
+            for name, (dx, dy, *_) in cell.offsets_m().items()
+        )
+        axes.set_title(f"{title}\n{offsets}", fontsize=9)
+        axes.set_aspect("equal")
+        axes.autoscale_view()
+        axes.set_xlabel("x (m)")
+    panels[0][0].set_ylabel("y (m)")
+    figure.suptitle(
+        f"{segment.demonstration}: {segment.source} → {segment.target} in the frame of "
+        f"'{segment.frame.position}' (event pose outlined)"
+    )
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
     plt.close(figure)
     return write_atomic(path, buffer.getvalue())

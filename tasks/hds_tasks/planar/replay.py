@@ -113,13 +113,19 @@ def entry_vector(sample: PlanarSample) -> Array:
 def log_visits(log: PlanarLog, automaton: Automaton, spec: TaskSpec) -> list[Visit]:
     """The visits of a log's states, confirmed by ψ and the debounce exactly as online (so
     entries are confirmed at the same moments), on the recording cell."""
-    detector = PlanarDetector(
-        automaton,
-        PlanarCell(spec.scene, log.offsets_m),
-        task_refiner(spec),  # type: ignore[arg-type]
-    )
+    if spec.scene is None:
+        raise ValueError(f"task {spec.name!r} declares no scene")
+    detector = PlanarDetector(automaton, PlanarCell(spec.scene, log.offsets_m), task_refiner(spec))
     updates = (detector.update(sample, index) for index, sample in enumerate(log.samples()))
     return [visit for visit in updates if visit is not None]
+
+
+def visited_state(automaton: Automaton, visit: Visit) -> StateId:
+    """The state of a visit (its formation is one of the automaton's: ψ skips the others)."""
+    state = automaton.by_formation(visit.item)
+    if state is None:
+        raise ValueError(f"formation {visit.item} is no state of the automaton")
+    return state.id
 
 
 def segments_of(
@@ -138,8 +144,8 @@ def segments_of(
         found.append(
             ReplaySegment(
                 name,
-                automaton.by_formation(visit.item).id,  # type: ignore[union-attr]
-                automaton.by_formation(following.item).id,  # type: ignore[union-attr]
+                visited_state(automaton, visit),
+                visited_state(automaton, following),
                 log.time_s[first:last] - log.time_s[first],
                 pose - pose[0],
                 entry_vector(samples[first]),

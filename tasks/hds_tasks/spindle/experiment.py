@@ -1,15 +1,17 @@
 """``spindle-table``: paper 1's Table 1 in simulation — demonstrated and planned paths executed
-by the robot with the replay DEC (and the force DEC, side by side), each ``trials`` times.
+by the robot, each ``trials`` times, with the DECs of ``dec`` side by side: the feature-frame
+DEC (the default), the paper's entry-relative replay and the force DEC (the baselines).
 
 Rows: every demonstration's own state path (kind ``demonstrated``: the plan is the demonstrated
-path, each state replayed from that demonstration), and the EPP path of every disposition (kind
-``epp``: each state replayed from the demonstration whose entry into it was nearest the robot's).
-With ``replanning`` the same rows run again replanning after an unexpected event (with the row's
-disposition, ``balanced`` for demonstrated rows). Trial ``k`` of every row runs on the same
-randomised cell (seed derived from ``seed`` and ``k``), so rows are compared on equal cells.
-A trial starts at rest at the start pose of the demonstration that is replayed first. With
-``cells=recorded`` every trial runs on the cell that demonstration was recorded on instead, the
-actuation noise drawn anew per trial: the paper's condition, one rig for demonstration and
+path, each state copied from that demonstration), and the EPP path of every disposition (kind
+``epp``: each state copied from the demonstration whose segment the DEC finds nearest the
+robot's state). With ``replanning`` the same rows run again replanning after an unexpected event
+(with the row's disposition, ``balanced`` for demonstrated rows). Trial ``k`` of every row runs
+on the same randomised cell (seed derived from ``seed`` and ``k``), so rows are compared on
+equal cells. A trial starts at rest at the start pose of the demonstration that is replayed
+first, in the first state of the row's path. With ``cells=recorded`` every trial runs on the
+cell that demonstration was recorded on instead, the actuation noise and the robot's
+calibration drawn anew per trial: the paper's condition, one rig for demonstration and
 execution.
 """
 

@@ -10,17 +10,19 @@ from typing import Any
 
 from hds.io import write_atomic
 
+DEFAULT_DEC = "feature"
+
 
 def _label(row: Mapping[str, Any]) -> str:
     name = row["name"] if row["kind"] == "demonstrated" else f"EPP {row['disposition']}"
-    return name if row["dec"] == "replay" else f"{name} (force)"
+    return name if row["dec"] == DEFAULT_DEC else f"{name} ({row['dec']})"
 
 
 def report(result: Mapping[str, Any]) -> str:
     """One line per row: path, successes/trials, mean time, failures and where they happened."""
     settings = result["settings"]
     lines = [
-        f"spindle-table · dec {settings['dec']} · {settings['trials']} trials per row · "
+        f"spindle-table · dec {','.join(settings['dec'])} · {settings['trials']} trials per row · "
         f"{settings['cells']} cells · seed {result['seed']}",
     ]
     for row in result["rows"]:
@@ -37,19 +39,18 @@ def report(result: Mapping[str, Any]) -> str:
 
 
 def markdown_table(result: Mapping[str, Any]) -> str:
-    """The rows as a Markdown table, for the docs."""
+    """The rows as a Markdown table, for the docs: the outcome first, the state path last."""
     lines = [
-        "| path | kind | dec | replanning | state path | successes | mean time (s) | failures |",
-        "| --- | --- | --- | --- | --- | ---: | ---: | --- |",
+        "| path | dec | replanning | successes | mean time (s) | failures | kind | state path |",
+        "| --- | --- | --- | ---: | ---: | --- | --- | --- |",
     ]
     for row in result["rows"]:
         time_s = "—" if row["mean_time_s"] is None else f"{row['mean_time_s']:.2f}"
         failures = ", ".join(f"{k}: {v}" for k, v in row["failures"].items()) or "none"
         lines.append(
-            f"| {_label(row)} | {row['kind']} | {row['dec']} | "
-            f"{'on' if row['replanning'] else 'off'} | "
-            f"{'-'.join(map(str, row['path']))} | {row['successes']}/{row['trials']} | "
-            f"{time_s} | {failures} |"
+            f"| {_label(row)} | {row['dec']} | {'on' if row['replanning'] else 'off'} | "
+            f"{row['successes']}/{row['trials']} | {time_s} | {failures} | {row['kind']} | "
+            f"{' '.join(map(str, row['path']))} |"
         )
     return "\n".join(lines) + "\n"
 
@@ -95,7 +96,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
         reasons.legend(loc="lower right", fontsize=8)
     settings = result["settings"]
     figure.suptitle(
-        f"spindle-table: dec {settings['dec']}, {settings['trials']} trials per row, "
+        f"spindle-table: dec {','.join(settings['dec'])}, {settings['trials']} trials per row, "
         f"{settings['cells']} cells, seed {result['seed']}"
     )
     figure.tight_layout()
@@ -103,3 +104,55 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     figure.savefig(buffer, format="png", dpi=110)
     plt.close(figure)
     write_atomic(path, buffer.getvalue())
+
+
+def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
+    """The paper's claims per run (``results`` by name) and DEC, replanning off and on, as a
+    Markdown table: the EPP rows' successes, the demonstrated rows', the reliable EPP row
+    against the best demonstrated one, and the fastest row among those that succeed."""
+    lines = [
+        "| run | dec | replanning | EPP rows (min–max) | EPP mean | demonstrated mean | "
+        "reliable EPP vs best demonstrated | fastest row (mean time) |",
+        "| --- | --- | --- | --- | ---: | ---: | --- | --- |",
+    ]
+    for name, result in results.items():
+        rows = result["rows"]
+        for dec in dict.fromkeys(row["dec"] for row in rows):
+            for replanning in (False, True):
+                own = [r for r in rows if r["dec"] == dec and r["replanning"] == replanning]
+                if not own:
+                    continue
+                epp = [r for r in own if r["kind"] == "epp"]
+                shown = [r for r in own if r["kind"] == "demonstrated"]
+                rate = [r["successes"] / r["trials"] for r in epp]
+                demonstrated = [r["successes"] / r["trials"] for r in shown]
+                reliable = next((r for r in epp if r["disposition"] == "reliable"), None)
+                best = max(shown, key=lambda r: r["successes"], default=None)
+                versus = (
+                    "—"
+                    if reliable is None or best is None
+                    else f"{reliable['successes']}/{reliable['trials']} vs "
+                    f"{best['successes']}/{best['trials']} ({best['name']})"
+                )
+                timed = [r for r in own if r["mean_time_s"] is not None]
+                fastest = min(timed, key=lambda r: r["mean_time_s"], default=None)
+                quickest = (
+                    "—"
+                    if fastest is None
+                    else f"{_label(fastest)} ({fastest['mean_time_s']:.2f} s)"
+                )
+                epp_range = (
+                    f"{min(r['successes'] for r in epp)}–{max(r['successes'] for r in epp)}"
+                    f"/{epp[0]['trials']}"
+                    if epp
+                    else "—"
+                )
+                lines.append(
+                    f"| {name} | {dec} | {'on' if replanning else 'off'} | {epp_range} | "
+                    f"{_percent(rate)} | {_percent(demonstrated)} | {versus} | {quickest} |"
+                )
+    return "\n".join(lines) + "\n"
+
+
+def _percent(rates: list[float]) -> str:
+    return "—" if not rates else f"{100 * sum(rates) / len(rates):.0f} %"

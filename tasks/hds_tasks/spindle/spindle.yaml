@@ -1,5 +1,5 @@
 # Written by: hds discover spindle --budget-s 300 --seed 0 --include demos/tilt-in-seed0.npz --include demos/steep-seed2.npz --include demos/wasteful-loop-seed0.npz --include demos/slide-in-seed0.npz --include demos/shallow-seed0.npz
-# 63 formations, 134 transitions in 305 s simulated (26.8 s wall), in contact 55 % of the time
+# 63 refined states of 41 formations, 134 transitions in 305 s simulated (14.1 s wall), in contact 55 % of the time
 # coverage (simulated s: formations): 51: 36, 102: 41, 153: 45, 204: 54, 254: 60, 305: 63
 hds: 1
 name: spindle
