@@ -228,3 +228,42 @@ def test_the_simulated_friction_is_the_declared_one(friction: float) -> None:
         assert len(ratios) > 100 and np.mean(ratios) == pytest.approx(friction, abs=0.01)
     finally:
         world.close()
+
+
+SNIPPET = """
+from hds.contacts import ContactFormation
+from hds.planar import Pose2
+from hds.spec import read_task
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.feature_frame import feature_part, fixed_part_of_features
+from hds_tasks.spindle.experiment import TASK_FILE
+spec = read_task(TASK_FILE)
+both = ContactFormation.of([("4", "S"), ("l", "s1"), ("d", "p3"), ("2", "P")])
+print(feature_part([ContactFormation.free(), both], 0, fixed_part_of_features(spec.scene)))
+cell = PlanarCell(spec.scene)
+pose = Pose2(0.02, 0.045, 0.33)
+sample = PlanarSample(0.0, pose, 0.0)
+print([d.round(12).tolist() for d in cell.press_directions(sample, both.pairs)])
+"""
+
+
+def test_what_the_controller_derives_from_contacts_does_not_depend_on_str_hashes() -> None:
+    """Formations are sets of labels: the part a segment moves with (a tie between two parts)
+    and the order of the press directions must not change with Python's hash seed, or the same
+    experiment seed gives different trials in different processes."""
+    import os
+    import subprocess
+    import sys
+
+    outputs = {
+        subprocess.run(
+            [sys.executable, "-c", SNIPPET],
+            env={**os.environ, "PYTHONHASHSEED": str(seed)},
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+        for seed in range(6)
+    }
+    assert len(outputs) == 1, outputs
+    assert outputs.pop().splitlines()[0] == "left"

@@ -175,7 +175,7 @@ class PlanarCell:
             for index, label in enumerate(part.polygon.edge_labels)
         }
         found = []
-        for pair in pairs:
+        for pair in sorted(pairs, key=sorted):  # an order that does not depend on str hashes
             edge = next((label for label in pair if label in edges), None)
             if edge is None:
                 continue

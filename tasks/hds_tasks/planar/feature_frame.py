@@ -146,9 +146,9 @@ def _distances(rows: Array, state: Array) -> Array:
 
 
 def _touched(pairs: frozenset[frozenset[str]], part_of: Mapping[str, str]) -> str | None:
-    """The fixed part most of ``pairs`` touch, or None."""
+    """The fixed part most of ``pairs`` touch (ties: the first by name), or None."""
     parts = [part_of[f] for pair in pairs for f in pair if f in part_of]
-    return max(dict.fromkeys(parts), key=parts.count) if parts else None
+    return max(sorted(set(parts)), key=parts.count) if parts else None
 
 
 def feature_part(path: Sequence[ContactFormation], step: int, part_of: Mapping[str, str]) -> str:

@@ -66,7 +66,9 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     rows = result["rows"]
     labels = list(dict.fromkeys(_label(row) for row in rows))
     modes = sorted({row["replanning"] for row in rows})
-    figure, (rate, reasons) = plt.subplots(1, 2, figsize=(14, 0.5 * len(labels) + 2.5))
+    figure, (rate, reasons) = plt.subplots(
+        1, 2, figsize=(14, 0.5 * len(labels) + 2.5), layout="constrained"
+    )
     y = np.arange(len(labels))
     height = 0.8 / len(modes)
     for k, mode in enumerate(modes):
@@ -80,7 +82,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     rate.set_xlim(0, 100)
     rate.set_xlabel("successful trials (%)")
     rate.set_title("Success per path")
-    rate.legend(loc="lower right")
+    figure.legend(*rate.get_legend_handles_labels(), loc="outside lower left", ncols=len(modes))
     names = sorted({reason for row in rows for reason in row["failures"]})
     left = np.zeros(len(rows))
     row_labels = [f"{_label(r)} ({'replan' if r['replanning'] else 'no replan'})" for r in rows]
@@ -93,13 +95,14 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     reasons.set_xlabel("failed trials")
     reasons.set_title("Failure reasons")
     if names:
-        reasons.legend(loc="lower right", fontsize=8)
+        figure.legend(
+            *reasons.get_legend_handles_labels(), loc="outside lower right", ncols=len(names)
+        )
     settings = result["settings"]
     figure.suptitle(
         f"spindle-table: dec {','.join(settings['dec'])}, {settings['trials']} trials per row, "
         f"{settings['cells']} cells, seed {result['seed']}"
     )
-    figure.tight_layout()
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=110)
     plt.close(figure)
