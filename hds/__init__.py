@@ -8,6 +8,7 @@ formations, linked by four mappings: the process monitor's event detector ψ and
 
 from hds.automaton import Automaton, State
 from hds.contacts import ContactFormation
+from hds.context import Event, RunContext, TraceRecord
 from hds.control import DiscreteEventController, PolicyTable, TransitionPolicy
 from hds.errors import (
     HdsError,
@@ -18,7 +19,6 @@ from hds.errors import (
     UnknownNameError,
 )
 from hds.monitor import (
-    Event,
     EventDetector,
     FormationLookup,
     MonitorReport,
@@ -34,7 +34,7 @@ from hds.planning import (
     LeastCostPlanner,
     resolve_weights,
 )
-from hds.runtime import HybridSystem, Plant, RunContext, RunResult, TraceRecord
+from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec import TaskSpec, json_schema, parse_task, read_task, read_task_document
 
 __version__ = "0.1.0"

@@ -8,20 +8,44 @@ of arcs leaving state ``i`` (paper 1, section 3). The automaton is a thin, typed
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import networkx as nx
 
 from hds.contacts import ContactFormation
 from hds.errors import UnknownNameError
 
-if TYPE_CHECKING:
-    from hds.spec.models import TaskSpec
-
 StateId = int | str
 Transition = tuple[StateId, StateId]
+
+
+class StateDeclaration(Protocol):
+    """What :meth:`Automaton.from_spec` reads of a declared state (a ``hds.spec.StateSpec``)."""
+
+    @property
+    def id(self) -> StateId: ...
+
+    @property
+    def formation(self) -> ContactFormation: ...
+
+    @property
+    def dof(self) -> int: ...
+
+    @property
+    def label(self) -> str | None: ...
+
+
+class AutomatonDeclaration(Protocol):
+    """What :meth:`Automaton.from_spec` reads of a task file (a ``hds.spec.TaskSpec``; typed
+    structurally so that the automaton does not import the task language built on it)."""
+
+    @property
+    def states(self) -> Sequence[StateDeclaration]: ...
+
+    @property
+    def transitions(self) -> Sequence[Transition]: ...
 
 
 @dataclass(frozen=True)
@@ -60,7 +84,7 @@ class Automaton:
             self.graph.add_edge(source, target)
 
     @classmethod
-    def from_spec(cls, spec: TaskSpec) -> Automaton:
+    def from_spec(cls, spec: AutomatonDeclaration) -> Automaton:
         """The automaton a validated task file declares."""
         states = (State(s.id, s.formation, s.dof, s.label) for s in spec.states)
         return cls(states, spec.transitions)

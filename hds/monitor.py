@@ -13,25 +13,14 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Generic, TypeVar
+from typing import Generic, TypeVar
 
 from hds.automaton import State, StateId, Transition
 from hds.contacts import ContactFormation
+from hds.context import Event, RunContext
 from hds.errors import MappingContractError
 
-if TYPE_CHECKING:
-    from hds.runtime import RunContext
-
 ObservationT = TypeVar("ObservationT")
-
-
-@dataclass(frozen=True)
-class Event:
-    """τ(k): the observed contact formation changed to ``formation`` at ``time_s``."""
-
-    time_s: float
-    previous: ContactFormation
-    formation: ContactFormation
 
 
 class EventDetector(ABC, Generic[ObservationT]):

@@ -4,21 +4,21 @@
 turns each observation into a discrete state, the planner ξ gives the desired event path σ(k),
 and the controller φ the command u(t). When an unexpected event happens the system replans from
 the state actually reached (or, with replanning switched off, ends the run with the reason). All
-run state lives in an explicit :class:`RunContext`, so any mapping can be tested by building a
-context by hand.
+run state lives in an explicit :class:`~hds.context.RunContext` (its own module, which the
+mappings and this loop both import), so any mapping can be tested by building a context by hand.
 """
 
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Generic, TypeVar
 
-from hds.automaton import Automaton, StateId, Transition
-from hds.contacts import ContactFormation
+from hds.automaton import Automaton, StateId
+from hds.context import Event, RunContext, TraceRecord
 from hds.control import DiscreteEventController
 from hds.errors import NoPathError
-from hds.monitor import Event, ProcessMonitor
+from hds.monitor import ProcessMonitor
 from hds.planning.planner import EventPath, EventPathPlanner
 
 ObservationT = TypeVar("ObservationT")
@@ -49,60 +49,6 @@ class Plant(ABC, Generic[ObservationT, CommandT]):
     def fault(self) -> str | None:
         """A failure the plant itself detected (for example ``"force-limit"``), else None."""
         return None
-
-
-@dataclass(frozen=True)
-class TraceRecord:
-    """One control step: time, discrete state, event seen (if any), desired event, command."""
-
-    time_s: float
-    state: StateId
-    event: Event | None
-    desired: Transition | None
-    command: object
-
-
-@dataclass
-class RunContext:
-    """Everything a run knows at one instant; the mappings read it, the loop writes it."""
-
-    automaton: Automaton
-    goal: StateId
-    state: StateId
-    formation: ContactFormation
-    time_s: float = 0.0
-    plan: EventPath | None = None
-    state_entry_time_s: float = 0.0
-    state_entry_observation: object = None
-    visited: list[StateId] = field(default_factory=list)
-    trace: list[TraceRecord] = field(default_factory=list)
-    replans: int = 0
-    skipped: int = 0
-    """Desired events passed over when an event reached a later state of the plan."""
-    course_error_m: float | None = None
-    """How far the plant is from the demonstrated course φ follows (in φ's metric, m), or None
-    when φ follows none; φ writes it, ψ may read it (a graze near the course is no event)."""
-
-    @classmethod
-    def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
-        """A context in ``start`` at time 0, before any observation."""
-        state = automaton.state(start)
-        return cls(
-            automaton, automaton.state(goal).id, state.id, state.formation, visited=[state.id]
-        )
-
-    @property
-    def desired_event(self) -> Transition | None:
-        """τ_d(k+1), or None at the goal or without a plan."""
-        return None if self.plan is None else self.plan.next_event
-
-    def enter(self, state: StateId, observation: object) -> None:
-        """Record entry into ``state`` now, with the observation at entry."""
-        self.state = state
-        self.formation = self.automaton.state(state).formation
-        self.state_entry_time_s = self.time_s
-        self.state_entry_observation = observation
-        self.visited.append(state)
 
 
 @dataclass(frozen=True)

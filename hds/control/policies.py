@@ -17,7 +17,7 @@ from hds.automaton import StateId, Transition
 from hds.errors import MappingContractError
 
 if TYPE_CHECKING:
-    from hds.runtime import RunContext
+    from hds.context import RunContext
 
 ObservationT = TypeVar("ObservationT")
 CommandT = TypeVar("CommandT")

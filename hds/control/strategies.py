@@ -41,7 +41,7 @@ from hds.control.policies import DiscreteEventController
 from hds.errors import MappingContractError
 
 if TYPE_CHECKING:
-    from hds.runtime import RunContext
+    from hds.context import RunContext
     from hds.spec.models import ControllerSpec
 
 ObservationT = TypeVar("ObservationT")

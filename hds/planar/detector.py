@@ -19,7 +19,7 @@ from hds.planar.contacts import DEFAULT_TOLERANCE_M, classify, formation_of
 from hds.planar.geometry import Part, Pose2
 
 if TYPE_CHECKING:
-    from hds.runtime import RunContext
+    from hds.context import RunContext
 
 FORCE_THRESHOLD_N = 0.05
 

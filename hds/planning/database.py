@@ -16,16 +16,35 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
-from hds.automaton import Automaton, StateId, Transition
+from hds.automaton import Automaton, AutomatonDeclaration, StateId, Transition
 from hds.errors import UnknownNameError
 
-if TYPE_CHECKING:
-    from hds.spec.models import TaskSpec
+
+class DemonstrationDeclaration(Protocol):
+    """What the database reads of a declared demonstration (a ``hds.spec.DemonstrationSpec``)."""
+
+    @property
+    def name(self) -> str: ...
+
+    @property
+    def path(self) -> Sequence[StateId] | None: ...
+
+    @property
+    def durations(self) -> Sequence[float] | None: ...
+
+
+class TaskDeclaration(AutomatonDeclaration, Protocol):
+    """What :meth:`DemonstrationDatabase.from_spec` reads of a task file (a
+    ``hds.spec.TaskSpec``, typed structurally: the planner does not import the task language)."""
+
+    @property
+    def demonstrations(self) -> Sequence[DemonstrationDeclaration]: ...
+
 
 Demonstration = tuple[Sequence[StateId], Sequence[float]]
 """A demonstrated state path and its per-transition durations in seconds."""
@@ -115,18 +134,24 @@ class DemonstrationDatabase:
         )
 
     @classmethod
-    def from_spec(cls, spec: TaskSpec, automaton: Automaton | None = None) -> DemonstrationDatabase:
+    def from_spec(
+        cls, spec: TaskDeclaration, automaton: Automaton | None = None
+    ) -> DemonstrationDatabase:
         """The database of a task file's demonstrations."""
         automaton = automaton or Automaton.from_spec(spec)
-        unsegmented = [demo.name for demo in spec.demonstrations if demo.path is None]
+        demonstrated: list[Demonstration] = []
+        unsegmented = []
+        for demo in spec.demonstrations:
+            if demo.path is None or demo.durations is None:
+                unsegmented.append(demo.name)
+            else:
+                demonstrated.append((demo.path, demo.durations))
         if unsegmented:
             raise ValueError(
                 f"demonstrations {unsegmented} are logs: segment them first "
                 "(hds.plugins.resolve_logs)"
             )
-        return cls.from_demonstrations(
-            automaton, ((demo.path, demo.durations) for demo in spec.demonstrations)
-        )
+        return cls.from_demonstrations(automaton, demonstrated)
 
     def __len__(self) -> int:
         return len(self.transitions)

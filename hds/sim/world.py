@@ -216,6 +216,50 @@ class Simulation:
             physicsClientId=self.client,
         )
 
+    def joint_indices(self, body: int) -> dict[str, int]:
+        """Every joint of ``body``, by name."""
+        count = pybullet.getNumJoints(body, physicsClientId=self.client)
+        return {
+            pybullet.getJointInfo(body, j, physicsClientId=self.client)[1].decode(): j
+            for j in range(count)
+        }
+
+    def reset_joint(self, body: int, joint: int, position: float, velocity: float = 0.0) -> None:
+        """Teleport a joint to ``position`` (m or rad) with ``velocity``."""
+        pybullet.resetJointState(body, joint, position, velocity, physicsClientId=self.client)
+
+    def joint_state(self, body: int, joint: int) -> tuple[float, float]:
+        """A joint's position and velocity."""
+        position, velocity = pybullet.getJointState(body, joint, physicsClientId=self.client)[:2]
+        return float(position), float(velocity)
+
+    def drive_velocities(
+        self, body: int, joints: Sequence[int], velocities: Sequence[float], forces: Sequence[float]
+    ) -> None:
+        """Velocity-control ``joints`` towards ``velocities`` with at most ``forces`` (N or N·m)
+        each, until changed."""
+        pybullet.setJointMotorControlArray(
+            body,
+            list(joints),
+            pybullet.VELOCITY_CONTROL,
+            targetVelocities=list(velocities),
+            forces=list(forces),
+            physicsClientId=self.client,
+        )
+
+    def release_joint(self, body: int, joint: int) -> None:
+        """Switch off a joint's default motor, so it moves freely (or under
+        :meth:`apply_joint_force`)."""
+        pybullet.setJointMotorControl2(
+            body, joint, pybullet.VELOCITY_CONTROL, force=0.0, physicsClientId=self.client
+        )
+
+    def apply_joint_force(self, body: int, joint: int, force: float) -> None:
+        """Apply ``force`` (N on a prismatic joint, N·m on a revolute one) for the next step."""
+        pybullet.setJointMotorControl2(
+            body, joint, pybullet.TORQUE_CONTROL, force=force, physicsClientId=self.client
+        )
+
     def contacts(self, body_a: int, body_b: int | None = None) -> list[Contact]:
         """Contact points involving ``body_a`` (and ``body_b``), oriented so ``body_a`` is A."""
         kwargs = {"bodyA": body_a, "physicsClientId": self.client}

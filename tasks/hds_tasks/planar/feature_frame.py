@@ -34,10 +34,11 @@ import numpy as np
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.contacts import ContactFormation
+from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.control.force import ForceController, ForceReference
 from hds.planar import Pose2
-from hds.runtime import TIMEOUT, RunContext
+from hds.runtime import TIMEOUT
 from hds.spec.models import TaskSpec
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.calibration import CellModel

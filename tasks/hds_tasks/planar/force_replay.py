@@ -26,8 +26,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from hds.context import RunContext
 from hds.control.force import ForceController, ForceLimits, ForceReference
-from hds.runtime import RunContext
 from hds_tasks.planar.calibration import CellModel
 from hds_tasks.planar.cell import Array, PlanarSample
 from hds_tasks.planar.replay import ReplayController, ReplaySegment

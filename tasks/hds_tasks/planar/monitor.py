@@ -22,7 +22,7 @@ from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.segmentation import free_dwell
 
 if TYPE_CHECKING:
-    from hds.runtime import RunContext
+    from hds.context import RunContext
 
 OFF_PLAN_DWELL_S = 0.25
 """Online, a formation off the current plan counts only once it has lasted this long."""

@@ -24,9 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from hds.automaton import Automaton, StateId, Transition
+from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.debounce import Visit
-from hds.runtime import TIMEOUT, RunContext
+from hds.runtime import TIMEOUT
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog

@@ -204,26 +204,13 @@ class PlanarWorld:
         self.actuation_noise = variation.actuation_noise if randomise else 0.0
         self.cell = PlanarCell(scene, offsets)
         files = _Files(scene.model_dump_json())
-        import pybullet
-
-        self._bullet = pybullet
-        client = self.sim.client
         self.robot = self.sim.load_urdf(stage_urdf(scene, files), position_m=(0.0, 0.0, HEIGHT_M))
-        names = {
-            pybullet.getJointInfo(self.robot, j, physicsClientId=client)[1].decode(): j
-            for j in range(pybullet.getNumJoints(self.robot, physicsClientId=client))
-        }
+        names = self.sim.joint_indices(self.robot)
         self.drive = [names["x"], names["y"], names["theta"]]
         self.compliant = names.get("compliant")
         joints = list(self.drive)
         if self.compliant is not None:
-            pybullet.setJointMotorControl2(
-                self.robot,
-                self.compliant,
-                pybullet.VELOCITY_CONTROL,
-                force=0.0,
-                physicsClientId=client,
-            )
+            self.sim.release_joint(self.robot, self.compliant)
             joints.append(self.compliant)
         for link in [names["theta"], *([self.compliant] if self.compliant is not None else [])]:
             self.sim.set_friction(self.robot, link, MOVING_FRICTION)
@@ -274,13 +261,10 @@ class PlanarWorld:
 
     def reset(self, pose: Pose2, compression_m: float = 0.0) -> None:
         """Teleport the moving part (for setting up a trial)."""
-        bullet, client = self._bullet, self.sim.client
         for joint, value in zip(self.drive, (pose.x_m, pose.y_m, pose.theta_rad), strict=True):
-            bullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=client)
+            self.sim.reset_joint(self.robot, joint, value)
         if self.compliant is not None:
-            bullet.resetJointState(
-                self.robot, self.compliant, compression_m, 0.0, physicsClientId=client
-            )
+            self.sim.reset_joint(self.robot, self.compliant, compression_m)
         self.velocity = np.zeros(3)
         self._force_samples = 0
 
@@ -300,28 +284,18 @@ class PlanarWorld:
             )
 
     def step(self, count: int = 1) -> float:
-        bullet, client = self._bullet, self.sim.client
         for _ in range(count):
             velocity = self.velocity
             if self.actuation_noise:
                 velocity = velocity * (1 + self._noise.normal(0.0, self.actuation_noise, 3))
-            bullet.setJointMotorControlArray(
-                self.robot,
-                self.drive,
-                bullet.VELOCITY_CONTROL,
-                targetVelocities=velocity.tolist(),
-                forces=self.force_limits.tolist(),
-                physicsClientId=client,
+            self.sim.drive_velocities(
+                self.robot, self.drive, velocity.tolist(), self.force_limits.tolist()
             )
-            if self._spring is not None:
+            if self._spring is not None and self.compliant is not None:
                 preload, stiffness, damping = self._spring
-                q, qd = bullet.getJointState(self.robot, self.compliant, physicsClientId=client)[:2]
-                bullet.setJointMotorControl2(
-                    self.robot,
-                    self.compliant,
-                    bullet.TORQUE_CONTROL,
-                    force=-(preload + stiffness * q + damping * qd),
-                    physicsClientId=client,
+                q, qd = self.sim.joint_state(self.robot, self.compliant)
+                self.sim.apply_joint_force(
+                    self.robot, self.compliant, -(preload + stiffness * q + damping * qd)
                 )
             self.sim.step()
             if len(self._force_window) > 1:

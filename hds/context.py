@@ -1,0 +1,79 @@
+"""The run state of the hybrid dynamic system: what the four mappings read and the loop writes.
+
+:class:`Event` is τ(k), what the event detector ψ reports; :class:`RunContext` is everything a
+run knows at one instant (the discrete state γ(k), the plan σ from ξ, when and how the state was
+entered); :class:`TraceRecord` is one control step of the record. The process monitor
+(:mod:`hds.monitor`), the controllers (:mod:`hds.control`) and the loop (:mod:`hds.runtime`)
+all import this module and none of them imports another's, so the layers read bottom-up.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from hds.automaton import Automaton, StateId, Transition
+from hds.contacts import ContactFormation
+from hds.planning.planner import EventPath
+
+
+@dataclass(frozen=True)
+class Event:
+    """τ(k): the observed contact formation changed to ``formation`` at ``time_s``."""
+
+    time_s: float
+    previous: ContactFormation
+    formation: ContactFormation
+
+
+@dataclass(frozen=True)
+class TraceRecord:
+    """One control step: time, discrete state, event seen (if any), desired event, command."""
+
+    time_s: float
+    state: StateId
+    event: Event | None
+    desired: Transition | None
+    command: object
+
+
+@dataclass
+class RunContext:
+    """Everything a run knows at one instant; the mappings read it, the loop writes it."""
+
+    automaton: Automaton
+    goal: StateId
+    state: StateId
+    formation: ContactFormation
+    time_s: float = 0.0
+    plan: EventPath | None = None
+    state_entry_time_s: float = 0.0
+    state_entry_observation: object = None
+    visited: list[StateId] = field(default_factory=list)
+    trace: list[TraceRecord] = field(default_factory=list)
+    replans: int = 0
+    skipped: int = 0
+    """Desired events passed over when an event reached a later state of the plan."""
+    course_error_m: float | None = None
+    """How far the plant is from the demonstrated course φ follows (in φ's metric, m), or None
+    when φ follows none; φ writes it, ψ may read it (a graze near the course is no event)."""
+
+    @classmethod
+    def starting(cls, automaton: Automaton, start: StateId, goal: StateId) -> RunContext:
+        """A context in ``start`` at time 0, before any observation."""
+        state = automaton.state(start)
+        return cls(
+            automaton, automaton.state(goal).id, state.id, state.formation, visited=[state.id]
+        )
+
+    @property
+    def desired_event(self) -> Transition | None:
+        """τ_d(k+1), or None at the goal or without a plan."""
+        return None if self.plan is None else self.plan.next_event
+
+    def enter(self, state: StateId, observation: object) -> None:
+        """Record entry into ``state`` now, with the observation at entry."""
+        self.state = state
+        self.formation = self.automaton.state(state).formation
+        self.state_entry_time_s = self.time_s
+        self.state_entry_observation = observation
+        self.visited.append(state)
