@@ -76,7 +76,7 @@ class Automaton:
                 raise ValueError(f"state {state.id!r} repeats the formation of state {other!r}")
             self._states[state.id] = state
             self._by_formation[state.formation] = state
-        self.graph = nx.DiGraph()
+        self.graph: nx.DiGraph[StateId] = nx.DiGraph()
         self.graph.add_nodes_from(self._states)
         for source, target in transitions:
             self.state(source)
@@ -117,7 +117,7 @@ class Automaton:
         return self._by_formation.get(formation)
 
     def has_transition(self, source: StateId, target: StateId) -> bool:
-        return self.graph.has_edge(source, target)
+        return bool(self.graph.has_edge(source, target))
 
     def successors(self, state_id: StateId) -> list[StateId]:
         return list(self.graph.successors(self.state(state_id).id))

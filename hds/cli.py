@@ -13,7 +13,7 @@ import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, ParamSpec, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, ParamSpec, TypeVar
 
 import typer
 from rich.console import Console
@@ -32,8 +32,10 @@ from hds.planning import (
 from hds.spec import TaskDocument, json_schema, read_task_document
 
 if TYPE_CHECKING:
+    from pydantic import BaseModel
+
     from hds.planning.diagnose import BandSuggestion
-    from hds.plugins import TaskPlugin
+    from hds.plugins import Experiment, TaskPlugin
 
 INTERNAL_ERROR = 3
 
@@ -51,6 +53,7 @@ err = Console(stderr=True, highlight=False, soft_wrap=True)
 
 P = ParamSpec("P")
 R = TypeVar("R")
+HookT = TypeVar("HookT")
 
 TaskFile = Annotated[
     Path, typer.Argument(help="A task file (YAML, language version 1).", show_default=False)
@@ -164,9 +167,14 @@ def _unrecorded(document: TaskDocument) -> list[str]:
     ]
 
 
-def _state_arg(automaton: Automaton, text: str | None, default: StateId) -> StateId:
-    """A state named on the command line, matched by its text against the declared ids."""
+def _state_arg(automaton: Automaton, text: str | None, default: StateId | None) -> StateId:
+    """A state named on the command line, matched by its text against the declared ids (the
+    task file's ``default`` when none is named)."""
     if text is None:
+        if default is None:
+            from hds.errors import UsageError
+
+            raise UsageError("the task file declares no start or goal state; name it")
         return default
     for state in automaton:
         if str(state.id) == text:
@@ -250,7 +258,7 @@ def db(
     weights = _weights(document, disposition, weight)
     planner = LeastCostPlanner.for_spec(document.spec, weights)
     database = planner.database
-    rows = []
+    rows: list[dict[str, Any]] = []
     for row, record in enumerate(database.records()):
         terms = dict(zip(planner.term_names, planner.term_costs[row].tolist(), strict=True))
         rows.append(
@@ -291,16 +299,16 @@ def db(
     table.caption = f"T in seconds, R = A·S; C = weighted sum ({_weights_text(weights)})"
     for column in ("from", "to", "N", "T", "R", "L", *planner.term_names, "C"):
         table.add_column(column, justify="right")
-    for row in rows:
+    for entry in rows:
         table.add_row(
-            str(row["from"]),
-            str(row["to"]),
-            str(row["N"]),
-            _fmt(row["T"]),
-            str(row["R"]),
-            str(row["L"]),
-            *(_fmt(v) for v in row["terms"].values()),
-            _fmt(row["cost"]),
+            str(entry["from"]),
+            str(entry["to"]),
+            str(entry["N"]),
+            _fmt(entry["T"]),
+            str(entry["R"]),
+            str(entry["L"]),
+            *(_fmt(v) for v in entry["terms"].values()),
+            _fmt(entry["cost"]),
         )
     out.print(table)
     if suggestions is not None:
@@ -369,7 +377,9 @@ def _weights_text(weights: Weights) -> str:
     return ", ".join(f"{term}={_fmt(value)}" for term, value in weights.items())
 
 
-def plan_json(task: str, disposition: str | None, weights: Weights, path: EventPath) -> dict:
+def plan_json(
+    task: str, disposition: str | None, weights: Weights, path: EventPath
+) -> dict[str, object]:
     """The ``hds plan --json`` object of DESIGN §5."""
     return {
         "task": task,
@@ -529,7 +539,7 @@ def _extra_settings(words: list[str]) -> dict[str, str | bool]:
     return values
 
 
-def _settings_help(model: type) -> str:
+def _settings_help(model: type[BaseModel]) -> str:
     lines = []
     for name, field in model.model_fields.items():
         default = field.get_default(call_default_factory=True)
@@ -539,12 +549,12 @@ def _settings_help(model: type) -> str:
     return "\n".join(lines)
 
 
-def _validate_settings(experiment: object, values: dict[str, object]) -> object:
+def _validate_settings(experiment: Experiment, values: dict[str, object]) -> BaseModel:
     from pydantic import ValidationError
 
     from hds.errors import UsageError
 
-    model = experiment.settings  # type: ignore[attr-defined]
+    model = experiment.settings
     try:
         return model.model_validate(values)
     except ValidationError as error:
@@ -652,6 +662,13 @@ def _plugin_offering(
     return plugin, file, bound
 
 
+def _offered(hook: HookT | None) -> HookT:
+    """A plugin hook that :func:`_plugin_offering` has found (it refuses a plugin without)."""
+    if hook is None:
+        raise AssertionError("_plugin_offering checks the hook first")
+    return hook
+
+
 @app.command()
 @_handled
 def demonstrate(
@@ -697,7 +714,7 @@ def demonstrate(
         )
     if all_strategies and not plugin.strategies:
         raise UsageError(f"task {task!r} has no demonstrations to record (declare waypoints)")
-    names = list(plugin.strategies) if all_strategies else [strategy]
+    names = list(plugin.strategies) if all_strategies or strategy is None else [strategy]
     for name in names:
         if name not in plugin.strategies:
             close = difflib.get_close_matches(str(name), list(plugin.strategies), n=1)
@@ -705,8 +722,9 @@ def demonstrate(
             raise UnknownNameError(
                 f"unknown strategy {name!r} (known: {', '.join(plugin.strategies)}){hint}"
             )
+    record = _offered(plugin.demonstrate)
     for name in names:
-        path = plugin.demonstrate(name, output, seed)  # type: ignore[misc,arg-type]
+        path = record(name, output, seed)
         out.print(f"wrote {path}", markup=False)
 
 
@@ -720,7 +738,7 @@ def render(
 ) -> None:
     """Write a picture of a task's simulated scene, its features labelled."""
     plugin, _, _ = _plugin_offering(task, "render", "draws no scene")
-    out.print(f"wrote {plugin.render(output)}", markup=False)  # type: ignore[misc]
+    out.print(f"wrote {_offered(plugin.render)(output)}", markup=False)
 
 
 @app.command()
@@ -757,7 +775,7 @@ def discover(
         raise UsageError(
             f"{file}: a task file's own waypoint demonstrations are explored; drop --include"
         )
-    spec, report = plugin.discover(budget_s, seed, logs)  # type: ignore[misc]
+    spec, report = _offered(plugin.discover)(budget_s, seed, logs)
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
         spec = attach_logs(spec, plugin.name, logs, output.parent)
     included = "".join(f" --include {log}" for log in logs)
@@ -787,7 +805,7 @@ def segment(
     if file is None:
         raise UsageError(f"task {task!r} ships no task file: give --automaton FILE")
     spec = _load(file, warn=automaton is not None or task_file is None).spec
-    path, durations, report = plugin.segment(log, spec)
+    path, durations, report = _offered(plugin.segment)(log, spec)
     result = {"log": str(log), "path": path, "durations": durations, **report}
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
@@ -834,7 +852,7 @@ def run(
             raise UsageError(f"task {task!r} ships no task file: give a task file instead")
         file = plugin.task_file
     _load(file, warn=False)  # its logs must segment before any trial runs
-    result = dict(plugin.run(file, disposition, dec, trials, seed, replan))  # type: ignore[misc]
+    result = dict(_offered(plugin.run)(file, disposition, dec, trials, seed, replan))
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import click
 import typer.main
 
 from hds.cli import app
@@ -30,6 +31,8 @@ def _param_rows(command: Any) -> list[str]:
 def markdown_cli_reference() -> str:
     """One section per command: what it does, its usage line and its parameters."""
     root = typer.main.get_command(app)
+    if not isinstance(root, click.Group):
+        raise TypeError("the hds app has subcommands: typer builds a click group for it")
     context = root.context_class(root, info_name="hds")
     lines = [
         "Exit codes: `0` done; `1` the request is valid but has no answer (for example an "

@@ -111,28 +111,24 @@ def draw(
     graph = automaton.graph
     others = [e for e in graph.edges if e not in demonstrated and e not in set(on_path)]
     shown = [e for e in graph.edges if e in demonstrated and e not in set(on_path)]
-    edge_style = {
-        "ax": axes,
-        "arrows": True,
-        "arrowsize": 9,
-        "node_size": 900,
-        "connectionstyle": "arc3,rad=0.08",
-    }
-    nx.draw_networkx_edges(
-        graph,
-        position,
-        edgelist=others,
-        edge_color=OTHER_COLOUR,
-        style="dashed",
-        width=0.6,
-        **edge_style,
-    )
-    nx.draw_networkx_edges(
-        graph, position, edgelist=shown, edge_color=DEMONSTRATED_COLOUR, width=1.0, **edge_style
-    )
-    nx.draw_networkx_edges(
-        graph, position, edgelist=on_path, edge_color=PATH_COLOUR, width=2.8, **edge_style
-    )
+    for edges, colour, width, style in (
+        (others, OTHER_COLOUR, 0.6, "dashed"),
+        (shown, DEMONSTRATED_COLOUR, 1.0, "solid"),
+        (on_path, PATH_COLOUR, 2.8, "solid"),
+    ):
+        nx.draw_networkx_edges(
+            graph,
+            position,
+            edgelist=edges,
+            edge_color=colour,
+            style=style,
+            width=width,
+            ax=axes,
+            arrows=True,
+            arrowsize=9,
+            node_size=900,
+            connectionstyle="arc3,rad=0.08",
+        )
     for state in graph.nodes:
         highlighted = state in path
         box = {

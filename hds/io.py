@@ -6,7 +6,10 @@ import os
 import tempfile
 from collections.abc import Callable, Collection, Mapping
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 
 def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
@@ -31,7 +34,7 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
 
 
 def write_log(
-    base: str | os.PathLike[str], arrays: Mapping[str, object], metadata: Mapping[str, object]
+    base: str | os.PathLike[str], arrays: Mapping[str, ArrayLike], metadata: Mapping[str, object]
 ) -> Path:
     """A recorded log as ``BASE.npz`` (compressed arrays) and ``BASE.json`` (metadata), each
     written atomically; returns the ``.npz`` path."""
@@ -42,7 +45,7 @@ def write_log(
 
     path = Path(base)
     buffer = io.BytesIO()
-    np.savez_compressed(buffer, **arrays)
+    np.savez_compressed(buffer, allow_pickle=False, **arrays)
     npz = write_atomic(path.with_suffix(".npz"), buffer.getvalue())
     write_atomic(path.with_suffix(".json"), json.dumps(dict(metadata), indent=2) + "\n")
     return npz

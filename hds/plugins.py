@@ -17,11 +17,16 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib.metadata import EntryPoint, entry_points
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 from pydantic import BaseModel, BeforeValidator
 
 from hds.errors import PluginError, UnknownNameError
+
+if TYPE_CHECKING:
+    from hds.automaton import StateId
+    from hds.planning.diagnose import Entry
+    from hds.spec.models import TaskSpec
 
 GROUP = "hds.tasks"
 
@@ -54,6 +59,64 @@ class Experiment:
     """A short human-readable summary of a result, for the terminal."""
 
 
+class Demonstrate(Protocol):
+    """``demonstrate(strategy, out_dir, seed)``: record one demonstration log, return its path."""
+
+    def __call__(self, strategy: str, out_dir: Path | None, seed: int, /) -> Path: ...
+
+
+class Render(Protocol):
+    """``render(out_png)``: draw the simulated scene, return the picture's path."""
+
+    def __call__(self, out_png: Path, /) -> Path: ...
+
+
+class Discover(Protocol):
+    """``discover(budget_s, seed, logs)``: explore the task (after reading recorded logs),
+    return its task file and a report."""
+
+    def __call__(
+        self, budget_s: float, seed: int, logs: Sequence[Path], /
+    ) -> tuple[TaskSpec, str]: ...
+
+
+class Segment(Protocol):
+    """``segment(log, spec)``: ψ and α on a recorded log, return ``(path, durations, report)``."""
+
+    def __call__(
+        self, log: Path, spec: TaskSpec, /
+    ) -> tuple[list[StateId], list[float], dict[str, Any]]: ...
+
+
+class Run(Protocol):
+    """``run(task_file, disposition, dec, trials, seed, replan)``: execute the planned path in
+    simulation, return successes, mean time, failure reasons and the executed state paths."""
+
+    def __call__(
+        self,
+        task_file: Path,
+        disposition: str | None,
+        dec: str,
+        trials: int,
+        seed: int,
+        replan: bool,
+        /,
+    ) -> Mapping[str, Any]: ...
+
+
+class Entries(Protocol):
+    """``entries(task_file)``: every demonstrated entry into a state, with its channel values and
+    the exit taken."""
+
+    def __call__(self, task_file: Path, /) -> Sequence[Entry]: ...
+
+
+class Bind(Protocol):
+    """``bind(task_file)``: the plugin specialised to one task file."""
+
+    def __call__(self, task_file: Path, /) -> TaskPlugin: ...
+
+
 @dataclass(frozen=True)
 class TaskPlugin:
     """What an ``hds.tasks`` entry point refers to."""
@@ -62,31 +125,27 @@ class TaskPlugin:
     summary: str
     experiments: Sequence[Experiment] = ()
     strategies: Sequence[str] = ()
-    demonstrate: Callable[[str, Path | None, int], Path] | None = field(default=None)
+    demonstrate: Demonstrate | None = field(default=None)
     """``demonstrate(strategy, out_dir, seed)`` records one demonstration log; returns its path
     (a plugin bound to a task file writes it where the file reads it when ``out_dir`` is
     None)."""
-    render: Callable[[Path], Path] | None = field(default=None)
+    render: Render | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
-    discover: Callable[[float, int, Sequence[Path]], tuple[Any, str]] | None = field(default=None)
+    discover: Discover | None = field(default=None)
     """``discover(budget_s, seed, logs)`` explores the task after reading recorded logs;
     returns its TaskSpec and a report."""
-    segment: Callable[[Path, Any], tuple[list[Any], list[float], dict[str, Any]]] | None = field(
-        default=None
-    )
+    segment: Segment | None = field(default=None)
     """``segment(log, spec)`` → ``(path, durations, report)``: ψ and α on a recorded log."""
     task_file: Path | None = None
     """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
-    run: Callable[[Path, str | None, str, int, int, bool], Mapping[str, Any]] | None = field(
-        default=None
-    )
+    run: Run | None = field(default=None)
     """``run(task_file, disposition, dec, trials, seed, replan)`` executes the planned path in
     simulation; returns successes, mean time, failure reasons and the executed state paths."""
-    entries: Callable[[Path], Sequence[Any]] | None = field(default=None)
+    entries: Entries | None = field(default=None)
     """``entries(task_file)`` → every demonstrated entry into a state with its channel values
     and the exit taken (:class:`hds.planning.diagnose.Entry`): what ``hds db --diagnose``
     reads to suggest a ``refine:`` band."""
-    bind: Callable[[Path], TaskPlugin] | None = field(default=None)
+    bind: Bind | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""
 
@@ -122,7 +181,7 @@ def resolve_logs(spec: Any, base: Path) -> Any:
             f"{base}: the task has no states yet; run 'hds discover FILE -o FILE' to explore "
             "its scene and write them"
         )
-    plugin = load_task(spec.plugin)  # type: ignore[arg-type]
+    plugin = load_task(spec.plugin)
     if plugin.segment is None:
         raise PluginError(f"task plugin {spec.plugin!r} cannot segment demonstration logs")
     demonstrations = []

@@ -144,9 +144,9 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         ahead = _steps_ahead(context.plan, report.state) if skip_ahead else None
         if ahead is not None and not self.controller.admits(report.state, observation, context):
             ahead = None
-        if report.expected or ahead is not None:
-            steps = 1 if report.expected else ahead
-            context.plan = _advance(context.plan, steps)  # type: ignore[arg-type]
+        if context.plan is not None and (report.expected or ahead is not None):
+            steps = 1 if report.expected or ahead is None else ahead
+            context.plan = _advance(context.plan, steps)
             context.skipped += steps - 1
             return report.event, None
         if not replan:

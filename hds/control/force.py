@@ -27,19 +27,22 @@ the pushing direction, records why in :attr:`ForceController.fallbacks`, and nev
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal, get_args
+from typing import TYPE_CHECKING, Literal, get_args
 
 import numpy as np
 from numpy.typing import NDArray
 
 from hds.errors import UsageError
 
+if TYPE_CHECKING:
+    import casadi
+
 Array = NDArray[np.float64]
 
 Solver = Literal["daqp", "osqp", "qpoases", "proxqp", "highs"]
 """The QP solvers that ship with CasADi and suit the per-step problem (typed settings use this)."""
 SOLVERS: tuple[str, ...] = get_args(Solver)
-_SOLVER_OPTIONS: dict[str, dict[str, object]] = {
+_SOLVER_OPTIONS: dict[str, dict[str, str | dict[str, float]]] = {
     "osqp": {"osqp": {"verbose": False, "eps_abs": 1e-7, "eps_rel": 1e-7}},
     "qpoases": {"printLevel": "none"},
     "highs": {"highs": {"output_flag": False}},
@@ -226,7 +229,7 @@ class _QP:
         return None
 
 
-def _build(n: int, solver: str):  # type: ignore[no-untyped-def]
+def _build(n: int, solver: str) -> casadi.Function:
     """The QP as one CasADi function of its packed numeric data, returning the solution."""
     import casadi as ca
 

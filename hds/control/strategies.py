@@ -31,7 +31,7 @@ import math
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Literal, TypeVar
+from typing import TYPE_CHECKING, Literal, TypeVar, cast
 
 import numpy as np
 
@@ -42,7 +42,7 @@ from hds.errors import MappingContractError
 
 if TYPE_CHECKING:
     from hds.context import RunContext
-    from hds.spec.models import ControllerSpec
+    from hds.spec.controllers import ControllerSpec
 
 ObservationT = TypeVar("ObservationT")
 
@@ -231,12 +231,13 @@ class SpiralSearch(ForceStrategy):
 def strategy_from_spec(spec: ControllerSpec) -> ForceStrategy:
     """The strategy a ``controllers:`` entry of a task file declares."""
     fields = spec.model_dump(exclude={"transition", "strategy"})
-    kind = {
+    kinds: dict[str, type[ForceStrategy]] = {
         "guarded-move": GuardedMove,
         "force-slide": ForceSlide,
         "compliant-insertion": CompliantInsertion,
         "spiral-search": SpiralSearch,
-    }[spec.strategy]
+    }
+    kind = kinds[spec.strategy]
     for name in ("direction", "normal", "axis"):
         if name in fields:
             fields[name] = np.asarray(fields[name], dtype=np.float64)
@@ -274,7 +275,8 @@ class ForceDEC(DiscreteEventController[ObservationT, Array]):
 
     def command(self, context: RunContext, observation: ObservationT) -> Array:
         state = self.to_state(observation)
-        entry = self.to_state(context.state_entry_observation)  # type: ignore[arg-type]
+        entered = context.state_entry_observation  # an observation of this plant (the loop's)
+        entry = state if entered is None else self.to_state(cast("ObservationT", entered))
         reference = self.strategy(context).reference(state, entry, self.goal_position)
         return self.controller(reference, state.force_n, context.time_s)
 

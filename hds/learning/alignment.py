@@ -36,10 +36,13 @@ def dtw_path(reference: Array, other: Array) -> tuple[NDArray[np.int64], NDArray
     total = np.full((n + 1, m + 1), np.inf)
     total[0, 0] = 0.0
     for diagonal in range(2, n + m + 1):
-        i = np.arange(max(1, diagonal - m), min(n, diagonal - 1) + 1)
-        j = diagonal - i
-        best = np.minimum(np.minimum(total[i - 1, j], total[i, j - 1]), total[i - 1, j - 1])
-        total[i, j] = cost[i - 1, j - 1] + best
+        rows = np.arange(max(1, diagonal - m), min(n, diagonal - 1) + 1)
+        columns = diagonal - rows
+        best = np.minimum(
+            np.minimum(total[rows - 1, columns], total[rows, columns - 1]),
+            total[rows - 1, columns - 1],
+        )
+        total[rows, columns] = cost[rows - 1, columns - 1] + best
     path_i, path_j = [n - 1], [m - 1]
     i, j = n, m
     while (i, j) != (1, 1):

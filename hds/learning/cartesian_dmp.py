@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -103,7 +104,7 @@ def fit_cartesian(
     *,
     n_kernels: int = 50,
     scaling: str = "per-dof",
-    degenerate: str = "raise",
+    degenerate: Literal["raise", "unscaled"] = "raise",
 ) -> CartesianDmp:
     """Learn a Cartesian DMP from demonstrations (lists of times, T × 3 positions, T × 4 quats);
     several demonstrations are averaged after uniform stretching."""

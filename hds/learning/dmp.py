@@ -194,7 +194,8 @@ class Dmp:
     def basis(self, x: Array) -> Array:
         """Normalised kernels ``ψ_i(x) / Σ ψ_i`` for each phase value (… × K)."""
         psi = gaussian_kernels(x, self.centers, self.widths)
-        return psi / np.maximum(psi.sum(axis=-1, keepdims=True), 1e-300)
+        normalised: Array = psi / np.maximum(psi.sum(axis=-1, keepdims=True), 1e-300)
+        return normalised
 
     def _factor(self, y0: Array, goal: Array) -> Array:
         factor = goal_scaling(self.scaling).factor(y0, goal, self.alpha_z, self.beta_z)
@@ -229,7 +230,7 @@ class Dmp:
         if start.shape[-1] != self.dof:
             raise DmpFitError(f"start and goal need {self.dof} values, not {start.shape[-1]}")
         steps = round((tau if duration_s is None else duration_s) / dt) + 1
-        time_s = np.arange(steps) * dt
+        time_s = np.arange(steps, dtype=np.float64) * dt
         x = np.exp(-self.alpha_x * time_s / tau)
         shape = self.basis(x) @ self.weights * x[:, None]  # T × D
         factor = self._factor(start, target)  # G × D

@@ -52,7 +52,8 @@ def _vertex_edge_distances(
     squared = np.maximum(np.einsum("ek,ek->e", alongs, alongs), 1e-18)
     t = np.clip(np.einsum("epk,ek->ep", relative, alongs) / squared[:, None], 0.0, 1.0)
     closest = starts[:, None, :] + t[:, :, None] * alongs[:, None, :]
-    return np.linalg.norm(points[None, :, :] - closest, axis=2)
+    distances: Array = np.linalg.norm(points[None, :, :] - closest, axis=2)
+    return distances
 
 
 def _contacts(vertex_part: Part, edge_part: Part, tolerance_m: float) -> list[PlanarContact]:

@@ -39,7 +39,7 @@ def without_collinear(vertices: Array) -> Array:
         changed = False
         for i in range(len(points)):
             before, here, after = points[i - 1], points[i], points[(i + 1) % len(points)]
-            scale = np.linalg.norm(here - before) * np.linalg.norm(after - here)
+            scale = float(np.linalg.norm(here - before) * np.linalg.norm(after - here))
             if abs(_cross(here - before, after - here)) <= 1e-12 * max(scale, EPSILON_M):
                 del points[i]
                 changed = True

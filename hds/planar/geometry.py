@@ -29,7 +29,8 @@ class Pose2:
 
     def apply(self, points: Array) -> Array:
         """Body-frame points (N × 2) in the world frame."""
-        return np.asarray(points) @ self.rotation().T + np.array([self.x_m, self.y_m])
+        placed: Array = np.asarray(points) @ self.rotation().T + np.array([self.x_m, self.y_m])
+        return placed
 
     def compose(self, other: Pose2) -> Pose2:
         """``self ∘ other``: ``other`` (a pose in this pose's frame) in the world frame."""

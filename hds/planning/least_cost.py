@@ -96,9 +96,9 @@ class LeastCostPlanner(EventPathPlanner):
         if goal_index is None:  # the goal was never demonstrated: nothing reaches it
             return NextEventTable(-1, np.full(n, _NO_PREDECESSOR, np.int32), np.full(n, np.inf))
         cost_to_go, next_state = dijkstra(
-            self._reversed, directed=True, indices=goal_index, return_predecessors=True
+            self._reversed, directed=True, indices=[goal_index], return_predecessors=True
         )
-        return NextEventTable(goal_index, next_state, cost_to_go)
+        return NextEventTable(goal_index, next_state[0], cost_to_go[0])
 
     def next_event(self, state: StateId, goal: StateId) -> Transition | None:
         """τ_d(k+1) from ``state`` towards ``goal`` by table lookup; None at the goal.

@@ -25,7 +25,7 @@ class PositionControlledArm:
             for j in range(pybullet.getNumJoints(body, physicsClientId=sim.client))
         ]
         by_name = {info[1].decode(): info for info in infos}
-        self.links = {info[12].decode(): info[0] for info in infos}
+        self.links: dict[str, int] = {info[12].decode(): info[0] for info in infos}
         missing = [name for name in joint_names if name not in by_name]
         if missing:
             raise ValueError(f"joints {missing} are not in the model (has {sorted(by_name)})")
@@ -212,10 +212,10 @@ def _damped_least_squares(jacobian: Array, twist: Array, damping: float) -> Arra
     return jacobian.T @ np.linalg.solve(jacobian @ jacobian.T + damping * np.eye(rows), twist)
 
 
-def _orientation_error(current: Sequence[float], target: Sequence[float]) -> Array:
+def _orientation_error(current: Sequence[float] | Array, target: Sequence[float] | Array) -> Array:
     """Rotation vector taking ``current`` to ``target`` (world frame), quaternions x y z w."""
-    x1, y1, z1, w1 = target
-    x2, y2, z2, w2 = -current[0], -current[1], -current[2], current[3]  # conjugate
+    x1, y1, z1, w1 = (float(value) for value in target)
+    x2, y2, z2, w2 = (-float(current[0]), -float(current[1]), -float(current[2]), float(current[3]))
     w = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
     v = np.array(
         [
@@ -230,6 +230,6 @@ def _orientation_error(current: Sequence[float], target: Sequence[float]) -> Arr
     return np.zeros(3) if norm < 1e-12 else v / norm * 2 * math.atan2(norm, w)
 
 
-def _angle_between(a: Sequence[float], b: Sequence[float]) -> float:
-    dot = abs(float(np.dot(a, b))) / (np.linalg.norm(a) * np.linalg.norm(b))
-    return float(2 * np.arccos(min(1.0, dot)))
+def _angle_between(a: Sequence[float] | Array, b: Sequence[float] | Array) -> float:
+    dot = abs(float(np.dot(a, b))) / float(np.linalg.norm(a) * np.linalg.norm(b))
+    return 2 * math.acos(min(1.0, dot))

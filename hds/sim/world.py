@@ -105,7 +105,7 @@ class Simulation:
         flags = pybullet.URDF_USE_INERTIA_FROM_FILE
         if implicit_cylinders:
             flags |= pybullet.URDF_USE_IMPLICIT_CYLINDER
-        return pybullet.loadURDF(
+        body: int = pybullet.loadURDF(
             os.fspath(path),
             list(position_m),
             list(quaternion),
@@ -113,6 +113,7 @@ class Simulation:
             flags=flags,
             physicsClientId=self.client,
         )
+        return body
 
     def _box_shapes(self, boxes: Sequence[Box]) -> tuple[int, int]:
         """Compound collision and visual shapes of boxes (colour is set on the body later:
@@ -144,7 +145,7 @@ class Simulation:
     ) -> int:
         """A fixed body made of boxes (for example a plate with a hole)."""
         collision, visual = self._box_shapes(boxes)
-        body = pybullet.createMultiBody(
+        body: int = pybullet.createMultiBody(
             baseMass=0.0,
             baseCollisionShapeIndex=collision,
             baseVisualShapeIndex=visual,
@@ -168,7 +169,7 @@ class Simulation:
         force-torque sensor can be enabled: a part standing on a load cell."""
         collision, visual = self._box_shapes(boxes)
         identity = [0.0, 0.0, 0.0, 1.0]
-        body = pybullet.createMultiBody(
+        body: int = pybullet.createMultiBody(
             baseMass=0.0,
             basePosition=list(position_m),
             linkMasses=[mass_kg],

@@ -7,7 +7,7 @@ x, y, z); forces are the force the robot applies, positive along the given vecto
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, Literal, get_args
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, Strict, field_validator, model_validator
@@ -128,7 +128,6 @@ ControllerSpec = Annotated[
 ]
 CONTROLLER_MODELS = (GuardedMoveSpec, ForceSlideSpec, CompliantInsertionSpec, SpiralSearchSpec)
 STRATEGY_MODELS: dict[str, type[_Controller]] = {
-    model.model_fields["strategy"].annotation.__args__[0]: model  # type: ignore[union-attr]
-    for model in CONTROLLER_MODELS
+    get_args(model.model_fields["strategy"].annotation)[0]: model for model in CONTROLLER_MODELS
 }
 """Each strategy's name (the ``strategy:`` tag) and its model."""

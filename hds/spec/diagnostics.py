@@ -89,7 +89,7 @@ def _got(error: ErrorDetails) -> str:
 def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: YamlDocument) -> str:
     kind = error["type"]
     if kind == "union_tag_invalid":
-        tag = str(error.get("input", {}).get("strategy"))  # type: ignore[union-attr]
+        tag = str(error.get("input", {}).get("strategy"))
         known = list(STRATEGY_MODELS)
         return f"unknown strategy {tag!r} (known: {', '.join(known)}){_suggest(tag, known)}"
     if kind == "union_tag_not_found":

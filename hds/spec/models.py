@@ -337,10 +337,10 @@ class TaskSpec(_Strict):
             texts.setdefault(str(state.id), index)
             formation = state.formation
             if formation in formations:
-                other = states[formations[formation]]
+                earlier = states[formations[formation]]
                 problems.add(
                     (index, "contacts"),
-                    f"contact formation {formation} is already state {other.id!r} "
+                    f"contact formation {formation} is already state {earlier.id!r} "
                     f"(states[{formations[formation]}]); a state is a unique contact formation",
                     state.contacts,
                 )
@@ -580,9 +580,11 @@ class TaskSpec(_Strict):
                     None,
                 )
         problems.raise_if_any("TaskSpec")
-        graph = nx.DiGraph(self.transitions)
+        start, goal = self.start, self.goal
+        assert start is not None and goal is not None  # both required just above
+        graph: nx.DiGraph[StateId] = nx.DiGraph(self.transitions)
         graph.add_nodes_from(state.id for state in self.states)
-        if not nx.has_path(graph, self.start, self.goal):
+        if not nx.has_path(graph, start, goal):
             problems = _Problems()
             problems.add(
                 ("goal",),
@@ -602,9 +604,9 @@ class TaskSpec(_Strict):
 
     def warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
         """Located warnings: dead-end states and states the start cannot reach."""
-        if not self.states:
+        if not self.states or self.start is None:
             return []
-        graph = nx.DiGraph(self.transitions)
+        graph: nx.DiGraph[StateId] = nx.DiGraph(self.transitions)
         graph.add_nodes_from(state.id for state in self.states)
         reachable = nx.descendants(graph, self.start) | {self.start}
         found: list[tuple[tuple[str | int, ...], str]] = []

@@ -156,7 +156,7 @@ def _table(model: type[BaseModel]) -> list[str]:
 
 def markdown_reference() -> str:
     """The reference page body: one table per model, the cost terms and the load-time rules."""
-    sections = [
+    sections: list[tuple[str, type[BaseModel]]] = [
         ("Top level", TaskSpec),
         ("States", StateSpec),
         ("Demonstrations", DemonstrationSpec),

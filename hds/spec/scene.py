@@ -36,6 +36,7 @@ from pydantic import (
     model_validator,
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
+from shapely.geometry.base import BaseGeometry
 
 from hds.spec.yaml_source import format_loc
 
@@ -53,7 +54,11 @@ def _error(message: str) -> PydanticCustomError:
     return PydanticCustomError("task_spec", "{message}", {"message": message})
 
 
-def _raise(errors: list[tuple[tuple[str | int, ...], str, object]], title: str) -> None:
+_Problem = tuple[tuple[str | int, ...], str, object]
+"""A located problem of a scene: where (a pydantic location), what, and the offending value."""
+
+
+def _raise(errors: list[_Problem], title: str) -> None:
     if errors:
         raise ValidationError.from_exception_data(
             title,
@@ -232,7 +237,11 @@ class StartSpec(_Strict):
 
     def poses(self) -> list[tuple[float, float, float]]:
         """The poses a start check looks at (the pose, or the region's centre and corners)."""
-        return [self.pose.as_tuple()] if self.pose is not None else self.region.corners()  # type: ignore[union-attr]
+        if self.pose is not None:
+            return [self.pose.as_tuple()]
+        if self.region is None:
+            raise ValueError("a start is a pose or a region (validated on load)")
+        return self.region.corners()
 
 
 class GoalSpec(_Strict):
@@ -276,6 +285,9 @@ class VariationSpec(_Strict):
     calibration_error_deg: NonNegative = Field(
         0.2, description="σ of the calibration of each fixed part's orientation (°)."
     )
+
+
+_Part = FixedPartSpec | MovingPartSpec | CompliantSpec
 
 
 class SceneSpec(_Strict):
@@ -328,7 +340,7 @@ class SceneSpec(_Strict):
 
     @model_validator(mode="after")
     def _check_scene(self) -> SceneSpec:
-        errors: list[tuple[tuple[str | int, ...], str, object]] = []
+        errors: list[_Problem] = []
         self._check_labels(errors)
         self._check_start(errors)
         self._check_goal(errors)
@@ -344,10 +356,10 @@ class SceneSpec(_Strict):
                     found.setdefault(label, (*loc, kind, index))
         return found
 
-    def _outlines(self) -> list[tuple[_Outline, tuple[str | int, ...], list[str], list[str]]]:
+    def _outlines(self) -> list[tuple[_Part, tuple[str | int, ...], list[str], list[str]]]:
         from hds.planar.geometry import letters
 
-        outlines = []
+        outlines: list[tuple[_Part, tuple[str | int, ...], list[str], list[str]]] = []
         first_vertex, first_edge = 0, 1
         for index, part in enumerate(self.fixed):
             n = len(part.vertices)
@@ -385,9 +397,9 @@ class SceneSpec(_Strict):
 
     def part_labels(self) -> dict[str, tuple[list[str], list[str]]]:
         """Vertex and edge labels of every part by name (generated where not given)."""
-        return {part.name: (v, e) for part, _, v, e in self._outlines()}  # type: ignore[attr-defined]
+        return {part.name: (v, e) for part, _, v, e in self._outlines()}
 
-    def _check_labels(self, errors: list) -> None:  # type: ignore[type-arg]
+    def _check_labels(self, errors: list[_Problem]) -> None:
         seen: dict[str, tuple[str | int, ...]] = {}
         names: dict[str, int] = {}
         for index, part in enumerate(self.fixed):
@@ -415,8 +427,9 @@ class SceneSpec(_Strict):
                         )
                     seen.setdefault(label, (*loc, kind, index))
 
-    def moving_shape(self, pose: tuple[float, float, float]) -> shapely.Polygon:
-        """The moving part (and its extended compliant part) placed at ``pose``."""
+    def moving_shape(self, pose: tuple[float, float, float]) -> BaseGeometry:
+        """The moving part (and its extended compliant part) placed at ``pose``: a polygon, or
+        several where the compliant part does not touch the body."""
         shapes = [self.moving.shape()]
         if self.moving.compliant is not None:
             shapes.append(self.moving.compliant.shape())
@@ -425,7 +438,7 @@ class SceneSpec(_Strict):
         c, s = math.cos(theta), math.sin(theta)
         return shapely.affinity.affine_transform(union, [c, -s, s, c, x, y])
 
-    def _check_start(self, errors: list) -> None:  # type: ignore[type-arg]
+    def _check_start(self, errors: list[_Problem]) -> None:
         for pose in self.start.poses():
             moving = self.moving_shape(pose)
             for _index, part in enumerate(self.fixed):
@@ -444,7 +457,7 @@ class SceneSpec(_Strict):
                     )
                     return
 
-    def _check_goal(self, errors: list) -> None:  # type: ignore[type-arg]
+    def _check_goal(self, errors: list[_Problem]) -> None:
         labels = self.labels()
         moving = {
             label

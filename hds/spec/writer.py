@@ -42,7 +42,7 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
         ]
     lines.append("states:" if spec.states else "states: []")
     for state in spec.states:
-        entry = {"id": state.id}
+        entry: dict[str, object] = {"id": state.id}
         if state.label:
             entry["label"] = state.label
         entry["contacts"] = [list(pair) for pair in state.contacts]

@@ -166,8 +166,8 @@ def read_yaml(text: str, file: str) -> YamlDocument:
     try:
         root = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.MarkedYAMLError as error:
-        mark = error.problem_mark or error.context_mark
-        line, column = (mark.line + 1, mark.column + 1) if mark else (1, 1)
+        problem = error.problem_mark or error.context_mark
+        line, column = (problem.line + 1, problem.column + 1) if problem else (1, 1)
         message = " ".join(str(part) for part in (error.context, error.problem) if part)
         raise TaskSpecError(
             [Diagnostic(file, line, column, "", f"YAML syntax error: {message}")]

@@ -13,11 +13,12 @@ import tempfile
 import traceback
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 from typing import Literal
 
 from hds.errors import HdsError
-from hds.plugins import TaskPlugin, load_task, resolve_logs
+from hds.plugins import Demonstrate, Experiment, Render, TaskPlugin, load_task, resolve_logs
 from hds.spec import read_task
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -82,29 +83,36 @@ def check_task(
         return report
     plugin = plugins[0]
     report.run("describes itself", lambda: None if plugin.summary.strip() else "empty summary")
-    if plugin.task_file is not None:
-        report.run("task file validates", lambda: _task_file(plugin))
+    task_file = plugin.task_file
+    if task_file is not None:
+        report.run("task file validates", lambda: _task_file(plugin, task_file))
     strategies = {"none": [], "one": list(plugin.strategies[:1]), "all": list(plugin.strategies)}
-    if plugin.demonstrate is not None:
+    demonstrate = plugin.demonstrate
+    if demonstrate is not None:
         if not plugin.strategies:
             report.checks.append(Check("demonstrates", False, "demonstrate without strategies"))
         with tempfile.TemporaryDirectory() as folder:
             for strategy in strategies[demonstrations]:
                 report.run(
                     f"demonstrates {strategy!r}",
-                    lambda s=strategy: _demonstration(plugin, s, Path(folder), seed),
+                    partial(_demonstration, plugin, demonstrate, strategy, Path(folder), seed),
                 )
-    if plugin.render is not None:
-        report.run("renders the scene", lambda: _render(plugin))
+    render = plugin.render
+    if render is not None:
+        report.run("renders the scene", lambda: _render(render))
     for experiment in plugin.experiments:
         report.run(
-            f"experiment {experiment.name!r} has default settings",
-            lambda e=experiment: None if e.settings().model_json_schema() else "no schema",
+            f"experiment {experiment.name!r} has default settings", partial(_schema, experiment)
         )
     names = [experiment.name for experiment in plugin.experiments]
     if len(set(names)) != len(names):
         report.checks.append(Check("experiment names", False, f"duplicates in {names}"))
     return report
+
+
+def _schema(experiment: Experiment) -> str | None:
+    """The experiment's settings build from their defaults alone."""
+    return None if experiment.settings().model_json_schema() else "no schema"
 
 
 def _load(name: str, found: list[TaskPlugin]) -> str | None:
@@ -115,16 +123,17 @@ def _load(name: str, found: list[TaskPlugin]) -> str | None:
     return None
 
 
-def _task_file(plugin: TaskPlugin) -> str | None:
-    file = Path(plugin.task_file)  # type: ignore[arg-type]
+def _task_file(plugin: TaskPlugin, file: Path) -> str | None:
     spec = resolve_logs(read_task(file), file.parent)
     if spec.task not in (None, plugin.name):
         return f"{file} names the task {spec.task!r}, not {plugin.name!r}"
     return None
 
 
-def _demonstration(plugin: TaskPlugin, strategy: str, folder: Path, seed: int) -> str | None:
-    log = plugin.demonstrate(strategy, folder, seed)  # type: ignore[misc]
+def _demonstration(
+    plugin: TaskPlugin, demonstrate: Demonstrate, strategy: str, folder: Path, seed: int
+) -> str | None:
+    log = demonstrate(strategy, folder, seed)
     if not Path(log).is_file():
         return f"demonstrate returned {log}, which is not a file"
     if plugin.segment is None or plugin.task_file is None:
@@ -137,9 +146,9 @@ def _demonstration(plugin: TaskPlugin, strategy: str, folder: Path, seed: int) -
     return None
 
 
-def _render(plugin: TaskPlugin) -> str | None:
+def _render(render: Render) -> str | None:
     with tempfile.TemporaryDirectory() as folder:
-        image = plugin.render(Path(folder) / "scene.png")  # type: ignore[misc]
+        image = render(Path(folder) / "scene.png")
         if Path(image).read_bytes()[:8] != PNG_SIGNATURE:
             return f"render wrote {image}, which is not a PNG"
     return None

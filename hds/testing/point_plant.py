@@ -12,9 +12,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from hds.contacts import ContactFormation
+from hds.context import RunContext
 from hds.control import TransitionPolicy
 from hds.monitor import EventDetector
-from hds.runtime import Plant, RunContext
+from hds.runtime import Plant
 
 POINT = "p"
 WALLS = ("left", "bottom", "right", "top")
