@@ -2,14 +2,25 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel
 
 from hds.plugins import Experiment, TaskPlugin
 
+if TYPE_CHECKING:
+    from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings
 
-def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
+
+def _demonstrate(strategy: str, out_dir: Path | None, seed: int) -> Path:
+    from hds.errors import UsageError
     from hds_tasks.peg_in_hole.scene import PegScene
     from hds_tasks.peg_in_hole.teacher import teach
+
+    if out_dir is None:
+        raise UsageError("give -o DIR, the folder for the log files")
 
     scene = PegScene(seed=seed)
     try:
@@ -19,25 +30,25 @@ def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
     return log.save(Path(out_dir) / f"{strategy}-seed{seed}")
 
 
-def _run(settings):  # type: ignore[no-untyped-def]
+def _run(settings: PegGeneralizationSettings) -> dict[str, Any]:
     from hds_tasks.peg_in_hole.experiment import run
 
     return run(settings)
 
 
-def _settings() -> type:
+def _settings() -> type[BaseModel]:
     from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings
 
     return PegGeneralizationSettings
 
 
-def _plot(result, path):  # type: ignore[no-untyped-def]
+def _plot(result: Mapping[str, Any], path: Path) -> None:
     from hds_tasks.peg_in_hole.plots import plot
 
     plot(result, path)
 
 
-def _report(result):  # type: ignore[no-untyped-def]
+def _report(result: Mapping[str, Any]) -> str:
     from hds_tasks.peg_in_hole.plots import report
 
     return report(result)

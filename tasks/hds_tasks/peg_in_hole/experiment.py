@@ -164,7 +164,7 @@ def plan_trials(
         believed.append(hole + noise)
     info: dict[str, object] = {"final_tip_z_m": final_z, "demonstrations": len(logs)}
     if settings.variant == "cartesian":
-        model = fit_cartesian(
+        cartesian = fit_cartesian(
             [log.time_s for log in logs],
             [p for p, _ in tips],
             [q for _, q in tips],
@@ -174,7 +174,7 @@ def plan_trials(
         start_pose = scene.arm.forward(scene.tip, start[None])
         goal_positions = np.array([[*b, final_z] for b in believed])
         goal_quats = np.tile(final_rotation.as_quat(), (len(believed), 1))
-        poses = model.rollout(
+        poses = cartesian.rollout(
             (start_pose[0][0], start_pose[1][0]),
             (goal_positions, goal_quats),
             dt_s=1.0 / SERVO_RATE_HZ,
@@ -183,13 +183,15 @@ def plan_trials(
             scene.arm.track(scene.tip, poses.position[i], poses.quaternion[i], start=start)
             for i in range(len(believed))
         ]
-        info["tau_s"] = model.position.tau_s
-        info["unscaled_axes"] = [("x", "y", "z")[i] for i in model.position.unscaled]
+        info["tau_s"] = cartesian.position.tau_s
+        info["unscaled_axes"] = [("x", "y", "z")[i] for i in cartesian.position.unscaled]
     else:
         scaling = {"joint-hoffmann": "hoffmann", "joint-amplitude": "amplitude"}.get(
             settings.variant, "per-dof"
         )
-        alignment = "dtw" if settings.variant == "joint-dtw" else "stretch"
+        alignment: Literal["stretch", "dtw"] = (
+            "dtw" if settings.variant == "joint-dtw" else "stretch"
+        )
         model = fit(
             [Demonstration(log.time_s, log.position) for log in logs],
             n_kernels=settings.n_kernels,
@@ -205,7 +207,8 @@ def plan_trials(
         paths = list(rollout.position)
         info["tau_s"] = model.tau_s
         info["unscaled_joints"] = [JOINT_NAMES[i] for i in model.unscaled]
-    quaternion = tuple(float(v) for v in final_rotation.as_quat())
+    qx, qy, qz, qw = (float(v) for v in final_rotation.as_quat())
+    quaternion = (qx, qy, qz, qw)
     trials = [
         Trial(
             r,
@@ -214,7 +217,7 @@ def plan_trials(
             (float(h[0]), float(h[1])),
             np.asarray(path),
             (float(b[0]), float(b[1])),
-            quaternion,  # type: ignore[arg-type]
+            quaternion,
         )
         for (r, a, t), h, b, path in zip(places, actual, believed, paths, strict=True)
     ]
@@ -283,7 +286,9 @@ def execute(
         "success": bool(success),
         "failure": failure,
         "peak_force_n": round(scene.peak_force_n, 2),
-        "time_s": round(inserted_at if success else scene.sim.time_s - started, 3),  # type: ignore[arg-type]
+        "time_s": round(
+            inserted_at if inserted_at is not None and success else scene.sim.time_s - started, 3
+        ),
         **row,
     }
 

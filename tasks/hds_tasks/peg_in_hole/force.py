@@ -21,12 +21,13 @@ import numpy as np
 
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation
+from hds.context import RunContext
 from hds.control.force import Array, ForceController, ForceLimits
 from hds.control.strategies import ContactState, ForceDEC, strategy_from_spec
 from hds.debounce import Debouncer
 from hds.monitor import EventDetector, ProcessMonitor
 from hds.planning import FixedPathPlanner
-from hds.runtime import HybridSystem, Plant, RunContext, RunResult
+from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec import TaskSpec, read_task
 from hds_tasks.peg_in_hole.scene import (
     INSERTION_DEPTH_M,
@@ -127,7 +128,9 @@ class PegDetector(EventDetector[PegObservation]):
         return None if visit is None else visit.item
 
 
-def force_dec(spec: TaskSpec, goal_position: Array, *, solver: str = "daqp") -> ForceDEC:
+def force_dec(
+    spec: TaskSpec, goal_position: Array, *, solver: str = "daqp"
+) -> ForceDEC[PegObservation]:
     """φ: the strategies of ``spec``'s controllers through one force controller."""
     limits = ForceLimits(
         np.full(3, MAX_VELOCITY_M_S), np.full(3, MAX_ACCELERATION_M_S2), FORCE_LIMIT_N
@@ -154,8 +157,8 @@ def insert(
     max_time_s: float,
     spec: TaskSpec | None = None,
     solver: str = "daqp",
-    dec: ForceDEC | None = None,
-) -> tuple[RunResult, ForceDEC]:
+    dec: ForceDEC[PegObservation] | None = None,
+) -> tuple[RunResult, ForceDEC[PegObservation]]:
     """From wherever the arm is (above the plate, free), insert with the force DEC (by default
     the strategies of ``spec``, the shipped ``peg.yaml`` unless given)."""
     spec = spec or read_task(TASK_FILE)

@@ -18,6 +18,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle
 
     origin = result["settings"]["original_hole_xy_m"]
     figure, (paths, holes, rate) = plt.subplots(1, 3, figsize=(15, 4.8))
@@ -30,7 +31,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
             angle = math.radians(hole["angle_deg"])
             x, y = hole["radius_mm"] * math.cos(angle), hole["radius_mm"] * math.sin(angle)
             colour = "k" if axes is paths else ("tab:green" if hole["success"] else "tab:red")
-            axes.add_patch(plt.Circle((x, y), 6.0, fill=axes is holes, color=colour, alpha=0.8))
+            axes.add_patch(Circle((x, y), 6.0, fill=axes is holes, color=colour, alpha=0.8))
         axes.set_aspect("equal")
         axes.set_xlim(-140, 140)
         axes.set_ylim(-140, 140)

@@ -12,6 +12,7 @@ import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Protocol, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -111,6 +112,25 @@ class JointStateLog:
         )
 
 
+class _Stamp(Protocol):
+    sec: int
+    nanosec: int
+
+
+class _Header(Protocol):
+    stamp: _Stamp
+
+
+class _JointState(Protocol):
+    """What :func:`read_bag` reads of a ``sensor_msgs/msg/JointState`` message."""
+
+    header: _Header
+    name: Sequence[str]
+    position: Sequence[float]
+    velocity: Sequence[float]
+    effort: Sequence[float]
+
+
 def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> JointStateLog:
     """Import ``sensor_msgs/JointState`` messages of ``topic`` from a ROS 1 or ROS 2 bag."""
     from rosbags.highlevel import AnyReader
@@ -127,7 +147,8 @@ def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> Join
                 topics = sorted({c.topic for c in reader.connections})
                 raise DemonstrationFileError(f"{bag}: no topic {topic!r} (topics: {topics})")
             for connection, _, raw in reader.messages(connections=connections):
-                message = reader.deserialize(raw, connection.msgtype)
+                # rosbags types a message as object; the topic carries sensor_msgs/JointState
+                message = cast("_JointState", reader.deserialize(raw, connection.msgtype))
                 stamp = message.header.stamp
                 these = tuple(message.name)
                 names = names or these

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -125,9 +126,9 @@ class PegScene:
 
     def ik(
         self,
-        tip_position_m: Array,
-        quaternion: Array = TOOL_DOWN_XYZW,
-        rest: Array = HOME_JOINTS_RAD,
+        tip_position_m: Array | Sequence[float],
+        quaternion: Array | Sequence[float] = TOOL_DOWN_XYZW,
+        rest: Array | Sequence[float] = HOME_JOINTS_RAD,
     ) -> Array:
         """Joint angles putting the peg tip at a pose (offline IK)."""
         return self.arm.inverse_kinematics(

@@ -5,20 +5,30 @@ force DECs, and a picture of the scene. Bound to one task file by :func:`bind`."
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from hds.planning.diagnose import Entry
 from hds.plugins import TaskPlugin
 
+if TYPE_CHECKING:
+    from hds.automaton import StateId
+    from hds.spec.models import TaskSpec
 
-def segment_log(log_path: Path, spec):  # type: ignore[no-untyped-def]
+
+def segment_log(
+    log_path: Path, task: TaskSpec
+) -> tuple[list[StateId], list[float], dict[str, Any]]:
     """ψ and α on a recorded log: its state path, durations and agreement with the truth."""
     import difflib
 
     from hds_tasks.planar.logs import PlanarLog, PlanarLogError
     from hds_tasks.planar.segmentation import segment
+    from hds_tasks.planar.spec import planar_spec
     from hds_tasks.planar.waypoints import digest
 
+    spec = planar_spec(task, log_path)
     log = PlanarLog.load(log_path)
     demo = next(
         (d for d in spec.demonstrations if d.name == log.metadata.get("demonstration")), None
@@ -63,7 +73,7 @@ def demonstrated_entries(task_file: Path) -> list[Entry]:
         for visit, following in itertools.pairwise(visits):
             index = visit.confirmed_index
             channels = {"theta": math.degrees(math.remainder(log.pose[index, 2], math.tau))}
-            if spec.scene is not None and spec.scene.moving.compliant is not None:
+            if spec.scene.moving.compliant is not None:
                 channels["compression"] = float(log.compression_m[index])
             found.append(
                 Entry(
@@ -80,29 +90,38 @@ def bind(task_file: Path) -> TaskPlugin:
     """The plugin for one task file: its scene, its waypoint demonstrations (its automaton is
     not read here: discovery replaces it, and the hooks that plan read the file again)."""
     from hds.spec.loader import read_task
+    from hds_tasks.planar.spec import planar_spec
 
-    spec = read_task(task_file, without_automaton=True)
+    spec = planar_spec(read_task(task_file, without_automaton=True), task_file)
     folder = Path(task_file).parent
 
     def demonstrate(name: str, out_dir: Path | None, seed: int) -> Path:
         from hds_tasks.planar.waypoints import record
 
         demo = next(d for d in spec.demonstrations if d.name == name)
-        target = folder / demo.recording(spec.name) if out_dir is None else Path(out_dir) / name  # type: ignore[operator]
+        recording = demo.recording(spec.name)
+        if out_dir is not None:
+            target = Path(out_dir) / name
+        elif recording is not None:
+            target = folder / recording
+        else:
+            raise ValueError(f"demonstration {name!r} is a path with durations: nothing to record")
         return record(spec, demo, seed).save(target.with_suffix(""))
 
     def render(path: Path) -> Path:
         from hds_tasks.planar.render import render_scene
 
-        return render_scene(spec.scene, path, title=spec.name)  # type: ignore[arg-type]
+        return render_scene(spec.scene, path, title=spec.name)
 
-    def discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
+    def discover(budget_s: float, seed: int, logs: Sequence[Path]) -> tuple[TaskSpec, str]:
         from hds_tasks.planar.discovery import discovered_spec, explore
 
         found = explore(spec, budget_s, seed)
         return discovered_spec(spec, found, budget_s), found.report()
 
-    def run(file, disposition, dec, trials, seed, replan):  # type: ignore[no-untyped-def]
+    def run(
+        file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
+    ) -> Mapping[str, Any]:
         from hds_tasks.planar.run import run_plan
 
         return run_plan(Path(file), disposition, dec, trials, seed, replan)
@@ -111,7 +130,7 @@ def bind(task_file: Path) -> TaskPlugin:
         name=spec.name,
         summary=spec.description or f"planar task {spec.name}",
         strategies=tuple(d.name for d in spec.demonstrations if d.waypoints is not None),
-        demonstrate=demonstrate,  # type: ignore[arg-type]
+        demonstrate=demonstrate,
         render=render,
         discover=discover,
         segment=segment_log,

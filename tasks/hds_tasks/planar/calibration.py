@@ -277,4 +277,5 @@ def _floored(covariance: Array) -> Array:
     """A covariance whose variances are at least the floor's (correlations kept)."""
     variances = np.diag(covariance)
     scale = np.sqrt(np.maximum(FLOOR_SIGMA_M**2, variances) / np.maximum(variances, 1e-30))
-    return covariance * np.outer(scale, scale)
+    floored: Array = covariance * np.outer(scale, scale)
+    return floored

@@ -18,7 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hds.contacts import ContactFormation
-from hds.planar import Part, Polygon, Pose2, classify, formation_dof, formation_of
+from hds.planar import Part, PlanarContact, Polygon, Pose2, classify, formation_dof, formation_of
 from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
 
@@ -56,7 +56,10 @@ def centroid(vertices: Sequence[Sequence[float]]) -> Array:
     x, y = v[:, 0], v[:, 1]
     xn, yn = np.roll(x, -1), np.roll(y, -1)
     cross = x * yn - xn * y
-    return np.array([((x + xn) * cross).sum(), ((y + yn) * cross).sum()]) / (3 * cross.sum())
+    centre: Array = np.array([((x + xn) * cross).sum(), ((y + yn) * cross).sum()]) / (
+        3 * cross.sum()
+    )
+    return centre
 
 
 def placement(vertices: Sequence[Sequence[float]], offset: Sequence[float]) -> Pose2:
@@ -73,7 +76,7 @@ class PlanarCell:
     and its compliant part at a pose and compression."""
 
     def __init__(
-        self, scene: SceneSpec, offsets_m: Mapping[str, Sequence[float]] | None = None
+        self, scene: SceneSpec, offsets_m: Mapping[str, Sequence[float] | Array] | None = None
     ) -> None:
         """``offsets_m[name] = (dx, dy)`` or ``(dx, dy, dθ)`` is a fixed part's placement error
         in this cell: shifted by (dx, dy) m after turning by dθ rad about its centroid."""
@@ -98,6 +101,7 @@ class PlanarCell:
             if moving.compliant is None
             else _polygon(moving.compliant.vertices, labels[moving.compliant.name])
         )
+        self.compliant_name = "" if moving.compliant is None else moving.compliant.name
         self.axis = np.zeros(2) if moving.compliant is None else np.asarray(moving.compliant.axis)
         self.fixed_names = [part.name for part in self.fixed]
         self._frames: dict[tuple[str, str], Pose2] = {}
@@ -128,10 +132,10 @@ class PlanarCell:
         if self.compliant is not None:
             shift = pose.rotation() @ (self.axis * compression_m)
             placed = Pose2(pose.x_m + shift[0], pose.y_m + shift[1], pose.theta_rad)
-            parts.append(Part(self.scene.moving.compliant.name, self.compliant, placed))  # type: ignore[union-attr]
+            parts.append(Part(self.compliant_name, self.compliant, placed))
         return parts
 
-    def contacts(self, sample: PlanarSample, *, gated: bool = True):  # type: ignore[no-untyped-def]
+    def contacts(self, sample: PlanarSample, *, gated: bool = True) -> list[PlanarContact]:
         """Every vertex–edge contact of the moving parts with the loaded fixed parts."""
         forces = sample.support_forces_n
         loaded = [
@@ -216,7 +220,9 @@ class PlanarCell:
         goal = self.scene.goal
         if goal.contacts is not None:
             return ContactFormation.of(goal.pairs())
-        pose = Pose2(*goal.pose.as_tuple())  # type: ignore[union-attr]
+        if goal.pose is None:
+            raise ValueError("a goal is contacts or a pose (validated on load)")
+        pose = Pose2(*goal.pose.as_tuple())
         return formation_of(self.contacts(PlanarSample(0.0, pose, 0.0), gated=False))
 
     def at_goal_pose(self, pose: Pose2) -> bool:

@@ -35,6 +35,7 @@ from hds.spec.models import TaskSpec, WaypointSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, free_dwell
+from hds_tasks.planar.spec import PlanarSpec
 from hds_tasks.planar.waypoints import Segment, follow, segments
 from hds_tasks.planar.world import PlanarWorld, start_poses
 
@@ -107,11 +108,11 @@ class Discovery:
         )
 
 
-def discovery_refiner(spec: TaskSpec) -> Refiner:
+def discovery_refiner(spec: PlanarSpec) -> Refiner:
     """The refiner of exploration: the file's ``refine:`` section, a declared goal formation
     unsplit."""
-    goal = spec.scene.goal if spec.scene is not None else None
-    unsplit = [] if goal is None or goal.contacts is None else [ContactFormation.of(goal.pairs())]
+    goal = spec.scene.goal
+    unsplit = [] if goal.contacts is None else [ContactFormation.of(goal.pairs())]
     return Refiner(spec.refine, unsplit)
 
 
@@ -250,7 +251,7 @@ def _scripted_sweep(
     world: PlanarWorld,
     recorder: _Recorder,
     rng: np.random.Generator,
-    spec: TaskSpec,
+    spec: PlanarSpec,
     episode: int,
     sweep: Sweep | None,
 ) -> None:
@@ -320,7 +321,7 @@ def _read_log(world: PlanarWorld, recorder: _Recorder, log: PlanarLog) -> None:
 
 
 def explore(
-    spec: TaskSpec,
+    spec: PlanarSpec,
     budget_s: float,
     seed: int = 0,
     *,
@@ -333,11 +334,11 @@ def explore(
     demonstrations, or ``sweep`` (a plugin's own demonstrator)."""
     started = time.perf_counter()
     found = Discovery()
-    world = PlanarWorld(spec.scene, seed=seed)  # type: ignore[arg-type]
+    world = PlanarWorld(spec.scene, seed=seed)
     scripted = (
         sweep is not None
         or bool([d for d in spec.demonstrations if d.waypoints])
-        or spec.scene.goal.pose is not None  # type: ignore[union-attr]
+        or spec.scene.goal.pose is not None
     )
     try:
         rng = world.sim.rng
@@ -359,23 +360,23 @@ def explore(
     return found
 
 
-def discovered_spec(spec: TaskSpec, found: Discovery, budget_s: float) -> TaskSpec:
+def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> TaskSpec:
     """``spec`` with the discovered automaton (ids in order of discovery), its start (the
     formation at the start pose) and goal; raises :class:`NoPathError` when exploration did not
     reach the goal or found no way to it."""
-    cell = PlanarCell(spec.scene)  # type: ignore[arg-type]
+    cell = PlanarCell(spec.scene)
     goal = found.goal(cell)
     if goal is None:
         wanted = (
             f"the goal formation {cell.goal_formation()}"
-            if spec.scene.goal.contacts is not None  # type: ignore[union-attr]
+            if spec.scene.goal.contacts is not None
             else "the goal pose"
         )
         raise NoPathError(
             f"exploration did not reach {wanted} within {budget_s:g} simulated seconds; give a "
             "larger --budget-s, or a waypoint demonstration that reaches the goal"
         )
-    start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]  # type: ignore[arg-type]
+    start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]
     start = _start_formation(cell, start_pose, found, discovery_refiner(spec))
     numbers: dict[ContactFormation, int] = {}
     for formation in found.formations:  # refined formations of the same contacts share one

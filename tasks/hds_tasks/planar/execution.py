@@ -11,12 +11,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 
 from hds.automaton import Automaton, StateId
 from hds.control import DiscreteEventController
+from hds.errors import UsageError
 from hds.monitor import ProcessMonitor
 from hds.planar import Pose2
 from hds.planning import EventPathPlanner
@@ -76,6 +77,20 @@ class PlanarPlant(Plant[PlanarSample, Array]):
         return FORCE_LIMIT if self._forces.mean() > self.limit_n else None
 
 
+DecName = Literal["feature", "replay", "force"]
+"""The DECs: the feature-frame DEC (default), paper 1's entry-relative replay, and the replay
+with the push force-controlled."""
+DECS: tuple[DecName, ...] = get_args(DecName)
+
+
+def dec_name(text: str) -> DecName:
+    """A DEC named on the command line; a usage error for any other name."""
+    for name in DECS:
+        if text == name:
+            return name
+    raise UsageError(f"unknown DEC {text!r}: use {', '.join(DECS)}")
+
+
 @dataclass(frozen=True)
 class Trial:
     """One execution: the cell's seed, the start pose, and what drives it."""
@@ -89,7 +104,7 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
-    dec: Literal["feature", "replay", "force"] = "feature"
+    dec: DecName = "feature"
     randomise: bool = True
     """On a randomised cell (the scene's variation), or the nominal one."""
     placement_m: tuple[tuple[str, float, float], ...] | None = None

@@ -121,7 +121,8 @@ class FeatureSegment:
         """The demonstrator's load on the frame part from the event to the end of the tail:
         the strongest sample (frame coordinates, N)."""
         tail = self.push_n[self.event_index :]
-        return tail[int(np.argmax(np.linalg.norm(tail, axis=1)))]
+        strongest: Array = tail[int(np.argmax(np.linalg.norm(tail, axis=1)))]
+        return strongest
 
     def distance_from(self, state: Array) -> float:
         """How far a pose in the frame is from the demonstrated course (m; headings weigh
@@ -143,7 +144,8 @@ def _distances(rows: Array, state: Array) -> Array:
     difference = rows - state
     difference[:, 2] = np.remainder(difference[:, 2] + math.pi, math.tau) - math.pi
     difference[:, 2] *= HEADING_SCALE_M
-    return np.sqrt(np.einsum("ij,ij->i", difference, difference))
+    distances: Array = np.sqrt(np.einsum("ij,ij->i", difference, difference))
+    return distances
 
 
 def _touched(pairs: frozenset[frozenset[str]], part_of: Mapping[str, str]) -> str | None:

@@ -46,11 +46,19 @@ class PlanarLog:
 
     @property
     def part_names(self) -> list[str]:
-        return [str(name) for name in self.metadata["parts"]]  # type: ignore[attr-defined]
+        parts = self.metadata["parts"]
+        if not isinstance(parts, list):  # checked on load
+            raise PlanarLogError("the log's metadata 'parts' is not a list of names")
+        return [str(name) for name in parts]
 
     @property
     def offsets_m(self) -> dict[str, list[float]] | None:
-        return self.metadata.get("placement_m")  # type: ignore[return-value]
+        placement = self.metadata.get("placement_m")
+        if placement is None:
+            return None
+        if not isinstance(placement, dict):
+            raise PlanarLogError("the log's metadata 'placement_m' is not a mapping of parts")
+        return {str(name): [float(v) for v in offset] for name, offset in placement.items()}
 
     def samples(self) -> list[PlanarSample]:
         names = self.part_names

@@ -10,6 +10,7 @@ import io
 import math
 import os
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -20,34 +21,50 @@ from hds_tasks.planar.cell import PlanarCell
 from hds_tasks.planar.feature_frame import FeatureSegment
 from hds_tasks.planar.world import start_poses
 
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
 FIXED_COLOUR = "#b8bcc4"
 MOVING_COLOUR = "#4a7fc1"
 COMPLIANT_COLOUR = "#e8913a"
 GOAL_COLOUR = "#2ca02c"
 
 
-def _draw_part(axes, part: Part, colour: str, text_colour: str, size_m: float) -> None:  # type: ignore[no-untyped-def]
+def _draw_part(axes: Axes, part: Part, colour: str, text_colour: str, size_m: float) -> None:
     from matplotlib.patches import Polygon as Patch
 
     corners = part.world_vertices()
     axes.add_patch(Patch(corners, closed=True, facecolor=colour, edgecolor="black", lw=0.8))
     offset = 0.025 * size_m
 
-    def label(at: np.ndarray, away: np.ndarray, text: str, **style: object) -> None:
-        shift = away / max(float(np.linalg.norm(away)), 1e-12) * offset
-        axes.text(*(at + shift), text, ha="center", va="center", color=text_colour, **style)
+    def label(
+        at: np.ndarray, away: np.ndarray, text: str, size: float, style: str, weight: str
+    ) -> None:
+        x, y = at + away / max(float(np.linalg.norm(away)), 1e-12) * offset
+        axes.text(
+            x,
+            y,
+            text,
+            ha="center",
+            va="center",
+            color=text_colour,
+            fontsize=size,
+            style=style,
+            weight=weight,
+        )
 
     centre = corners.mean(axis=0)
     for text, corner in zip(part.polygon.vertex_labels, corners, strict=True):
-        label(corner, corner - centre, text, fontsize=8, weight="bold")
+        label(corner, corner - centre, text, 8, "normal", "bold")
     for text, (i, j) in zip(part.polygon.edge_labels, part.polygon.edges, strict=True):
         along = corners[j] - corners[i]
         label(
             (corners[i] + corners[j]) / 2,
             np.array([along[1], -along[0]]),
             text,
-            fontsize=7,
-            style="italic",
+            7,
+            "italic",
+            "normal",
         )
 
 

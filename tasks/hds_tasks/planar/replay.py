@@ -94,7 +94,8 @@ class ReplaySegment:
         if strong.size == 0:
             return None
         nearest = strong[np.argmin(np.abs(self.time_s[strong] - elapsed_s))]
-        return total[nearest]
+        push: Array = total[nearest]
+        return push
 
     def target_at(self, elapsed_s: float) -> tuple[Array, Array]:
         """The offset and its rate ``elapsed_s`` after entry (held after the end)."""
@@ -105,6 +106,14 @@ class ReplaySegment:
         k = min(int(np.searchsorted(t, elapsed_s, side="right")), len(t) - 1)
         rate = (self.offset[k] - self.offset[k - 1]) / (t[k] - t[k - 1])
         return offset, rate
+
+
+def entered_observation(context: RunContext) -> PlanarSample:
+    """The observation at entry into the current state (the loop records this plant's)."""
+    entered = context.state_entry_observation
+    if not isinstance(entered, PlanarSample):
+        raise TypeError("the run context holds no planar observation at entry into the state")
+    return entered
 
 
 def entry_vector(sample: PlanarSample) -> Array:
@@ -190,11 +199,12 @@ class ReplayController(DiscreteEventController[PlanarSample, Array]):
         key = (context.state_entry_time_s, desired)
         if self._chosen is not None and self._chosen[:2] == key:
             return self._chosen[2]
-        step = len(self.schedule) - len(context.plan.events)  # type: ignore[union-attr]
+        planned = 0 if context.plan is None else len(context.plan.events)
+        step = len(self.schedule) - planned
         if context.replans == 0 and 0 <= step < len(self.schedule):
             chosen: ReplaySegment | None = self.schedule[step]
         else:
-            entry = entry_vector(context.state_entry_observation)  # type: ignore[arg-type]
+            entry = entry_vector(entered_observation(context))
             chosen = min(
                 self.candidates.get(desired, []),
                 key=lambda s: _entry_distance(s.entry, entry),
@@ -213,13 +223,14 @@ class ReplayController(DiscreteEventController[PlanarSample, Array]):
         if segment is None:
             return np.zeros(3), np.zeros(3)
         pose = entry_vector(observation)[:3]
-        entry = entry_vector(context.state_entry_observation)[:3]  # type: ignore[arg-type]
+        entry = entry_vector(entered_observation(context))[:3]
         offset, rate = segment.target_at(context.time_s - context.state_entry_time_s)
         return rate, self.gain_per_s * (entry + offset - pose)
 
     def nominal(self, context: RunContext, observation: PlanarSample) -> Array:
         """The replay's velocity: the offsets' rate plus tracking of ``entry + offset(t)``."""
-        return sum(self.feedforward_and_tracking(context, observation))  # type: ignore[return-value]
+        feedforward, tracking = self.feedforward_and_tracking(context, observation)
+        return feedforward + tracking
 
     def command(self, context: RunContext, observation: PlanarSample) -> Array:
         return np.clip(self.nominal(context, observation), -self.max_velocity, self.max_velocity)

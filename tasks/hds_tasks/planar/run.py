@@ -19,16 +19,13 @@ from hds.errors import UsageError
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import resolve_logs
 from hds.spec.loader import read_task
-from hds.spec.models import TaskSpec
-from hds_tasks.planar.execution import Skills, Trial, execute
+from hds_tasks.planar.execution import Skills, Trial, dec_name, execute
 from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.planar.world import start_poses
 
 MAX_TIME_S = 30.0
 """Simulated time limit of one trial."""
-DECS = ("feature", "replay", "force")
-"""The DECs: the feature-frame DEC (default), paper 1's entry-relative replay, and the replay
-with the push force-controlled."""
 
 
 def cell_seed(seed: int, trial: int) -> int:
@@ -36,12 +33,10 @@ def cell_seed(seed: int, trial: int) -> int:
     return int(np.random.SeedSequence([seed, trial]).generate_state(1)[0])
 
 
-def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
+def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     """The task (its logs segmented) and its demonstration logs by name."""
-    raw = read_task(task_file)
-    if raw.scene is None:
-        raise UsageError(f"{task_file}: the planar plugin runs task files with a 'scene:'")
-    resolved = resolve_logs(raw, task_file.parent)  # checks every log is recorded and current
+    raw = planar_spec(read_task(task_file), task_file)
+    resolved = planar_spec(resolve_logs(raw, task_file.parent), task_file)  # logs are current
     logs = {
         demo.name: PlanarLog.load(task_file.parent / recording)
         for demo in raw.demonstrations
@@ -59,28 +54,22 @@ def run_plan(
     task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
 ) -> dict[str, object]:
     """Execute the plan of ``disposition`` ``trials`` times; successes, times, failures."""
-    if dec not in DECS:
-        raise UsageError(f"unknown DEC {dec!r}: use {' or '.join(DECS)}")
+    name = dec_name(dec)
     started = time.perf_counter()
     spec, logs = load(Path(task_file))
     automaton = Automaton.from_spec(spec)
     implicit = disposition in (None, "balanced") and "balanced" not in spec.dispositions
     weights = resolve_weights(spec.dispositions, None if implicit else disposition)
     planner = LeastCostPlanner.for_spec(spec, weights)
-    path = planner.plan(spec.start, spec.goal).states  # type: ignore[arg-type]
+    start, goal = endpoints(spec, task_file)
+    path = planner.plan(start, goal).states
     skills = Skills.of(spec, logs, automaton)
     outcomes = []
     for k in range(trials):
         cell = cell_seed(seed, k)
-        pose = start_poses(spec.scene, np.random.default_rng(cell), 1)[0]  # type: ignore[arg-type]
+        pose = start_poses(spec.scene, np.random.default_rng(cell), 1)[0]
         trial = Trial(
-            cell,
-            (pose.x_m, pose.y_m, pose.theta_rad),
-            spec.start,  # type: ignore[arg-type]
-            spec.goal,  # type: ignore[arg-type]
-            MAX_TIME_S,
-            replan,
-            dec=dec,  # type: ignore[arg-type]
+            cell, (pose.x_m, pose.y_m, pose.theta_rad), start, goal, MAX_TIME_S, replan, dec=name
         )
         result, peak = execute(trial, spec, automaton, planner, skills)
         outcomes.append((result, peak))
@@ -94,8 +83,8 @@ def run_plan(
         "seed": seed,
         "settings": {
             "max_time_s": MAX_TIME_S,
-            "physics_dt_s": spec.scene.physics_dt_s,  # type: ignore[union-attr]
-            "variation": spec.scene.variation.model_dump(),  # type: ignore[union-attr]
+            "physics_dt_s": spec.scene.physics_dt_s,
+            "variation": spec.scene.variation.model_dump(),
             "cell_seeds": [cell_seed(seed, k) for k in range(trials)],
         },
         "path": list(path),

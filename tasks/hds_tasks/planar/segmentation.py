@@ -23,6 +23,7 @@ from hds.refinement import Refiner
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import PlanarCell
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
+from hds_tasks.planar.spec import PlanarSpec
 
 FREE_DWELL_S = 0.3
 """A return to free motion shorter than this is a contact blip, not a state of the path (the
@@ -101,9 +102,9 @@ def formations_of(log: PlanarLog, cell: PlanarCell, refiner: Refiner) -> list[Co
     return [cell.formation(sample, refiner) for sample in log.samples()]
 
 
-def segment(log: PlanarLog, spec: TaskSpec) -> Segmentation:
-    """Segment one log against the automaton of ``spec`` (which has a scene)."""
-    cell = PlanarCell(spec.scene, log.offsets_m)  # type: ignore[arg-type]
+def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
+    """Segment one log against the automaton of ``spec``."""
+    cell = PlanarCell(spec.scene, log.offsets_m)
     samples = log.samples()
     observed = formations_of(log, cell, task_refiner(spec))
     times = [sample.time_s for sample in samples]

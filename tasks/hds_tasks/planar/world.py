@@ -269,7 +269,7 @@ class PlanarWorld:
         self._force_samples = 0
 
     def command(
-        self, velocity: Array, force_limit_n: float | Sequence[float] | None = None
+        self, velocity: Array, force_limit_n: float | Sequence[float] | Array | None = None
     ) -> None:
         """Stage velocity ``(vx m/s, vy m/s, ω rad/s)`` until the next command; the linear axes
         push with at most ``force_limit_n`` (one limit, or one per axis x, y; default: the
@@ -316,7 +316,8 @@ class PlanarWorld:
         if self._force_samples == 0:
             self._record_forces()
         filled = min(self._force_samples, len(self._force_window))
-        return self._force_window[:filled].mean(axis=0)
+        mean: Array = self._force_window[:filled].mean(axis=0)
+        return mean
 
     def sense(self) -> PlanarSample:
         joints = self.joint_sensor.read()
@@ -350,14 +351,14 @@ class PlanarWorld:
 def nearest_pair(point: Array, a: Part, b: Part) -> tuple[str, str]:
     """The vertex (of either part) nearest to a contact point, and the other part's edge
     nearest to that vertex."""
-    best: tuple[float, Part, int, Part] | None = None
+    candidates = []
     for vertex_part, edge_part in ((a, b), (b, a)):
         corners = vertex_part.world_vertices()
         index = int(np.argmin(np.linalg.norm(corners - point, axis=1)))
-        distance = float(np.linalg.norm(corners[index] - point))
-        if best is None or distance < best[0]:
-            best = (distance, vertex_part, index, edge_part)
-    _, vertex_part, index, edge_part = best  # type: ignore[misc]
+        candidates.append(
+            (float(np.linalg.norm(corners[index] - point)), vertex_part, index, edge_part)
+        )
+    _, vertex_part, index, edge_part = min(candidates, key=lambda candidate: candidate[0])
     vertex = vertex_part.world_vertices()[index]
     edge_corners = edge_part.world_vertices()
     distances = []
@@ -375,10 +376,12 @@ def start_poses(scene: SceneSpec, rng: np.random.Generator, count: int) -> list[
     if start.pose is not None:
         return [Pose2(*start.pose.as_tuple())] * count
     region = start.region
+    if region is None:
+        raise ValueError("a start is a pose or a region (validated on load)")
     poses = []
     for _ in range(count):
-        x = float(rng.uniform(*region.x_m))  # type: ignore[union-attr]
-        y = float(rng.uniform(*region.y_m))  # type: ignore[union-attr]
-        theta = math.radians(float(rng.uniform(*region.theta_deg)))  # type: ignore[union-attr]
+        x = float(rng.uniform(*region.x_m))
+        y = float(rng.uniform(*region.y_m))
+        theta = math.radians(float(rng.uniform(*region.theta_deg)))
         poses.append(Pose2(x, y, theta))
     return poses

@@ -6,10 +6,18 @@ experiment (``spindle-table``)."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel
 
 from hds.plugins import Experiment, TaskPlugin
 from hds_tasks.planar import demonstrated_entries, segment_log
+
+if TYPE_CHECKING:
+    from hds.spec.models import TaskSpec
+    from hds_tasks.spindle.experiment import SpindleTableSettings
 
 
 def _render(path: Path) -> Path:
@@ -19,7 +27,7 @@ def _render(path: Path) -> Path:
     return render_scene(scene(), path, title="spindle insertion (paper 1)")
 
 
-def _discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
+def _discover(budget_s: float, seed: int, logs: Sequence[Path]) -> tuple[TaskSpec, str]:
     from hds_tasks.planar.logs import PlanarLog
     from hds_tasks.spindle.discovery import discover
 
@@ -27,37 +35,42 @@ def _discover(budget_s: float, seed: int, logs):  # type: ignore[no-untyped-def]
     return spec, found.report()
 
 
-def _demonstrate(strategy: str, out_dir: Path, seed: int) -> Path:
+def _demonstrate(strategy: str, out_dir: Path | None, seed: int) -> Path:
+    from hds.errors import UsageError
     from hds_tasks.spindle.demonstrator import demonstrate, save
 
+    if out_dir is None:
+        raise UsageError("give -o DIR, the folder for the log files")
     return save(demonstrate(strategy, seed), out_dir)
 
 
-def _run(settings):  # type: ignore[no-untyped-def]
+def _run(settings: SpindleTableSettings) -> dict[str, Any]:
     from hds_tasks.spindle.experiment import run
 
     return run(settings)
 
 
-def _settings() -> type:
+def _settings() -> type[BaseModel]:
     from hds_tasks.spindle.experiment import SpindleTableSettings
 
     return SpindleTableSettings
 
 
-def _plot(result, path):  # type: ignore[no-untyped-def]
+def _plot(result: Mapping[str, Any], path: Path) -> None:
     from hds_tasks.spindle.plots import plot
 
     plot(result, path)
 
 
-def _report(result):  # type: ignore[no-untyped-def]
+def _report(result: Mapping[str, Any]) -> str:
     from hds_tasks.spindle.plots import report
 
     return report(result)
 
 
-def _run_plan(task_file, disposition, dec, trials, seed, replan):  # type: ignore[no-untyped-def]
+def _run_plan(
+    task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
+) -> Mapping[str, Any]:
     from hds_tasks.spindle.experiment import run_plan
 
     return run_plan(task_file, disposition, dec, trials, seed, replan)

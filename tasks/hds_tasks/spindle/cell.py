@@ -15,6 +15,7 @@ import numpy as np
 from hds.contacts import ContactFormation
 from hds.spec.loader import read_task
 from hds.spec.scene import SceneSpec
+from hds_tasks.planar.spec import planar_spec
 from hds_tasks.planar.world import PlanarWorld
 
 TASK_FILE = Path(__file__).with_name("spindle.yaml")
@@ -23,10 +24,7 @@ TASK_FILE = Path(__file__).with_name("spindle.yaml")
 @functools.cache
 def scene() -> SceneSpec:
     """The cell declared in the shipped task file."""
-    spec = read_task(TASK_FILE, without_automaton=True)
-    if spec.scene is None:
-        raise ValueError(f"{TASK_FILE} declares no scene")
-    return spec.scene
+    return planar_spec(read_task(TASK_FILE, without_automaton=True), TASK_FILE).scene
 
 
 def world(seed: int = 0, *, randomise: bool = False, noise_seed: int | None = None) -> PlanarWorld:

@@ -15,6 +15,7 @@ from hds.spec.loader import read_task
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.discovery import Discovery, discovered_spec, explore
 from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.spec import PlanarSpec, planar_spec
 from hds_tasks.planar.waypoints import Segment
 from hds_tasks.spindle.cell import TASK_FILE, scene
 from hds_tasks.spindle.demonstrator import STRATEGIES, strategy_program
@@ -37,10 +38,10 @@ def _sweep(rng: np.random.Generator, episode: int) -> tuple[Pose2, list[Segment]
     return Pose2(*plan[0].pose), segments(plan, scene().robot.max_speed_m_s)
 
 
-def task_without_automaton() -> TaskSpec:
+def task_without_automaton() -> PlanarSpec:
     """The shipped task file's scene and dispositions, before any automaton."""
     shipped = read_task(TASK_FILE, without_automaton=True)
-    return TaskSpec.model_validate(
+    task = TaskSpec.model_validate(
         {
             "hds": 1,
             "name": "spindle",
@@ -52,6 +53,7 @@ def task_without_automaton() -> TaskSpec:
             "refine": [r.model_dump(mode="json", exclude_unset=True) for r in shipped.refine],
         }
     )
+    return planar_spec(task, TASK_FILE)
 
 
 def discover(

@@ -25,7 +25,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Annotated, Literal, get_args
+from typing import Annotated, Literal, TypedDict
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
@@ -35,20 +35,20 @@ from hds.errors import UnknownNameError
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
 from hds.plugins import CommaSeparated, resolve_logs
 from hds.spec.loader import read_task
-from hds.spec.models import TaskSpec
 from hds_tasks.planar.execution import (
     FORCE_FILTER_S,
     FORCE_LIMIT_FACTOR,
+    DecName,
     Skills,
     Trial,
+    dec_name,
     execute,
 )
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
 from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
+from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.spindle.cell import TASK_FILE
-
-Dec = Literal["feature", "replay", "force"]
 
 
 class SpindleTableSettings(BaseModel):
@@ -60,7 +60,7 @@ class SpindleTableSettings(BaseModel):
         0, description="Seed of the randomised cells (trial k: same cell in every row)."
     )
     trials: int = Field(20, ge=1, description="Executions per row.")
-    dec: Annotated[tuple[Dec, ...], CommaSeparated] = Field(
+    dec: Annotated[tuple[DecName, ...], CommaSeparated] = Field(
         ("feature",),
         min_length=1,
         description="Controllers, comma-separated, side by side: feature (the feature-frame "
@@ -103,12 +103,12 @@ class Row:
     start_pose: tuple[float, float, float]
     recorded_seed: int
     """The seed of the cell the (first) replayed demonstration was recorded on."""
-    dec: Dec = "feature"
+    dec: DecName = "feature"
 
 
 @dataclass(frozen=True)
 class _Job:
-    spec: TaskSpec
+    spec: PlanarSpec
     automaton: Automaton
     skills: Skills
     rows: tuple[Row, ...]
@@ -128,7 +128,7 @@ def cell_seed(seed: int, trial: int) -> int:
 
 
 def build_rows(
-    spec: TaskSpec, logs: dict[str, PlanarLog], settings: SpindleTableSettings
+    spec: PlanarSpec, logs: dict[str, PlanarLog], settings: SpindleTableSettings
 ) -> tuple[Automaton, Skills, list[Row]]:
     """The automaton, every demonstration's segments, and the rows of the table."""
     automaton = Automaton.from_spec(spec)
@@ -161,7 +161,7 @@ def build_rows(
                 )
             )
         for name, planner in planners.items():
-            path = planner.plan(spec.start, spec.goal).states  # type: ignore[arg-type]
+            path = planner.plan(*endpoints(spec, "the task")).states
             first = next(
                 (n for n, s in own.items() if s and s[0].transition == path[:2]), next(iter(own))
             )
@@ -192,7 +192,21 @@ def _start(log: PlanarLog) -> tuple[float, float, float]:
     return x, y, theta
 
 
-def _trial(row_index: int, trial_index: int) -> dict[str, object]:
+class Outcome(TypedDict):
+    """One trial of a row: how it ended and what it visited."""
+
+    row: int
+    success: bool
+    failed_at: str | None
+    """The desired transition when the trial failed."""
+    reason: str
+    time_s: float
+    visited: list[StateId]
+    replans: int
+    peak_force_n: float
+
+
+def _trial(row_index: int, trial_index: int) -> Outcome:
     job = _JOB
     if job is None:
         raise RuntimeError("the experiment's job is set before trials run")
@@ -214,19 +228,19 @@ def _trial(row_index: int, trial_index: int) -> dict[str, object]:
         trial, job.spec, job.automaton, row.planner, job.skills, row.demonstration
     )
     desired = result.context.desired_event
-    return {
-        "row": row_index,
-        "success": result.success,
-        "failed_at": None if result.success or desired is None else f"{desired[0]}->{desired[1]}",
-        "reason": result.reason,
-        "time_s": result.time_s,
-        "visited": list(result.path),
-        "replans": result.context.replans,
-        "peak_force_n": peak,
-    }
+    return Outcome(
+        row=row_index,
+        success=result.success,
+        failed_at=None if result.success or desired is None else f"{desired[0]}->{desired[1]}",
+        reason=result.reason,
+        time_s=result.time_s,
+        visited=list(result.path),
+        replans=result.context.replans,
+        peak_force_n=peak,
+    )
 
 
-def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
+def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     """The task (its logs segmented) and its demonstration logs by name."""
     raw = read_task(task_file)
     logs = {
@@ -236,16 +250,16 @@ def load(task_file: Path) -> tuple[TaskSpec, dict[str, PlanarLog]]:
     }
     if not logs:
         raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
-    return resolve_logs(raw, task_file.parent), logs
+    return planar_spec(resolve_logs(raw, task_file.parent), task_file), logs
 
 
 def run_rows(
-    spec: TaskSpec,
+    spec: PlanarSpec,
     automaton: Automaton,
     skills: Skills,
     rows: list[Row],
     settings: SpindleTableSettings,
-) -> list[dict[str, object]]:
+) -> list[Outcome]:
     """``settings.trials`` trials of every row, on ``settings.workers`` processes."""
     global _JOB
     _JOB = _Job(
@@ -269,9 +283,9 @@ def run_rows(
         _JOB = None
 
 
-def summarise(row: Row, outcomes: list[dict[str, object]]) -> dict[str, object]:
+def summarise(row: Row, outcomes: list[Outcome]) -> dict[str, object]:
     """A row of the table from its trials' outcomes."""
-    times = [float(o["time_s"]) for o in outcomes if o["success"]]  # type: ignore[arg-type]
+    times = [o["time_s"] for o in outcomes if o["success"]]
     return {
         "name": row.name,
         "kind": row.kind,
@@ -279,13 +293,13 @@ def summarise(row: Row, outcomes: list[dict[str, object]]) -> dict[str, object]:
         "path": list(row.path),
         "dec": row.dec,
         "replanning": row.replanning,
-        "successes": sum(bool(o["success"]) for o in outcomes),
+        "successes": sum(o["success"] for o in outcomes),
         "trials": len(outcomes),
         "mean_time_s": round(float(np.mean(times)), 3) if times else None,
-        "failures": dict(Counter(str(o["reason"]) for o in outcomes if not o["success"])),
-        "failed_at": dict(Counter(str(o["failed_at"]) for o in outcomes if o["failed_at"])),
+        "failures": dict(Counter(o["reason"] for o in outcomes if not o["success"])),
+        "failed_at": dict(Counter(o["failed_at"] for o in outcomes if o["failed_at"])),
         "mean_replans": round(float(np.mean([o["replans"] for o in outcomes])), 2),
-        "peak_force_n": round(max(float(o["peak_force_n"]) for o in outcomes), 1),  # type: ignore[arg-type]
+        "peak_force_n": round(max(o["peak_force_n"] for o in outcomes), 1),
         "executed_paths": [o["visited"] for o in outcomes],
     }
 
@@ -306,9 +320,9 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
         "settings": {
             **settings.model_dump(),
             "task_file": str(task_file),
-            "physics_dt_s": spec.scene.physics_dt_s,  # type: ignore[union-attr]
-            "variation": spec.scene.variation.model_dump(),  # type: ignore[union-attr]
-            "force_limit_n": FORCE_LIMIT_FACTOR * spec.scene.robot.max_force_n,  # type: ignore[union-attr]
+            "physics_dt_s": spec.scene.physics_dt_s,
+            "variation": spec.scene.variation.model_dump(),
+            "force_limit_n": FORCE_LIMIT_FACTOR * spec.scene.robot.max_force_n,
             "force_filter_s": FORCE_FILTER_S,
             "tracking_gain_per_s": TRACKING_GAIN_PER_S,
             "tail_s": TAIL_S,
@@ -325,15 +339,13 @@ def run_plan(
     task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
 ) -> dict[str, object]:
     """``hds run``: the EPP path of ``disposition`` executed ``trials`` times (randomised cells)."""
-    from hds.errors import UsageError
 
-    if dec not in get_args(Dec):
-        raise UsageError(f"unknown DEC {dec!r}: use {', '.join(get_args(Dec))}")
+    name = dec_name(dec)
     spec, logs = load(task_file)
     settings = SpindleTableSettings(
         seed=seed,
         trials=trials,
-        dec=(dec,),  # type: ignore[arg-type]
+        dec=(name,),
         replanning="on" if replan else "off",
         dispositions=(disposition or "balanced",),
     )
