@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any
 
-import click
+import typer.core
 import typer.main
 
 from hds.cli import app
@@ -31,7 +31,7 @@ def _param_rows(command: Any) -> list[str]:
 def markdown_cli_reference() -> str:
     """One section per command: what it does, its usage line and its parameters."""
     root = typer.main.get_command(app)
-    if not isinstance(root, click.Group):
+    if not isinstance(root, typer.core.TyperGroup):
         raise TypeError("the hds app has subcommands: typer builds a click group for it")
     context = root.context_class(root, info_name="hds")
     lines = [
