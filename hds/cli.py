@@ -9,11 +9,12 @@ from __future__ import annotations
 
 import functools
 import json
+import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, Any, ParamSpec, TypeVar
+from typing import TYPE_CHECKING, Annotated, Any, NoReturn, ParamSpec, TypeVar
 
 import typer
 from rich.console import Console
@@ -46,7 +47,25 @@ app = typer.Typer(
     add_completion=False,
     pretty_exceptions_enable=False,
 )
-out = Console(highlight=False, soft_wrap=True)
+
+
+def _reader_gone() -> NoReturn:
+    """Standard output's reader went away (``hds … | head``): stop quietly and successfully,
+    with stdout pointed at the null device so that nothing fails again at exit."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    raise typer.Exit(0)
+
+
+class _Console(Console):
+    """A console that ends a command quietly when its pipe closes (rich exits 1)."""
+
+    def on_broken_pipe(self) -> None:
+        self.quiet = True
+        _reader_gone()
+
+
+out = _Console(highlight=False, soft_wrap=True)
 if not out.is_terminal:  # pipes and files get full-width tables
     out.width = 160
 err = Console(stderr=True, highlight=False, soft_wrap=True)
@@ -93,6 +112,8 @@ def _handled(command: Callable[P, R]) -> Callable[P, R]:
             raise typer.Exit(error.exit_code) from None
         except (typer.Exit, typer.Abort):
             raise
+        except BrokenPipeError:
+            _reader_gone()
         except Exception as error:
             if _State.debug:
                 raise

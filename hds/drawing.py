@@ -25,8 +25,14 @@ STATE_COLOUR = "#e8eef7"
 RASTER_DPI = 150
 
 
+def _escaped(text: object) -> str:
+    """Text for inside a DOT string: backslashes, quotes and line breaks escaped, so that an id
+    or a label can never end the string (no injected statements)."""
+    return str(text).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+
+
 def _quote(text: object) -> str:
-    return '"' + str(text).replace("\\", "\\\\").replace('"', '\\"') + '"'
+    return f'"{_escaped(text)}"'
 
 
 def to_dot(
@@ -43,7 +49,7 @@ def to_dot(
     if title:
         lines.append(f"  label={_quote(title)}; labelloc=t;")
     for state in automaton:
-        label = f"{state.id}\\n{state.formation}"
+        label = f"{_escaped(state.id)}\\n{_escaped(state.formation)}"
         style = f', style=filled, fillcolor="{STATE_COLOUR}"'
         if state.id in path:
             style = f', style="filled,bold", fillcolor="{STATE_COLOUR}", color="{PATH_COLOUR}"'

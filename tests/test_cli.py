@@ -206,3 +206,65 @@ def test_plugin_commands_name_what_a_task_lacks(runner: CliRunner) -> None:
     assert code == 2 and "task 'peg_in_hole' cannot be explored" in output
     code, output = _run(runner, "segment", "peg_in_hole", "x.npz")
     assert code == 2 and "cannot segment logs" in output
+
+
+def _long_chain(folder: Path, states: int = 1500) -> Path:
+    """A task whose database and plan print far more than a pipe buffer (64 KiB) holds."""
+    file = folder / "chain.yaml"
+    ids = list(range(1, states + 1))
+    lines = ["hds: 1", "name: chain", "states:"]
+    lines += [f"  - {{id: {i}, contacts: [[a{i}, e{i}]], dof: 1}}" for i in ids]
+    lines += ["transitions:", *(f"  - [{i}, {i + 1}]" for i in ids[:-1])]
+    lines += [f"start: 1\ngoal: {states}", "demonstrations:"]
+    lines += [f"  - {{name: d, path: {ids}, durations: {[0.5] * (states - 1)}}}"]
+    file.write_text("\n".join(lines) + "\n")
+    return file
+
+
+@pytest.mark.parametrize("args", [["db"], ["db", "--json"], ["plan"], ["plan", "--json"]])
+def test_a_closed_pipe_ends_a_command_quietly(tmp_path: Path, args: list[str]) -> None:
+    """``hds … | head -1``: the reader goes away after one line; hds exits 0 (1 means "no
+    answer") with nothing on stderr."""
+    process = subprocess.Popen(
+        [sys.executable, "-m", "hds", args[0], str(_long_chain(tmp_path)), *args[1:]],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        bufsize=0,
+    )
+    assert process.stdout is not None and process.stderr is not None
+    process.stdout.read(1)
+    process.stdout.close()
+    error = process.stderr.read().decode()
+    assert process.wait(timeout=120) == 0, error
+    assert error == ""
+
+
+def test_dot_output_quotes_ids_and_labels(tmp_path: Path) -> None:
+    """A state id cannot end its DOT string and add statements of its own."""
+    from hds.automaton import Automaton, State
+    from hds.contacts import ContactFormation
+    from hds.drawing import to_dot
+
+    evil = 'x"]; evil [label="pwn'
+    automaton = Automaton(
+        [
+            State(evil, ContactFormation.of([("a", "1")]), 1),
+            State("line\nbreak", ContactFormation.free(), 3),
+        ],
+        [(evil, "line\nbreak")],
+    )
+    statements, current, quoted, escaped = [], "", False, False
+    for character in to_dot(automaton, title='t"itle'):
+        if quoted:
+            quoted = escaped or character != '"'
+            escaped = not escaped and character == "\\"
+        elif character == '"':
+            quoted = True
+        elif character in ";{}\n":
+            statements.append(current.strip())
+            current = ""
+            continue
+        current += character
+    assert not quoted
+    assert not [s for s in statements if s.startswith("evil") or s.startswith("break")]
+    assert sum(s.startswith('"x') and "->" not in s for s in statements) == 1
