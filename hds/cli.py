@@ -174,7 +174,7 @@ def _load(file: Path, *, warn: bool = True) -> TaskDocument:
             f"{file}: the task has no states yet; run 'hds discover {file} -o FILE' to explore "
             "its scene and write them"
         )
-    return replace(document, spec=resolve_logs(document.spec, Path(file).parent))
+    return replace(document, spec=resolve_logs(document.spec, Path(file).parent, document.source))
 
 
 def _unrecorded(document: TaskDocument) -> list[str]:

@@ -55,32 +55,57 @@ def read_log(
     path: str | os.PathLike[str], required: Collection[str], error: Callable[[str], Exception]
 ) -> tuple[dict[str, Any], dict[str, Any]]:
     """The arrays of a ``.npz`` log and the metadata of the ``.json`` beside it (``source``
-    added); every problem is raised as ``error(message)`` naming the file."""
+    added); every problem is raised as ``error(message)`` naming the file: an unreadable or
+    truncated archive, a missing array, a complex or non-finite number (a NaN would silently
+    change what the log says), metadata that is not a JSON object in UTF-8."""
     import json
+    import zipfile
 
     import numpy as np
 
     npz = Path(path)
+    if npz.exists() and not npz.is_file():
+        raise error(f"{npz}: not a regular file (a log is a .npz file)")
     try:
         with np.load(npz, allow_pickle=False) as data:
             missing = set(required) - set(data.files)
             arrays = {key: np.asarray(data[key]) for key in data.files}
     except FileNotFoundError:
         raise error(f"{npz}: no such file") from None
-    except (OSError, ValueError) as problem:
-        raise error(f"{npz}: not a readable .npz log ({problem})") from None
+    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as problem:
+        reason = str(problem) or type(problem).__name__
+        raise error(f"{npz}: not a readable .npz log ({reason})") from None
     if missing:
         raise error(
             f"{npz}: missing arrays {sorted(missing)}; this log holds {', '.join(sorted(required))}"
         )
+    for key, values in arrays.items():
+        if values.dtype.kind == "c":
+            raise error(f"{npz}: array {key!r} holds complex numbers; a log holds real ones")
+        if values.dtype.kind == "f" and not np.all(np.isfinite(values)):
+            bad = int(np.argwhere(~np.isfinite(values))[0][0]) if values.ndim else 0
+            raise error(
+                f"{npz}: array {key!r} holds NaN or infinite values (first at sample {bad}); "
+                "record the log again"
+            )
     metadata: dict[str, Any] = {}
     meta_path = npz.with_suffix(".json")
     if meta_path.exists():
         try:
-            metadata = json.loads(meta_path.read_text(encoding="utf-8"))
+            loaded = json.loads(meta_path.read_text(encoding="utf-8"))
         except json.JSONDecodeError as problem:
             raise error(
                 f"{meta_path}:{problem.lineno}:{problem.colno}: invalid JSON: {problem.msg}"
             ) from None
+        except UnicodeDecodeError:
+            raise error(f"{meta_path}: not UTF-8 text") from None
+        except RecursionError:
+            raise error(f"{meta_path}: nested too deeply to be a log's metadata") from None
+        if not isinstance(loaded, dict):
+            raise error(
+                f"{meta_path}: the metadata is a JSON {type(loaded).__name__}, not an object "
+                "of named fields"
+            )
+        metadata = loaded
     metadata["source"] = str(npz)
     return arrays, metadata

@@ -25,8 +25,10 @@ from hds.errors import PluginError, UnknownNameError
 
 if TYPE_CHECKING:
     from hds.automaton import StateId
+    from hds.errors import Diagnostic
     from hds.planning.diagnose import Entry
     from hds.spec.models import TaskSpec
+    from hds.spec.yaml_source import YamlDocument
 
 GROUP = "hds.tasks"
 
@@ -168,10 +170,12 @@ def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any
     return TaskSpec.model_validate(data)
 
 
-def resolve_logs(spec: Any, base: Path) -> Any:
+def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> Any:
     """The task with every ``log:`` demonstration segmented into a path with durations by the
-    plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder)."""
-    from hds.errors import TaskSpecError, UsageError
+    plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder). A
+    log that cannot be read is a :class:`~hds.errors.TaskSpecError` located at the
+    demonstration that names it (in ``source``, the task file's YAML, when given)."""
+    from hds.errors import HdsError, TaskSpecError, UsageError
     from hds.spec.models import TaskSpec
 
     if not any(demo.recording(spec.name) for demo in spec.demonstrations):
@@ -185,7 +189,7 @@ def resolve_logs(spec: Any, base: Path) -> Any:
     if plugin.segment is None:
         raise PluginError(f"task plugin {spec.plugin!r} cannot segment demonstration logs")
     demonstrations = []
-    for demo in spec.demonstrations:
+    for index, demo in enumerate(spec.demonstrations):
         recording = demo.recording(spec.name)
         if recording is None:
             demonstrations.append(demo.model_dump(mode="json", exclude_unset=True))
@@ -195,7 +199,15 @@ def resolve_logs(spec: Any, base: Path) -> Any:
                 f"demonstration {demo.name!r} has not been recorded ({base / recording} is "
                 "missing); run 'hds demonstrate FILE --all'"
             )
-        path, durations, _ = plugin.segment(base / recording, spec)
+        try:
+            path, durations, _ = plugin.segment(base / recording, spec)
+        except TaskSpecError:
+            raise
+        except HdsError as problem:
+            field = "log" if demo.log is not None else "waypoints"
+            raise TaskSpecError(
+                [_demonstration_problem(source, base, (index, field), str(problem))]
+            ) from None
         arcs = set(spec.transitions)
         missing = [f"{a} -> {b}" for a, b in itertools.pairwise(path) if (a, b) not in arcs]
         if missing:
@@ -223,6 +235,21 @@ def resolve_logs(spec: Any, base: Path) -> Any:
                 )
             ]
         ) from None
+
+
+def _demonstration_problem(
+    source: YamlDocument | None, base: Path, where: tuple[int, str], message: str
+) -> Diagnostic:
+    """A problem of demonstration ``where = (index, field)``, at its line when ``source`` is
+    the task file's YAML."""
+    from hds.errors import Diagnostic
+    from hds.spec.yaml_source import format_loc
+
+    loc = ("demonstrations", *where)
+    if source is None:
+        return Diagnostic(str(base), 0, 0, format_loc(loc), message)
+    mark = source.mark_for(loc)
+    return Diagnostic(source.file, mark.line, mark.column, format_loc(loc), message)
 
 
 @dataclass(frozen=True)

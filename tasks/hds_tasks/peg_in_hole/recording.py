@@ -102,6 +102,17 @@ class JointStateLog:
         arrays, metadata = read_log(
             path, ("time_s", "position", "velocity", "effort", "names"), DemonstrationFileError
         )
+        times, names = arrays["time_s"], arrays["names"]
+        if times.ndim != 1 or names.ndim != 1:
+            raise DemonstrationFileError(
+                f"{path}: time_s {times.shape} and names {names.shape} must be one-dimensional"
+            )
+        for key in ("position", "velocity", "effort"):
+            if arrays[key].shape != (len(times), len(names)):
+                raise DemonstrationFileError(
+                    f"{path}: {key} is {arrays[key].shape}, expected "
+                    f"{(len(times), len(names))} (one row per time, one column per joint)"
+                )
         return cls(
             tuple(str(n) for n in arrays["names"]),
             arrays["time_s"].astype(np.float64),

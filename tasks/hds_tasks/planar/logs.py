@@ -9,6 +9,7 @@ the waypoints it was recorded from), each written atomically.
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -102,6 +103,24 @@ class PlanarLog:
             raise PlanarLogError(
                 f"{npz}: its metadata ({npz.with_suffix('.json').name}) does not name the fixed "
                 "parts of the force columns; record it again with hds demonstrate"
+            )
+        if arrays["time_s"].ndim != 1:
+            raise PlanarLogError(
+                f"{npz}: time_s is {arrays['time_s'].shape}, expected one time per sample"
+            )
+        placement = metadata.get("placement_m")
+        if placement is not None and not (
+            isinstance(placement, dict)
+            and all(
+                isinstance(offset, list)
+                and len(offset) in (2, 3)
+                and all(isinstance(v, int | float) and math.isfinite(v) for v in offset)
+                for offset in placement.values()
+            )
+        ):
+            raise PlanarLogError(
+                f"{npz}: its metadata's placement_m must map each fixed part to [dx, dy] or "
+                "[dx, dy, dθ] (finite numbers); record it again with hds demonstrate"
             )
         samples = len(arrays["time_s"])
         shapes = {

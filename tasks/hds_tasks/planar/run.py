@@ -18,7 +18,7 @@ from hds.automaton import Automaton
 from hds.errors import UsageError
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import resolve_logs
-from hds.spec.loader import read_task
+from hds.spec.loader import read_task_document
 from hds_tasks.planar.execution import Skills, Trial, dec_name, execute
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
@@ -35,8 +35,9 @@ def cell_seed(seed: int, trial: int) -> int:
 
 def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     """The task (its logs segmented) and its demonstration logs by name."""
-    raw = planar_spec(read_task(task_file), task_file)
-    resolved = planar_spec(resolve_logs(raw, task_file.parent), task_file)  # logs are current
+    document = read_task_document(task_file)
+    raw = planar_spec(document.spec, task_file)
+    resolved = planar_spec(resolve_logs(raw, task_file.parent, document.source), task_file)
     logs = {
         demo.name: PlanarLog.load(task_file.parent / recording)
         for demo in raw.demonstrations

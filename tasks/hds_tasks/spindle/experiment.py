@@ -34,7 +34,7 @@ from hds.automaton import Automaton, StateId
 from hds.errors import UnknownNameError
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
 from hds.plugins import CommaSeparated, resolve_logs
-from hds.spec.loader import read_task
+from hds.spec.loader import read_task_document
 from hds_tasks.planar.execution import (
     FORCE_FILTER_S,
     FORCE_LIMIT_FACTOR,
@@ -242,15 +242,17 @@ def _trial(row_index: int, trial_index: int) -> Outcome:
 
 def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     """The task (its logs segmented) and its demonstration logs by name."""
-    raw = read_task(task_file)
+    document = read_task_document(task_file)
+    raw = document.spec
+    if not any(demo.log is not None for demo in raw.demonstrations):
+        raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
+    resolved = resolve_logs(raw, task_file.parent, document.source)  # located log errors
     logs = {
         demo.name: PlanarLog.load(task_file.parent / demo.log)
         for demo in raw.demonstrations
         if demo.log is not None
     }
-    if not logs:
-        raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
-    return planar_spec(resolve_logs(raw, task_file.parent), task_file), logs
+    return planar_spec(resolved, task_file), logs
 
 
 def run_rows(
