@@ -897,4 +897,16 @@ def run(
 
 def main() -> None:
     """Console-script entry point."""
+    exit_on_terminate()
     app()
+
+
+def exit_on_terminate() -> None:
+    """Turn SIGTERM (``kill``, a CI timeout) into an ordinary exit, so that an interrupted
+    command still runs its clean-ups (an atomic write removes its temporary file)."""
+    import signal
+
+    def terminate(number: int, frame: object) -> None:
+        raise SystemExit(128 + number)
+
+    signal.signal(signal.SIGTERM, terminate)

@@ -65,5 +65,9 @@ class PluginError(HdsError, ImportError):
     """A task plugin could not be loaded; names the distribution and the import error."""
 
 
+class OutputError(HdsError, OSError):
+    """An output file cannot be written where it was asked for; names the path and the reason."""
+
+
 class UsageError(HdsError, ValueError):
     """A command-line or API argument is malformed (for example ``--weight time`` without ``=``)."""

@@ -13,24 +13,60 @@ if TYPE_CHECKING:
 
 
 def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
-    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
+    """Write ``data`` to ``path`` through a temporary file in the same folder and a rename.
+
+    A path that cannot be written (a folder, a folder under a regular file, no permission, a
+    name too long) raises :class:`~hds.errors.OutputError` naming it and the reason; the
+    temporary file is removed on every way out, an interrupt included.
+    """
     target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
     payload = data.encode("utf-8") if isinstance(data, str) else data
-    descriptor, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes 0600; a written file follows the umask
+    if target.is_dir():
+        raise _cannot_write(target, "it is a folder; give a file name")
+    temporary: str | None = None
     try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        descriptor, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.")
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)  # mkstemp makes 0600; the file follows the umask
         with os.fdopen(descriptor, "wb") as handle:
             handle.write(payload)
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(temporary, target)
+    except OSError as problem:
+        if temporary is not None:
+            Path(temporary).unlink(missing_ok=True)
+        raise _cannot_write(target, _reason(problem)) from None
     except BaseException:
-        Path(temporary).unlink(missing_ok=True)
+        if temporary is not None:
+            Path(temporary).unlink(missing_ok=True)
         raise
     return target
+
+
+def _cannot_write(target: Path, reason: str) -> Exception:
+    from hds.errors import OutputError
+
+    return OutputError(f"{target}: cannot write the output: {reason}")
+
+
+def _reason(problem: OSError) -> str:
+    """What an operating-system error means for an output path, in words."""
+    import errno
+
+    reasons = {
+        errno.ENAMETOOLONG: "the file name is too long",
+        errno.ENOTDIR: "a part of the path is a regular file, not a folder",
+        errno.EEXIST: "a part of the path is a regular file, not a folder",
+        errno.EACCES: "no permission to write in that folder",
+        errno.EPERM: "no permission to write in that folder",
+        errno.EROFS: "the file system is read-only",
+        errno.ENOSPC: "no space left on the device",
+        errno.EISDIR: "it is a folder; give a file name",
+    }
+    return reasons.get(problem.errno or 0, problem.strerror or str(problem))
 
 
 def write_log(

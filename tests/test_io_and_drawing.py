@@ -3,12 +3,15 @@
 from __future__ import annotations
 
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 from hds import Automaton, read_task
 from hds.drawing import draw, layered_layout, to_dot
+from hds.errors import OutputError
 from hds.io import write_atomic
 
 
@@ -29,8 +32,55 @@ def test_write_atomic_leaves_the_old_file_when_writing_fails(
         raise OSError("disk full")
 
     monkeypatch.setattr(os, "replace", fail)
-    with pytest.raises(OSError, match="disk full"):
+    with pytest.raises(OutputError, match=r"out\.txt: cannot write the output: disk full"):
         write_atomic(target, "new")
+    assert target.read_text() == "old"
+    assert os.listdir(tmp_path) == ["out.txt"]
+
+
+@pytest.mark.parametrize(
+    ("where", "reason"),
+    [
+        ("afile/out.json", "a part of the path is a regular file, not a folder"),
+        (".", "it is a folder; give a file name"),
+        ("a" * 250 + ".json", "the file name is too long"),
+    ],
+)
+def test_an_output_that_cannot_be_written_is_an_input_error(
+    tmp_path: Path, where: str, reason: str
+) -> None:
+    """``-o`` under a regular file, naming a folder, too long once the temporary suffix is on:
+    exit 2 with the path and the reason, and no temporary file left."""
+    (tmp_path / "afile").write_text("")
+    result = subprocess.run(
+        [sys.executable, "-m", "hds", "schema", "-o", str(tmp_path / where)],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert result.returncode == 2, result.stderr
+    assert f"cannot write the output: {reason}" in result.stderr
+    assert "Traceback" not in result.stderr
+    assert sorted(os.listdir(tmp_path)) == ["afile"]
+
+
+def test_a_terminated_write_leaves_no_temporary_file(tmp_path: Path) -> None:
+    """SIGTERM in the middle of an atomic write: the command exits, the old file stays whole
+    and the temporary file is removed."""
+    target = tmp_path / "out.txt"
+    target.write_text("old")
+    script = f"""
+import os, signal
+import hds.io
+from hds.cli import exit_on_terminate
+exit_on_terminate()
+def fsync(fd):
+    os.kill(os.getpid(), signal.SIGTERM)
+os.fsync = fsync
+hds.io.write_atomic({str(target)!r}, "new")
+"""
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, check=False)
+    assert result.returncode == 128 + 15
     assert target.read_text() == "old"
     assert os.listdir(tmp_path) == ["out.txt"]
 
