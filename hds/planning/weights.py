@@ -13,6 +13,9 @@ from hds.errors import UnknownNameError, UsageError
 from hds.planning.costs import cost_term_names, unknown_term_message
 
 Weights = dict[str, float]
+MAX_WEIGHT = 1e6
+"""The largest weight a disposition or an override may give a term (beyond it one term drowns
+the others and the summed costs can overflow)."""
 
 PAPER_DISPOSITIONS: dict[str, dict[str, float]] = {
     "balanced": {},
@@ -41,8 +44,10 @@ def resolve_weights(
     for term, weight in (overrides or {}).items():
         if term not in weights:
             raise UnknownNameError(unknown_term_message(term))
-        if not math.isfinite(weight) or weight < 0:
-            raise UsageError(f"weight of {term!r} must be a finite number >= 0, not {weight}")
+        if not (math.isfinite(weight) and 0 <= weight <= MAX_WEIGHT):
+            raise UsageError(
+                f"weight of {term!r} must be a number from 0 to {MAX_WEIGHT:g}, not {weight}"
+            )
         weights[term] = float(weight)
     return weights
 

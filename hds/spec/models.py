@@ -32,6 +32,7 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 
 from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
+from hds.planning.weights import MAX_WEIGHT
 from hds.spec.controllers import ControllerSpec
 from hds.spec.ids import StateId, check_state_id, describe
 from hds.spec.refinement import RefinementSpec, refine_applies
@@ -59,8 +60,12 @@ Feature = Annotated[
     WithJsonSchema({"anyOf": [{"type": "string", "minLength": 1}, {"type": "integer"}]}),
 ]
 Name = Annotated[str, Strict(), Field(min_length=1, pattern=r"\S")]
-Weight = Annotated[float, Strict(), Field(ge=0, allow_inf_nan=False)]
-Duration = Annotated[float, Strict(), Field(gt=0, allow_inf_nan=False)]
+Weight = Annotated[float, Strict(), Field(ge=0, le=MAX_WEIGHT, allow_inf_nan=False)]
+MAX_DURATION_S = 1e6
+"""A demonstrated step longer than this (11.6 days) is a typo."""
+MAX_DOF = 6
+"""A rigid part has at most six degrees of freedom."""
+Duration = Annotated[float, Strict(), Field(gt=0, le=MAX_DURATION_S, allow_inf_nan=False)]
 
 
 class _Strict(BaseModel):
@@ -109,7 +114,7 @@ class StateSpec(_Strict):
         "[] is free motion. Pairs are unordered and so is the list.",
     )
     dof: Annotated[int, Strict()] = Field(
-        ge=0, description="Degrees of freedom A_i of the moving part in this state."
+        ge=0, le=MAX_DOF, description="Degrees of freedom A_i of the moving part in this state."
     )
     bands: list[Annotated[str, Strict(), Field(min_length=1)]] = Field(
         default_factory=list,

@@ -123,7 +123,10 @@ RULES = [
     "transition may not loop on one state or be listed twice.",
     "Every demonstrated step must be a transition of the automaton, and a demonstration has "
     "one duration (> 0 s) per step.",
-    "Disposition weights are finite numbers ≥ 0 for registered cost terms; unnamed terms weigh 1.",
+    "Disposition weights are numbers from 0 to 10^6 for registered cost terms; unnamed terms "
+    "weigh 1.",
+    "Numbers are bounded to what a robot cell can mean: a state's dof 0–6, a demonstrated "
+    "step's duration up to 10^6 s, a scene's coordinates within ±100 m.",
     "A controller names a transition of the automaton, at most one controller per "
     "transition; its directions are non-zero vectors with the same number of components.",
     "The goal must be reachable from the start over the declared transitions. States with no "

@@ -47,7 +47,10 @@ Finite = Annotated[float, Field(allow_inf_nan=False)]
 Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 NonNegative = Annotated[float, Field(ge=0, allow_inf_nan=False)]
 Label = Annotated[str, Strict(), Field(min_length=1, pattern=r"^\S+$")]
-Point = tuple[Finite, Finite]
+MAX_COORDINATE_M = 100.0
+"""Positions in a scene lie within ±100 m of the origin (a robot cell, not a map)."""
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE_M, le=MAX_COORDINATE_M, allow_inf_nan=False)]
+Point = tuple[Coordinate, Coordinate]
 
 
 def _error(message: str) -> PydanticCustomError:
@@ -86,8 +89,8 @@ class _Strict(BaseModel):
 class PoseSpec(_Strict):
     """A planar pose; give the heading in radians or in degrees (default 0)."""
 
-    x_m: Finite = Field(0.0, description="Position along x (m).")
-    y_m: Finite = Field(0.0, description="Position along y (m).")
+    x_m: Coordinate = Field(0.0, description="Position along x (m).")
+    y_m: Coordinate = Field(0.0, description="Position along y (m).")
     theta_rad: Finite | None = Field(None, description="Heading (rad).")
     theta_deg: Finite | None = Field(None, description="Heading (degrees), instead of theta_rad.")
 
@@ -204,8 +207,8 @@ class RobotSpec(_Strict):
 class RegionSpec(_Strict):
     """A box of start poses: each range [low, high]."""
 
-    x_m: tuple[Finite, Finite] = Field(description="Range of x (m).")
-    y_m: tuple[Finite, Finite] = Field(description="Range of y (m).")
+    x_m: tuple[Coordinate, Coordinate] = Field(description="Range of x (m).")
+    y_m: tuple[Coordinate, Coordinate] = Field(description="Range of y (m).")
     theta_deg: tuple[Finite, Finite] = Field((0.0, 0.0), description="Range of the heading (°).")
 
     @model_validator(mode="after")

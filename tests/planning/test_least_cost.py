@@ -91,8 +91,9 @@ def test_weights_resolution_and_errors() -> None:
         resolve_weights(dispositions, "fsat")
     with pytest.raises(UnknownNameError, match="did you mean 'time'"):
         resolve_weights(dispositions, None, {"tim": 1.0})
-    with pytest.raises(UsageError, match=">= 0"):
-        resolve_weights(dispositions, None, {"time": -1.0})
+    for weight in (-1.0, 1e308, float("nan")):
+        with pytest.raises(UsageError, match="a number from 0 to 1e"):
+            resolve_weights(dispositions, None, {"time": weight})
     assert parse_weight_options(["time=10", "count = 2"]) == {"time": 10.0, "count": 2.0}
     for bad in ("time", "=3", "time=fast"):
         with pytest.raises(UsageError):

@@ -63,6 +63,30 @@ CASES = [
     ("missing_dof.yaml", 5, "states[1].dof", "required field 'dof' is missing"),
     ("dof_not_integer.yaml", 5, "states[1].dof", "must be a valid integer, got 2.5"),
     (
+        "dof_too_large.yaml",
+        5,
+        "states[1].dof",
+        "must be less than or equal to 6, got 9223372036854775808",
+    ),
+    (
+        "duration_too_long.yaml",
+        13,
+        "demonstrations[0].durations[0]",
+        "must be less than or equal to 1000000, got 1e+308",
+    ),
+    (
+        "weight_too_large.yaml",
+        15,
+        "dispositions.fast.time",
+        "must be less than or equal to 1000000, got 1e+308",
+    ),
+    (
+        "scene_vertex_far.yaml",
+        6,
+        "scene.fixed[0].vertices[0][0]",
+        "must be greater than or equal to -100, got -1e+30",
+    ),
+    (
         "contact_pair_of_three.yaml",
         5,
         "states[1].contacts[0]",
