@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -74,7 +75,16 @@ def read_task_document(
     """Read and validate a task file (see :func:`parse_task`)."""
     file = os.fspath(path)
     try:
-        size = Path(file).stat().st_size
+        status = Path(file).stat()
+        if (
+            stat.S_ISFIFO(status.st_mode)
+            or stat.S_ISCHR(status.st_mode)
+            or stat.S_ISBLK(status.st_mode)
+        ):
+            raise TaskSpecError(
+                [Diagnostic(file, 0, 0, "", "not a regular file (a pipe or a device); give a file")]
+            )
+        size = status.st_size
         if size > MAX_FILE_BYTES:
             raise TaskSpecError(
                 [

@@ -17,6 +17,7 @@ from typing import Annotated, Literal
 
 import networkx as nx
 from pydantic import (
+    AfterValidator,
     BaseModel,
     ConfigDict,
     Field,
@@ -60,6 +61,26 @@ Feature = Annotated[
     WithJsonSchema({"anyOf": [{"type": "string", "minLength": 1}, {"type": "integer"}]}),
 ]
 Name = Annotated[str, Strict(), Field(min_length=1, pattern=r"\S")]
+
+
+def _file_name(name: str) -> str:
+    """A task's and a demonstration's names become file names (``demos/TASK/NAME.npz``): no
+    folder separators, no leading dot, nothing a file system cannot hold."""
+    unsafe = set(name) & set('/\\:*?"<>|\0') or name.startswith(".") or len(name) > 100
+    if unsafe or any(ord(c) < 32 for c in name):
+        raise PydanticCustomError(
+            "task_spec",
+            "{message}",
+            {
+                "message": f"{name!r} cannot name a file, and this name becomes one "
+                "(demos/TASK/NAME.npz): use letters, digits, spaces, '-', '_' and '.', without "
+                "a leading '.' and at most 100 characters"
+            },
+        )
+    return name
+
+
+FileName = Annotated[Name, AfterValidator(_file_name)]
 Weight = Annotated[float, Strict(), Field(ge=0, le=MAX_WEIGHT, allow_inf_nan=False)]
 MAX_DURATION_S = 1e6
 """A demonstrated step longer than this (11.6 days) is a typo."""
@@ -170,7 +191,9 @@ class DemonstrationSpec(_Strict):
     the task's plugin segments into one (ψ, α on the recorded channels), or waypoints that the
     plugin executes in simulation and records as a log (``hds demonstrate FILE --all``)."""
 
-    name: Name = Field(description="Unique name of the demonstration.")
+    name: FileName = Field(
+        description="Unique name of the demonstration (its recording's file name)."
+    )
     path: list[StateId] | None = Field(
         None, min_length=2, description="The demonstrated state path; states may repeat."
     )
@@ -274,7 +297,7 @@ class TaskSpec(_Strict):
     )
 
     hds: Literal[1] = Field(description="Language version; this hds reads version 1.")
-    name: Name = Field(description="Name of the task.")
+    name: FileName = Field(description="Name of the task (its recordings' folder name).")
     description: Annotated[str, Strict()] | None = Field(None, description="Free text.")
     task: Annotated[str, Strict(), Field(min_length=1)] | None = Field(
         None, description="The task plugin (see hds tasks) that segments demonstration logs."
@@ -608,13 +631,23 @@ class TaskSpec(_Strict):
         raise KeyError(state_id)
 
     def warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
-        """Located warnings: dead-end states and states the start cannot reach."""
+        """Located warnings: logs read from outside the task file's folder, dead-end states and
+        states the start cannot reach."""
+        outside: list[tuple[tuple[str | int, ...], str]] = [
+            (
+                ("demonstrations", index, "log"),
+                f"reads {demo.log!r}, outside the task file's folder (a shared task file "
+                "carries its logs beside it)",
+            )
+            for index, demo in enumerate(self.demonstrations)
+            if demo.log is not None and leaves_folder(demo.log)
+        ]
         if not self.states or self.start is None:
-            return []
+            return outside
         graph: nx.DiGraph[StateId] = nx.DiGraph(self.transitions)
         graph.add_nodes_from(state.id for state in self.states)
         reachable = nx.descendants(graph, self.start) | {self.start}
-        found: list[tuple[tuple[str | int, ...], str]] = []
+        found = outside
         for index, state in enumerate(self.states):
             if state.id != self.goal and graph.out_degree(state.id) == 0:
                 found.append(
@@ -632,6 +665,15 @@ class TaskSpec(_Strict):
                     )
                 )
         return found
+
+
+def leaves_folder(relative: str) -> bool:
+    """Whether a path written in a task file leads outside the file's folder (absolute, or
+    climbing out with ``..``)."""
+    import os.path
+
+    normal = os.path.normpath(relative)
+    return os.path.isabs(relative) or normal == ".." or normal.startswith(".." + os.sep)
 
 
 def _declared(info: ValidationInfo) -> Mapping[int | str, object] | None:

@@ -63,6 +63,12 @@ CASES = [
     ("missing_dof.yaml", 5, "states[1].dof", "required field 'dof' is missing"),
     ("dof_not_integer.yaml", 5, "states[1].dof", "must be a valid integer, got 2.5"),
     (
+        "name_escapes_folder.yaml",
+        11,
+        "demonstrations[0].name",
+        "'../../../x' cannot name a file, and this name becomes one (demos/TASK/NAME.npz)",
+    ),
+    (
         "dof_too_large.yaml",
         5,
         "states[1].dof",
@@ -263,3 +269,20 @@ def test_missing_file_is_a_clear_error(runner: CliRunner, tmp_path: Path) -> Non
     result = runner.invoke(app, ["validate", str(tmp_path / "nope.yaml")])
     assert result.exit_code == 2
     assert f"{tmp_path / 'nope.yaml'}: no such file" in result.output
+
+
+@pytest.mark.parametrize("kind", ["device", "pipe"])
+def test_a_pipe_or_a_device_is_refused_at_once(
+    runner: CliRunner, tmp_path: Path, kind: str
+) -> None:
+    """Reading ``/dev/zero`` or a FIFO would never end: refused before any read."""
+    import os
+
+    if kind == "device":
+        path = Path("/dev/zero")
+    else:
+        path = tmp_path / "task.yaml"
+        os.mkfifo(path)
+    result = runner.invoke(app, ["validate", str(path)])
+    assert result.exit_code == 2
+    assert f"{path}: not a regular file (a pipe or a device)" in result.output

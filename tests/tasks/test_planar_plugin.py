@@ -328,3 +328,23 @@ def test_diagnose_suggests_the_band_that_separates_exits() -> None:
         assert not set(item["exits_below"]) & set(item["exits_above"])
     code, output = _hds("db", EXAMPLES / "spindle_like.yaml", "--diagnose")
     assert code == 2 and "name the task plugin in 'task:'" in output
+
+
+def test_a_log_path_outside_the_folder_is_read_with_a_warning_never_written(
+    tmp_path: Path,
+) -> None:
+    """A shared task file cannot make ``hds demonstrate`` write outside its folder; reading a
+    log from outside is allowed and reported by validate."""
+    task = tmp_path / "inner" / "corner.yaml"
+    task.parent.mkdir()
+    text = (EXAMPLES / "block_in_corner.yaml").read_text()
+    task.write_text(
+        text.replace(
+            "  - name: down-then-slide\n", "  - name: down-then-slide\n    log: ../x.npz\n"
+        )
+    )
+    code, output = _hds("validate", str(task))
+    assert code == 0 and "demonstrations[0].log: reads '../x.npz', outside" in output
+    code, output = _hds("demonstrate", str(task), "--strategy", "down-then-slide")
+    assert code == 2 and "outside the task file's folder" in output
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["inner"]

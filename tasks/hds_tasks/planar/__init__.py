@@ -89,7 +89,9 @@ def demonstrated_entries(task_file: Path) -> list[Entry]:
 def bind(task_file: Path) -> TaskPlugin:
     """The plugin for one task file: its scene, its waypoint demonstrations (its automaton is
     not read here: discovery replaces it, and the hooks that plan read the file again)."""
+    from hds.errors import UsageError
     from hds.spec.loader import read_task
+    from hds.spec.models import leaves_folder
     from hds_tasks.planar.spec import planar_spec
 
     spec = planar_spec(read_task(task_file, without_automaton=True), task_file)
@@ -102,10 +104,16 @@ def bind(task_file: Path) -> TaskPlugin:
         recording = demo.recording(spec.name)
         if out_dir is not None:
             target = Path(out_dir) / name
-        elif recording is not None:
-            target = folder / recording
-        else:
+        elif recording is None:
             raise ValueError(f"demonstration {name!r} is a path with durations: nothing to record")
+        elif leaves_folder(recording):
+            raise UsageError(
+                f"{task_file}: demonstration {name!r} would be recorded at {recording!r}, "
+                "outside the task file's folder; give it a log: path inside the folder, or none "
+                "(recordings then go to demos/TASK/NAME.npz)"
+            )
+        else:
+            target = folder / recording
         return record(spec, demo, seed).save(target.with_suffix(""))
 
     def render(path: Path) -> Path:
