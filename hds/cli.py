@@ -786,7 +786,8 @@ def discover(
     file with its states, transitions, start and goal filled in)."""
     from hds.errors import UsageError
     from hds.plugins import attach_logs
-    from hds.spec.writer import write_task
+    from hds.spec.loader import read_task
+    from hds.spec.writer import check_reads_back, write_task
 
     plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored", automaton=False)
     if budget_s <= 0:
@@ -796,6 +797,8 @@ def discover(
         raise UsageError(
             f"{file}: a task file's own waypoint demonstrations are explored; drop --include"
         )
+    if file is not None:  # what can be checked before minutes of exploration, is
+        check_reads_back(read_task(file, without_automaton=True), output)
     spec, report = _offered(plugin.discover)(budget_s, seed, logs)
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
         spec = attach_logs(spec, plugin.name, logs, output.parent)

@@ -182,6 +182,8 @@ class CompliantSpec(_Outline):
     @classmethod
     def _unit(cls, axis: tuple[float, float]) -> tuple[float, float]:
         norm = math.hypot(*axis)
+        if abs(norm - 1.0) <= 1e-12:  # already a unit vector: unchanged, so a file reads back
+            return axis
         if norm < 1e-9:
             raise _error("the axis must not be the zero vector")
         return (axis[0] / norm, axis[1] / norm)

@@ -23,9 +23,9 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
     """YAML text of a task: one line per state, transition and demonstration."""
     lines = [f"# {line}" if line else "#" for line in header.splitlines()]
     lines += [f"hds: {spec.hds}", f"name: {_flow(spec.name)}"]
-    if spec.description:
+    if spec.description is not None:
         lines.append(f"description: {_flow(spec.description)}")
-    if spec.task:
+    if spec.task is not None:
         lines.append(f"task: {_flow(spec.task)}")
     if spec.scene is not None:
         scene = yaml.safe_dump(
@@ -79,9 +79,14 @@ def dump_task(spec: TaskSpec, header: str = "") -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_task(spec: TaskSpec, path: str | os.PathLike[str], header: str = "") -> Path:
-    """Write ``spec`` to ``path`` atomically, after checking the text reads back to ``spec``."""
+def check_reads_back(spec: TaskSpec, path: str | os.PathLike[str], header: str = "") -> str:
+    """The text of ``spec``, checked to read back to ``spec`` (a writer bug otherwise)."""
     text = dump_task(spec, header)
     if parse_task(text, os.fspath(path)).spec != spec:
-        raise ValueError("the written task does not read back to the same task")
-    return write_atomic(path, text)
+        raise ValueError(f"{path}: the written task would not read back to the same task")
+    return text
+
+
+def write_task(spec: TaskSpec, path: str | os.PathLike[str], header: str = "") -> Path:
+    """Write ``spec`` to ``path`` atomically, after checking the text reads back to ``spec``."""
+    return write_atomic(path, check_reads_back(spec, path, header))
