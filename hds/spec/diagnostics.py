@@ -29,6 +29,13 @@ _EXAMPLES = {
     "path": "path: [2, 5, 1]",
     "durations": "durations: [0.8, 1.1]",
 }
+_EXAMPLES_AT: dict[Loc, str] = {
+    ("scene", "start"): "start: {pose: {x_m: 0.0, y_m: 0.05}}",
+    ("scene", "goal"): "goal: {pose: {x_m: 0.0, y_m: 0.0}}",
+    ("scene", "fixed"): "fixed: [{vertices: [[-0.1, -0.01], [0.1, -0.01], [0.1, 0], [-0.1, 0]]}]",
+    ("scene", "moving"): "moving: {vertices: [[-0.01, 0], [0.01, 0], [0.01, 0.02], [-0.01, 0.02]]}",
+}
+"""Examples of a missing field where its name alone would suggest the wrong one."""
 
 
 def _unwrap(annotation: object) -> list[object]:
@@ -83,7 +90,8 @@ def _got(error: ErrorDetails) -> str:
         return f"got {str(value).lower()}"
     if isinstance(value, dict | list) and len(repr(value)) > 60:
         return f"got a {type(value).__name__}"
-    return f"got {value!r}"
+    text = repr(value)
+    return f"got {text[:77]}…" if len(text) > 80 else f"got {text}"
 
 
 def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: YamlDocument) -> str:
@@ -101,7 +109,8 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
         return f"unknown field {key!r} (valid fields: {', '.join(valid)}){_suggest(key, valid)}"
     if kind == "missing":
         field = str(loc[-1])
-        example = f" (for example '{_EXAMPLES[field]}')" if field in _EXAMPLES else ""
+        sample = _EXAMPLES_AT.get(loc) or _EXAMPLES.get(field)
+        example = f" (for example '{sample}')" if sample else ""
         return f"required field {field!r} is missing; add it{example}"
     if kind == "literal_error" and loc == ("hds",):
         return (

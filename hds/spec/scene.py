@@ -134,10 +134,9 @@ class _Outline(_Strict):
                 )
         polygon = shapely.Polygon(vertices)
         if not polygon.is_valid:
-            reason = shapely.is_valid_reason(polygon)
             raise _error(
-                f"the polygon is not simple ({reason}): its edges cross or touch each other; "
-                "list the vertices in order around the outline"
+                f"the polygon is not simple: {_crossing(vertices)}; list the vertices in order "
+                "around the outline"
             )
         if polygon.area < 1e-10:
             raise _error("the polygon has no area; give at least three vertices not on one line")
@@ -154,6 +153,24 @@ class _Outline(_Strict):
 
     def shape(self, offset: tuple[float, float] = (0.0, 0.0)) -> shapely.Polygon:
         return shapely.Polygon(np.asarray(self.vertices) + np.asarray(offset))
+
+
+def _crossing(vertices: list[tuple[float, float]]) -> str:
+    """Which two edges of an outline cross or touch (edge k runs from vertex k to k + 1)."""
+    n = len(vertices)
+    edges = [shapely.LineString([vertices[k], vertices[(k + 1) % n]]) for k in range(n)]
+    for i in range(n):
+        for j in range(i + 1, n):
+            if j == i + 1 or (i == 0 and j == n - 1):
+                continue  # neighbours share a vertex
+            meeting = edges[i].intersection(edges[j])
+            if not meeting.is_empty:
+                x, y = meeting.representative_point().coords[0]
+                return (
+                    f"edge {i} (vertices {i}–{(i + 1) % n}) and edge {j} (vertices "
+                    f"{j}–{(j + 1) % n}) cross or touch at ({x:g}, {y:g})"
+                )
+    return "its edges cross or touch each other"
 
 
 class FixedPartSpec(_Outline):

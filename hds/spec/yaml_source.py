@@ -160,6 +160,11 @@ def format_loc(loc: Loc) -> str:
     return text
 
 
+def _code(character: int | str) -> int:
+    """A character's code point (PyYAML's reader gives an int or a one-character str)."""
+    return character if isinstance(character, int) else ord(character)
+
+
 def read_yaml(text: str, file: str) -> YamlDocument:
     """Read one YAML document safely; raise :class:`TaskSpecError` for anything but plain data."""
     document = YamlDocument(data=None, file=file)
@@ -171,6 +176,21 @@ def read_yaml(text: str, file: str) -> YamlDocument:
         message = " ".join(str(part) for part in (error.context, error.problem) if part)
         raise TaskSpecError(
             [Diagnostic(file, line, column, "", f"YAML syntax error: {message}")]
+        ) from None
+    except yaml.reader.ReaderError as error:  # a character YAML does not allow: locate it
+        line = text.count("\n", 0, error.position) + 1
+        column = error.position - (text.rfind("\n", 0, error.position) + 1) + 1
+        raise TaskSpecError(
+            [
+                Diagnostic(
+                    file,
+                    line,
+                    column,
+                    "",
+                    f"character #x{_code(error.character):04x} is not allowed in YAML (a "
+                    "control character); remove it",
+                )
+            ]
         ) from None
     except yaml.YAMLError as error:
         raise TaskSpecError([Diagnostic(file, 1, 1, "", f"YAML error: {error}")]) from None

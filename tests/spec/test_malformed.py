@@ -63,6 +63,20 @@ CASES = [
     ("missing_dof.yaml", 5, "states[1].dof", "required field 'dof' is missing"),
     ("dof_not_integer.yaml", 5, "states[1].dof", "must be a valid integer, got 2.5"),
     (
+        "control_character.yaml",
+        2,
+        "",
+        "character #x0007 is not allowed in YAML (a control character); remove it",
+    ),
+    ("value_too_long.yaml", 3, "states", "expected a list, got 'xxxxxxxx"),
+    (
+        "scene_missing_start.yaml",
+        4,
+        "scene.start",
+        "required field 'start' is missing; add it (for example 'start: {pose: {x_m: 0.0, "
+        "y_m: 0.05}}')",
+    ),
+    (
         "name_escapes_folder.yaml",
         11,
         "demonstrations[0].name",
@@ -146,7 +160,8 @@ CASES = [
         "scene_self_intersecting.yaml",
         6,
         "scene.fixed[0].vertices",
-        "the polygon is not simple (Self-intersection[0.05 0.05]): its edges cross",
+        "the polygon is not simple: edge 0 (vertices 0–1) and edge 2 (vertices 2–3) cross or "
+        "touch at (0.05, 0.05)",
     ),
     (
         "scene_starts_inside.yaml",
@@ -286,3 +301,10 @@ def test_a_pipe_or_a_device_is_refused_at_once(
     result = runner.invoke(app, ["validate", str(path)])
     assert result.exit_code == 2
     assert f"{path}: not a regular file (a pipe or a device)" in result.output
+
+
+def test_a_long_offending_value_is_cut(runner: CliRunner) -> None:
+    """A 5 kB value is quoted in ~80 characters, not echoed whole."""
+    code, output = _validate(runner, "value_too_long.yaml")
+    assert code == 2 and "…" in output
+    assert max(len(line) for line in output.splitlines()) < 200

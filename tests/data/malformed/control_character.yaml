@@ -1,0 +1,2 @@
+hds: 1
+name: toy
