@@ -56,7 +56,10 @@ def parse_task(
             ]
         )
     try:
-        context = {"declared_ids": raw_state_ids(document.data)}
+        context = {
+            "declared_ids": raw_state_ids(document.data),
+            "declares_scene": isinstance(document.data, dict) and "scene" in document.data,
+        }
         spec = TaskSpec.model_validate(document.data, context=context)
     except ValidationError as error:
         raise TaskSpecError(diagnostics_from(error, document, TaskSpec)) from None

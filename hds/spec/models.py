@@ -425,8 +425,10 @@ class TaskSpec(_Strict):
         arcs = set(info.data["transitions"]) if "transitions" in info.data else None
         problems = _Problems()
         names: dict[str, int] = {}
+        scene_declared = (info.context or {}).get("declares_scene", False)  # maybe invalid
         plain_logs = [i for i, d in enumerate(demonstrations) if d.log and d.waypoints is None]
-        if plain_logs and not info.data.get("task") and info.data.get("scene") is None:
+        no_scene = info.data.get("scene") is None and not scene_declared
+        if plain_logs and not info.data.get("task") and no_scene:
             problems.add(
                 (plain_logs[0], "log"),
                 "a demonstration log needs the top-level field 'task' naming the plugin "
@@ -434,7 +436,7 @@ class TaskSpec(_Strict):
                 None,
             )
         for index, demo in enumerate(demonstrations):
-            if demo.waypoints is not None and info.data.get("scene") is None:
+            if demo.waypoints is not None and no_scene:
                 problems.add(
                     (index, "waypoints"),
                     "waypoint demonstrations run on a simulated scene: add a 'scene:' section",

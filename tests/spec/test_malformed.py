@@ -253,7 +253,8 @@ def test_malformed_file_is_reported_with_line_and_message(
 
 def test_every_malformed_file_has_a_case() -> None:
     assert {path.name for path in MALFORMED.glob("*.yaml")} == {case[0] for case in CASES} | {
-        "several_problems.yaml"
+        "several_problems.yaml",
+        "scene_error_no_cascade.yaml",
     }
 
 
@@ -308,3 +309,9 @@ def test_a_long_offending_value_is_cut(runner: CliRunner) -> None:
     code, output = _validate(runner, "value_too_long.yaml")
     assert code == 2 and "…" in output
     assert max(len(line) for line in output.splitlines()) < 200
+
+
+def test_an_invalid_scene_is_one_error_not_one_per_demonstration(runner: CliRunner) -> None:
+    """Waypoint demonstrations are not told to 'add a scene' when the scene is there but wrong."""
+    code, output = _validate(runner, "scene_error_no_cascade.yaml")
+    assert code == 2 and "1 error" in output and "add a 'scene:'" not in output
