@@ -253,7 +253,7 @@ def schema(
     else:
         from hds.io import write_atomic
 
-        write_atomic(output, text)
+        write_atomic(_output_with_suffix(output, (".json",), "a JSON Schema"), text)
 
 
 @app.command()
@@ -683,6 +683,18 @@ def _plugin_offering(
     return plugin, file, bound
 
 
+def _output_with_suffix(output: Path, suffixes: tuple[str, ...], what: str) -> Path:
+    """``output``, if its name says what it will hold (so that ``-o task.yaml`` cannot replace
+    a task file with a picture); a usage error otherwise."""
+    from hds.errors import UsageError
+
+    if output.suffix.lower() not in suffixes:
+        raise UsageError(
+            f"-o {output}: this writes {what}; give a file name ending in {' or '.join(suffixes)}"
+        )
+    return output
+
+
 def _offered(hook: HookT | None) -> HookT:
     """A plugin hook that :func:`_plugin_offering` has found (it refuses a plugin without)."""
     if hook is None:
@@ -759,6 +771,7 @@ def render(
 ) -> None:
     """Write a picture of a task's simulated scene, its features labelled."""
     plugin, _, _ = _plugin_offering(task, "render", "draws no scene")
+    _output_with_suffix(output, (".png",), "a PNG picture")
     out.print(f"wrote {_offered(plugin.render)(output)}", markup=False)
 
 
@@ -789,6 +802,7 @@ def discover(
     from hds.spec.loader import read_task
     from hds.spec.writer import check_reads_back, write_task
 
+    _output_with_suffix(output, (".yaml", ".yml"), "a task file")
     plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored", automaton=False)
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")

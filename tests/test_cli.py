@@ -269,3 +269,22 @@ def test_dot_output_quotes_ids_and_labels(tmp_path: Path) -> None:
     assert not quoted
     assert not [s for s in statements if s.startswith("evil") or s.startswith("break")]
     assert sum(s.startswith('"x') and "->" not in s for s in statements) == 1
+
+
+@pytest.mark.parametrize(
+    ("command", "output", "message"),
+    [
+        (["schema"], "task.yaml", "this writes a JSON Schema; give a file name ending in .json"),
+        (["render", "spindle"], "spindle.yaml", "this writes a PNG picture"),
+        (["discover", "spindle"], "cell.png", "this writes a task file"),
+    ],
+)
+def test_an_output_must_be_named_for_what_it_holds(
+    runner: CliRunner, tmp_path: Path, command: list[str], output: str, message: str
+) -> None:
+    """``-o F.yaml`` cannot replace a task file with a PNG (nor a picture with a task)."""
+    target = tmp_path / output
+    target.write_text("precious")
+    code, text = _run(runner, *command, "-o", str(target))
+    assert code == 2 and message in text
+    assert target.read_text() == "precious"

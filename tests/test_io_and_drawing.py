@@ -42,7 +42,7 @@ def test_write_atomic_leaves_the_old_file_when_writing_fails(
     ("where", "reason"),
     [
         ("afile/out.json", "a part of the path is a regular file, not a folder"),
-        (".", "it is a folder; give a file name"),
+        ("folder.json", "it is a folder; give a file name"),
         ("a" * 250 + ".json", "the file name is too long"),
     ],
 )
@@ -52,6 +52,7 @@ def test_an_output_that_cannot_be_written_is_an_input_error(
     """``-o`` under a regular file, naming a folder, too long once the temporary suffix is on:
     exit 2 with the path and the reason, and no temporary file left."""
     (tmp_path / "afile").write_text("")
+    (tmp_path / "folder.json").mkdir()
     result = subprocess.run(
         [sys.executable, "-m", "hds", "schema", "-o", str(tmp_path / where)],
         capture_output=True,
@@ -61,7 +62,8 @@ def test_an_output_that_cannot_be_written_is_an_input_error(
     assert result.returncode == 2, result.stderr
     assert f"cannot write the output: {reason}" in result.stderr
     assert "Traceback" not in result.stderr
-    assert sorted(os.listdir(tmp_path)) == ["afile"]
+    assert sorted(os.listdir(tmp_path)) == ["afile", "folder.json"]
+    assert os.listdir(tmp_path / "folder.json") == []
 
 
 def test_a_terminated_write_leaves_no_temporary_file(tmp_path: Path) -> None:
