@@ -123,7 +123,7 @@ def test_calibration_draws_the_declared_error_about_the_truth() -> None:
 
 def _controller(table) -> FeatureFrameController:  # type: ignore[no-untyped-def]
     spec, _, _, skills, _ = table
-    segments, _ = skills.feature_segments()
+    segments, _ = execution.every_and_own(skills.feature, None)
     scene = spec.scene
     limits = np.array([0.08, 0.08, 0.8])
     return FeatureFrameController(

@@ -212,6 +212,7 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
 def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     from hds_tasks.planar.calibration import CellModel
     from hds_tasks.planar.cell import PlanarCell, PlanarSample
+    from hds_tasks.planar.execution import every_and_own
     from hds_tasks.planar.force_replay import (
         PUSH_FORCE_N,
         ForceReplayController,
@@ -219,11 +220,11 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     )
     from hds_tasks.spindle.cell import world
 
+    from hds.context import RunContext
     from hds.planar import Pose2
-    from hds.runtime import RunContext
 
     spec, _, automaton, skills, rows = table
-    segments, _ = skills.replay_segments()
+    segments, _ = every_and_own(skills.replay, None)
     cell = world()
     limits = cell.max_velocity
     cell.close()

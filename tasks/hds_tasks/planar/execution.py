@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Literal, get_args
+from typing import Literal, TypeVar, get_args
 
 import numpy as np
 
@@ -46,6 +46,7 @@ CALIBRATION_STREAM = 7
 """The random stream of a trial's calibration (its own, so that the cell and the noise of a
 trial do not change with the calibration error)."""
 GOAL_POSE = "goal-pose"
+SegmentT = TypeVar("SegmentT")
 
 
 class PlanarPlant(Plant[PlanarSample, Array]):
@@ -130,19 +131,13 @@ class Skills:
             {name: feature_segments_of(log, name, automaton, spec) for name, log in logs.items()},
         )
 
-    def replay_segments(
-        self, own: str | None = None
-    ) -> tuple[list[ReplaySegment], list[ReplaySegment]]:
-        """Every replay segment, and demonstration ``own``'s in order (none without one)."""
-        every = [segment for segments in self.replay.values() for segment in segments]
-        return every, [] if own is None else list(self.replay[own])
 
-    def feature_segments(
-        self, own: str | None = None
-    ) -> tuple[list[FeatureSegment], list[FeatureSegment]]:
-        """Every feature-frame segment, and demonstration ``own``'s in order."""
-        every = [segment for segments in self.feature.values() for segment in segments]
-        return every, [] if own is None else list(self.feature[own])
+def every_and_own(
+    by_demonstration: Mapping[str, Sequence[SegmentT]], own: str | None
+) -> tuple[list[SegmentT], list[SegmentT]]:
+    """Every demonstration's segments, and demonstration ``own``'s in order (none without)."""
+    every = [segment for segments in by_demonstration.values() for segment in segments]
+    return every, [] if own is None else list(by_demonstration[own])
 
 
 def execute(
@@ -181,7 +176,7 @@ def execute(
         limit_n = FORCE_LIMIT_FACTOR * scene.robot.max_force_n
         dec: DiscreteEventController[PlanarSample, Array]
         if trial.dec == "feature":
-            segments, schedule = skills.feature_segments(demonstration)
+            segments, schedule = every_and_own(skills.feature, demonstration)
             dec = FeatureFrameController(
                 segments,
                 schedule,
@@ -192,7 +187,7 @@ def execute(
                 max_velocity=world.max_velocity,
             )
         else:
-            replay, own = skills.replay_segments(demonstration)
+            replay, own = every_and_own(skills.replay, demonstration)
             if trial.dec == "force":
                 dec = ForceReplayController(
                     replay,

@@ -154,6 +154,14 @@ def _touched(pairs: frozenset[frozenset[str]], part_of: Mapping[str, str]) -> st
     return max(sorted(set(parts)), key=parts.count) if parts else None
 
 
+def _span(normals: Array, towards: Array) -> list[Array]:
+    """An orthonormal basis of the directions spanned by contact ``normals`` (rows), each turned
+    to point along ``towards`` (the push, or the normals' mean)."""
+    _, values, basis = np.linalg.svd(normals)
+    span = basis[: int(np.sum(values > 1e-6 * values[0]))]
+    return [row if row @ towards >= 0 else -row for row in span]
+
+
 def feature_part(path: Sequence[ContactFormation], step: int, part_of: Mapping[str, str]) -> str:
     """The fixed part a segment moves with, for step ``step`` (``path[step] → path[step + 1]``)
     of a demonstrated path of formations: the one the contacts the event makes touch (the most
@@ -375,18 +383,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         """The segment time now."""
         return entry.start_s + context.time_s - context.state_entry_time_s
 
-    def tracking(self, entry: _Entry, time_s: float, observation: PlanarSample) -> Array:
-        """The velocity that tracks the placed segment at segment time ``time_s``."""
-        feedforward, correction = self._tracking_parts(entry, time_s, observation)
-        return feedforward + correction
-
     def _tracking_parts(
-        self, entry: _Entry, time_s: float, observation: PlanarSample
+        self, entry: _Entry, sampled: tuple[Array, Array], observation: PlanarSample
     ) -> tuple[Array, Array]:
         """The tracking velocity's feed-forward (the segment's rate) and its correction
-        (``gain × (target − pose)``), both in the world frame."""
+        (``gain × (target − pose)``), both in the world frame, for the segment's pose and rate
+        ``sampled`` at the current segment time (:meth:`FeatureSegment.pose_at`)."""
         placed = entry.segment.frame.pose(self.model.cell)
-        pose, rate = entry.segment.pose_at(time_s)
+        pose, rate = sampled
         target = placed.compose(Pose2(*pose))
         turn = placed.rotation()
         feedforward = np.array([*(turn @ rate[:2]), rate[2]])
@@ -419,7 +423,12 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         return normals
 
     def hold(
-        self, context: RunContext, observation: PlanarSample, entry: _Entry, time_s: float
+        self,
+        context: RunContext,
+        observation: PlanarSample,
+        entry: _Entry,
+        time_s: float,
+        sampled: tuple[Array, Array],
     ) -> Array | None:
         """Where the demonstrator pressed on a contact the state keeps while sliding along it,
         the force/impedance controller holds that push along the contact's normal (at least
@@ -431,18 +440,19 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         segment = entry.segment
         turn = segment.frame.pose(self.model.cell).rotation()
         push = turn @ segment.push_at(time_s)  # world frame, on the frame part
-        _, values, basis = np.linalg.svd(normals)
-        span = basis[: int(np.sum(values > 1e-6 * values[0]))]
-        rows = [row if row @ push >= 0 else -row for row in span]
-        rate = turn @ segment.pose_at(time_s)[1][:2]  # the demonstrated motion (world)
+        rate = turn @ sampled[1][:2]  # the demonstrated motion (world)
         pushed = [  # pressed on, but not driven along (a compliant joint being compressed)
-            row for row in rows if row @ push >= HOLD_MIN_N and abs(row @ rate) <= HOLD_SPEED_M_S
+            row
+            for row in _span(normals, push)
+            if row @ push >= HOLD_MIN_N and abs(row @ rate) <= HOLD_SPEED_M_S
         ]
         if not pushed:
             return None
         constrained = np.array(pushed)
         targets = np.maximum(constrained @ push, PRESS_MIN_N)
-        return self._force_controlled(context, observation, entry, time_s, constrained, targets)
+        return self._force_controlled(
+            context, observation, entry, time_s, sampled, constrained, targets
+        )
 
     def closing_normals(self, context: RunContext, observation: PlanarSample) -> Array:
         """The unit directions (world, in the plane) the moving part presses along to close
@@ -465,14 +475,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         normals = self.closing_normals(context, observation)
         if len(normals) == 0:
             return None
-        _, values, basis = np.linalg.svd(normals)
-        span = basis[: int(np.sum(values > 1e-6 * values[0]))]
-        mean = normals.mean(axis=0)
-        rows = np.array([row if row @ mean >= 0 else -row for row in span])
+        rows = np.array(_span(normals, normals.mean(axis=0)))
         segment = entry.segment
         push = segment.frame.pose(self.model.cell).rotation() @ segment.push_at_event()
         targets = np.maximum(rows @ push, PRESS_MIN_N)
-        return self._force_controlled(context, observation, entry, segment.event_s, rows, targets)
+        at_event = segment.pose_at(segment.event_s)
+        return self._force_controlled(
+            context, observation, entry, segment.event_s, at_event, rows, targets
+        )
 
     def _force_controlled(
         self,
@@ -480,13 +490,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         observation: PlanarSample,
         entry: _Entry,
         time_s: float,
+        sampled: tuple[Array, Array],
         rows: Array,
         targets: Array,
     ) -> Array:
         """Hybrid force/position control: the force/impedance QP holds ``targets`` along the
-        orthonormal ``rows`` (world, in the plane) and tracks the segment at ``time_s`` in the
-        other directions (past the event: its pose, held still)."""
-        feedforward, correction = self._tracking_parts(entry, time_s, observation)
+        orthonormal ``rows`` (world, in the plane) and tracks the segment (``sampled`` at
+        ``time_s``) in the other directions (past the event: its pose, held still)."""
+        feedforward, correction = self._tracking_parts(entry, sampled, observation)
         if time_s >= entry.segment.event_s:
             feedforward = np.zeros(3)  # past the event: its pose, held still
         along = rows @ correction[:2]  # position tracking may press, never pull off a contact
@@ -535,12 +546,12 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             if pressed is not None:
                 self.pressing = True
                 return pressed
-        held = self.hold(context, observation, entry, time_s)
+        sampled = entry.segment.pose_at(time_s)  # once per step: hold and tracking share it
+        held = self.hold(context, observation, entry, time_s, sampled)
         if held is not None:
             return held
-        velocity = np.clip(
-            self.tracking(entry, time_s, observation), -self.max_velocity, self.max_velocity
-        )
+        feedforward, correction = self._tracking_parts(entry, sampled, observation)
+        velocity = np.clip(feedforward + correction, -self.max_velocity, self.max_velocity)
         self.controller.previous = velocity  # the force loop takes over from this motion
         return velocity
 
