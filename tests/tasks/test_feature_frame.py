@@ -267,3 +267,43 @@ def test_what_the_controller_derives_from_contacts_does_not_depend_on_str_hashes
     }
     assert len(outputs) == 1, outputs
     assert outputs.pop().splitlines()[0] == "left"
+
+
+def test_the_push_on_a_contact_slid_along_is_force_held(table) -> None:
+    """Where the demonstrator pressed on a contact the state keeps while sliding along it (its
+    motion along the normal slower than ``HOLD_SPEED_M_S``), the DEC does not just track the
+    demonstrated motion: with no load sensed it drives into the contact to hold the push."""
+    from hds_tasks.planar.feature_frame import HOLD_SPEED_M_S
+
+    from hds.planning.planner import EventPath
+
+    spec, _, automaton, _, _ = table
+    template = _controller(table)
+    held = 0
+    for piece in (s for candidates in template.candidates.values() for s in candidates):
+        if piece.frame.position == WORLD or automaton.state(piece.source).formation.is_free:
+            continue
+        controller = FeatureFrameController(
+            [piece],
+            model=template.model,
+            controller=template.controller,
+            max_velocity=template.max_velocity,
+        )
+        placed = piece.frame.pose(controller.model.cell)
+        for k in range(0, piece.event_index, 6):
+            at = float(piece.time_s[k])
+            world = placed.compose(Pose2(*piece.pose[k]))
+            observation = PlanarSample(
+                at, world, float(piece.channels[k][0]), {"left": (0, 0), "right": (0, 0)}
+            )
+            context = RunContext.starting(automaton, piece.source, spec.goal)
+            context.plan = EventPath((piece.source, piece.target))
+            context.time_s = context.state_entry_time_s = at
+            context.state_entry_observation = observation
+            command = controller.command(context, observation)
+            normals = controller.held_contacts(context, observation, piece)
+            demonstrated = placed.rotation() @ piece.pose_at(at)[1][:2]
+            for normal in normals:
+                slid_along = abs(normal @ demonstrated) <= HOLD_SPEED_M_S
+                held += slid_along and abs(normal @ command[:2]) > 2.5 * HOLD_SPEED_M_S
+    assert held >= 10, held
