@@ -70,6 +70,14 @@ def _metadata(text: str | bytes) -> Callable[[Path], None]:
     return change
 
 
+def _fifo(folder: Path) -> None:
+    import os
+
+    npz = folder / "demos" / f"{LOG}.npz"
+    npz.unlink()
+    os.mkfifo(npz)  # reading it would wait for a writer forever
+
+
 def _placement(folder: Path) -> None:
     meta = folder / "demos" / f"{LOG}.json"
     data = json.loads(meta.read_text())
@@ -88,6 +96,7 @@ CASES = {
     "metadata not UTF-8": (_metadata(b'{"parts": "\xff\xfe"}'), "not UTF-8 text"),
     "metadata nested deeply": (_metadata("[" * 100_000 + "]" * 100_000), "nested too deeply"),
     "placement not a mapping": (_placement, "placement_m must map each fixed part"),
+    "a pipe, not a file": (_fifo, "not a regular file"),
 }
 
 

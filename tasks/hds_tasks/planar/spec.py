@@ -18,7 +18,8 @@ from hds.spec.scene import SceneSpec
 
 class PlanarSpec(TaskSpec):
     """A task file with a ``scene:`` section (built by :func:`planar_spec`, not validated
-    again)."""
+    again). Pydantic compares models of one class only: compare a ``PlanarSpec`` with a
+    ``TaskSpec`` through ``model_dump()``."""
 
     scene: SceneSpec
 
