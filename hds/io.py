@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import os
 import tempfile
 from collections.abc import Callable, Collection, Mapping
@@ -22,7 +23,7 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
     target = Path(path)
     payload = data.encode("utf-8") if isinstance(data, str) else data
     if target.is_dir():
-        raise _cannot_write(target, "it is a folder; give a file name")
+        raise output_error(target, IsADirectoryError(errno.EISDIR, "is a folder"))
     temporary: str | None = None
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
@@ -38,7 +39,7 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
     except OSError as problem:
         if temporary is not None:
             Path(temporary).unlink(missing_ok=True)
-        raise _cannot_write(target, _reason(problem)) from None
+        raise output_error(target, problem) from None
     except BaseException:
         if temporary is not None:
             Path(temporary).unlink(missing_ok=True)
@@ -46,16 +47,15 @@ def write_atomic(path: str | os.PathLike[str], data: bytes | str) -> Path:
     return target
 
 
-def _cannot_write(target: Path, reason: str) -> Exception:
+def output_error(target: Path, problem: OSError) -> Exception:
+    """The :class:`~hds.errors.OutputError` for an output ``target`` that ``problem`` stopped."""
     from hds.errors import OutputError
 
-    return OutputError(f"{target}: cannot write the output: {reason}")
+    return OutputError(f"{target}: cannot write the output: {_reason(problem)}")
 
 
 def _reason(problem: OSError) -> str:
     """What an operating-system error means for an output path, in words."""
-    import errno
-
     reasons = {
         errno.ENAMETOOLONG: "the file name is too long",
         errno.ENOTDIR: "a part of the path is a regular file, not a folder",
