@@ -155,10 +155,13 @@ def main() -> None:
     if args.experiment:
         from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings, run
 
+        from hds.experiments import Runner, RunnerOptions
+
+        runner = Runner(RunnerOptions(progress=False))
         started = time.perf_counter()
-        result = run(PegGeneralizationSettings())
+        result = run(PegGeneralizationSettings(), runner)
         print(
-            f"peg-generalization (joint, 33 trials, {result['settings']['workers']} workers): "
+            f"peg-generalization (joint, 33 trials, {runner.options.workers} workers): "
             f"{time.perf_counter() - started:.1f} s wall, success {result['success_rate']}"
         )
 

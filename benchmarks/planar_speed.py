@@ -86,9 +86,12 @@ def execute(name: str, budget_s: float, trials: int) -> None:
     import tempfile
 
     from hds_tasks.planar.discovery import discovered_spec
-    from hds_tasks.planar.run import DECS, run_plan
+    from hds_tasks.planar.execution import DECS
+    from hds_tasks.planar.run import run_plan
     from hds_tasks.planar.waypoints import record
 
+    from hds.experiments import Runner, RunnerOptions
+    from hds.plugins import RunRequest
     from hds.spec.writer import write_task
 
     with tempfile.TemporaryDirectory() as folder:
@@ -102,7 +105,8 @@ def execute(name: str, budget_s: float, trials: int) -> None:
             record(spec, demo).save((task.parent / str(demo.recording(spec.name))).with_suffix(""))
         for dec in DECS:
             for replan in (False, True):
-                result = run_plan(task, None, dec, trials, 0, replan)
+                request = RunRequest(task, None, dec, trials, 0, replan)
+                result = run_plan(request, Runner(RunnerOptions(progress=False)))
                 print(
                     f"{spec.name}: {dec} DEC, replanning {'on' if replan else 'off'}: "
                     f"{result['successes']}/{result['trials']} (path "

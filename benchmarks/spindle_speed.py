@@ -36,6 +36,7 @@ from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_
 from hds_tasks.spindle.insertion import follow, reference_insertion
 from hds_tasks.spindle.plots import plot, report
 
+from hds.experiments import Runner, RunnerOptions
 from hds.io import write_atomic
 from hds.planar import Pose2
 from hds.plugins import resolve_logs
@@ -97,9 +98,8 @@ def main() -> None:
         trial_speed(dec)
     if not args.experiment:
         return
-    timed = run(
-        SpindleTableSettings(trials=args.trials, workers=os.cpu_count() or 1, dec=("feature",))
-    )
+    runner = Runner(RunnerOptions(workers=os.cpu_count() or 1, progress=False))
+    timed = run(SpindleTableSettings(trials=args.trials, dec=("feature",)), runner)
     print(
         f"spindle-table, feature DEC only (randomised cells, {args.trials} trials per row, "
         f"replanning off and on): {sum(r['trials'] for r in timed['rows'])} trials in "
@@ -107,17 +107,12 @@ def main() -> None:
     )
     for cells in ("randomised", "recorded"):
         settings = SpindleTableSettings(
-            trials=args.trials,
-            workers=os.cpu_count() or 1,
-            cells=cells,
-            dec=("feature", "replay", "force"),
+            trials=args.trials, cells=cells, dec=("feature", "replay", "force")
         )
-        _write(run(settings), args.out / f"spindle-table-{cells}.png")
+        _write(run(settings, runner), args.out / f"spindle-table-{cells}.png")
     for seed in args.seeds:  # the default DEC on other seeds: does the result depend on seed 0?
-        settings = SpindleTableSettings(
-            trials=args.trials, workers=os.cpu_count() or 1, seed=seed, dec=("feature",)
-        )
-        _write(run(settings), args.out / f"spindle-table-randomised-seed{seed}.png")
+        settings = SpindleTableSettings(trials=args.trials, seed=seed, dec=("feature",))
+        _write(run(settings, runner), args.out / f"spindle-table-randomised-seed{seed}.png")
 
 
 def _write(result: dict[str, object], png: Path) -> None:
@@ -131,9 +126,7 @@ def _write(result: dict[str, object], png: Path) -> None:
 
 def trial_speed(dec: str) -> None:
     """One execution of the tilt-in demonstration's path on its own recorded cell."""
-    settings = SpindleTableSettings(
-        trials=1, workers=1, replanning="off", dispositions=(), dec=(dec,)
-    )
+    settings = SpindleTableSettings(trials=1, replanning="off", dispositions=(), dec=(dec,))
     raw = read_task(TASK_FILE)
     logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations if d.log}
     spec = resolve_logs(raw, TASK_FILE.parent)

@@ -23,6 +23,8 @@ nav:
       - The spindle task from demonstration to execution: tutorials/spindle.md
       - Adding force control to a transition: tutorials/force-control.md
       - Your own planar task in YAML: tutorials/planar-task-in-yaml.md
+  - How-to guides:
+      - Run sweeps on many cores or a cluster: how-to/sweeps.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
       - Spindle insertion (Table 1): results/spindle-table.md

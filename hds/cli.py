@@ -35,6 +35,7 @@ from hds.spec import TaskDocument, json_schema, read_task_document
 if TYPE_CHECKING:
     from pydantic import BaseModel
 
+    from hds.experiments import Runner
     from hds.planning.diagnose import BandSuggestion
     from hds.plugins import Experiment, TaskPlugin
 
@@ -92,6 +93,42 @@ WeightOption = Annotated[
 FromOption = Annotated[str | None, typer.Option("--from", help="Start state (default: start).")]
 ToOption = Annotated[str | None, typer.Option("--to", help="Goal state (default: goal).")]
 JsonOption = Annotated[bool, typer.Option("--json", help="Print one JSON object.")]
+WorkersOption = Annotated[
+    int | None,
+    typer.Option(
+        "--workers",
+        min=1,
+        help="Local simulation processes (default: the cores, at most 4; 1: this process).",
+        show_default=False,
+    ),
+]
+ExecutorOption = Annotated[
+    str,
+    typer.Option(
+        "--executor", help="Where trials run: local (processes here) or dask (a Dask cluster)."
+    ),
+]
+SchedulerOption = Annotated[
+    str | None,
+    typer.Option(
+        "--scheduler", help="The Dask scheduler's address (tcp://HOST:8786) for --executor dask."
+    ),
+]
+OutOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--out",
+        help="Append every finished trial to this JSON-lines file; rerunning with it resumes.",
+    ),
+]
+RecordOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--record",
+        help="Write each trial's recording (trace and sensor channels, .npz + .json) here.",
+    ),
+]
+QuietOption = Annotated[bool, typer.Option("--quiet", "-q", help="No progress bar on stderr.")]
 
 
 class _State:
@@ -611,6 +648,12 @@ def experiment(
     settings: Annotated[
         bool, typer.Option("--settings", help="List the experiment's settings and exit.")
     ] = False,
+    workers: WorkersOption = None,
+    executor: ExecutorOption = "local",
+    scheduler: SchedulerOption = None,
+    results: OutOption = None,
+    record: RecordOption = None,
+    quiet: QuietOption = False,
 ) -> None:
     """Run a plugin's experiment; settings are given as --NAME VALUE (--trials N, --seed S …)."""
     from hds.plugins import find_experiment
@@ -620,7 +663,8 @@ def experiment(
         out.print(f"{found.name}: {found.summary}\n{_settings_help(found.settings)}", markup=False)
         return
     validated = _validate_settings(found, dict(_extra_settings(list(ctx.args))))
-    result = found.run(validated)
+    runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
+    result = found.run(validated, runner)
     text = json.dumps(result, indent=2) + "\n"
     if plot is not None:
         from hds.io import write_atomic
@@ -646,6 +690,62 @@ TaskArgument = Annotated[
         show_default=False,
     ),
 ]
+
+
+def _piped_json(as_json: bool) -> bool:
+    """``--json`` to a pipe or file: a script is reading, progress would only be noise."""
+    return as_json and not sys.stdout.isatty()
+
+
+def _runner(
+    workers: int | None,
+    executor: str,
+    scheduler: str | None,
+    results: Path | None,
+    record: Path | None,
+    quiet: bool,
+) -> Runner:
+    """The experiment runner the options describe."""
+    from hds.errors import UsageError
+    from hds.experiments import Runner, RunnerOptions
+    from hds.experiments.executors import default_workers
+
+    if executor not in ("local", "dask"):
+        raise UsageError(f"unknown --executor {executor!r}: use local or dask")
+    if executor == "dask" and workers is not None:
+        raise UsageError("--workers is for --executor local; a Dask cluster has its own workers")
+    if results is not None and results.suffix != ".jsonl":
+        raise UsageError(f"--out {results}: a result file's name ends in .jsonl")
+    if record is not None and record.exists() and not record.is_dir():
+        raise UsageError(f"--record {record}: a regular file; give a folder for the recordings")
+    options = RunnerOptions(
+        workers=workers or default_workers(),
+        executor="dask" if executor == "dask" else "local",
+        scheduler=scheduler,
+        out=results,
+        record=record,
+        progress=not quiet,
+    )
+    return Runner(options)
+
+
+def _failure_text(failure: dict[str, Any]) -> str:
+    """A failed trial's location in one line: reason, state, desired transition, time, pose,
+    formation met (whichever the plugin reports), then any other field."""
+    known = ("trial", "reason", "state", "desired", "time_s", "pose", "formation")
+    words = [f"{failure.get('reason', 'failed')}"]
+    if "state" in failure:
+        words.append(f"in state {failure['state']}")
+    if failure.get("desired"):
+        words.append(f"desired {failure['desired']}")
+    if "time_s" in failure:
+        words.append(f"at t = {failure['time_s']} s")
+    if failure.get("pose") is not None:
+        words.append(f"pose {failure['pose']}")
+    if "formation" in failure:
+        words.append(f"formation {failure['formation']}")
+    words += [f"{key} {value}" for key, value in failure.items() if key not in known]
+    return ", ".join(words)
 
 
 def _is_file(task: str) -> bool:
@@ -766,10 +866,28 @@ def demonstrate(
 def render(
     task: TaskArgument,
     output: Annotated[
-        Path, typer.Option("-o", "--output", help="The PNG to write.", show_default=False)
+        Path,
+        typer.Option(
+            "-o", "--output", help="The PNG (or, with --trace, GIF) to write.", show_default=False
+        ),
     ],
+    trace: Annotated[
+        Path | None,
+        typer.Option(
+            "--trace",
+            help="A trial recorded with --record (its .npz): draw it as an animated GIF.",
+            exists=True,
+            dir_okay=False,
+        ),
+    ] = None,
 ) -> None:
-    """Write a picture of a task's simulated scene, its features labelled."""
+    """Write a picture of a task's simulated scene, its features labelled; with --trace, an
+    animation of a recorded trial."""
+    if trace is not None:
+        plugin, _, _ = _plugin_offering(task, "animate", "draws no recorded trials")
+        _output_with_suffix(output, (".gif",), "an animated GIF")
+        out.print(f"wrote {_offered(plugin.animate)(trace, output)}", markup=False)
+        return
     plugin, _, _ = _plugin_offering(task, "render", "draws no scene")
     _output_with_suffix(output, (".png",), "a PNG picture")
     out.print(f"wrote {_offered(plugin.render)(output)}", markup=False)
@@ -794,10 +912,12 @@ def discover(
             "installed plugins).",
         ),
     ] = None,
+    quiet: QuietOption = False,
 ) -> None:
     """Explore a simulated task and write its automaton as a task file (for a task file: the
     file with its states, transitions, start and goal filled in)."""
     from hds.errors import UsageError
+    from hds.experiments.progress import BudgetProgress
     from hds.plugins import attach_logs
     from hds.spec.loader import read_task
     from hds.spec.writer import check_reads_back, write_task
@@ -813,7 +933,9 @@ def discover(
         )
     if file is not None:  # what can be checked before minutes of exploration, is
         check_reads_back(read_task(file, without_automaton=True), output)
-    spec, report = _offered(plugin.discover)(budget_s, seed, logs)
+    explore = _offered(plugin.discover)
+    with BudgetProgress("discover", budget_s, "simulated s", not quiet) as progress:
+        spec, report = explore(budget_s, seed, logs, progress.update)
     if logs:  # the included logs are the task's demonstrations, segmented when it is read
         spec = attach_logs(spec, plugin.name, logs, output.parent)
     included = "".join(f" --include {log}" for log in logs)
@@ -879,9 +1001,19 @@ def run(
         bool, typer.Option("--replan/--no-replan", help="Replan after an unexpected event.")
     ] = False,
     as_json: JsonOption = False,
+    workers: WorkersOption = None,
+    executor: ExecutorOption = "local",
+    scheduler: SchedulerOption = None,
+    results: OutOption = None,
+    record: RecordOption = None,
+    quiet: QuietOption = False,
+    gui: Annotated[
+        bool, typer.Option("--gui", help="Show the one trial in PyBullet's window (a display).")
+    ] = False,
 ) -> None:
-    """Execute the planned event path in simulation: successes, times, failure reasons."""
+    """Execute the planned event path in simulation: successes, times, where failures were."""
     from hds.errors import UsageError
+    from hds.plugins import RunRequest
 
     plugin, task_file, _ = _plugin_offering(task, "run", "cannot run plans in simulation")
     file = task_file
@@ -889,8 +1021,13 @@ def run(
         if plugin.task_file is None:
             raise UsageError(f"task {task!r} ships no task file: give a task file instead")
         file = plugin.task_file
+    if gui:
+        _check_display(trials, executor)
+        workers = 1
     _load(file, warn=False)  # its logs must segment before any trial runs
-    result = dict(_offered(plugin.run)(file, disposition, dec, trials, seed, replan))
+    runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
+    request = RunRequest(file, disposition, dec, trials, seed, replan, gui)
+    result = dict(_offered(plugin.run)(request, runner))
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return
@@ -910,6 +1047,26 @@ def run(
         out.print(f"failure {reason}: {count}", markup=False)
     for index, path in enumerate(result.get("executed_paths", [])):
         out.print(f"trial {index}: {' → '.join(str(s) for s in path)}", markup=False)
+    for failure in result.get("failed_trials", []):
+        out.print(f"trial {failure.get('trial')} failed: {_failure_text(failure)}", markup=False)
+    if record is not None:
+        out.print(f"recordings: {record}/ (draw one: hds render FILE --trace NPZ -o trial.gif)")
+
+
+def _check_display(trials: int, executor: str) -> None:
+    """``--gui`` shows one local trial, and needs a display to show it on."""
+    from hds.errors import UsageError
+
+    if trials != 1 or executor != "local":
+        raise UsageError("--gui shows one trial in this process: drop --trials and --executor")
+    if sys.platform.startswith("linux") and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
+        raise UsageError(
+            "--gui needs a display and this session has none (DISPLAY is not set); record the "
+            "trial instead with --record DIR and draw it with "
+            "'hds render FILE --trace DIR/NAME.npz -o trial.gif'"
+        )
 
 
 def main() -> None:

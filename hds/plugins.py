@@ -26,6 +26,7 @@ from hds.errors import PluginError, UnknownNameError
 if TYPE_CHECKING:
     from hds.automaton import StateId
     from hds.errors import Diagnostic
+    from hds.experiments import Runner
     from hds.planning.diagnose import Entry
     from hds.spec.models import TaskSpec
     from hds.spec.yaml_source import YamlDocument
@@ -48,14 +49,16 @@ CommaSeparated = BeforeValidator(_split_commas)
 class Experiment:
     """An experiment a plugin offers: its settings model, how to run it and how to plot it.
 
-    ``run`` takes validated settings and returns one JSON-serialisable object with at least
-    ``experiment``, ``seed`` and ``settings``; ``plot`` draws that object to a PNG file.
+    ``run(settings, runner)`` takes validated settings and the :class:`~hds.experiments.Runner`
+    to run its sweep of trials with (workers, executor, result file, recordings are the
+    runner's); it returns one JSON-serialisable object with at least ``experiment``, ``seed``
+    and ``settings``; ``plot`` draws that object to a PNG file.
     """
 
     name: str
     summary: str
     settings: type[BaseModel]
-    run: Callable[[Any], dict[str, Any]]
+    run: Callable[[Any, Runner], dict[str, Any]]
     plot: Callable[[Mapping[str, Any], Path], None] | None = None
     report: Callable[[Mapping[str, Any]], str] | None = None
     """A short human-readable summary of a result, for the terminal."""
@@ -73,12 +76,26 @@ class Render(Protocol):
     def __call__(self, out_png: Path, /) -> Path: ...
 
 
+class Animate(Protocol):
+    """``animate(trace, out_gif)``: draw a trial recorded with ``--record`` as an animated GIF
+    (the parts moving, the formation and the planned next event, the contact loads), return
+    its path."""
+
+    def __call__(self, trace: Path, out_gif: Path, /) -> Path: ...
+
+
 class Discover(Protocol):
-    """``discover(budget_s, seed, logs)``: explore the task (after reading recorded logs),
-    return its task file and a report."""
+    """``discover(budget_s, seed, logs, progress)``: explore the task (after reading recorded
+    logs, telling ``progress`` the budget spent as it goes), return its task file and a
+    report."""
 
     def __call__(
-        self, budget_s: float, seed: int, logs: Sequence[Path], /
+        self,
+        budget_s: float,
+        seed: int,
+        logs: Sequence[Path],
+        progress: Callable[[float], None],
+        /,
     ) -> tuple[TaskSpec, str]: ...
 
 
@@ -90,20 +107,26 @@ class Segment(Protocol):
     ) -> tuple[list[StateId], list[float], dict[str, Any]]: ...
 
 
-class Run(Protocol):
-    """``run(task_file, disposition, dec, trials, seed, replan)``: execute the planned path in
-    simulation, return successes, mean time, failure reasons and the executed state paths."""
+@dataclass(frozen=True)
+class RunRequest:
+    """What ``hds run`` asks a plugin to execute: the plan of ``disposition`` on ``task_file``,
+    ``trials`` times with the DEC ``dec`` on the cells of ``seed``."""
 
-    def __call__(
-        self,
-        task_file: Path,
-        disposition: str | None,
-        dec: str,
-        trials: int,
-        seed: int,
-        replan: bool,
-        /,
-    ) -> Mapping[str, Any]: ...
+    task_file: Path
+    disposition: str | None = None
+    dec: str = "feature"
+    trials: int = 1
+    seed: int = 0
+    replan: bool = False
+    gui: bool = False
+    """Show the one trial in the simulator's window (the caller has checked for a display)."""
+
+
+class Run(Protocol):
+    """``run(request, runner)``: execute the planned path in simulation through ``runner``,
+    return successes, mean time, failures (each located) and the executed state paths."""
+
+    def __call__(self, request: RunRequest, runner: Runner, /) -> Mapping[str, Any]: ...
 
 
 class Entries(Protocol):
@@ -133,16 +156,18 @@ class TaskPlugin:
     None)."""
     render: Render | None = field(default=None)
     """``render(out_png)`` draws a picture of the simulated scene."""
+    animate: Animate | None = field(default=None)
+    """``animate(trace, out_gif)`` draws a recorded trial as an animated GIF."""
     discover: Discover | None = field(default=None)
-    """``discover(budget_s, seed, logs)`` explores the task after reading recorded logs;
-    returns its TaskSpec and a report."""
+    """``discover(budget_s, seed, logs, progress)`` explores the task after reading recorded
+    logs; returns its TaskSpec and a report."""
     segment: Segment | None = field(default=None)
     """``segment(log, spec)`` → ``(path, durations, report)``: ψ and α on a recorded log."""
     task_file: Path | None = None
     """The task file the plugin ships (its automaton, dispositions, demonstrations)."""
     run: Run | None = field(default=None)
-    """``run(task_file, disposition, dec, trials, seed, replan)`` executes the planned path in
-    simulation; returns successes, mean time, failure reasons and the executed state paths."""
+    """``run(request, runner)`` executes the planned path in simulation; returns successes,
+    mean time, failures (each located) and the executed state paths."""
     entries: Entries | None = field(default=None)
     """``entries(task_file)`` → every demonstrated entry into a state with its channel values
     and the exit taken (:class:`hds.planning.diagnose.Entry`): what ``hds db --diagnose``

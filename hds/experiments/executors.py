@@ -12,10 +12,11 @@ import os
 from collections.abc import Iterator, Mapping, Sequence
 from typing import Any, Literal, Protocol
 
-from hds.errors import HdsError, UsageError
+from hds.errors import HdsError
 from hds.experiments.sweep import TrialFunction, TrialOutput
 
 ExecutorName = Literal["local", "dask"]
+"""The executors ``--executor`` names."""
 
 Pending = Sequence[tuple[int, Mapping[str, Any]]]
 """The trials still to run: their index in the sweep and their spec."""
@@ -95,14 +96,3 @@ def first_line(problem: BaseException) -> str:
     """The first line of an exception's message (its type when it has none)."""
     text = str(problem).strip() or type(problem).__name__
     return text.splitlines()[0]
-
-
-def executor_for(name: ExecutorName, workers: int, scheduler: str | None) -> Executor:
-    """The executor ``--executor NAME`` names."""
-    if name == "dask":
-        from hds.experiments.dask_cluster import DaskCluster
-
-        return DaskCluster(scheduler)
-    if scheduler is not None:
-        raise UsageError("--scheduler is for --executor dask")
-    return InProcess() if workers == 1 else LocalProcesses(workers)

@@ -92,6 +92,61 @@ class TrialProgress:
             self._bar.stop()
 
 
+class BudgetProgress:
+    """A long computation against a budget (``hds discover``'s simulated seconds): how much is
+    spent, on stderr, like :class:`TrialProgress`."""
+
+    def __init__(self, label: str, budget: float, unit: str, shown: bool) -> None:
+        self.label = label
+        self.budget = budget
+        self.unit = unit
+        self.shown = shown and budget > 0
+        self._console = Console(stderr=True)
+        self._bar: Progress | None = None
+        self._task = TaskID(0)
+        self._next_line = 0.0
+        self._started = time.monotonic()
+
+    def __enter__(self) -> BudgetProgress:
+        if self.shown and self._console.is_terminal:
+            self._bar = Progress(
+                TextColumn("{task.description}"),
+                BarColumn(),
+                TextColumn(f"{{task.completed:.0f}}/{{task.total:.0f}} {self.unit}"),
+                TimeElapsedColumn(),
+                TextColumn("ETA"),
+                TimeRemainingColumn(),
+                console=self._console,
+            )
+            self._bar.start()
+            self._task = self._bar.add_task(self.label, total=self.budget)
+        return self
+
+    def update(self, spent: float) -> None:
+        """``spent`` of the budget is used now."""
+        spent = min(spent, self.budget)
+        if self._bar is not None:
+            self._bar.update(self._task, completed=spent)
+        elif self.shown and spent >= self._next_line:
+            elapsed = time.monotonic() - self._started
+            eta = f", ETA {_duration(elapsed / spent * (self.budget - spent))}" if spent else ""
+            sys.stderr.write(
+                f"{self.label}: {spent:.0f}/{self.budget:.0f} {self.unit}, "
+                f"{_duration(elapsed)} elapsed{eta}\n"
+            )
+            sys.stderr.flush()
+            self._next_line = spent + self.budget / 10
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        trace: TracebackType | None,
+    ) -> None:
+        if self._bar is not None:
+            self._bar.stop()
+
+
 def _duration(seconds: float) -> str:
     minutes, rest = divmod(round(seconds), 60)
     return f"{minutes} min {rest:02d} s" if minutes else f"{rest} s"

@@ -8,16 +8,29 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from hds.errors import UsageError
 from hds.experiments.executors import (
     Executor,
     ExecutorName,
+    InProcess,
+    LocalProcesses,
     WorkerLostError,
     default_workers,
-    executor_for,
 )
 from hds.experiments.progress import TrialProgress
 from hds.experiments.store import ResultStore
 from hds.experiments.sweep import Sweep
+
+
+def executor_for(name: ExecutorName, workers: int, scheduler: str | None) -> Executor:
+    """The executor ``--executor NAME`` names."""
+    if name == "dask":
+        from hds.experiments.dask_cluster import DaskCluster
+
+        return DaskCluster(scheduler)
+    if scheduler is not None:
+        raise UsageError("--scheduler is for --executor dask")
+    return InProcess() if workers == 1 else LocalProcesses(workers)
 
 
 @dataclass(frozen=True)

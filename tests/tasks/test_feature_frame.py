@@ -37,7 +37,7 @@ def table():
     raw = read_task(TASK_FILE)
     spec = resolve_logs(raw, TASK_FILE.parent)
     logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
-    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",))
+    settings = SpindleTableSettings(trials=1, dispositions=("reliable",))
     automaton, skills, rows = build_rows(spec, logs, settings)
     return spec, logs, automaton, skills, rows
 

@@ -348,3 +348,51 @@ def test_a_log_path_outside_the_folder_is_read_with_a_warning_never_written(
     code, output = _hds("demonstrate", str(task), "--strategy", "down-then-slide")
     assert code == 2 and "outside the task file's folder" in output
     assert sorted(p.name for p in tmp_path.iterdir()) == ["inner"]
+
+
+def test_run_streams_resumes_records_and_a_recording_renders(
+    discovered: Path, tmp_path: Path
+) -> None:
+    results, recordings = tmp_path / "results.jsonl", tmp_path / "recordings"
+    words = ["run", str(discovered), "--trials", "2", "--out", str(results)]
+    first = CliRunner().invoke(app, [*words, "--record", str(recordings), "--workers", "2"])
+    assert first.exit_code == 0, first.output
+    assert "run: 2/2 trials" in first.stderr  # progress on stderr, not on stdout
+    assert "run: " not in first.stdout and "recordings:" in first.stdout
+    again = CliRunner().invoke(app, [*words, "--json"])
+    assert again.exit_code == 0, again.output
+    result = json.loads(again.stdout)  # stdout is the JSON document alone
+    assert result["resumed_trials"] == 2 and "run: " not in again.stderr  # silent: piped
+    assert len(results.read_text().splitlines()) == 2
+    traces = sorted(recordings.glob("*.npz"))
+    assert len(traces) == 2 and all(t.with_suffix(".json").exists() for t in traces)
+    code, output = _hds("render", discovered, "--trace", traces[0], "-o", tmp_path / "trial.gif")
+    assert code == 0, output
+    from PIL import Image
+
+    with Image.open(tmp_path / "trial.gif") as gif:
+        assert gif.n_frames > 3
+    code, output = _hds("render", discovered, "--trace", traces[0], "-o", tmp_path / "t.png")
+    assert code == 2 and "ending in .gif" in output
+    code, output = _hds("render", discovered, "--trace", results, "-o", tmp_path / "t.gif")
+    assert code == 2 and "not a readable .npz" in output
+
+
+def test_a_failed_trial_says_where_it_failed(discovered: Path) -> None:
+    from hds_tasks.planar.run import sweep, trial
+
+    from hds.plugins import RunRequest
+
+    plan, _ = sweep(RunRequest(discovered, trials=1))
+    output = trial({**plan.job, "max_time_s": 0.2}, plan.trials[0], True)
+    failure = output.result["failure"]
+    assert output.result["success"] is False and failure["reason"] == "timeout"
+    assert set(failure) == {"reason", "state", "desired", "time_s", "pose", "formation"}
+    assert failure["desired"].count("->") == 1 and len(failure["pose"]) == 3
+    assert 0.2 <= failure["time_s"] < 0.3
+    assert output.recording is not None
+    assert output.recording.metadata["outcome"]["failure"] == failure
+    assert (
+        output.recording.arrays["trace_state"].shape
+        == output.recording.arrays["trace_time_s"].shape
+    )

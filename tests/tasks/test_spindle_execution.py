@@ -29,7 +29,7 @@ def table():
     raw = read_task(TASK_FILE)
     spec = resolve_logs(raw, TASK_FILE.parent)
     logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
-    settings = SpindleTableSettings(trials=1, workers=1, dispositions=("reliable",), dec="replay")
+    settings = SpindleTableSettings(trials=1, dispositions=("reliable",), dec="replay")
     automaton, skills, rows = build_rows(spec, logs, settings)
     return spec, logs, automaton, skills, rows
 
@@ -281,8 +281,15 @@ def test_hds_run_executes_the_planned_path() -> None:
         (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use feature, replay, force"),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
+        (["run", "spindle", "--gui"], "--gui needs a display and this session has none"),
+        (["run", "spindle", "--gui", "--trials", "2"], "--gui shows one trial"),
+        (["run", "spindle", "--executor", "dask"], "needs --scheduler ADDRESS"),
+        (["run", "spindle", "--executor", "ray"], "unknown --executor 'ray'"),
+        (["run", "spindle", "--scheduler", "tcp://h:8786"], "--scheduler is for --executor dask"),
+        (["run", "spindle", "--out", "results.json"], "ends in .jsonl"),
+        (["experiment", "spindle-table", "--out", "r.csv"], "ends in .jsonl"),
     ]:
-        failed = runner.invoke(app, args)
+        failed = runner.invoke(app, args, env={"DISPLAY": None, "WAYLAND_DISPLAY": None})
         assert failed.exit_code == 2 and message in failed.output, failed.output
 
 

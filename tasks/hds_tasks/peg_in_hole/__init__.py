@@ -11,6 +11,7 @@ from pydantic import BaseModel
 from hds.plugins import Experiment, TaskPlugin
 
 if TYPE_CHECKING:
+    from hds.experiments import Runner
     from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings
 
 
@@ -30,10 +31,10 @@ def _demonstrate(strategy: str, out_dir: Path | None, seed: int) -> Path:
     return log.save(Path(out_dir) / f"{strategy}-seed{seed}")
 
 
-def _run(settings: PegGeneralizationSettings) -> dict[str, Any]:
+def _run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, Any]:
     from hds_tasks.peg_in_hole.experiment import run
 
-    return run(settings)
+    return run(settings, runner)
 
 
 def _settings() -> type[BaseModel]:

@@ -11,21 +11,23 @@ run too, as a control. Everything that changes the result is in ``settings``.
 
 from __future__ import annotations
 
+import functools
+import json
 import math
-import os
 import time
-from concurrent.futures import ProcessPoolExecutor
+from collections.abc import Mapping
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 from scipy.spatial.transform import Rotation
 
+from hds.context import TraceRecord
 from hds.control.force import Solver
+from hds.experiments import Runner, Sweep, TrialOutput, TrialRecording, canonical_json
 from hds.learning.cartesian_dmp import fit_cartesian
 from hds.learning.dmp import Demonstration, fit
 from hds.plugins import CommaSeparated
@@ -43,6 +45,7 @@ from hds_tasks.peg_in_hole.scene import (
     SERVO_RATE_HZ,
     TOOL_DOWN_XYZW,
     PegScene,
+    Sample,
 )
 from hds_tasks.peg_in_hole.teacher import STRATEGIES, teach
 
@@ -84,9 +87,6 @@ class PegGeneralizationSettings(BaseModel):
     hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
-    workers: int = Field(
-        max(1, min(4, os.cpu_count() or 1)), ge=1, description="Parallel simulation processes."
-    )
     demos: str | None = Field(
         None,
         description="Folder of recorded .npz joint-state logs to "
@@ -239,7 +239,14 @@ def execute(
 ) -> dict[str, object]:
     """Run one trajectory on the simulated cell (with ``dec=force``, its approach and then the
     force DEC); return its outcome row."""
-    scene = scene or _worker_scene()
+    return _executed(trial, settings, scene or _worker_scene())[0]
+
+
+def _executed(
+    trial: Trial, settings: PegGeneralizationSettings, scene: PegScene
+) -> tuple[dict[str, object], list[TraceRecord]]:
+    """The outcome row and (with ``dec=force``) the force phase's HDS trace."""
+    trace: list[TraceRecord] = []
     scene.place_hole(np.array(trial.hole_xy_m))
     scene.start_at(trial.joints[0])
     started = scene.sim.time_s
@@ -266,6 +273,7 @@ def execute(
             solver=settings.solver,
         )
         inserted_at = scene.sim.time_s - started if result.success else None
+        trace = result.context.trace
         row = {
             "force_phase": {
                 "reason": result.reason,
@@ -279,6 +287,15 @@ def execute(
         success = inserted_at is not None and not scene.stopped and scene.inserted()
         failure = None if success else (PROTECTIVE_STOP if scene.stopped else NOT_INSERTED)
     success = failure is None
+    tip = scene.tip_pose()[0]
+    location = None
+    if failure is not None:
+        location = {
+            "reason": failure,
+            "time_s": round(scene.sim.time_s - started, 3),
+            "tip_m": [round(float(v), 5) for v in tip],
+            "hole_offset_mm": [round(1000 * float(v), 2) for v in tip[:2] - trial.hole_xy_m],
+        }
     return {
         "radius_mm": trial.radius_mm,
         "angle_deg": trial.angle_deg,
@@ -289,28 +306,99 @@ def execute(
         "time_s": round(
             inserted_at if inserted_at is not None and success else scene.sim.time_s - started, 3
         ),
+        "failure_location": location,
         **row,
-    }
+    }, trace
 
 
-def _execute_remote(trial: Trial, settings: PegGeneralizationSettings) -> dict[str, object]:
-    return execute(trial, settings)
-
-
-def run(settings: PegGeneralizationSettings) -> dict[str, object]:
-    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
-    started = time.perf_counter()
+@functools.cache
+def _prepare(job_text: str) -> tuple[list[Trial], dict[str, object]]:
+    """The DMP learned and every hole's trajectory, once per worker process (deterministic in
+    the settings)."""
+    settings = PegGeneralizationSettings.model_validate(json.loads(job_text))
     scene = PegScene(seed=settings.seed)
     try:
-        logs = demonstrations(settings, scene)
-        trials, info = plan_trials(settings, scene, logs)
-        if settings.workers == 1:
-            rows = [execute(t, settings, scene) for t in trials]
+        return plan_trials(settings, scene, demonstrations(settings, scene))
     finally:
         scene.close()
-    if settings.workers > 1:  # fork: each worker builds its own scene (no client is inherited)
-        with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
-            rows = list(pool.map(_execute_remote, trials, [settings] * len(trials)))
+
+
+def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
+    """Hole ``spec["index"]`` of the job (the runner's trial function); each worker keeps one
+    scene (a trial's outcome does not depend on the trials before it: ``start_at`` resets the
+    arm, the sensor and the force filter)."""
+    trials, _ = _prepare(canonical_json(job))
+    settings = PegGeneralizationSettings.model_validate(job)
+    scene = _worker_scene()
+    scene.recorded = [] if record else None
+    try:
+        row, trace = _executed(trials[int(spec["index"])], settings, scene)
+        samples = scene.recorded or []
+    finally:
+        scene.recorded = None
+    recording = None
+    if record:
+        name = f"hole-r{spec['radius_mm']:g}-a{spec['angle_deg']:g}-trial-{spec['trial']}"
+        recording = _recording(
+            name, samples, trace, {"job": dict(job), "trial": dict(spec), "outcome": row}
+        )
+    return TrialOutput(row, recording)
+
+
+def _recording(
+    name: str, samples: list[Sample], trace: list[TraceRecord], metadata: dict[str, Any]
+) -> TrialRecording:
+    """The servo samples of the whole trial and the force phase's HDS trace."""
+    commands = [np.zeros(3) if r.command is None else np.asarray(r.command) for r in trace]
+    arrays = {
+        "time_s": np.array([s.time_s for s in samples]),
+        "joint_position": np.array([s.joint_position for s in samples]).reshape(-1, 6),
+        "joint_velocity": np.array([s.joint_velocity for s in samples]).reshape(-1, 6),
+        "force_n": np.array([s.force_n for s in samples]).reshape(-1, 3),
+        "tip_position_m": np.array([s.tip_position_m for s in samples]).reshape(-1, 3),
+        "trace_time_s": np.array([r.time_s for r in trace]),
+        "trace_state": np.array([str(r.state) for r in trace]),
+        "trace_desired": np.array(
+            ["" if r.desired is None else f"{r.desired[0]}->{r.desired[1]}" for r in trace]
+        ),
+        "trace_command": np.array(commands).reshape(-1, 3),
+    }
+    channels = {
+        "time_s": "servo period time (s, simulator clock)",
+        "joint_position": "UR5 joint angles (rad)",
+        "joint_velocity": "UR5 joint velocities (rad/s)",
+        "force_n": "wrist force (N, tared at the start)",
+        "tip_position_m": "peg tip position (m, world)",
+        "trace_time_s": "force DEC control step time (s from hand-over)",
+        "trace_state": "the discrete state γ(k) of the force phase",
+        "trace_desired": "the desired event τ_d(k+1) 'i->j' ('' none)",
+        "trace_command": "the tip velocity commanded (m/s)",
+    }
+    return TrialRecording(name, arrays, {**metadata, "channels": channels})
+
+
+def sweep(settings: PegGeneralizationSettings) -> Sweep:
+    """The original hole and every hole × repetition as a sweep."""
+    places = [(0.0, 0.0, 0)] + [
+        (r, a, t) for r, a in hole_positions(settings) for t in range(settings.trials)
+    ]
+    return Sweep(
+        "peg-generalization",
+        settings.model_dump(mode="json"),
+        [
+            {"index": i, "radius_mm": r, "angle_deg": a, "trial": t}
+            for i, (r, a, t) in enumerate(places)
+        ],
+        trial,
+    )
+
+
+def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, object]:
+    """The experiment's JSON object (DESIGN §5, experiment outputs)."""
+    started = time.perf_counter()
+    trials = sweep(settings)
+    planned, info = _prepare(canonical_json(trials.job))
+    rows = runner.run(trials)
     original, holes = rows[0], rows[1:]
     rate = {
         f"{r:g}": float(np.mean([h["success"] for h in holes if h["radius_mm"] == r]))
@@ -338,7 +426,8 @@ def run(settings: PegGeneralizationSettings) -> dict[str, object]:
         "original": original,
         "holes": holes,
         "success_rate": rate,
-        "trajectories_tip_xy_m": _tip_paths(trials),
+        "trajectories_tip_xy_m": _tip_paths(planned),
+        "resumed_trials": runner.resumed,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }
 

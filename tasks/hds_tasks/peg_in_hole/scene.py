@@ -112,6 +112,8 @@ class PegScene:
         self._forces: deque[float] = deque(maxlen=max(1, round(FORCE_FILTER_S / PHYSICS_DT_S)))
         self.stopped = False
         self.peak_force_n = 0.0
+        self.recorded: list[Sample] | None = None
+        """Every servo period's sample while a trial is recorded (None: not recording)."""
 
     def close(self) -> None:
         self.sim.close()
@@ -169,6 +171,8 @@ class PegScene:
             self.peak_force_n = max(self.peak_force_n, filtered)
             if filtered > PROTECTIVE_STOP_N and not self.stopped:
                 self.stopped = True
+        if self.recorded is not None:
+            self.recorded.append(self.sense())
 
     def inserted(self) -> bool:
         """The peg tip is at least the insertion depth below the top face, inside the hole."""

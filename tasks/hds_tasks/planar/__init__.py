@@ -5,15 +5,16 @@ force DECs, and a picture of the scene. Bound to one task file by :func:`bind`."
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from hds.planning.diagnose import Entry
-from hds.plugins import TaskPlugin
+from hds.plugins import RunRequest, TaskPlugin
 
 if TYPE_CHECKING:
     from hds.automaton import StateId
+    from hds.experiments import Runner
     from hds.spec.models import TaskSpec
 
 
@@ -121,18 +122,24 @@ def bind(task_file: Path) -> TaskPlugin:
 
         return render_scene(spec.scene, path, title=spec.name)
 
-    def discover(budget_s: float, seed: int, logs: Sequence[Path]) -> tuple[TaskSpec, str]:
+    def animate(trace: Path, out_gif: Path) -> Path:
+        from hds_tasks.planar.animation import animate_trial
+        from hds_tasks.planar.trial_record import read_trial
+
+        return animate_trial(spec.scene, read_trial(trace), out_gif)
+
+    def discover(
+        budget_s: float, seed: int, logs: Sequence[Path], progress: Callable[[float], None]
+    ) -> tuple[TaskSpec, str]:
         from hds_tasks.planar.discovery import discovered_spec, explore
 
-        found = explore(spec, budget_s, seed)
+        found = explore(spec, budget_s, seed, progress=progress)
         return discovered_spec(spec, found, budget_s), found.report()
 
-    def run(
-        file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
-    ) -> Mapping[str, Any]:
+    def run(request: RunRequest, runner: Runner) -> Mapping[str, Any]:
         from hds_tasks.planar.run import run_plan
 
-        return run_plan(Path(file), disposition, dec, trials, seed, replan)
+        return run_plan(request, runner)
 
     return TaskPlugin(
         name=spec.name,
@@ -140,6 +147,7 @@ def bind(task_file: Path) -> TaskPlugin:
         strategies=tuple(d.name for d in spec.demonstrations if d.waypoints is not None),
         demonstrate=demonstrate,
         render=render,
+        animate=animate,
         discover=discover,
         segment=segment_log,
         task_file=Path(task_file),

@@ -327,11 +327,13 @@ def explore(
     *,
     logs: Sequence[PlanarLog] = (),
     sweep: Sweep | None = None,
+    progress: Callable[[float], None] | None = None,
 ) -> Discovery:
     """Explore the scene of ``spec`` for ``budget_s`` simulated seconds (deterministic for a
     seed), after reading the formations and transitions of recorded demonstration ``logs``
     (what a demonstrator did is exploration too). Scripted sweeps are the task file's waypoint
-    demonstrations, or ``sweep`` (a plugin's own demonstrator)."""
+    demonstrations, or ``sweep`` (a plugin's own demonstrator). ``progress`` is told the
+    simulated seconds spent after every episode."""
     started = time.perf_counter()
     found = Discovery()
     world = PlanarWorld(spec.scene, seed=seed)
@@ -352,6 +354,8 @@ def explore(
             else:
                 _contact_episode(world, recorder, rng, float(rng.uniform(3.0, 8.0)))
             episode += 1
+            if progress is not None:
+                progress(world.sim.time_s)
         found.simulated_s = world.sim.time_s
         found.in_contact_fraction = recorder.in_contact / max(recorder.samples, 1)
     finally:

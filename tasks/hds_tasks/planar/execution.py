@@ -52,8 +52,10 @@ SegmentT = TypeVar("SegmentT")
 class PlanarPlant(Plant[PlanarSample, Array]):
     """The cell as a plant: one physics step per control period."""
 
-    def __init__(self, world: PlanarWorld) -> None:
+    def __init__(self, world: PlanarWorld, keep: bool = False) -> None:
+        """With ``keep`` every observation is kept in :attr:`samples` (a trial's recording)."""
         self.world = world
+        self.samples: list[PlanarSample] | None = [] if keep else None
         self.limit_n = FORCE_LIMIT_FACTOR * world.scene.robot.max_force_n
         self._forces = np.zeros(max(1, round(FORCE_FILTER_S / world.sim.dt_s)))
         self._steps = 0
@@ -65,6 +67,8 @@ class PlanarPlant(Plant[PlanarSample, Array]):
         self._forces[self._steps % len(self._forces)] = max(sample.support_forces_n.values())
         self.peak_force_n = max(self.peak_force_n, float(self._forces.mean()))
         self.last = sample
+        if self.samples is not None:
+            self.samples.append(sample)
         return sample
 
     def command(self, command: Array) -> None:
@@ -140,6 +144,20 @@ def every_and_own(
     return every, [] if own is None else list(by_demonstration[own])
 
 
+@dataclass(frozen=True)
+class Execution:
+    """A finished trial: how it ended, the peak filtered load, the last observation, the cell
+    as it truly was, and (when recorded) every control step's observation."""
+
+    result: RunResult
+    peak_force_n: float
+    last: PlanarSample | None
+    offsets_m: Mapping[str, Sequence[float]]
+    """The fixed parts' true placement errors ``(dx, dy[, dθ])`` in this trial's cell."""
+    friction: float
+    samples: tuple[PlanarSample, ...] = ()
+
+
 def execute(
     trial: Trial,
     spec: TaskSpec,
@@ -148,9 +166,26 @@ def execute(
     skills: Skills,
     demonstration: str | None = None,
 ) -> tuple[RunResult, float]:
-    """Run one trial on a fresh cell; the result and the peak filtered force (N). With
-    ``demonstration`` the DEC copies that demonstration's own segments along its path (until
-    the first replanning)."""
+    """Run one trial on a fresh cell; the result and the peak filtered force (N) (see
+    :func:`run_trial`)."""
+    done = run_trial(trial, spec, automaton, planner, skills, demonstration)
+    return done.result, done.peak_force_n
+
+
+def run_trial(
+    trial: Trial,
+    spec: TaskSpec,
+    automaton: Automaton,
+    planner: EventPathPlanner,
+    skills: Skills,
+    demonstration: str | None = None,
+    *,
+    record: bool = False,
+    gui: bool = False,
+) -> Execution:
+    """Run one trial on a fresh cell. With ``demonstration`` the DEC copies that
+    demonstration's own segments along its path (until the first replanning); ``record`` keeps
+    every observation; ``gui`` shows the cell in PyBullet's window (a display is needed)."""
     scene = spec.scene
     if scene is None:
         raise ValueError(f"task {spec.name!r} declares no scene")
@@ -161,6 +196,7 @@ def execute(
         randomise=trial.randomise,
         noise_seed=trial.noise_seed,
         offsets_m=placement,
+        gui=gui,
     )
     try:
         world.reset(Pose2(*trial.start_pose))
@@ -201,7 +237,7 @@ def execute(
             else:
                 dec = ReplayController(replay, own, max_velocity=world.max_velocity)
         system = HybridSystem(automaton, monitor, planner, dec)
-        plant = PlanarPlant(world)
+        plant = PlanarPlant(world, keep=record)
         result = system.run(
             plant,
             trial.start,
@@ -216,6 +252,13 @@ def execute(
             and not world.cell.at_goal_pose(plant.last.pose)
         ):
             result = replace(result, success=False, reason=GOAL_POSE)
-        return result, plant.peak_force_n
+        return Execution(
+            result,
+            plant.peak_force_n,
+            plant.last,
+            world.offsets_m(),
+            world.friction,
+            tuple(plant.samples or ()),
+        )
     finally:
         world.close()

@@ -3,25 +3,33 @@
 Trial ``k`` runs on the randomised cell of seed ``cell_seed(seed, k)`` (the scene's
 ``variation``), starting at rest at the start pose (or a pose drawn from the start region),
 with the feature-frame DEC (the default), paper 1's replay DEC or the force DEC; the segments come
-from the task file's recorded demonstrations (``hds demonstrate FILE --all``).
+from the task file's recorded demonstrations (``hds demonstrate FILE --all``). The trials are a
+:class:`~hds.experiments.Sweep` run by the caller's :class:`~hds.experiments.Runner`.
 """
 
 from __future__ import annotations
 
+import functools
+import json
 import time
 from collections import Counter
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
-from hds.automaton import Automaton
+from hds.automaton import Automaton, StateId
 from hds.errors import UsageError
+from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.planning import LeastCostPlanner, resolve_weights
-from hds.plugins import resolve_logs
+from hds.plugins import RunRequest, resolve_logs
 from hds.spec.loader import read_task_document
-from hds_tasks.planar.execution import Skills, Trial, dec_name, execute
+from hds_tasks.planar.execution import Skills, Trial, dec_name, run_trial
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
+from hds_tasks.planar.trial_record import outcome, recording_of
 from hds_tasks.planar.world import start_poses
 
 MAX_TIME_S = 30.0
@@ -51,49 +59,151 @@ def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     return resolved, logs
 
 
-def run_plan(
-    task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
-) -> dict[str, object]:
-    """Execute the plan of ``disposition`` ``trials`` times; successes, times, failures."""
-    name = dec_name(dec)
-    started = time.perf_counter()
-    spec, logs = load(Path(task_file))
+def inputs_digest(task_file: Path, logs: Mapping[str, PlanarLog]) -> str:
+    """The task file's and its logs' content: a result file resumes only trials of these."""
+    sources = [Path(str(log.metadata["source"])) for log in logs.values()]
+    metadata = [s.with_suffix(".json") for s in sources if s.with_suffix(".json").exists()]
+    return digest([task_file, *sources, *metadata])
+
+
+def load_for(
+    job: Mapping[str, Any],
+    loader: Callable[[Path], tuple[PlanarSpec, dict[str, PlanarLog]]] = load,
+) -> tuple[Path, PlanarSpec, dict[str, PlanarLog]]:
+    """The task of a job as a worker reads it (with ``loader``), checked to be the one the
+    sweep started with (a worker on another machine must see the same files at the same
+    path)."""
+    task_file = Path(job["task_file"])
+    spec, logs = loader(task_file)
+    if inputs_digest(task_file, logs) != job["inputs"]:
+        raise UsageError(
+            f"{task_file}: this worker's task file or logs differ from those the sweep was "
+            "started with; give every worker the same files at the same path"
+        )
+    return task_file, spec, logs
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    spec: PlanarSpec
+    automaton: Automaton
+    planner: LeastCostPlanner
+    skills: Skills
+    start: StateId
+    goal: StateId
+    path: tuple[StateId, ...]
+
+
+@functools.cache
+def _prepare(job_text: str) -> _Prepared:
+    """What every trial of a job shares, built once per worker process."""
+    job = json.loads(job_text)
+    task_file, spec, logs = load_for(job)
     automaton = Automaton.from_spec(spec)
+    disposition = job["disposition"]
     implicit = disposition in (None, "balanced") and "balanced" not in spec.dispositions
     weights = resolve_weights(spec.dispositions, None if implicit else disposition)
     planner = LeastCostPlanner.for_spec(spec, weights)
     start, goal = endpoints(spec, task_file)
     path = planner.plan(start, goal).states
-    skills = Skills.of(spec, logs, automaton)
-    outcomes = []
-    for k in range(trials):
-        cell = cell_seed(seed, k)
-        pose = start_poses(spec.scene, np.random.default_rng(cell), 1)[0]
-        trial = Trial(
-            cell, (pose.x_m, pose.y_m, pose.theta_rad), start, goal, MAX_TIME_S, replan, dec=name
+    return _Prepared(
+        spec, automaton, planner, Skills.of(spec, logs, automaton), start, goal, tuple(path)
+    )
+
+
+def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
+    """Trial ``spec["trial"]`` of the job (the runner's trial function)."""
+    prepared = _prepare(canonical_json(job))
+    k = int(spec["trial"])
+    cell = cell_seed(int(job["seed"]), k)
+    scene = prepared.spec.scene
+    pose = start_poses(scene, np.random.default_rng(cell), 1)[0]
+    run = Trial(
+        cell,
+        (pose.x_m, pose.y_m, pose.theta_rad),
+        prepared.start,
+        prepared.goal,
+        float(job["max_time_s"]),
+        bool(job["replan"]),
+        dec=dec_name(str(job["dec"])),
+    )
+    done = run_trial(
+        run,
+        prepared.spec,
+        prepared.automaton,
+        prepared.planner,
+        prepared.skills,
+        record=record,
+        gui=bool(job.get("gui")),
+    )
+    result = {"trial": k, "cell_seed": cell, **outcome(done)}
+    recording = None
+    if record:
+        recording = recording_of(
+            done,
+            f"{prepared.spec.name}-trial-{k:04d}",
+            {"task_file": job["task_file"], "trial": k, "cell_seed": cell, "job": dict(job)},
         )
-        result, peak = execute(trial, spec, automaton, planner, skills)
-        outcomes.append((result, peak))
-    times = [result.time_s for result, _ in outcomes if result.success]
+    return TrialOutput(result, recording)
+
+
+def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
+    """The trials of ``hds run`` as a sweep (the task and its logs checked here, first)."""
+    name = dec_name(request.dec)
+    task_file = Path(request.task_file).resolve()
+    spec, logs = load(task_file)
+    job = {
+        "task_file": str(task_file),
+        "inputs": inputs_digest(task_file, logs),
+        "disposition": request.disposition,
+        "dec": name,
+        "replan": request.replan,
+        "max_time_s": MAX_TIME_S,
+        "seed": request.seed,
+        "gui": request.gui,
+    }
+    return Sweep("run", job, [{"trial": k} for k in range(request.trials)], trial), spec
+
+
+def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
+    """Execute the plan of the request's disposition ``trials`` times; successes, times,
+    failures (each located)."""
+    started = time.perf_counter()
+    trials, spec = sweep(request)
+    path = _prepare(canonical_json(trials.job)).path
+    outcomes = runner.run(trials)
+    return summary(request, spec, list(path), outcomes) | {
+        "resumed_trials": runner.resumed,
+        "wall_time_s": round(time.perf_counter() - started, 2),
+    }
+
+
+def summary(
+    request: RunRequest, spec: PlanarSpec, path: list[StateId], outcomes: list[dict[str, Any]]
+) -> dict[str, object]:
+    """``hds run``'s JSON object from the trials' outcomes."""
+    times = [o["time_s"] for o in outcomes if o["success"]]
     return {
         "task": spec.name,
-        "file": str(task_file),
-        "disposition": disposition or "balanced",
-        "dec": dec,
-        "replanning": replan,
-        "seed": seed,
+        "file": str(request.task_file),
+        "disposition": request.disposition or "balanced",
+        "dec": request.dec,
+        "replanning": request.replan,
+        "seed": request.seed,
         "settings": {
             "max_time_s": MAX_TIME_S,
             "physics_dt_s": spec.scene.physics_dt_s,
             "variation": spec.scene.variation.model_dump(),
-            "cell_seeds": [cell_seed(seed, k) for k in range(trials)],
+            "cell_seeds": [cell_seed(request.seed, k) for k in range(request.trials)],
         },
-        "path": list(path),
+        "path": path,
         "successes": len(times),
-        "trials": trials,
+        "trials": request.trials,
         "mean_time_s": round(float(np.mean(times)), 3) if times else None,
-        "failures": dict(Counter(result.reason for result, _ in outcomes if not result.success)),
-        "peak_force_n": round(max(peak for _, peak in outcomes), 2),
-        "executed_paths": [list(result.path) for result, _ in outcomes],
-        "wall_time_s": round(time.perf_counter() - started, 2),
+        "failures": dict(Counter(o["reason"] for o in outcomes if not o["success"])),
+        "failed_trials": [
+            {"trial": o["trial"], **o["failure"]} for o in outcomes if o["failure"] is not None
+        ],
+        "peak_force_n": round(max(o["peak_force_n"] for o in outcomes), 2),
+        "executed_paths": [o["visited"] for o in outcomes],
     }

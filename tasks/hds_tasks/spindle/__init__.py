@@ -6,16 +6,17 @@ experiment (``spindle-table``)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel
 
-from hds.plugins import Experiment, TaskPlugin
+from hds.plugins import Experiment, RunRequest, TaskPlugin
 from hds_tasks.planar import demonstrated_entries, segment_log
 
 if TYPE_CHECKING:
+    from hds.experiments import Runner
     from hds.spec.models import TaskSpec
     from hds_tasks.spindle.experiment import SpindleTableSettings
 
@@ -27,11 +28,21 @@ def _render(path: Path) -> Path:
     return render_scene(scene(), path, title="spindle insertion (paper 1)")
 
 
-def _discover(budget_s: float, seed: int, logs: Sequence[Path]) -> tuple[TaskSpec, str]:
+def _animate(trace: Path, out_gif: Path) -> Path:
+    from hds_tasks.planar.animation import animate_trial
+    from hds_tasks.planar.trial_record import read_trial
+    from hds_tasks.spindle.cell import scene
+
+    return animate_trial(scene(), read_trial(trace), out_gif)
+
+
+def _discover(
+    budget_s: float, seed: int, logs: Sequence[Path], progress: Callable[[float], None]
+) -> tuple[TaskSpec, str]:
     from hds_tasks.planar.logs import PlanarLog
     from hds_tasks.spindle.discovery import discover
 
-    spec, found = discover(budget_s, seed, [PlanarLog.load(path) for path in logs])
+    spec, found = discover(budget_s, seed, [PlanarLog.load(path) for path in logs], progress)
     return spec, found.report()
 
 
@@ -44,10 +55,10 @@ def _demonstrate(strategy: str, out_dir: Path | None, seed: int) -> Path:
     return save(demonstrate(strategy, seed), out_dir)
 
 
-def _run(settings: SpindleTableSettings) -> dict[str, Any]:
+def _run(settings: SpindleTableSettings, runner: Runner) -> dict[str, Any]:
     from hds_tasks.spindle.experiment import run
 
-    return run(settings)
+    return run(settings, runner)
 
 
 def _settings() -> type[BaseModel]:
@@ -68,12 +79,10 @@ def _report(result: Mapping[str, Any]) -> str:
     return report(result)
 
 
-def _run_plan(
-    task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
-) -> Mapping[str, Any]:
+def _run_plan(request: RunRequest, runner: Runner) -> Mapping[str, Any]:
     from hds_tasks.spindle.experiment import run_plan
 
-    return run_plan(task_file, disposition, dec, trials, seed, replan)
+    return run_plan(request, runner)
 
 
 plugin = TaskPlugin(
@@ -91,6 +100,7 @@ plugin = TaskPlugin(
         ),
     ),
     render=_render,
+    animate=_animate,
     discover=_discover,
     segment=segment_log,
     strategies=("tilt-in", "steep", "wasteful-loop", "slide-in", "shallow"),

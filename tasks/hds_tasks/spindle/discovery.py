@@ -6,7 +6,7 @@ after reading any recorded demonstration logs.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -57,11 +57,15 @@ def task_without_automaton() -> PlanarSpec:
 
 
 def discover(
-    budget_s: float = 300.0, seed: int = 0, logs: Sequence[PlanarLog] = ()
+    budget_s: float = 300.0,
+    seed: int = 0,
+    logs: Sequence[PlanarLog] = (),
+    progress: Callable[[float], None] | None = None,
 ) -> tuple[TaskSpec, Discovery]:
     """Explore for ``budget_s`` simulated seconds (deterministic for a seed) after reading the
-    formations and transitions of recorded demonstration ``logs``; the task with the discovered
-    automaton, and what exploration found. Raises ``NoPathError`` when it misses the goal."""
+    formations and transitions of recorded demonstration ``logs`` (``progress`` is told the
+    simulated seconds spent); the task with the discovered automaton, and what exploration
+    found. Raises ``NoPathError`` when it misses the goal."""
     spec = task_without_automaton()
-    found = explore(spec, budget_s, seed, logs=logs, sweep=_sweep)
+    found = explore(spec, budget_s, seed, logs=logs, sweep=_sweep, progress=progress)
     return discovered_spec(spec, found, budget_s), found

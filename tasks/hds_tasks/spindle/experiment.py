@@ -17,23 +17,24 @@ execution.
 
 from __future__ import annotations
 
+import functools
 import itertools
-import os
+import json
 import time
 from collections import Counter
-from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
-from multiprocessing import get_context
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Annotated, Literal, TypedDict
+from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from hds.automaton import Automaton, StateId
 from hds.errors import UnknownNameError
+from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
-from hds.plugins import CommaSeparated, resolve_logs
+from hds.plugins import CommaSeparated, RunRequest, resolve_logs
 from hds.spec.loader import read_task_document
 from hds_tasks.planar.execution import (
     FORCE_FILTER_S,
@@ -42,12 +43,14 @@ from hds_tasks.planar.execution import (
     Skills,
     Trial,
     dec_name,
-    execute,
+    run_trial,
 )
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
 from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
+from hds_tasks.planar.run import inputs_digest, load_for
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
+from hds_tasks.planar.trial_record import outcome, recording_of
 from hds_tasks.spindle.cell import TASK_FILE
 
 
@@ -83,9 +86,6 @@ class SpindleTableSettings(BaseModel):
         description="Trial k on a new randomised cell, or on the cell the replayed "
         "demonstration was recorded on (actuation noise drawn anew per trial).",
     )
-    workers: int = Field(
-        max(1, min(4, os.cpu_count() or 1)), ge=1, description="Parallel simulation processes."
-    )
 
 
 @dataclass(frozen=True)
@@ -105,21 +105,15 @@ class Row:
     """The seed of the cell the (first) replayed demonstration was recorded on."""
     dec: DecName = "feature"
 
-
-@dataclass(frozen=True)
-class _Job:
-    spec: PlanarSpec
-    automaton: Automaton
-    skills: Skills
-    rows: tuple[Row, ...]
-    seed: int
-    max_time_s: float
-    skip_ahead: bool
-    cells: str
-
-
-_JOB: _Job | None = None
-"""The experiment a forked worker runs trials of (set before the pool forks)."""
+    @property
+    def identity(self) -> dict[str, Any]:
+        """The row as pure data: what a trial spec names it by."""
+        return {
+            "kind": self.kind,
+            "name": self.demonstration if self.kind == "demonstrated" else self.disposition,
+            "dec": self.dec,
+            "replanning": self.replanning,
+        }
 
 
 def cell_seed(seed: int, trial: int) -> int:
@@ -127,59 +121,93 @@ def cell_seed(seed: int, trial: int) -> int:
     return int(np.random.SeedSequence([seed, trial]).generate_state(1)[0])
 
 
+@dataclass
+class Table:
+    """What every row of the table shares: the task, its logs, automaton and segments, and the
+    planners by disposition (built on first use)."""
+
+    spec: PlanarSpec
+    logs: dict[str, PlanarLog]
+    automaton: Automaton
+    skills: Skills
+    _planners: dict[str, LeastCostPlanner] = field(default_factory=dict)
+
+    @classmethod
+    def of(cls, spec: PlanarSpec, logs: dict[str, PlanarLog]) -> Table:
+        automaton = Automaton.from_spec(spec)
+        return cls(spec, logs, automaton, Skills.of(spec, logs, automaton))
+
+    def planner(self, name: str) -> LeastCostPlanner:
+        """The least-cost planner of disposition ``name`` (``balanced``: every weight 1 unless
+        the file declares it)."""
+        if name not in self._planners:
+            implicit = name == "balanced" and name not in self.spec.dispositions
+            weights = resolve_weights(self.spec.dispositions, None if implicit else name)
+            self._planners[name] = LeastCostPlanner.for_spec(self.spec, weights)
+        return self._planners[name]
+
+    def row(
+        self, kind: Literal["demonstrated", "epp"], name: str, dec: DecName, replanning: bool
+    ) -> Row:
+        """The row of demonstration ``name`` (kind ``demonstrated``) or of the EPP path of
+        disposition ``name`` (kind ``epp``)."""
+        own = self.skills.replay
+        if kind == "demonstrated":
+            schedule = own[name]
+            path = (schedule[0].source, *(s.target for s in schedule))
+            # after an unexpected event a demonstrated row replans with ``balanced``
+            fallback = self.planner("balanced")
+            planner: EventPathPlanner = FixedPathPlanner(self.automaton, path, fallback)
+            log = self.logs[name]
+            return Row(
+                name,
+                kind,
+                None,
+                path,
+                replanning,
+                planner,
+                name,
+                _start(log),
+                _recorded_seed(log),
+                dec,
+            )
+        epp = self.planner(name)
+        path = epp.plan(*endpoints(self.spec, "the task")).states
+        first = next(
+            (n for n, s in own.items() if s and s[0].transition == path[:2]), next(iter(own))
+        )
+        log = self.logs[first]
+        return Row(
+            f"epp-{name}",
+            kind,
+            name,
+            path,
+            replanning,
+            epp,
+            None,
+            _start(log),
+            _recorded_seed(log),
+            dec,
+        )
+
+    def rows(self, settings: SpindleTableSettings) -> list[Row]:
+        """The rows of ``settings``: per DEC and replanning, every demonstration, then every
+        disposition's EPP path."""
+        names = settings.dispositions or tuple(self.spec.dispositions) or ("balanced",)
+        replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
+        rows = []
+        for dec, replan in itertools.product(settings.dec, replanning):
+            rows += [self.row("demonstrated", n, dec, replan) for n in self.skills.replay]
+            rows += [self.row("epp", n, dec, replan) for n in names]
+        return rows
+
+
 def build_rows(
     spec: PlanarSpec, logs: dict[str, PlanarLog], settings: SpindleTableSettings
 ) -> tuple[Automaton, Skills, list[Row]]:
     """The automaton, every demonstration's segments, and the rows of the table."""
-    automaton = Automaton.from_spec(spec)
-    skills = Skills.of(spec, logs, automaton)
-    names = settings.dispositions or tuple(spec.dispositions) or ("balanced",)
-    planners = {}
-    for name in names:
-        implicit = name == "balanced" and name not in spec.dispositions  # all weights 1
-        weights = resolve_weights(spec.dispositions, None if implicit else name)
-        planners[name] = LeastCostPlanner.for_spec(spec, weights)
-    fallback = planners.get("balanced") or LeastCostPlanner.for_spec(spec, {})
-    replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
-    rows = []
-    own = skills.replay
-    for dec, replan in itertools.product(settings.dec, replanning):
-        for name, schedule in own.items():
-            path = (schedule[0].source, *(s.target for s in schedule))
-            rows.append(
-                Row(
-                    name,
-                    "demonstrated",
-                    None,
-                    path,
-                    replan,
-                    FixedPathPlanner(automaton, path, fallback),
-                    name,
-                    _start(logs[name]),
-                    _recorded_seed(logs[name]),
-                    dec,
-                )
-            )
-        for name, planner in planners.items():
-            path = planner.plan(*endpoints(spec, "the task")).states
-            first = next(
-                (n for n, s in own.items() if s and s[0].transition == path[:2]), next(iter(own))
-            )
-            rows.append(
-                Row(
-                    f"epp-{name}",
-                    "epp",
-                    name,
-                    path,
-                    replan,
-                    planner,
-                    None,
-                    _start(logs[first]),
-                    _recorded_seed(logs[first]),
-                    dec,
-                )
-            )
-    return automaton, skills, rows
+    table = Table.of(spec, logs)
+    return table.automaton, table.skills, table.rows(settings)
 
 
 def _recorded_seed(log: PlanarLog) -> int:
@@ -192,51 +220,81 @@ def _start(log: PlanarLog) -> tuple[float, float, float]:
     return x, y, theta
 
 
-class Outcome(TypedDict):
-    """One trial of a row: how it ended and what it visited."""
+def _job(
+    task_file: Path, logs: Mapping[str, PlanarLog], settings: SpindleTableSettings
+) -> dict[str, Any]:
+    """What every trial shares, as pure data (the task by path and content)."""
+    return {
+        "task_file": str(task_file),
+        "inputs": inputs_digest(task_file, logs),
+        "seed": settings.seed,
+        "max_time_s": settings.max_time_s,
+        "skip_ahead": settings.skip_ahead,
+        "cells": settings.cells,
+    }
 
-    row: int
-    success: bool
-    failed_at: str | None
-    """The desired transition when the trial failed."""
-    reason: str
-    time_s: float
-    visited: list[StateId]
-    replans: int
-    peak_force_n: float
+
+@functools.cache
+def _prepare(job_text: str) -> Table:
+    """The table of a job, built once per worker process."""
+    _, spec, logs = load_for(json.loads(job_text), load)
+    return Table.of(spec, logs)
 
 
-def _trial(row_index: int, trial_index: int) -> Outcome:
-    job = _JOB
-    if job is None:
-        raise RuntimeError("the experiment's job is set before trials run")
-    row = job.rows[row_index]
-    seed = cell_seed(job.seed, trial_index)
-    recorded = job.cells == "recorded"
-    trial = Trial(
+def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
+    """Trial ``spec["trial"]`` of the row ``spec`` names (the runner's trial function)."""
+    table = _prepare(canonical_json(job))
+    row = table.row(spec["kind"], spec["name"], dec_name(spec["dec"]), bool(spec["replanning"]))
+    k = int(spec["trial"])
+    seed = cell_seed(int(job["seed"]), k)
+    recorded = job["cells"] == "recorded"
+    run = Trial(
         row.recorded_seed if recorded else seed,
         row.start_pose,
         row.path[0],
         row.path[-1],
-        job.max_time_s,
+        float(job["max_time_s"]),
         row.replanning,
-        job.skip_ahead,
+        bool(job["skip_ahead"]),
         seed if recorded else None,
         row.dec,
     )
-    result, peak = execute(
-        trial, job.spec, job.automaton, row.planner, job.skills, row.demonstration
+    done = run_trial(
+        run,
+        table.spec,
+        table.automaton,
+        row.planner,
+        table.skills,
+        row.demonstration,
+        record=record,
     )
-    desired = result.context.desired_event
-    return Outcome(
-        row=row_index,
-        success=result.success,
-        failed_at=None if result.success or desired is None else f"{desired[0]}->{desired[1]}",
-        reason=result.reason,
-        time_s=result.time_s,
-        visited=list(result.path),
-        replans=result.context.replans,
-        peak_force_n=peak,
+    result = {"row": row.name, **row.identity, "trial": k, **outcome(done)}
+    recording = None
+    if record:
+        replanning = "replan" if row.replanning else "strict"
+        recording = recording_of(
+            done,
+            f"{row.name}-{row.dec}-{replanning}-trial-{k:04d}",
+            {
+                "task_file": job["task_file"],
+                "trial": k,
+                "cell_seed": run.seed,
+                "job": dict(job),
+                "row": row.identity,
+            },
+        )
+    return TrialOutput(result, recording)
+
+
+def sweep(
+    task_file: Path, logs: Mapping[str, PlanarLog], rows: list[Row], settings: SpindleTableSettings
+) -> Sweep:
+    """``settings.trials`` trials of every row as a sweep."""
+    return Sweep(
+        "spindle-table",
+        _job(task_file, logs, settings),
+        [{**row.identity, "trial": k} for row in rows for k in range(settings.trials)],
+        trial,
     )
 
 
@@ -255,39 +313,10 @@ def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
     return planar_spec(resolved, task_file), logs
 
 
-def run_rows(
-    spec: PlanarSpec,
-    automaton: Automaton,
-    skills: Skills,
-    rows: list[Row],
-    settings: SpindleTableSettings,
-) -> list[Outcome]:
-    """``settings.trials`` trials of every row, on ``settings.workers`` processes."""
-    global _JOB
-    _JOB = _Job(
-        spec,
-        automaton,
-        skills,
-        tuple(rows),
-        settings.seed,
-        settings.max_time_s,
-        settings.skip_ahead,
-        settings.cells,
-    )
-    jobs = [(r, k) for r in range(len(rows)) for k in range(settings.trials)]
-    try:
-        if settings.workers == 1:
-            return [_trial(*job) for job in jobs]
-        with ProcessPoolExecutor(settings.workers, mp_context=get_context("fork")) as pool:
-            # fork: workers inherit the job; each trial builds its own cell
-            return list(pool.map(_trial, *zip(*jobs, strict=True), chunksize=4))
-    finally:
-        _JOB = None
-
-
-def summarise(row: Row, outcomes: list[Outcome]) -> dict[str, object]:
+def summarise(row: Row, outcomes: list[dict[str, Any]]) -> dict[str, object]:
     """A row of the table from its trials' outcomes."""
     times = [o["time_s"] for o in outcomes if o["success"]]
+    failed_at = [o["failure"]["desired"] for o in outcomes if o["failure"]]
     return {
         "name": row.name,
         "kind": row.kind,
@@ -299,22 +328,26 @@ def summarise(row: Row, outcomes: list[Outcome]) -> dict[str, object]:
         "trials": len(outcomes),
         "mean_time_s": round(float(np.mean(times)), 3) if times else None,
         "failures": dict(Counter(o["reason"] for o in outcomes if not o["success"])),
-        "failed_at": dict(Counter(o["failed_at"] for o in outcomes if o["failed_at"])),
+        "failed_at": dict(Counter(desired for desired in failed_at if desired)),
+        "failed_trials": [{"trial": o["trial"], **o["failure"]} for o in outcomes if o["failure"]],
         "mean_replans": round(float(np.mean([o["replans"] for o in outcomes])), 2),
         "peak_force_n": round(max(o["peak_force_n"] for o in outcomes), 1),
         "executed_paths": [o["visited"] for o in outcomes],
     }
 
 
-def run(settings: SpindleTableSettings) -> dict[str, object]:
+def run(settings: SpindleTableSettings, runner: Runner) -> dict[str, object]:
     """The experiment's JSON object (DESIGN §5, experiment outputs)."""
     started = time.perf_counter()
-    task_file = Path(settings.task_file) if settings.task_file else TASK_FILE
+    task_file = (Path(settings.task_file) if settings.task_file else TASK_FILE).resolve()
     spec, logs = load(task_file)
-    automaton, skills, rows = build_rows(spec, logs, settings)
-    outcomes = run_rows(spec, automaton, skills, rows, settings)
+    rows = Table.of(spec, logs).rows(settings)
+    trials = sweep(task_file, logs, rows, settings)
+    outcomes = runner.run(trials)
+    per_row = len(outcomes) // max(len(rows), 1)
     table = [
-        summarise(row, [o for o in outcomes if o["row"] == index]) for index, row in enumerate(rows)
+        summarise(row, outcomes[index * per_row : (index + 1) * per_row])
+        for index, row in enumerate(rows)
     ]
     return {
         "experiment": "spindle-table",
@@ -333,26 +366,30 @@ def run(settings: SpindleTableSettings) -> dict[str, object]:
             "cell_seeds": [cell_seed(settings.seed, k) for k in range(settings.trials)],
         },
         "rows": table,
+        "resumed_trials": runner.resumed,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }
 
 
-def run_plan(
-    task_file: Path, disposition: str | None, dec: str, trials: int, seed: int, replan: bool
-) -> dict[str, object]:
-    """``hds run``: the EPP path of ``disposition`` executed ``trials`` times (randomised cells)."""
-
-    name = dec_name(dec)
+def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
+    """``hds run``: the EPP path of the request's disposition executed ``trials`` times
+    (randomised cells)."""
+    task_file = Path(request.task_file).resolve()
     spec, logs = load(task_file)
     settings = SpindleTableSettings(
-        seed=seed,
-        trials=trials,
-        dec=(name,),
-        replanning="on" if replan else "off",
-        dispositions=(disposition or "balanced",),
+        seed=request.seed,
+        trials=request.trials,
+        dec=(dec_name(request.dec),),
+        replanning="on" if request.replan else "off",
+        dispositions=(request.disposition or "balanced",),
     )
-    automaton, skills, rows = build_rows(spec, logs, settings)
-    epp = [row for row in rows if row.kind == "epp"]
-    outcomes = run_rows(spec, automaton, skills, epp, settings)
-    summary = summarise(epp[0], outcomes)
-    return {"task": spec.name, "file": str(task_file), "seed": seed, **summary}
+    row = Table.of(spec, logs).row(
+        "epp", request.disposition or "balanced", dec_name(request.dec), request.replan
+    )
+    outcomes = runner.run(sweep(task_file, logs, [row], settings))
+    return {
+        "task": spec.name,
+        "file": str(task_file),
+        "seed": request.seed,
+        **summarise(row, outcomes),
+    }
