@@ -1,18 +1,18 @@
-"""Scaling of the experiment runner on spindle trials (``hds.experiments``).
+"""Scaling of the experiment runner (``hds.experiments``) on spindle trials.
 
-Prints, measured in one run on this machine, on the same 40 spindle-table trials (every row of
-the feature-frame DEC, replanning off, ``--trials`` per row):
+Prints, measured in one run on this machine:
 
-- the trial function called directly in a loop (the baseline), and the runner with every trial in
-  this process: the runner's overhead per trial (goal ≤ 5 %);
-- trials/s on 1 and 2 local worker processes (joblib's loky) and on a 2-worker Dask
-  ``LocalCluster`` (each worker prepares the task once: that is part of its time), and whether
-  every executor gave the direct calls' results;
+- the runner's own cost per trial, on 2,000 trials that do nothing: in this process, with the
+  result file (one synced JSON line per trial), and on 2 local worker processes (the round trip
+  of a trial through joblib's loky); as a share of a spindle trial's wall time (goal ≤ 5 %);
+- on the same 40 spindle-table trials (every row of the feature-frame DEC, replanning off,
+  ``--trials`` per row): the trial function called directly in a loop against the runner in
+  this process (pairs in ABBA order), trials/s on 1 and 2 local worker processes and on a
+  2-worker Dask ``LocalCluster`` (each worker prepares the task once: part of its time), and
+  whether every executor gave the direct calls' results (same seeds ⇒ same outcomes);
 - the resume cost: rerunning with the complete result file (every trial skipped).
 
-Every run's results are compared with the direct calls' (same seeds ⇒ same outcomes).
-
-    python benchmarks/experiment_scaling.py [--trials 4]
+    python benchmarks/experiment_scaling.py [--trials 4] [--repeats 2]
 """
 
 from __future__ import annotations
@@ -21,16 +21,52 @@ import argparse
 import datetime
 import os
 import platform
+import statistics
 import tempfile
 import time
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, Table, load, sweep
 
-from hds.experiments import Runner, RunnerOptions, Sweep
+from hds.experiments import Runner, RunnerOptions, Sweep, TrialOutput
 from hds.experiments.dask_cluster import DaskCluster
 from hds.experiments.executors import LocalProcesses
+
+QUIET = RunnerOptions(workers=1, progress=False)
+
+
+def nothing(job: Mapping[str, Any], trial: Mapping[str, Any], record: bool) -> TrialOutput:
+    """A trial that does nothing: what is left is the runner's own cost."""
+    return TrialOutput({"k": trial["k"], "success": True})
+
+
+def per_trial_us(sweep_: Sweep, runner: Runner) -> float:
+    started = time.perf_counter()
+    runner.run(sweep_)
+    return (time.perf_counter() - started) / len(sweep_.trials) * 1e6
+
+
+def runner_cost(trial_s: float) -> None:
+    """The runner's cost per trial on trials that do nothing, against a spindle trial."""
+    empty = Sweep("nothing", {}, [{"k": k} for k in range(2000)], nothing)
+    started = time.perf_counter()
+    for trial in empty.trials:
+        empty.function(empty.job, trial, False)
+    direct = (time.perf_counter() - started) / len(empty.trials) * 1e6
+    inside = per_trial_us(empty, Runner(QUIET))
+    with tempfile.TemporaryDirectory() as folder:
+        out = Path(folder) / "results.jsonl"
+        stored = per_trial_us(empty, Runner(RunnerOptions(workers=1, out=out, progress=False)))
+    local = per_trial_us(empty, Runner(QUIET, LocalProcesses(2)))
+    for label, cost in (
+        ("in this process", inside - direct),
+        ("in this process, --out", stored - direct),
+        ("2 local processes (round trip)", local - direct),
+    ):
+        share = cost * 1e-6 / trial_s * 100
+        print(f"runner cost per trial, {label:<31} {cost:9.1f} µs  ({share:.3f} % of a trial)")
 
 
 def timed(label: str, sweep_: Sweep, runner: Runner, reference: list[dict[str, Any]]) -> float:
@@ -38,13 +74,14 @@ def timed(label: str, sweep_: Sweep, runner: Runner, reference: list[dict[str, A
     results = runner.run(sweep_)
     wall = time.perf_counter() - started
     same = "same results" if results == reference else "RESULTS DIFFER"
-    print(f"{label:<34} {wall:7.1f} s   {len(results) / wall:5.2f} trials/s   {same}", flush=True)
+    print(f"{label:<36} {wall:6.1f} s  {len(results) / wall:5.2f} trials/s  {same}", flush=True)
     return wall
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--trials", type=int, default=4, help="Trials per row (10 rows).")
+    parser.add_argument("--repeats", type=int, default=2, help="Direct / in-process pairs.")
     args = parser.parse_args()
     print(
         f"{datetime.date.today()} · {platform.processor() or platform.machine()} · "
@@ -58,33 +95,40 @@ def main() -> None:
     count = len(trials.trials)
     print(f"{count} spindle trials ({len(rows)} rows × {args.trials}), feature-frame DEC")
     trials.function(trials.job, trials.trials[0], False)  # prepare this process's table once
-    started = time.perf_counter()
-    reference = [trials.function(trials.job, t, False).result for t in trials.trials]
-    direct = time.perf_counter() - started
-    print(f"{'direct calls (baseline)':<34} {direct:7.1f} s   {count / direct:5.2f} trials/s")
-    quiet = {"progress": False}
-    in_process = timed(
-        "runner, in this process", trials, Runner(RunnerOptions(workers=1, **quiet)), reference
-    )
+    ratios, directs = [], []
+    reference: list[dict[str, Any]] = []
+    for pair in range(args.repeats):  # ABBA order: a drift of the process's speed cancels
+        walls = {}
+        for kind in ("direct", "runner") if pair % 2 == 0 else ("runner", "direct"):
+            if kind == "direct":
+                started = time.perf_counter()
+                reference = [trials.function(trials.job, t, False).result for t in trials.trials]
+                walls[kind] = time.perf_counter() - started
+                print(f"{'direct calls (the baseline)':<36} {walls[kind]:6.1f} s", flush=True)
+            else:
+                walls[kind] = timed("runner, in this process", trials, Runner(QUIET), reference)
+        directs.append(walls["direct"])
+        ratios.append(walls["runner"] / walls["direct"] - 1)
     print(
-        f"runner overhead per trial: {(in_process - direct) / count * 1e3:+.1f} ms "
-        f"({(in_process / direct - 1) * 100:+.1f} %)"
+        "runner in this process against direct calls, per pair (ABBA): "
+        + ", ".join(f"{100 * r:+.1f} %" for r in ratios)
     )
+    runner_cost(statistics.mean(directs) / count)
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "results.jsonl"
         one = timed(
             "1 local worker process (loky)",
             trials,
-            Runner(RunnerOptions(out=out, **quiet), LocalProcesses(1)),
+            Runner(RunnerOptions(out=out, progress=False), LocalProcesses(1)),
             reference,
         )
         started = time.perf_counter()
-        resumed = Runner(RunnerOptions(workers=1, out=out, **quiet))
+        resumed = Runner(RunnerOptions(workers=1, out=out, progress=False))
         assert resumed.run(trials) == reference and resumed.resumed == count
         resume = time.perf_counter() - started
-        print(f"resume with every trial in the file: {resume * 1e3:.0f} ms ({count} skipped)")
+        print(f"resume with every trial in the file: {resume * 1e3:.1f} ms ({count} skipped)")
     two = timed(
-        "2 local processes (loky)", trials, Runner(RunnerOptions(workers=2, **quiet)), reference
+        "2 local worker processes (loky)", trials, Runner(QUIET, LocalProcesses(2)), reference
     )
     from distributed import LocalCluster
 
@@ -94,10 +138,13 @@ def main() -> None:
         dask = timed(
             "Dask LocalCluster, 2 workers",
             trials,
-            Runner(RunnerOptions(**quiet), DaskCluster(cluster.scheduler_address)),
+            Runner(QUIET, DaskCluster(cluster.scheduler_address)),
             reference,
         )
-    print(f"speed-up over 1 process: 2 local {one / two:.2f}×, Dask 2 workers {one / dask:.2f}×")
+    print(
+        f"speed-up over 1 worker process: 2 local {one / two:.2f}×, "
+        f"Dask 2 workers {one / dask:.2f}×"
+    )
 
 
 if __name__ == "__main__":

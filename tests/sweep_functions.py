@@ -21,6 +21,8 @@ def noisy_sum(job: Mapping[str, Any], trial: Mapping[str, Any], record: bool) ->
     kill = job.get("kill_file")
     if kill and trial["k"] == job["kill_at"] and Path(kill).exists():
         os._exit(9)
+    if trial["k"] == job.get("interrupt_at"):
+        raise KeyboardInterrupt  # Ctrl-C while this trial runs
     if job.get("log_file"):
         with open(job["log_file"], "a", encoding="utf-8") as log:
             log.write(f"{trial['k']}\n")

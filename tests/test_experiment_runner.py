@@ -79,6 +79,28 @@ def test_a_killed_worker_loses_no_finished_trial_and_the_rerun_completes(tmp_pat
     assert len(out.read_text().splitlines()) == 12
 
 
+def test_ctrl_c_keeps_the_finished_trials_and_says_how_to_resume(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = tmp_path / "results.jsonl"
+    with pytest.raises(KeyboardInterrupt):
+        quiet(workers=1, out=out).run(_sweep(8, interrupt_at=5))
+    assert "interrupted; the 5 finished trials are in" in capsys.readouterr().err
+    assert [json.loads(line)["trial"] for line in out.read_text().splitlines()] == [
+        {"k": k} for k in range(5)
+    ]
+
+
+def test_progress_lines_count_trials_and_successes(capsys: pytest.CaptureFixture[str]) -> None:
+    sweep = _sweep(10)
+    results = Runner(RunnerOptions(workers=1)).run(sweep)  # stderr is not a terminal: lines
+    lines = capsys.readouterr().err.splitlines()
+    successes = sum(r["success"] for r in results)  # type: ignore[misc]
+    assert lines[0].startswith("test: 0/10 trials, 0 successes")
+    assert lines[-1].startswith(f"test: 10/10 trials, {successes} successes")
+    assert len(lines) == 11
+
+
 def test_a_torn_last_line_is_dropped_and_a_foreign_line_is_located(tmp_path: Path) -> None:
     out = tmp_path / "results.jsonl"
     sweep = _sweep(4)

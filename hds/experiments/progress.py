@@ -9,12 +9,14 @@ from __future__ import annotations
 import sys
 import time
 from types import TracebackType
+from typing import Any, Self
 
 from rich.console import Console
 from rich.progress import (
     BarColumn,
     MofNCompleteColumn,
     Progress,
+    ProgressColumn,
     TaskID,
     TextColumn,
     TimeElapsedColumn,
@@ -22,51 +24,56 @@ from rich.progress import (
 )
 
 
-class TrialProgress:
-    """``with TrialProgress(label, total, done, successes, shown) as progress:
-    progress.advance(success)``."""
+class _StderrProgress:
+    """A rich bar on a terminal, plain lines at every tenth of ``total`` otherwise; ``done`` of
+    ``total`` (``resumed`` of them before this run) in ``unit``."""
 
-    def __init__(self, label: str, total: int, done: int, successes: int, shown: bool) -> None:
+    def __init__(self, label: str, total: float, unit: str, shown: bool, done: float = 0) -> None:
         self.label = label
         self.total = total
-        self.done = done
-        self.successes = successes
-        self.resumed = done
+        self.unit = unit
+        self.done = self.resumed = done
         self.shown = shown and total > 0
         self._started = time.monotonic()
         self._console = Console(stderr=True)
         self._bar: Progress | None = None
         self._task = TaskID(0)
-        self._next_line = 0
+        self._next_line = 0.0
+        self._printed = -1.0
 
-    def __enter__(self) -> TrialProgress:
+    def _columns(self) -> list[ProgressColumn]:
+        return [TextColumn(f"{{task.completed:.0f}}/{{task.total:.0f}} {self.unit}")]
+
+    def _fields(self) -> dict[str, Any]:
+        return {}
+
+    def _words(self) -> str:
+        return ""
+
+    def __enter__(self) -> Self:
         if self.shown and self._console.is_terminal:
             self._bar = Progress(
                 TextColumn("{task.description}"),
                 BarColumn(),
-                MofNCompleteColumn(),
-                TextColumn("trials · {task.fields[successes]} successes"),
+                *self._columns(),
                 TimeElapsedColumn(),
                 TextColumn("ETA"),
                 TimeRemainingColumn(),
                 console=self._console,
-                transient=False,
             )
             self._bar.start()
             self._task = self._bar.add_task(
-                self.label, total=self.total, completed=self.done, successes=self.successes
+                self.label, total=self.total, completed=int(self.done), **self._fields()
             )
         elif self.shown:
             self._line()
         return self
 
-    def advance(self, success: bool) -> None:
-        """One more trial finished."""
-        self.done += 1
-        self.successes += bool(success)
+    def _update(self, done: float) -> None:
+        self.done = min(done, self.total)
         if self._bar is not None:
-            self._bar.update(self._task, completed=self.done, successes=self.successes)
-        elif self.shown and (self.done >= self._next_line or self.done == self.total):
+            self._bar.update(self._task, completed=self.done, **self._fields())
+        elif self.shown and self.done >= self._next_line:
             self._line()
 
     def _line(self) -> None:
@@ -74,13 +81,13 @@ class TrialProgress:
         elapsed = time.monotonic() - self._started
         left = self.total - self.done
         eta = f", ETA {_duration(elapsed / ran * left)}" if ran and left else ""
-        resumed = f" ({self.resumed} resumed)" if self.resumed else ""
         sys.stderr.write(
-            f"{self.label}: {self.done}/{self.total} trials{resumed}, {self.successes} "
-            f"successes, {_duration(elapsed)} elapsed{eta}\n"
+            f"{self.label}: {self.done:.0f}/{self.total:.0f} {self.unit}{self._words()}, "
+            f"{_duration(elapsed)} elapsed{eta}\n"
         )
         sys.stderr.flush()
-        self._next_line = self.done + max(1, self.total // 10)
+        self._printed = self.done
+        self._next_line = self.done + max(self.total / 10, 1e-9)
 
     def __exit__(
         self,
@@ -90,61 +97,41 @@ class TrialProgress:
     ) -> None:
         if self._bar is not None:
             self._bar.stop()
+        elif self.shown and error is None and self.done != self._printed:
+            self._line()  # the final state, when the last line showed an earlier one
 
 
-class BudgetProgress:
-    """A long computation against a budget (``hds discover``'s simulated seconds): how much is
-    spent, on stderr, like :class:`TrialProgress`."""
+class TrialProgress(_StderrProgress):
+    """``with TrialProgress(label, total, done, successes, shown) as progress:
+    progress.advance(success)``: trials done of total, successes so far, ETA."""
 
-    def __init__(self, label: str, budget: float, unit: str, shown: bool) -> None:
-        self.label = label
-        self.budget = budget
-        self.unit = unit
-        self.shown = shown and budget > 0
-        self._console = Console(stderr=True)
-        self._bar: Progress | None = None
-        self._task = TaskID(0)
-        self._next_line = 0.0
-        self._started = time.monotonic()
+    def __init__(self, label: str, total: int, done: int, successes: int, shown: bool) -> None:
+        super().__init__(label, total, "trials", shown, done)
+        self.successes = successes
 
-    def __enter__(self) -> BudgetProgress:
-        if self.shown and self._console.is_terminal:
-            self._bar = Progress(
-                TextColumn("{task.description}"),
-                BarColumn(),
-                TextColumn(f"{{task.completed:.0f}}/{{task.total:.0f}} {self.unit}"),
-                TimeElapsedColumn(),
-                TextColumn("ETA"),
-                TimeRemainingColumn(),
-                console=self._console,
-            )
-            self._bar.start()
-            self._task = self._bar.add_task(self.label, total=self.budget)
-        return self
+    def _columns(self) -> list[ProgressColumn]:
+        return [MofNCompleteColumn(), TextColumn("trials · {task.fields[successes]} successes")]
+
+    def _fields(self) -> dict[str, Any]:
+        return {"successes": self.successes}
+
+    def _words(self) -> str:
+        resumed = f" ({self.resumed:.0f} resumed)" if self.resumed else ""
+        return f"{resumed}, {self.successes} successes"
+
+    def advance(self, success: bool) -> None:
+        """One more trial finished."""
+        self.successes += bool(success)
+        self._update(self.done + 1)
+
+
+class BudgetProgress(_StderrProgress):
+    """A computation against a budget (``hds discover``'s simulated seconds): how much of it
+    is spent."""
 
     def update(self, spent: float) -> None:
         """``spent`` of the budget is used now."""
-        spent = min(spent, self.budget)
-        if self._bar is not None:
-            self._bar.update(self._task, completed=spent)
-        elif self.shown and spent >= self._next_line:
-            elapsed = time.monotonic() - self._started
-            eta = f", ETA {_duration(elapsed / spent * (self.budget - spent))}" if spent else ""
-            sys.stderr.write(
-                f"{self.label}: {spent:.0f}/{self.budget:.0f} {self.unit}, "
-                f"{_duration(elapsed)} elapsed{eta}\n"
-            )
-            sys.stderr.flush()
-            self._next_line = spent + self.budget / 10
-
-    def __exit__(
-        self,
-        kind: type[BaseException] | None,
-        error: BaseException | None,
-        trace: TracebackType | None,
-    ) -> None:
-        if self._bar is not None:
-            self._bar.stop()
+        self._update(spent)
 
 
 def _duration(seconds: float) -> str:

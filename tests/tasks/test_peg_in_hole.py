@@ -198,10 +198,23 @@ def test_cli_demonstrate_then_experiment(demo: JointStateLog, tmp_path: Path) ->
             "--json",
             "--plot",
             str(tmp_path / "p.png"),
+            "--record",
+            str(tmp_path / "trials"),
         ],
     )
     assert result.exit_code == 0, result.output
     payload = json.loads(result.stdout)
+    recorded = sorted((tmp_path / "trials").glob("*.npz"))
+    assert [p.name for p in recorded] == [
+        "hole-r0-a0-trial-0.npz",
+        "hole-r30-a0-trial-0.npz",
+        "hole-r30-a180-trial-0.npz",
+    ]
+    from hds.experiments import read_recording
+
+    recording = read_recording(recorded[1], ("time_s", "joint_position", "force_n"))
+    assert recording.arrays["joint_position"].shape == (len(recording.arrays["time_s"]), 6)
+    assert recording.metadata["outcome"]["radius_mm"] == 30
     assert {
         "experiment",
         "seed",
@@ -220,9 +233,14 @@ def test_cli_demonstrate_then_experiment(demo: JointStateLog, tmp_path: Path) ->
             "angle_deg",
             "success",
             "failure",
+            "failure_location",
             "peak_force_n",
             "time_s",
         }
+        location = hole["failure_location"]
+        assert (location is None) == hole["success"]
+        if location is not None:
+            assert location["reason"] == hole["failure"] and len(location["tip_m"]) == 3
     assert set(payload["success_rate"]) == {"30"}
     assert payload["settings"]["protective_stop_n"] == 150.0
     assert (tmp_path / "p.png").read_bytes()[:4] == b"\x89PNG"

@@ -41,6 +41,8 @@ def discovered(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPath
     code, output = _hds("discover", source, "-o", target, "--budget-s", BUDGETS_S[request.param])
     assert code == 0, output
     assert "formations" in output and f"wrote {target}" in output
+    budget = BUDGETS_S[request.param]
+    assert f"discover: {budget}/{budget} simulated s" in output  # progress, on stderr
     code, output = _hds("demonstrate", target, "--all")
     assert code == 0, output
     return target

@@ -247,6 +247,7 @@ def _executed(
 ) -> tuple[dict[str, object], list[TraceRecord]]:
     """The outcome row and (with ``dec=force``) the force phase's HDS trace."""
     trace: list[TraceRecord] = []
+    phase: dict[str, object] = {"phase": "dmp"}
     scene.place_hole(np.array(trial.hole_xy_m))
     scene.start_at(trial.joints[0])
     started = scene.sim.time_s
@@ -274,6 +275,12 @@ def _executed(
         )
         inserted_at = scene.sim.time_s - started if result.success else None
         trace = result.context.trace
+        desired = result.context.desired_event
+        phase = {
+            "phase": "force",
+            "state": str(result.context.state),
+            "desired": None if desired is None else f"{desired[0]}->{desired[1]}",
+        }
         row = {
             "force_phase": {
                 "reason": result.reason,
@@ -292,6 +299,7 @@ def _executed(
     if failure is not None:
         location = {
             "reason": failure,
+            **phase,
             "time_s": round(scene.sim.time_s - started, 3),
             "tip_m": [round(float(v), 5) for v in tip],
             "hole_offset_mm": [round(1000 * float(v), 2) for v in tip[:2] - trial.hole_xy_m],
@@ -427,6 +435,7 @@ def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, object
         "holes": holes,
         "success_rate": rate,
         "trajectories_tip_xy_m": _tip_paths(planned),
+        "executor": runner.executor.description,
         "resumed_trials": runner.resumed,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }

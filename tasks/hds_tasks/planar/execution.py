@@ -9,6 +9,7 @@ replanning, the replayed motion running out (``timeout``), a fixed part's load o
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from typing import Literal, TypeVar, get_args
@@ -52,9 +53,12 @@ SegmentT = TypeVar("SegmentT")
 class PlanarPlant(Plant[PlanarSample, Array]):
     """The cell as a plant: one physics step per control period."""
 
-    def __init__(self, world: PlanarWorld, keep: bool = False) -> None:
-        """With ``keep`` every observation is kept in :attr:`samples` (a trial's recording)."""
+    def __init__(self, world: PlanarWorld, keep: bool = False, realtime: bool = False) -> None:
+        """With ``keep`` every observation is kept in :attr:`samples` (a trial's recording);
+        ``realtime`` paces the steps to the wall clock (a trial shown in the simulator's
+        window)."""
         self.world = world
+        self._paced_from = time.monotonic() if realtime else None
         self.samples: list[PlanarSample] | None = [] if keep else None
         self.limit_n = FORCE_LIMIT_FACTOR * world.scene.robot.max_force_n
         self._forces = np.zeros(max(1, round(FORCE_FILTER_S / world.sim.dt_s)))
@@ -76,7 +80,10 @@ class PlanarPlant(Plant[PlanarSample, Array]):
 
     def step(self) -> float:
         self._steps += 1
-        return self.world.step()
+        now = self.world.step()
+        if self._paced_from is not None:
+            time.sleep(max(0.0, now - (time.monotonic() - self._paced_from)))
+        return now
 
     def fault(self) -> str | None:
         return FORCE_LIMIT if self._forces.mean() > self.limit_n else None
@@ -237,7 +244,7 @@ def run_trial(
             else:
                 dec = ReplayController(replay, own, max_velocity=world.max_velocity)
         system = HybridSystem(automaton, monitor, planner, dec)
-        plant = PlanarPlant(world, keep=record)
+        plant = PlanarPlant(world, keep=record, realtime=gui)
         result = system.run(
             plant,
             trial.start,

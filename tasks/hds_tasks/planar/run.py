@@ -173,6 +173,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     path = _prepare(canonical_json(trials.job)).path
     outcomes = runner.run(trials)
     return summary(request, spec, list(path), outcomes) | {
+        "executor": runner.executor.description,
         "resumed_trials": runner.resumed,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }

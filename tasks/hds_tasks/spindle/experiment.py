@@ -366,6 +366,7 @@ def run(settings: SpindleTableSettings, runner: Runner) -> dict[str, object]:
             "cell_seeds": [cell_seed(settings.seed, k) for k in range(settings.trials)],
         },
         "rows": table,
+        "executor": runner.executor.description,
         "resumed_trials": runner.resumed,
         "wall_time_s": round(time.perf_counter() - started, 2),
     }
