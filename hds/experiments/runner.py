@@ -74,7 +74,11 @@ class Runner:
             self.options.record.mkdir(parents=True, exist_ok=True)
         successes = sum(bool(r.get("success")) for r in results.values())
         progress = TrialProgress(
-            sweep.name, len(sweep.trials), len(results), successes, self.options.progress
+            sweep.label or sweep.name,
+            len(sweep.trials),
+            len(results),
+            successes,
+            self.options.progress,
         )
         try:
             with progress:

@@ -63,6 +63,8 @@ class Sweep:
     trials: Sequence[Mapping[str, Any]]
     """One pure-data spec per trial."""
     function: TrialFunction
+    label: str = ""
+    """What the progress bar calls the sweep (default: ``name``); not part of the keys."""
     keys: tuple[str, ...] = field(init=False)
     """Each trial's identity: a digest of the experiment, the job and the trial spec."""
 

@@ -287,14 +287,20 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
 
 
 def sweep(
-    task_file: Path, logs: Mapping[str, PlanarLog], rows: list[Row], settings: SpindleTableSettings
+    task_file: Path,
+    logs: Mapping[str, PlanarLog],
+    rows: list[Row],
+    settings: SpindleTableSettings,
+    label: str = "",
 ) -> Sweep:
-    """``settings.trials`` trials of every row as a sweep."""
+    """``settings.trials`` trials of every row as a sweep (the same trial keys whether the
+    table or ``hds run`` runs them: one result file serves both)."""
     return Sweep(
         "spindle-table",
         _job(task_file, logs, settings),
         [{**row.identity, "trial": k} for row in rows for k in range(settings.trials)],
         trial,
+        label,
     )
 
 
@@ -387,7 +393,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     row = Table.of(spec, logs).row(
         "epp", request.disposition or "balanced", dec_name(request.dec), request.replan
     )
-    outcomes = runner.run(sweep(task_file, logs, [row], settings))
+    outcomes = runner.run(sweep(task_file, logs, [row], settings, "run"))
     return {
         "task": spec.name,
         "file": str(task_file),
