@@ -35,6 +35,7 @@ from hds.spec import TaskDocument, json_schema, read_task_document
 if TYPE_CHECKING:
     from pydantic import BaseModel
 
+    from hds.executions import ExecutionRecord
     from hds.experiments import Runner
     from hds.planning.diagnose import BandSuggestion
     from hds.plugins import Experiment, TaskPlugin
@@ -1010,6 +1011,15 @@ def run(
     gui: Annotated[
         bool, typer.Option("--gui", help="Show the one trial in PyBullet's window (a display).")
     ] = False,
+    weight: WeightOption = None,
+    learn: Annotated[
+        bool,
+        typer.Option(
+            "--learn",
+            help="Plan with the task's execution record (TASK.executions.jsonl) and add this "
+            "run's attempts to it.",
+        ),
+    ] = False,
 ) -> None:
     """Execute the planned event path in simulation: successes, times, where failures were."""
     from hds.errors import UsageError
@@ -1026,8 +1036,24 @@ def run(
         workers = 1
     _load(file, warn=False)  # its logs must segment before any trial runs
     runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
-    request = RunRequest(file, disposition, dec, trials, seed, replan, gui)
+    executions = _execution_record(plugin, task_file) if learn else None
+    request = RunRequest(
+        file,
+        disposition,
+        dec,
+        trials,
+        seed,
+        replan,
+        gui,
+        parse_weight_options(weight or []),
+        None if executions is None else executions.path,
+    )
     result = dict(_offered(plugin.run)(request, runner))
+    if executions is not None:
+        from hds.refine_rounds import entries_of
+
+        added = executions.append(entries_of(result, dec, None))
+        result["attempts_recorded"] = {"file": str(executions.path), "added": added}
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return
@@ -1051,6 +1077,133 @@ def run(
         out.print(f"trial {failure.get('trial')} failed: {_failure_text(failure)}", markup=False)
     if record is not None:
         out.print(f"recordings: {record}/ (draw one: hds render FILE --trace NPZ -o trial.gif)")
+
+
+@app.command()
+@_handled
+def refine(
+    task: Annotated[
+        str,
+        typer.Argument(
+            help="An installed task plugin, or a task file naming one in 'task:'.",
+            show_default=False,
+        ),
+    ],
+    rounds: Annotated[int, typer.Option("--rounds", min=1, help="Rounds of refinement.")] = 3,
+    trials: Annotated[int, typer.Option("--trials", min=1, help="Executions per round.")] = 20,
+    disposition: DispositionOption = None,
+    weight: WeightOption = None,
+    dec: Annotated[str, typer.Option("--dec", help="The discrete event controller.")] = "feature",
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the rounds' cells.")] = 0,
+    replan: Annotated[
+        bool, typer.Option("--replan/--no-replan", help="Replan after an unexpected event.")
+    ] = False,
+    executions: Annotated[
+        Path | None,
+        typer.Option(
+            "--executions",
+            help="The execution record to learn from and add to (default: TASK.executions.jsonl "
+            "beside the task file).",
+        ),
+    ] = None,
+    plot: Annotated[
+        Path | None, typer.Option("--plot", help="Draw success per round to a PNG.")
+    ] = None,
+    as_json: JsonOption = False,
+    workers: WorkersOption = None,
+    executor: ExecutorOption = "local",
+    scheduler: SchedulerOption = None,
+    quiet: QuietOption = False,
+) -> None:
+    """Refinement, PbD's fourth step: plan, execute, record every attempted transition, replan
+    with what the robot did (the 'executed' cost term; weight 10 unless -w names it)."""
+    from hds.errors import UsageError
+    from hds.executions import ExecutionRecord
+    from hds.planning import DemonstrationDatabase
+    from hds.plugins import RunRequest
+    from hds.refine_rounds import plot_rounds
+    from hds.refine_rounds import refine as refine_plan
+
+    plugin, task_file, _ = _plugin_offering(task, "run", "cannot run plans in simulation")
+    file = task_file or plugin.task_file
+    if file is None:
+        raise UsageError(f"task {task!r} ships no task file: give a task file instead")
+    if plot is not None:
+        _output_with_suffix(plot, (".png",), "a PNG picture")
+    document = _load(file, warn=False)
+    automaton = Automaton.from_spec(document.spec)
+    database = DemonstrationDatabase.from_spec(document.spec, automaton)
+    record = ExecutionRecord(executions) if executions else _execution_record(plugin, task_file)
+    record.read(automaton)  # a record of another automaton: a located error before any trial
+    runner = _runner(workers, executor, scheduler, None, None, quiet or _piped_json(as_json))
+    request = RunRequest(
+        file,
+        disposition,
+        dec,
+        trials,
+        seed,
+        replan,
+        weights=parse_weight_options(weight or []),
+        executions=record.path,
+    )
+    demonstrated = dict(zip(database.transitions, database.count.tolist(), strict=True))
+    reports = refine_plan(_offered(plugin.run), request, runner, automaton, demonstrated, rounds)
+    result = {
+        "task": document.spec.name,
+        "file": str(file),
+        "disposition": disposition or "balanced",
+        "dec": dec,
+        "seed": seed,
+        "executions": str(record.path),
+        "rounds": reports,
+    }
+    if plot is not None:
+        plot_rounds(result, plot)
+        from hds.io import write_atomic
+
+        write_atomic(plot.with_suffix(".json"), json.dumps(result, indent=2) + "\n")
+    if as_json:
+        sys.stdout.write(json.dumps(result, indent=2) + "\n")
+        return
+    out.print(
+        f"{document.spec.name} · {dec} · disposition {disposition or 'balanced'} · "
+        f"record {record.path}",
+        markup=False,
+    )
+    for report in reports:
+        mean = report["mean_time_s"]
+        out.print(
+            f"round {report['round']}: {report['successes']}/{report['trials']}"
+            + (f", mean time {mean:.2f} s" if mean is not None else "")
+            + f", {report['attempts_added']} attempts recorded; path "
+            + " → ".join(str(s) for s in report["path"]),
+            markup=False,
+        )
+        for change in report["changed"]:
+            out.print(
+                f"  {change['transition']}: robot {change['completed']} completed, "
+                f"{change['failed']} failed, executed cost {change['executed_cost']}",
+                markup=False,
+            )
+        for ask in report["ask_to_demonstrate"]:
+            out.print(
+                f"  demonstrate {ask['transition']} again: the robot completed "
+                f"{ask['robot_completed']} of {ask['robot_completed'] + ask['robot_failed']} "
+                f"attempts, {ask['demonstrations']} demonstration(s)",
+                markup=False,
+            )
+    if plot is not None:
+        out.print(f"wrote {plot}", markup=False)
+
+
+def _execution_record(plugin: TaskPlugin, task_file: Path | None) -> ExecutionRecord:
+    """The execution record beside a task file given by path, or in the current folder for a
+    plugin's own task (never inside an installed package)."""
+    from hds.executions import ExecutionRecord
+
+    if task_file is not None:
+        return ExecutionRecord.beside(task_file)
+    return ExecutionRecord(Path.cwd() / f"{plugin.name}.executions.jsonl")
 
 
 def _check_display(trials: int, executor: str) -> None:

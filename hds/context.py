@@ -25,6 +25,36 @@ class Event:
     formation: ContactFormation
 
 
+COMPLETED = "completed"
+"""An attempt that reached the desired state."""
+ELSEWHERE = "elsewhere"
+"""An attempt that reached another state (an unexpected event)."""
+SKIPPED = "skipped"
+"""An attempt passed over: the event reached a later state of the plan (progress)."""
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """The robot attempted ``source → target`` (the desired event) for ``time_s``; ``outcome``
+    is ``completed``, ``elsewhere`` (``reached`` instead), ``skipped`` or the run's failure
+    reason (``timeout``, a plant fault) when the run ended during it."""
+
+    source: StateId
+    target: StateId
+    outcome: str
+    reached: StateId | None
+    time_s: float
+
+    @property
+    def transition(self) -> Transition:
+        return self.source, self.target
+
+    @property
+    def failed(self) -> bool:
+        """Neither completed nor skipped ahead."""
+        return self.outcome not in (COMPLETED, SKIPPED)
+
+
 @dataclass(frozen=True)
 class TraceRecord:
     """One control step: time, discrete state, event seen (if any), desired event, command."""
@@ -53,6 +83,8 @@ class RunContext:
     replans: int = 0
     skipped: int = 0
     """Desired events passed over when an event reached a later state of the plan."""
+    attempts: list[Attempt] = field(default_factory=list)
+    """Every desired event attempted and how it ended (what an execution record keeps)."""
     course_error_m: float | None = None
     """How far the plant is from the demonstrated course φ follows (in φ's metric, m), or None
     when φ follows none; φ writes it, ψ may read it (a graze near the course is no event)."""
@@ -69,6 +101,15 @@ class RunContext:
     def desired_event(self) -> Transition | None:
         """τ_d(k+1), or None at the goal or without a plan."""
         return None if self.plan is None else self.plan.next_event
+
+    def attempted(self, outcome: str, reached: StateId | None) -> None:
+        """The desired event, attempted since the state was entered, ended now with
+        ``outcome`` (a run that ends in the state: a fault, a timeout, an unknown formation)."""
+        desired = self.desired_event
+        if desired is not None and desired[0] == self.state:
+            self.attempts.append(
+                Attempt(*desired, outcome, reached, self.time_s - self.state_entry_time_s)
+            )
 
     def enter(self, state: StateId, observation: object) -> None:
         """Record entry into ``state`` now, with the observation at entry."""

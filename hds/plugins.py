@@ -120,6 +120,11 @@ class RunRequest:
     replan: bool = False
     gui: bool = False
     """Show the one trial in the simulator's window (the caller has checked for a display)."""
+    weights: Mapping[str, float] = field(default_factory=dict)
+    """Weights over the disposition's (``-w executed=10``)."""
+    executions: Path | None = None
+    """An execution record (:class:`hds.executions.ExecutionRecord`) the planner learns from
+    (the ``executed`` cost term), read as it is when the request is made."""
 
 
 class Run(Protocol):

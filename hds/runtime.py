@@ -14,8 +14,16 @@ from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from typing import Generic, TypeVar
 
-from hds.automaton import Automaton, StateId
-from hds.context import Event, RunContext, TraceRecord
+from hds.automaton import Automaton, StateId, Transition
+from hds.context import (
+    COMPLETED,
+    ELSEWHERE,
+    SKIPPED,
+    Attempt,
+    Event,
+    RunContext,
+    TraceRecord,
+)
 from hds.control import DiscreteEventController
 from hds.errors import NoPathError
 from hds.monitor import ProcessMonitor
@@ -116,6 +124,7 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             if fault is None and context.time_s >= max_time_s:
                 fault = TIMEOUT
             if fault is not None:
+                context.attempted(fault, None)
                 return RunResult(False, fault, context.time_s, context)
             command = self.controller(context, observation)
             context.trace.append(
@@ -135,15 +144,20 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         if report is None:
             return None, None
         if report.state is None:
+            context.attempted(ELSEWHERE, None)
             context.formation = report.event.formation
             return report.event, UNKNOWN_FORMATION
+        left = (context.state, context.desired_event, context.state_entry_time_s)
         context.enter(report.state, observation)
         if report.state == context.goal:
+            _record(context, left, COMPLETED if report.expected else SKIPPED, report.state)
             context.plan = EventPath((report.state,))
             return report.event, GOAL
         ahead = _steps_ahead(context.plan, report.state) if skip_ahead else None
         if ahead is not None and not self.controller.admits(report.state, observation, context):
             ahead = None
+        outcome = COMPLETED if report.expected else SKIPPED if ahead is not None else ELSEWHERE
+        _record(context, left, outcome, report.state)
         if context.plan is not None and (report.expected or ahead is not None):
             steps = 1 if report.expected or ahead is None else ahead
             context.plan = _advance(context.plan, steps)
@@ -157,6 +171,21 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             return report.event, NO_PATH
         context.replans += 1
         return report.event, None
+
+
+def _record(
+    context: RunContext,
+    left: tuple[StateId, Transition | None, float],
+    outcome: str,
+    reached: StateId,
+) -> None:
+    """The attempt of the desired event of the state ``left`` (state, desired event, entry
+    time) that the event into ``reached`` ended."""
+    source, desired, entered_s = left
+    if desired is not None and desired[0] == source:
+        context.attempts.append(
+            Attempt(source, desired[1], outcome, reached, context.time_s - entered_s)
+        )
 
 
 def _steps_ahead(plan: EventPath | None, state: StateId | None) -> int | None:

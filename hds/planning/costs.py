@@ -38,6 +38,8 @@ class CostTerm(ABC):
     """One performance measure turned into a cost for every demonstrated transition."""
 
     name: ClassVar[str]
+    default_weight: ClassVar[float] = 1.0
+    """Its weight when no disposition names it (0: the term plays no part unless asked for)."""
 
     def __init_subclass__(cls, *, name: str | None = None, **kwargs: object) -> None:
         super().__init_subclass__(**kwargs)
@@ -105,9 +107,33 @@ class LengthTerm(CostTerm, name="length"):
         return np.ones(len(database), dtype=np.float64)
 
 
+class ExecutedTerm(CostTerm, name="executed"):
+    """``Ce_ij = −ln E[p_ij]``: how unlikely the robot is to complete τ_ij, from the posterior
+    ``Beta(N_ij + 1 + s_ij, 1 + f_ij)`` — the demonstrations as prior successes, then the robot's
+    own ``s_ij`` completions and ``f_ij`` failures of the transition (its execution record).
+    Weight 0 unless a disposition names it: the paper's planner learns from demonstrations only.
+    """
+
+    default_weight = 0.0
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        row = database.edge_index[record.source, record.target]
+        return float(self.costs(database)[row])
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        alpha = database.count + 1 + database.executed_successes
+        beta = 1 + database.executed_failures
+        return np.asarray(-np.log(alpha / (alpha + beta)), dtype=np.float64)
+
+
 def cost_term_names() -> list[str]:
     """Registered term names, the paper's four first."""
     return list(_REGISTRY)
+
+
+def default_weights() -> dict[str, float]:
+    """Every registered term whose default weight is not 0, at that weight."""
+    return {name: term.default_weight for name, term in _REGISTRY.items() if term.default_weight}
 
 
 def cost_term(name: str) -> CostTerm:
@@ -128,6 +154,6 @@ def unknown_term_message(name: str) -> str:
 
 def unregister_cost_term(name: str) -> None:
     """Remove a user term (the paper's four stay); for tests and interactive sessions."""
-    if name in ("count", "time", "reliability", "length"):
-        raise ValueError(f"the paper's cost term {name!r} cannot be removed")
+    if name in ("count", "time", "reliability", "length", "executed"):
+        raise ValueError(f"the built-in cost term {name!r} cannot be removed")
     _REGISTRY.pop(name, None)

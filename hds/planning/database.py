@@ -13,7 +13,7 @@ terms and the planner work on all transitions at once; :meth:`record` gives one 
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Protocol
@@ -82,13 +82,32 @@ class DemonstrationDatabase:
         mean_duration_s: NDArray[np.float64],
         source_dof: NDArray[np.int64],
         source_out_degree: NDArray[np.int64],
+        executed_successes: NDArray[np.int64] | None = None,
+        executed_failures: NDArray[np.int64] | None = None,
     ) -> None:
+        """The columns of the paper's measures, and (optional, zeros by default) how often the
+        robot completed and failed each transition when it attempted it (its execution
+        record, :mod:`hds.executions`)."""
         self.transitions: list[Transition] = list(transitions)
         self.count = np.asarray(count, dtype=np.int64)
         self.mean_duration_s = np.asarray(mean_duration_s, dtype=np.float64)
         self.source_dof = np.asarray(source_dof, dtype=np.int64)
         self.source_out_degree = np.asarray(source_out_degree, dtype=np.int64)
-        columns = (self.count, self.mean_duration_s, self.source_dof, self.source_out_degree)
+        zeros = np.zeros(len(self.transitions), dtype=np.int64)
+        self.executed_successes = np.asarray(
+            zeros if executed_successes is None else executed_successes, dtype=np.int64
+        )
+        self.executed_failures = np.asarray(
+            zeros if executed_failures is None else executed_failures, dtype=np.int64
+        )
+        columns = (
+            self.count,
+            self.mean_duration_s,
+            self.source_dof,
+            self.source_out_degree,
+            self.executed_successes,
+            self.executed_failures,
+        )
         if any(len(column) != len(self.transitions) for column in columns):
             raise ValueError("every database column needs one entry per transition")
         self.states: list[StateId] = []
@@ -152,6 +171,29 @@ class DemonstrationDatabase:
                 "(hds.plugins.resolve_logs)"
             )
         return cls.from_demonstrations(automaton, demonstrated)
+
+    def with_executions(
+        self, outcomes: Mapping[Transition, tuple[int, int]]
+    ) -> DemonstrationDatabase:
+        """This database with the robot's ``(completed, failed)`` attempts of each transition
+        (attempts of transitions never demonstrated are not planned with, and left out)."""
+        rows = self.edge_index
+        successes = np.zeros(len(self.transitions), dtype=np.int64)
+        failures = np.zeros(len(self.transitions), dtype=np.int64)
+        for transition, (completed, failed) in outcomes.items():
+            row = rows.get(transition)
+            if row is not None:
+                successes[row] += completed
+                failures[row] += failed
+        return DemonstrationDatabase(
+            self.transitions,
+            self.count,
+            self.mean_duration_s,
+            self.source_dof,
+            self.source_out_degree,
+            successes,
+            failures,
+        )
 
     def __len__(self) -> int:
         return len(self.transitions)

@@ -77,10 +77,19 @@ class LeastCostPlanner(EventPathPlanner):
         self._tables: dict[StateId, NextEventTable] = {}
 
     @classmethod
-    def for_spec(cls, spec: TaskSpec, weights: Weights) -> LeastCostPlanner:
-        """The planner for a validated task file."""
+    def for_spec(
+        cls,
+        spec: TaskSpec,
+        weights: Weights,
+        executions: Mapping[Transition, tuple[int, int]] | None = None,
+    ) -> LeastCostPlanner:
+        """The planner for a validated task file; with ``executions`` (the robot's
+        ``(completed, failed)`` attempts per transition) its database holds them too."""
         automaton = Automaton.from_spec(spec)
-        return cls(automaton, DemonstrationDatabase.from_spec(spec, automaton), weights)
+        database = DemonstrationDatabase.from_spec(spec, automaton)
+        if executions:
+            database = database.with_executions(executions)
+        return cls(automaton, database, weights)
 
     def table(self, goal: StateId) -> NextEventTable:
         """The next-event table towards ``goal``, computed on first use and kept."""

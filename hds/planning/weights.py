@@ -1,6 +1,7 @@
 """Dispositions: the weights ``W`` of the cost terms in ``C_ij = Σ W·C`` (paper 1, equation 1).
 
-Every registered term weighs 1 unless a disposition or an ad-hoc override says otherwise.
+Every registered term weighs its default (1; 0 for ``executed``, left out) unless a disposition
+or an ad-hoc override says otherwise.
 """
 
 from __future__ import annotations
@@ -10,7 +11,7 @@ import math
 from collections.abc import Iterable, Mapping
 
 from hds.errors import UnknownNameError, UsageError
-from hds.planning.costs import cost_term_names, unknown_term_message
+from hds.planning.costs import cost_term_names, default_weights, unknown_term_message
 
 Weights = dict[str, float]
 MAX_WEIGHT = 1e6
@@ -32,8 +33,9 @@ def resolve_weights(
     disposition: str | None = None,
     overrides: Mapping[str, float] | None = None,
 ) -> Weights:
-    """All terms at weight 1, then the named disposition, then the overrides."""
-    weights: Weights = dict.fromkeys(cost_term_names(), 1.0)
+    """All terms at their default weight (1; a term of default 0 is left out), then the named
+    disposition, then the overrides."""
+    weights: Weights = default_weights()
     if disposition is not None:
         if disposition not in dispositions:
             known = ", ".join(dispositions) or "none declared"
@@ -42,7 +44,7 @@ def resolve_weights(
             raise UnknownNameError(f"unknown disposition {disposition!r} (declared: {known}){hint}")
         weights.update(dispositions[disposition])
     for term, weight in (overrides or {}).items():
-        if term not in weights:
+        if term not in cost_term_names():
             raise UnknownNameError(unknown_term_message(term))
         if not (math.isfinite(weight) and 0 <= weight <= MAX_WEIGHT):
             raise UsageError(

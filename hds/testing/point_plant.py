@@ -40,7 +40,9 @@ class PointAmongWalls(Plant[PointObservation, tuple[float, float]]):
         width_m: float = 1.0,
         height_m: float = 1.0,
         dt_s: float = 0.01,
+        sticky: tuple[str, ...] = (),
     ) -> None:
+        """``sticky`` walls hold the point: in contact with one it cannot slide along it."""
         x, y = start_m
         if not (0.0 <= x <= width_m and 0.0 <= y <= height_m):
             raise ValueError(f"start {start_m} is outside the {width_m} x {height_m} m room")
@@ -48,6 +50,7 @@ class PointAmongWalls(Plant[PointObservation, tuple[float, float]]):
         self.width_m, self.height_m, self.dt_s = width_m, height_m, dt_s
         self.time_s = 0.0
         self.velocity = (0.0, 0.0)
+        self.sticky = sticky
 
     def sense(self) -> PointObservation:
         return PointObservation(self.x_m, self.y_m, self.time_s)
@@ -57,6 +60,14 @@ class PointAmongWalls(Plant[PointObservation, tuple[float, float]]):
 
     def step(self) -> float:
         vx, vy = self.velocity
+        if ("left" in self.sticky and self.x_m <= 0.0) or (
+            "right" in self.sticky and self.x_m >= self.width_m
+        ):
+            vy = 0.0
+        if ("bottom" in self.sticky and self.y_m <= 0.0) or (
+            "top" in self.sticky and self.y_m >= self.height_m
+        ):
+            vx = 0.0
         self.x_m = min(max(self.x_m + vx * self.dt_s, 0.0), self.width_m)
         self.y_m = min(max(self.y_m + vy * self.dt_s, 0.0), self.height_m)
         self.time_s += self.dt_s

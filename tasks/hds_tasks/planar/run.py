@@ -14,14 +14,15 @@ import json
 import time
 from collections import Counter
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from hds.automaton import Automaton, StateId
+from hds.automaton import Automaton, StateId, Transition
 from hds.errors import UsageError
+from hds.executions import ExecutionRecord, attempt_counts
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import RunRequest, resolve_logs
@@ -94,16 +95,49 @@ class _Prepared:
     path: tuple[StateId, ...]
 
 
+def planner_for(spec: PlanarSpec, automaton: Automaton, job: Mapping[str, Any]) -> LeastCostPlanner:
+    """ξ of a job: its disposition, weight overrides and (when it names one) the robot's
+    execution record, checked by digest to be the one the sweep started with."""
+    disposition = job["disposition"]
+    implicit = disposition in (None, "balanced") and "balanced" not in spec.dispositions
+    weights = resolve_weights(
+        spec.dispositions, None if implicit else disposition, job.get("weights") or {}
+    )
+    return LeastCostPlanner.for_spec(spec, weights, execution_counts(job, automaton))
+
+
+def execution_counts(
+    job: Mapping[str, Any], automaton: Automaton
+) -> dict[Transition, tuple[int, int]] | None:
+    """The robot's attempts per transition from the execution record a job names (None: it
+    names none), checked by digest to be the record the sweep started with."""
+    if not job.get("executions"):
+        return None
+    record = ExecutionRecord(job["executions"])
+    if digest([record.path]) != job["executions_sha256"]:
+        raise UsageError(
+            f"{record.path}: this worker's execution record differs from the one the sweep "
+            "was started with"
+        )
+    return attempt_counts(record.read(automaton))
+
+
+def executions_job(request: RunRequest) -> dict[str, Any]:
+    """The part of a job that names the weights and the execution record planned with."""
+    job: dict[str, Any] = {"weights": dict(request.weights)}
+    if request.executions is not None and request.executions.exists():
+        job["executions"] = str(request.executions.resolve())
+        job["executions_sha256"] = digest([request.executions])
+    return job
+
+
 @functools.cache
 def _prepare(job_text: str) -> _Prepared:
     """What every trial of a job shares, built once per worker process."""
     job = json.loads(job_text)
     task_file, spec, logs = load_for(job)
     automaton = Automaton.from_spec(spec)
-    disposition = job["disposition"]
-    implicit = disposition in (None, "balanced") and "balanced" not in spec.dispositions
-    weights = resolve_weights(spec.dispositions, None if implicit else disposition)
-    planner = LeastCostPlanner.for_spec(spec, weights)
+    planner = planner_for(spec, automaton, job)
     start, goal = endpoints(spec, task_file)
     path = planner.plan(start, goal).states
     return _Prepared(
@@ -136,7 +170,12 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
         record=record,
         gui=bool(job.get("gui")),
     )
-    result = {"trial": k, "cell_seed": cell, **outcome(done)}
+    result = {
+        "trial": k,
+        "cell_seed": cell,
+        **outcome(done),
+        "attempts": [asdict(a) for a in done.result.context.attempts],
+    }
     recording = None
     if record:
         recording = recording_of(
@@ -161,6 +200,7 @@ def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
         "max_time_s": MAX_TIME_S,
         "seed": request.seed,
         "gui": request.gui,
+        **executions_job(request),
     }
     return Sweep("run", job, [{"trial": k} for k in range(request.trials)], trial), spec
 
@@ -207,4 +247,8 @@ def summary(
         ],
         "peak_force_n": round(max(o["peak_force_n"] for o in outcomes), 2),
         "executed_paths": [o["visited"] for o in outcomes],
+        "trial_attempts": [
+            {"trial": o["trial"], "cell_seed": o["cell_seed"], "attempts": o["attempts"]}
+            for o in outcomes
+        ],
     }

@@ -23,14 +23,14 @@ import json
 import time
 from collections import Counter
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
-from hds.automaton import Automaton, StateId
+from hds.automaton import Automaton, StateId, Transition
 from hds.errors import UnknownNameError
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
@@ -48,7 +48,7 @@ from hds_tasks.planar.execution import (
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
 from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
-from hds_tasks.planar.run import inputs_digest, load_for
+from hds_tasks.planar.run import execution_counts, executions_job, inputs_digest, load_for
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.planar.trial_record import outcome, recording_of
 from hds_tasks.spindle.cell import TASK_FILE
@@ -130,20 +130,33 @@ class Table:
     logs: dict[str, PlanarLog]
     automaton: Automaton
     skills: Skills
+    weights: dict[str, float] = field(default_factory=dict)
+    """Weights over every disposition's (``-w executed=10``)."""
+    executions: dict[Transition, tuple[int, int]] | None = None
+    """The robot's ``(completed, failed)`` attempts per transition, planned with."""
     _planners: dict[str, LeastCostPlanner] = field(default_factory=dict)
 
     @classmethod
-    def of(cls, spec: PlanarSpec, logs: dict[str, PlanarLog]) -> Table:
+    def of(
+        cls,
+        spec: PlanarSpec,
+        logs: dict[str, PlanarLog],
+        weights: dict[str, float] | None = None,
+        executions: dict[Transition, tuple[int, int]] | None = None,
+    ) -> Table:
         automaton = Automaton.from_spec(spec)
-        return cls(spec, logs, automaton, Skills.of(spec, logs, automaton))
+        skills = Skills.of(spec, logs, automaton)
+        return cls(spec, logs, automaton, skills, dict(weights or {}), executions)
 
     def planner(self, name: str) -> LeastCostPlanner:
         """The least-cost planner of disposition ``name`` (``balanced``: every weight 1 unless
         the file declares it)."""
         if name not in self._planners:
             implicit = name == "balanced" and name not in self.spec.dispositions
-            weights = resolve_weights(self.spec.dispositions, None if implicit else name)
-            self._planners[name] = LeastCostPlanner.for_spec(self.spec, weights)
+            weights = resolve_weights(
+                self.spec.dispositions, None if implicit else name, self.weights
+            )
+            self._planners[name] = LeastCostPlanner.for_spec(self.spec, weights, self.executions)
         return self._planners[name]
 
     def row(
@@ -237,8 +250,10 @@ def _job(
 @functools.cache
 def _prepare(job_text: str) -> Table:
     """The table of a job, built once per worker process."""
-    _, spec, logs = load_for(json.loads(job_text), load)
-    return Table.of(spec, logs)
+    job = json.loads(job_text)
+    _, spec, logs = load_for(job, load)
+    automaton = Automaton.from_spec(spec)
+    return Table.of(spec, logs, job.get("weights"), execution_counts(job, automaton))
 
 
 def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
@@ -268,7 +283,14 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
         row.demonstration,
         record=record,
     )
-    result = {"row": row.name, **row.identity, "trial": k, **outcome(done)}
+    result = {
+        "row": row.name,
+        **row.identity,
+        "trial": k,
+        "cell_seed": run.seed,
+        **outcome(done),
+        "attempts": [asdict(a) for a in done.result.context.attempts],
+    }
     recording = None
     if record:
         replanning = "replan" if row.replanning else "strict"
@@ -292,12 +314,13 @@ def sweep(
     rows: list[Row],
     settings: SpindleTableSettings,
     label: str = "",
+    planning: Mapping[str, Any] | None = None,
 ) -> Sweep:
     """``settings.trials`` trials of every row as a sweep (the same trial keys whether the
     table or ``hds run`` runs them: one result file serves both)."""
     return Sweep(
         "spindle-table",
-        _job(task_file, logs, settings),
+        {**_job(task_file, logs, settings), **(planning or {})},
         [{**row.identity, "trial": k} for row in rows for k in range(settings.trials)],
         trial,
         label,
@@ -390,13 +413,18 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
         replanning="on" if request.replan else "off",
         dispositions=(request.disposition or "balanced",),
     )
-    row = Table.of(spec, logs).row(
-        "epp", request.disposition or "balanced", dec_name(request.dec), request.replan
-    )
-    outcomes = runner.run(sweep(task_file, logs, [row], settings, "run"))
+    planning = executions_job(request)
+    automaton = Automaton.from_spec(spec)
+    table = Table.of(spec, logs, planning["weights"], execution_counts(planning, automaton))
+    row = table.row("epp", request.disposition or "balanced", dec_name(request.dec), request.replan)
+    outcomes = runner.run(sweep(task_file, logs, [row], settings, "run", planning))
     return {
         "task": spec.name,
         "file": str(task_file),
         "seed": request.seed,
         **summarise(row, outcomes),
+        "trial_attempts": [
+            {"trial": o["trial"], "cell_seed": o["cell_seed"], "attempts": o["attempts"]}
+            for o in outcomes
+        ],
     }

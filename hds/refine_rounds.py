@@ -1,0 +1,178 @@
+"""The fourth step of programming by demonstration (paper 2, §II.D), refinement: the robot's
+own executions improve the plan. Each round plans with the demonstrations *and* the execution
+record (the ``executed`` cost term of ξ), runs the plan through a plugin's ``run`` hook,
+appends every attempted transition to the record, and reports what changed; the transitions
+of the plan the robot fails most and knows least of are the ones to demonstrate again.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from hds.automaton import Automaton, Transition
+from hds.context import Attempt
+from hds.executions import Entry, ExecutionRecord, attempt_counts
+from hds.experiments import Runner
+from hds.plugins import Run, RunRequest
+
+EXECUTED_WEIGHT = 10.0
+"""The weight of the ``executed`` term when the request names none."""
+
+
+def round_seed(seed: int, round_: int) -> int:
+    """The cells of round ``round_``: new cells every round, the same for the same seed."""
+    return int(np.random.SeedSequence([seed, 7919, round_]).generate_state(1)[0] % 2**31)
+
+
+def executed_cost(counts: tuple[int, int], demonstrations: int) -> float:
+    """``−ln E[p]`` under ``Beta(N + 1 + s, 1 + f)`` (the ``executed`` term's formula)."""
+    completed, failed = counts
+    alpha, beta = demonstrations + 1 + completed, 1 + failed
+    return -math.log(alpha / (alpha + beta))
+
+
+def entries_of(result: Mapping[str, Any], dec: str, round_: int | None) -> list[Entry]:
+    """The execution-record entries of a run hook's result (its ``trial_attempts``)."""
+    return [
+        Entry(Attempt(**attempt), dec, int(result.get("seed", 0)), int(trial["cell_seed"]), round_)
+        for trial in result.get("trial_attempts", [])
+        for attempt in trial["attempts"]
+    ]
+
+
+def _path_transitions(path: Sequence[Any]) -> list[Transition]:
+    return list(itertools.pairwise(path))
+
+
+def refine(
+    run: Run,
+    request: RunRequest,
+    runner: Runner,
+    automaton: Automaton,
+    demonstrated: Mapping[Transition, int],
+    rounds: int,
+) -> list[dict[str, Any]]:
+    """``rounds`` rounds of plan → execute ``request.trials`` trials → record → replan, with the
+    execution record ``request.executions`` (created beside the task file when None); one
+    report per round: the path, successes, mean time, the attempts added, the transitions of
+    the path whose record changed, and the transitions to demonstrate again."""
+    record = ExecutionRecord(request.executions or ExecutionRecord.beside(request.task_file).path)
+    record.read(automaton)  # one of another automaton: a located error before any trial
+    weights = {"executed": EXECUTED_WEIGHT, **request.weights}
+    reports = []
+    for round_ in range(rounds):
+        before = attempt_counts(record.read(automaton))
+        result = run(
+            replace(
+                request,
+                seed=round_seed(request.seed, round_),
+                weights=weights,
+                executions=record.path,
+            ),
+            runner,
+        )
+        added = record.append(entries_of(result, request.dec, round_))
+        after = attempt_counts(record.read(automaton))
+        path = list(result["path"])
+        changed = [
+            {
+                "transition": f"{i}->{j}",
+                "completed": after.get((i, j), (0, 0))[0],
+                "failed": after.get((i, j), (0, 0))[1],
+                "executed_cost": round(
+                    executed_cost(after.get((i, j), (0, 0)), demonstrated.get((i, j), 0)), 3
+                ),
+            }
+            for i, j in _path_transitions(path)
+            if after.get((i, j)) != before.get((i, j))
+        ]
+        reports.append(
+            {
+                "round": round_,
+                "seed": round_seed(request.seed, round_),
+                "path": path,
+                "successes": int(result["successes"]),
+                "trials": int(result["trials"]),
+                "mean_time_s": result.get("mean_time_s"),
+                "failures": result.get("failures", {}),
+                "attempts_added": added,
+                "changed": changed,
+                "ask_to_demonstrate": demonstrations_to_ask(path, after, demonstrated),
+                "demonstrations_added": 0,
+            }
+        )
+    return reports
+
+
+def demonstrations_to_ask(
+    path: Sequence[Any],
+    counts: Mapping[Transition, tuple[int, int]],
+    demonstrated: Mapping[Transition, int],
+    limit: int = 2,
+) -> list[dict[str, Any]]:
+    """The transitions of ``path`` the robot fails: the lowest posterior success first, the
+    thinnest evidence (demonstrations + attempts) breaking ties; ``limit`` at most, and only
+    those it failed at least once."""
+    scored = []
+    for i, j in _path_transitions(path):
+        completed, failed = counts.get((i, j), (0, 0))
+        if not failed:
+            continue
+        demos = demonstrated.get((i, j), 0)
+        success = (demos + 1 + completed) / (demos + 2 + completed + failed)
+        scored.append((success, demos + completed + failed, f"{i}->{j}", completed, failed, demos))
+    scored.sort()
+    return [
+        {
+            "transition": name,
+            "robot_completed": completed,
+            "robot_failed": failed,
+            "demonstrations": demos,
+            "posterior_success": round(success, 3),
+        }
+        for success, _, name, completed, failed, demos in scored[:limit]
+    ]
+
+
+def plot_rounds(result: Mapping[str, Any], path: Path) -> Path:
+    """Success per round (bars) and mean time of the successes (line), as a PNG."""
+    import io
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from hds.io import write_atomic
+
+    reports = result["rounds"]
+    rounds = [r["round"] for r in reports]
+    rates = [100 * r["successes"] / r["trials"] for r in reports]
+    figure, axes = plt.subplots(figsize=(6, 4))
+    axes.bar(rounds, rates, color="#4a7fc1")
+    for x, r in zip(rounds, reports, strict=True):
+        axes.text(x, 2, f"{r['successes']}/{r['trials']}", ha="center", color="white")
+    axes.set_xticks(rounds)
+    axes.set_xlabel("round")
+    axes.set_ylabel("success (%)")
+    axes.set_ylim(0, 105)
+    times = [r["mean_time_s"] for r in reports]
+    if any(t is not None for t in times):
+        twin = axes.twinx()
+        twin.plot(rounds, [np.nan if t is None else t for t in times], "o-", color="#e8913a")
+        twin.set_ylabel("mean time of successes (s)", color="#e8913a")
+    axes.set_title(
+        f"{result['task']}: refinement, {result['dec']} DEC, disposition {result['disposition']}"
+    )
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110)
+    plt.close(figure)
+    return write_atomic(path, buffer.getvalue())

@@ -1,0 +1,163 @@
+"""Refinement (PbD's fourth step): attempts noted by the loop, the execution record, the
+``executed`` cost term's Beta posterior, and rounds that leave a transition the robot fails."""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+import hds
+from hds.cli import app
+from hds.context import Attempt
+from hds.errors import TaskSpecError
+from hds.executions import Entry, ExecutionRecord, attempt_counts
+from hds.experiments import Runner, RunnerOptions
+from hds.planning import DemonstrationDatabase, LeastCostPlanner, resolve_weights
+from hds.planning.costs import ExecutedTerm
+from hds.plugins import RunRequest
+from hds.refine_rounds import demonstrations_to_ask, executed_cost, refine
+from hds.runtime import TIMEOUT
+from hds.testing import corner_refinement
+
+TASK = Path(__file__).resolve().parent.parent / "examples" / "point_in_corner.yaml"
+
+
+def test_the_executed_term_is_the_beta_posterior_of_completing_the_transition() -> None:
+    spec = hds.read_task(TASK)
+    database = DemonstrationDatabase.from_spec(spec)
+    row = database.edge_index["left", "corner"]
+    assert database.count[row] == 2
+    learned = database.with_executions({("left", "corner"): (3, 4), ("top", "free"): (1, 1)})
+    costs = ExecutedTerm().costs(learned)
+    assert costs[row] == pytest.approx(-math.log((2 + 1 + 3) / (2 + 1 + 3 + 1 + 4)))
+    assert costs[row] == pytest.approx(executed_cost((3, 4), 2))
+    untouched = database.edge_index["free", "bottom"]
+    assert costs[untouched] == pytest.approx(-math.log(2 / 3))  # one demonstration, no attempts
+    assert ("top", "free") not in learned  # never demonstrated: not planned with
+    assert "executed" not in resolve_weights(spec.dispositions)  # the paper's planner by default
+
+
+def _failures(record: ExecutionRecord, count: int) -> None:
+    record.append(
+        Entry(Attempt("left", "corner", TIMEOUT, None, 3.0), "toy", 0, k) for k in range(count)
+    )
+
+
+def test_the_planner_leaves_a_transition_the_robot_keeps_failing(tmp_path: Path) -> None:
+    spec = hds.read_task(TASK)
+    record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
+    _failures(record, 6)
+    counts = attempt_counts(record.read(hds.Automaton.from_spec(spec)))
+    assert counts == {("left", "corner"): (0, 6)}
+    paper = LeastCostPlanner.for_spec(spec, resolve_weights(spec.dispositions), counts)
+    assert paper.plan("free", "corner").states == ("free", "left", "corner")
+    weights = resolve_weights(spec.dispositions, None, {"executed": 10})
+    learned = LeastCostPlanner.for_spec(spec, weights, counts)
+    assert learned.plan("free", "corner").states == ("free", "bottom", "corner")
+    asks = demonstrations_to_ask(["free", "left", "corner"], counts, {("left", "corner"): 2})
+    assert [a["transition"] for a in asks] == ["left->corner"]
+
+
+def test_a_record_that_does_not_match_the_automaton_is_refused_where_it_is_wrong(
+    tmp_path: Path,
+) -> None:
+    automaton = hds.Automaton.from_spec(hds.read_task(TASK))
+    record = ExecutionRecord(tmp_path / "x.executions.jsonl")
+    _failures(record, 1)
+    with record.path.open("a") as handle:
+        handle.write(
+            json.dumps(
+                {
+                    "format": "hds-executions",
+                    "source": "free",
+                    "target": "corner",
+                    "outcome": "completed",
+                    "time_s": 1,
+                    "dec": "d",
+                    "seed": 0,
+                }
+            )
+            + "\n{not json}\n"
+        )
+        handle.write('{"format": "hds-exec')  # a torn last line: ignored
+    with pytest.raises(TaskSpecError) as raised:
+        record.read(automaton)
+    text = str(raised.value)
+    assert f"{record.path}:2:1: attempted transition free -> corner is not in" in text
+    assert f"{record.path}:3:1: not an execution entry" in text
+
+
+def test_the_loop_notes_every_attempt_and_how_it_ended() -> None:
+    from hds.testing import ConstantVelocity, PointAmongWalls, WallContactDetector
+
+    spec = hds.read_task(TASK)
+    planner = LeastCostPlanner.for_spec(spec, resolve_weights(spec.dispositions))
+    drifting = {
+        ("free", "left"): ConstantVelocity(-1.0, -0.3),  # meets the bottom wall first
+        ("free", "bottom"): ConstantVelocity(0.0, -1.0),
+        ("left", "corner"): ConstantVelocity(0.0, 0.0),
+        ("bottom", "corner"): ConstantVelocity(-1.0, -0.1),
+    }
+    system = hds.HybridSystem(
+        planner.automaton,
+        hds.ProcessMonitor(WallContactDetector()),
+        planner,
+        hds.PolicyTable(drifting),
+    )
+    result = system.run(PointAmongWalls((0.5, 0.1)), "free", "corner", max_time_s=5.0)
+    outcomes = [(a.source, a.target, a.outcome, a.reached) for a in result.context.attempts]
+    assert outcomes == [
+        ("free", "left", "elsewhere", "bottom"),
+        ("bottom", "corner", "completed", "corner"),
+    ]
+    assert result.context.attempts[0].time_s == pytest.approx(
+        0.1 / 0.3, abs=0.01
+    )  # 0.1 m at 0.3 m/s
+    stuck = system.run(PointAmongWalls((0.5, 0.9)), "free", "corner", max_time_s=2.0)
+    assert [(a.outcome, a.reached) for a in stuck.context.attempts] == [
+        ("completed", "left"),
+        (TIMEOUT, None),
+    ]
+
+
+def test_refinement_finds_the_other_route_within_two_rounds(tmp_path: Path) -> None:
+    spec = hds.read_task(TASK)
+    automaton = hds.Automaton.from_spec(spec)
+    database = DemonstrationDatabase.from_spec(spec, automaton)
+    demonstrated = dict(zip(database.transitions, database.count.tolist(), strict=True))
+    request = RunRequest(TASK, trials=6, executions=tmp_path / "corner.executions.jsonl")
+    runner = Runner(RunnerOptions(workers=1, progress=False))
+    rounds = refine(corner_refinement.run, request, runner, automaton, demonstrated, 2)
+    assert [r["path"] for r in rounds] == [
+        ["free", "left", "corner"],  # the most demonstrated route: always fails here
+        ["free", "bottom", "corner"],
+    ]
+    assert [r["successes"] for r in rounds] == [0, 6]
+    assert rounds[0]["attempts_added"] == 12 and rounds[0]["changed"][1] == {
+        "transition": "left->corner",
+        "completed": 0,
+        "failed": 6,
+        "executed_cost": round(executed_cost((0, 6), 2), 3),
+    }
+    assert rounds[0]["ask_to_demonstrate"][0]["transition"] == "left->corner"
+    assert rounds[0]["seed"] != rounds[1]["seed"]  # new cells every round
+
+
+def test_hds_refine_from_the_cli(tmp_path: Path) -> None:
+    record = tmp_path / "spindle.executions.jsonl"
+    words = ["refine", "spindle", "--rounds", "1", "--trials", "1", "--executions", str(record)]
+    result = CliRunner().invoke(app, [*words, "-d", "reliable", "--json", "--workers", "1"])
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    [first] = data["rounds"]
+    assert {"round", "path", "successes", "trials", "mean_time_s", "demonstrations_added"} <= set(
+        first
+    )
+    assert first["trials"] == 1 and first["attempts_added"] == len(record.read_text().splitlines())
+    record.write_text('{"format": "hds-executions"}\n')
+    bad = CliRunner().invoke(app, words)
+    assert bad.exit_code == 2 and f"{record}:1:1: not an execution entry" in bad.output
