@@ -23,6 +23,7 @@ nav:
       - The spindle task from demonstration to execution: tutorials/spindle.md
       - Adding force control to a transition: tutorials/force-control.md
       - Your own planar task in YAML: tutorials/planar-task-in-yaml.md
+      - "Refinement: let the robot's executions improve the plan": tutorials/refinement.md
   - How-to guides:
       - Run sweeps on many cores or a cluster: how-to/sweeps.md
   - Results:

@@ -103,6 +103,14 @@ WorkersOption = Annotated[
         show_default=False,
     ),
 ]
+ExecutionsOption = Annotated[
+    Path | None,
+    typer.Option(
+        "--executions",
+        help="Plan with this execution record too (the 'executed' term; weigh it with -w "
+        "executed=W).",
+    ),
+]
 ExecutorOption = Annotated[
     str,
     typer.Option(
@@ -265,6 +273,13 @@ def validate(file: TaskFile) -> None:
             err.print(str(warning), markup=False)
     if not spec.discovered:
         out.print(f"{file}: no states yet; 'hds discover {file} -o FILE' writes them", markup=False)
+    else:
+        from hds.executions import ExecutionRecord
+
+        record = ExecutionRecord.beside(file)
+        attempts = record.read(Automaton.from_spec(spec))  # a mismatch: located errors
+        if attempts:
+            out.print(f"{record.path}: ok ({len(attempts)} attempts recorded)", markup=False)
     if unrecorded:
         out.print(
             f"{file}: demonstrations not recorded yet ({', '.join(unrecorded)}); "
@@ -472,10 +487,22 @@ def _request(
     weight: list[str] | None,
     start: str | None,
     goal: str | None,
+    executions: Path | None = None,
 ) -> _Request:
     document = _load(file)
     weights = _weights(document, disposition, weight)
-    planner = LeastCostPlanner.for_spec(document.spec, weights)
+    counts = None
+    if executions is not None:
+        from hds.executions import ExecutionRecord, attempt_counts
+
+        if not executions.is_file():
+            from hds.errors import UsageError
+
+            raise UsageError(f"--executions {executions}: no such execution record")
+        counts = attempt_counts(
+            ExecutionRecord(executions).read(Automaton.from_spec(document.spec))
+        )
+    planner = LeastCostPlanner.for_spec(document.spec, weights, counts)
     begin = _state_arg(planner.automaton, start, document.spec.start)
     end = _state_arg(planner.automaton, goal, document.spec.goal)
     return _Request(document, weights, planner, begin, end)
@@ -490,9 +517,10 @@ def plan(
     start: FromOption = None,
     goal: ToOption = None,
     as_json: JsonOption = False,
+    executions: ExecutionsOption = None,
 ) -> None:
     """The least-cost event path over demonstrated transitions, with its cost breakdown."""
-    request = _request(file, disposition, weight, start, goal)
+    request = _request(file, disposition, weight, start, goal, executions)
     document, weights = request.document, request.weights
     path = request.planner.plan(request.start, request.goal)
     if as_json:
@@ -532,6 +560,7 @@ def draw(
     weight: WeightOption = None,
     start: FromOption = None,
     goal: ToOption = None,
+    executions: ExecutionsOption = None,
 ) -> None:
     """Draw the automaton with the planned path highlighted (DOT text with -o OUT.dot)."""
     from hds.drawing import draw as draw_automaton
@@ -539,7 +568,7 @@ def draw(
 
     if output.suffix.lower() not in (".png", ".svg", ".pdf", ".dot"):
         raise UsageError(f"-o {output}: choose a .png, .svg, .pdf or .dot file")
-    request = _request(file, disposition, weight, start, goal)
+    request = _request(file, disposition, weight, start, goal, executions)
     try:
         states: tuple[StateId, ...] = request.planner.plan(request.start, request.goal).states
     except NoPathError as error:
@@ -1121,7 +1150,7 @@ def refine(
     from hds.executions import ExecutionRecord
     from hds.planning import DemonstrationDatabase
     from hds.plugins import RunRequest
-    from hds.refine_rounds import plot_rounds
+    from hds.refine_rounds import EXECUTED_WEIGHT, plot_rounds
     from hds.refine_rounds import refine as refine_plan
 
     plugin, task_file, _ = _plugin_offering(task, "run", "cannot run plans in simulation")
@@ -1148,10 +1177,12 @@ def refine(
     )
     demonstrated = dict(zip(database.transitions, database.count.tolist(), strict=True))
     reports = refine_plan(_offered(plugin.run), request, runner, automaton, demonstrated, rounds)
+    weights = {"executed": EXECUTED_WEIGHT, **request.weights}
     result = {
         "task": document.spec.name,
         "file": str(file),
         "disposition": disposition or "balanced",
+        "weights": weights,
         "dec": dec,
         "seed": seed,
         "executions": str(record.path),
@@ -1166,8 +1197,8 @@ def refine(
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return
     out.print(
-        f"{document.spec.name} · {dec} · disposition {disposition or 'balanced'} · "
-        f"record {record.path}",
+        f"{document.spec.name} · {dec} · disposition {disposition or 'balanced'} "
+        f"({_weights_text(weights)} over it) · record {record.path}",
         markup=False,
     )
     for report in reports:

@@ -32,10 +32,12 @@ def round_seed(seed: int, round_: int) -> int:
 
 
 def executed_cost(counts: tuple[int, int], demonstrations: int) -> float:
-    """``−ln E[p]`` under ``Beta(N + 1 + s, 1 + f)`` (the ``executed`` term's formula)."""
+    """``max(0, ln(E₀[p] / E[p]))`` for the prior ``Beta(N + 1, 1)`` and the posterior
+    ``Beta(N + 1 + s, 1 + f)`` (the ``executed`` term's formula)."""
     completed, failed = counts
-    alpha, beta = demonstrations + 1 + completed, 1 + failed
-    return -math.log(alpha / (alpha + beta))
+    prior = (demonstrations + 1) / (demonstrations + 2)
+    alpha = demonstrations + 1 + completed
+    return max(0.0, math.log(prior / (alpha / (alpha + 1 + failed))))
 
 
 def entries_of(result: Mapping[str, Any], dec: str, round_: int | None) -> list[Entry]:
@@ -157,19 +159,23 @@ def plot_rounds(result: Mapping[str, Any], path: Path) -> Path:
     rates = [100 * r["successes"] / r["trials"] for r in reports]
     figure, axes = plt.subplots(figsize=(6, 4))
     axes.bar(rounds, rates, color="#4a7fc1")
-    for x, r in zip(rounds, reports, strict=True):
-        axes.text(x, 2, f"{r['successes']}/{r['trials']}", ha="center", color="white")
+    for x, rate, r in zip(rounds, rates, reports, strict=True):
+        axes.text(x, rate + 2, f"{r['successes']}/{r['trials']}", ha="center")
     axes.set_xticks(rounds)
     axes.set_xlabel("round")
     axes.set_ylabel("success (%)")
-    axes.set_ylim(0, 105)
+    axes.set_ylim(0, 112)
     times = [r["mean_time_s"] for r in reports]
     if any(t is not None for t in times):
         twin = axes.twinx()
         twin.plot(rounds, [np.nan if t is None else t for t in times], "o-", color="#e8913a")
+        twin.set_ylim(0, 1.25 * max(t for t in times if t is not None))
         twin.set_ylabel("mean time of successes (s)", color="#e8913a")
+    weights = ", ".join(f"{k}={v:g}" for k, v in result.get("weights", {}).items())
     axes.set_title(
-        f"{result['task']}: refinement, {result['dec']} DEC, disposition {result['disposition']}"
+        f"{result['task']}: refinement, {result['dec']} DEC, disposition "
+        f"{result['disposition']}\n({weights} over it)",
+        fontsize=10,
     )
     figure.tight_layout()
     buffer = io.BytesIO()

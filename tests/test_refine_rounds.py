@@ -33,10 +33,13 @@ def test_the_executed_term_is_the_beta_posterior_of_completing_the_transition() 
     assert database.count[row] == 2
     learned = database.with_executions({("left", "corner"): (3, 4), ("top", "free"): (1, 1)})
     costs = ExecutedTerm().costs(learned)
-    assert costs[row] == pytest.approx(-math.log((2 + 1 + 3) / (2 + 1 + 3 + 1 + 4)))
+    prior, posterior = 3 / 4, (2 + 1 + 3) / (2 + 1 + 3 + 1 + 4)  # Beta(3, 1) → Beta(6, 5)
+    assert costs[row] == pytest.approx(math.log(prior / posterior))
     assert costs[row] == pytest.approx(executed_cost((3, 4), 2))
     untouched = database.edge_index["free", "bottom"]
-    assert costs[untouched] == pytest.approx(-math.log(2 / 3))  # one demonstration, no attempts
+    assert costs[untouched] == 0.0  # no attempts: neutral, whatever the demonstrations
+    better = database.with_executions({("left", "corner"): (9, 0)})
+    assert ExecutedTerm().costs(better)[row] == 0.0  # as good as promised costs nothing
     assert ("top", "free") not in learned  # never demonstrated: not planned with
     assert "executed" not in resolve_weights(spec.dispositions)  # the paper's planner by default
 
@@ -89,6 +92,19 @@ def test_a_record_that_does_not_match_the_automaton_is_refused_where_it_is_wrong
     text = str(raised.value)
     assert f"{record.path}:2:1: attempted transition free -> corner is not in" in text
     assert f"{record.path}:3:1: not an execution entry" in text
+
+
+def test_validate_checks_the_execution_record_beside_the_task_file(tmp_path: Path) -> None:
+    task = tmp_path / "corner.yaml"
+    task.write_text(TASK.read_text())
+    record = ExecutionRecord.beside(task)
+    _failures(record, 2)
+    result = CliRunner().invoke(app, ["validate", str(task)])
+    assert result.exit_code == 0 and "(2 attempts recorded)" in result.output
+    with record.path.open("a") as handle:
+        handle.write('{"format": "hds-executions", "source": "left", "target": "top"}\n')
+    result = CliRunner().invoke(app, ["validate", str(task)])
+    assert result.exit_code == 2 and f"{record.path}:3:1: not an execution entry" in result.output
 
 
 def test_the_loop_notes_every_attempt_and_how_it_ended() -> None:

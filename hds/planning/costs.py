@@ -108,9 +108,12 @@ class LengthTerm(CostTerm, name="length"):
 
 
 class ExecutedTerm(CostTerm, name="executed"):
-    """``Ce_ij = −ln E[p_ij]``: how unlikely the robot is to complete τ_ij, from the posterior
-    ``Beta(N_ij + 1 + s_ij, 1 + f_ij)`` — the demonstrations as prior successes, then the robot's
-    own ``s_ij`` completions and ``f_ij`` failures of the transition (its execution record).
+    """``Ce_ij = max(0, ln(E₀[p_ij] / E[p_ij]))``: how much less likely the robot is to complete
+    τ_ij than its demonstrations promised. The prior is ``Beta(N_ij + 1, 1)`` (the
+    demonstrations as successes); the posterior ``Beta(N_ij + 1 + s_ij, 1 + f_ij)`` adds the
+    robot's ``s_ij`` completions and ``f_ij`` failures (its execution record). Without
+    executions the term is 0 for every transition, so a disposition keeps its plan until the
+    robot's record contradicts it; doing at least as well as the prior costs nothing.
     Weight 0 unless a disposition names it: the paper's planner learns from demonstrations only.
     """
 
@@ -121,9 +124,10 @@ class ExecutedTerm(CostTerm, name="executed"):
         return float(self.costs(database)[row])
 
     def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        prior = (database.count + 1) / (database.count + 2)
         alpha = database.count + 1 + database.executed_successes
-        beta = 1 + database.executed_failures
-        return np.asarray(-np.log(alpha / (alpha + beta)), dtype=np.float64)
+        posterior = alpha / (alpha + 1 + database.executed_failures)
+        return np.asarray(np.maximum(0.0, np.log(prior / posterior)), dtype=np.float64)
 
 
 def cost_term_names() -> list[str]:
