@@ -13,12 +13,18 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 
 
-def stretch(values: Array, samples: int) -> Array:
-    """Resample ``values`` (T × D) linearly to ``samples`` rows over the same normalised time."""
+def stretch(values: Array, samples: int, time_s: Array | None = None) -> Array:
+    """Resample ``values`` (T × D) linearly to ``samples`` rows evenly spaced in normalised
+    time: the samples' own times ``time_s`` when given (an unevenly sampled log), else evenly
+    spaced samples."""
     values = np.asarray(values, dtype=np.float64)
-    if len(values) == samples:
-        return values
-    source = np.linspace(0.0, 1.0, len(values))
+    if time_s is None:
+        if len(values) == samples:
+            return values
+        source = np.linspace(0.0, 1.0, len(values))
+    else:
+        times = np.asarray(time_s, dtype=np.float64)
+        source = (times - times[0]) / (times[-1] - times[0])
     target = np.linspace(0.0, 1.0, samples)
     return np.stack([np.interp(target, source, column) for column in values.T], axis=1)
 

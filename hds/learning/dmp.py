@@ -332,7 +332,8 @@ class Dmp:
 def kernels(n_kernels: int, alpha_x: float, overlap: float = 0.5) -> tuple[Array, Array]:
     """Centres spaced evenly in time, ``c_i = exp(−α_x t_i)``, and widths ``h_i`` (eq. 7).
 
-    Neighbouring kernels cross at ``overlap`` of their peak: ``h_i = −ln(overlap) / Δc_i²``.
+    Neighbouring kernels cross at ``overlap`` of their peak, halfway between their centres:
+    ``exp(−h_i (Δc_i/2)²) = overlap``, so ``h_i = −ln(overlap) / (Δc_i/2)²``.
     """
     if n_kernels < 1:
         raise DmpFitError("a DMP needs at least one kernel")
@@ -374,6 +375,12 @@ def forcing_target(demo: Demonstration, goal: Array, alpha_z: float, beta_z: flo
     return tau**2 * acceleration - alpha_z * (beta_z * (goal - demo.values) - tau * velocity)
 
 
+def _uneven(demo: Demonstration) -> Array | None:
+    """The demonstration's times when its sampling is uneven (None: even, index = time)."""
+    steps = np.diff(demo.time_s)
+    return None if steps.max() - steps.min() <= 1e-9 * steps[0] else demo.time_s
+
+
 def fit(
     demonstrations: Sequence[Demonstration],
     *,
@@ -387,8 +394,11 @@ def fit(
     """Learn one DMP from one or more demonstrations (eq. 9 averaged, then eq. 10).
 
     Each demonstration's ``f_target`` is computed on its own time base, aligned to a common one
-    (``stretch``: resampled to the median length; ``dtw``: warped onto the median-duration
-    demonstration) and averaged; start, goal and duration are the demonstrations' means.
+    (``stretch``: resampled, by each sample's time, to the median length evenly spaced in
+    normalised time; ``dtw``: warped onto the median-duration demonstration, whose sample times
+    give the phase) and averaged; start, goal and duration are the demonstrations' means. An
+    unevenly sampled log (a ROS-bag import) is learned on its ``time_s``, not its sample
+    index.
     """
     if not demonstrations:
         raise DmpFitError("fit() needs at least one demonstration")
@@ -401,14 +411,18 @@ def fit(
     alpha_x = -math.log(PHASE_AT_END)
     rule = goal_scaling(scaling)
     targets = [forcing_target(d, d.values[-1], alpha_z, beta_z) for d in demonstrations]
-    if alignment == "stretch":
+    if alignment == "stretch":  # onto one even grid of normalised time (the phase's)
         samples = int(np.median([len(d.values) for d in demonstrations]))
-        aligned = [stretch(f, samples) for f in targets]
-        positions = [stretch(d.values, samples) for d in demonstrations]
-    elif alignment == "dtw":
+        aligned = [
+            stretch(f, samples, _uneven(d)) for d, f in zip(demonstrations, targets, strict=True)
+        ]
+        positions = [stretch(d.values, samples, _uneven(d)) for d in demonstrations]
+        time_norm = np.linspace(0.0, 1.0, samples)
+    elif alignment == "dtw":  # onto the reference's own samples, at their times
         order = np.argsort([d.duration_s for d in demonstrations])
         reference = demonstrations[int(order[len(order) // 2])]
         samples = len(reference.values)
+        time_norm = (reference.time_s - reference.time_s[0]) / reference.duration_s
         aligned = [
             dtw_align(reference.values, d.values, f)
             for d, f in zip(demonstrations, targets, strict=True)
@@ -435,7 +449,6 @@ def fit(
             )
         unscaled = tuple(flagged)
     centers, widths = kernels(n_kernels, alpha_x)
-    time_norm = np.linspace(0.0, 1.0, samples)
     x = np.exp(-alpha_x * time_norm)
     factor = rule.factor(y0, goal, alpha_z, beta_z)
     offset = rule.offset(x[:, None], y0, goal, alpha_z, beta_z)

@@ -157,3 +157,28 @@ def test_kernels_and_alignment_helpers() -> None:
     i, j = dtw_path(ramp, slow)
     assert i[0] == 0 and j[-1] == len(slow) - 1 and np.all(np.diff(i) >= 0)
     np.testing.assert_allclose(dtw_align(ramp, slow)[-1], ramp[-1])
+
+
+def test_an_unevenly_sampled_log_is_learned_on_its_time_not_its_sample_index() -> None:
+    """A log whose sample rate halves part way (as ROS-bag imports have): the phase comes from
+    ``time_s``, so the reproduction matches the motion, not a motion squeezed in time."""
+    duration = 2.0
+    t = np.concatenate([np.arange(0.0, 1.0, 0.002), np.arange(1.0, duration + 1e-9, 0.004)])
+
+    def motion(times: np.ndarray) -> np.ndarray:
+        s = times / duration
+        return np.stack([k * (10 * s**3 - 15 * s**4 + 6 * s**5) for k in (1, 2)], axis=1)
+
+    for alignment in ("stretch", "dtw"):
+        model = fit([Demonstration(t, motion(t))], alignment=alignment)  # type: ignore[arg-type]
+        rollout = model.rollout(dt_s=0.002)
+        error = np.abs(rollout.position - motion(rollout.time_s)).max()
+        assert error < 0.01, (alignment, error)
+        assert rollout.time_s[-1] == pytest.approx(duration, abs=0.003)
+
+
+def test_neighbouring_kernels_cross_at_the_overlap_as_documented() -> None:
+    centers, widths = kernels(10, 4.6, overlap=0.5)
+    middle = (centers[3] + centers[4]) / 2
+    for i in (3, 4):
+        assert np.exp(-widths[3] * (middle - centers[i]) ** 2) == pytest.approx(0.5, rel=1e-9)
