@@ -117,7 +117,10 @@ def test_logs_round_trip_and_bad_files_are_clear(demo: JointStateLog, tmp_path: 
         JointStateLog.load(path)
 
 
-def _write_bags(tmp_path: Path, demo: JointStateLog) -> tuple[Path, Path]:
+def _write_bags(
+    tmp_path: Path, demo: JointStateLog, samples: list[int] | None = None
+) -> tuple[Path, Path]:
+    """The demonstration as a ROS 2 and a ROS 1 bag (every 10th sample, or ``samples``)."""
     from rosbags.rosbag1 import Writer as Ros1Writer
     from rosbags.rosbag2 import Writer as Ros2Writer
     from rosbags.typesys import Stores, get_typestore
@@ -136,7 +139,7 @@ def _write_bags(tmp_path: Path, demo: JointStateLog) -> tuple[Path, Path]:
         options = {"version": 8} if writer is Ros2Writer else {}
         with writer(folder, **options) as bag:
             connection = bag.add_connection("/joint_states", state.__msgtype__, typestore=types)
-            for k in range(0, len(demo.time_s), 10):
+            for k in range(0, len(demo.time_s), 10) if samples is None else samples:
                 ns = 5 * 10**9 + round(demo.time_s[k] * 1e9)
                 extra = {"seq": k} if store is Stores.ROS1_NOETIC else {}
                 message = state(
@@ -168,6 +171,28 @@ def test_ros_bags_import_joint_states(demo: JointStateLog, tmp_path: Path) -> No
             read_bag(bag, topic="/joints")
     with pytest.raises(DemonstrationFileError, match="no such bag"):
         read_bag(tmp_path / "missing.bag")
+
+
+def test_a_bag_whose_rate_halves_part_way_is_learned_on_its_time(
+    demo: JointStateLog, tmp_path: Path
+) -> None:
+    from hds.learning.dmp import Demonstration, fit
+
+    half = len(demo.time_s) // 2
+    samples = {
+        "even": list(range(0, len(demo.time_s), 10)),
+        "uneven": [*range(0, half, 10), *range(half, len(demo.time_s), 20)],
+    }
+    start = demo.time_s - demo.time_s[0]
+    error = {}
+    for name, indices in samples.items():
+        ros2, _ = _write_bags(tmp_path / name, demo, indices)
+        log = read_bag(ros2)
+        model = fit([Demonstration(log.time_s, log.position)], degenerate="unscaled")
+        rollout = model.rollout(dt_s=0.008)
+        expected = np.stack([np.interp(rollout.time_s, start, q) for q in demo.position.T], 1)
+        error[name] = np.abs(rollout.position - expected).max()
+    assert error["uneven"] < max(2 * error["even"], 5e-3), error  # 0.14 rad from sample index
 
 
 def test_settings_validate() -> None:
