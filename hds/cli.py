@@ -1018,13 +1018,15 @@ def run(
     ],
     disposition: DispositionOption = None,
     dec: Annotated[
-        str,
+        str | None,
         typer.Option(
             "--dec",
             help="The discrete event controller the plugin offers (the planar plugins: "
-            "feature, the feature-frame DEC; replay, paper 1's; force).",
+            "feature, the feature-frame DEC, the default; replay, paper 1's; force; "
+            "peg_in_hole: force, the default, or dmp).",
+            show_default=False,
         ),
-    ] = "feature",
+    ] = None,
     trials: Annotated[int, typer.Option("--trials", min=1, help="Executions.")] = 1,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the randomised cells.")] = 0,
     replan: Annotated[
@@ -1081,13 +1083,14 @@ def run(
     if executions is not None:
         from hds.refine_rounds import entries_of
 
-        added = executions.append(entries_of(result, dec, None))
+        added = executions.append(entries_of(result, str(result.get("dec", dec)), None))
         result["attempts_recorded"] = {"file": str(executions.path), "added": added}
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return
     out.print(
-        f"{result.get('task', task)} · {dec} · disposition {disposition or 'balanced'} · "
+        f"{result.get('task', task)} · {result.get('dec', dec)} · disposition "
+        f"{disposition or 'balanced'} · "
         f"replanning {'on' if replan else 'off'} · seed {seed}",
         markup=False,
     )
@@ -1122,7 +1125,14 @@ def refine(
     trials: Annotated[int, typer.Option("--trials", min=1, help="Executions per round.")] = 20,
     disposition: DispositionOption = None,
     weight: WeightOption = None,
-    dec: Annotated[str, typer.Option("--dec", help="The discrete event controller.")] = "feature",
+    dec: Annotated[
+        str | None,
+        typer.Option(
+            "--dec",
+            help="The discrete event controller (default: the plugin's).",
+            show_default=False,
+        ),
+    ] = None,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the rounds' cells.")] = 0,
     replan: Annotated[
         bool, typer.Option("--replan/--no-replan", help="Replan after an unexpected event.")
@@ -1183,7 +1193,7 @@ def refine(
         "file": str(file),
         "disposition": disposition or "balanced",
         "weights": weights,
-        "dec": dec,
+        "dec": reports[0]["dec"] if reports else dec,
         "seed": seed,
         "executions": str(record.path),
         "rounds": reports,
@@ -1197,7 +1207,7 @@ def refine(
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
         return
     out.print(
-        f"{document.spec.name} · {dec} · disposition {disposition or 'balanced'} "
+        f"{document.spec.name} · {result['dec']} · disposition {disposition or 'balanced'} "
         f"({_weights_text(weights)} over it) · record {record.path}",
         markup=False,
     )

@@ -114,7 +114,8 @@ class RunRequest:
 
     task_file: Path
     disposition: str | None = None
-    dec: str = "feature"
+    dec: str | None = None
+    """The DEC by the plugin's name for it (None: the plugin's default)."""
     trials: int = 1
     seed: int = 0
     replan: bool = False

@@ -80,7 +80,7 @@ def refine(
             ),
             runner,
         )
-        added = record.append(entries_of(result, request.dec, round_))
+        added = record.append(entries_of(result, str(result.get("dec", request.dec)), round_))
         after = attempt_counts(record.read(automaton))
         path = list(result["path"])
         changed = [
@@ -98,6 +98,7 @@ def refine(
         reports.append(
             {
                 "round": round_,
+                "dec": result.get("dec", request.dec),
                 "seed": round_seed(request.seed, round_),
                 "path": path,
                 "successes": int(result["successes"]),

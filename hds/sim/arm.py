@@ -15,6 +15,10 @@ from hds.sim.world import Simulation
 Array = NDArray[np.float64]
 
 
+class UnreachablePose(ValueError):
+    """Inverse kinematics found no joint angles that put the link at the pose."""
+
+
 class PositionControlledArm:
     """The named revolute joints of ``body``, driven by ``POSITION_CONTROL`` at their limits."""
 
@@ -173,8 +177,8 @@ class PositionControlledArm:
     ) -> Array:
         """Offline IK: iterate PyBullet's solver with ``resetJointState`` from ``rest``.
 
-        Restores the simulation state afterwards; raises ``ValueError`` when the pose is not
-        reached within ``tolerance_m`` and 1e-4 rad.
+        Restores the simulation state afterwards; raises :class:`UnreachablePose` (a
+        ``ValueError``) when the pose is not reached within ``tolerance_m`` and 1e-4 rad.
         """
         with self.preserved_state():
             self.reset(rest)
@@ -200,7 +204,7 @@ class PositionControlledArm:
                 angle = _angle_between(orientation, quaternion)
                 if error < tolerance_m and angle < 1e-4:
                     return q
-            raise ValueError(
+            raise UnreachablePose(
                 f"IK did not reach the pose (error {error * 1e3:.3f} mm, "
                 f"{np.degrees(angle):.3f} deg)"
             )

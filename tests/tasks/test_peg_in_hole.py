@@ -295,3 +295,34 @@ def test_hole_geometry() -> None:
     boxes = plate_boxes()
     assert len(boxes) == 4 + 24
     assert pytest.approx(0.012) == HOLE_DIAMETER_M
+
+
+def test_hds_run_peg_in_hole_runs_the_planned_path_with_the_force_dec() -> None:
+    from hds_tasks.peg_in_hole.force import PATH
+
+    result = CliRunner().invoke(
+        app, ["run", "peg_in_hole", "--trials", "1", "--seed", "4", "--json", "--workers", "1"]
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["path"] == list(PATH) and data["dec"] == "force" and data["trials"] == 1
+    assert data["successes"] == 1 and data["failures"] == {} and data["failed_trials"] == []
+    assert data["executed_paths"] == [list(PATH)]
+    [attempts] = data["trial_attempts"]  # what hds refine and --learn record
+    assert [(a["source"], a["outcome"]) for a in attempts["attempts"]] == [
+        (state, "completed") for state in PATH[:-1]
+    ]
+    assert data["settings"]["hole_error_mm"] == 2.0
+
+
+def test_a_hole_far_outside_the_workspace_fails_with_a_named_reason() -> None:
+    from hds_tasks.peg_in_hole.experiment import UNREACHABLE, sweep, trial
+
+    settings = PegGeneralizationSettings(radii_mm=(30.0, 1500.0), angles_deg=(0.0,))
+    holes = sweep(settings)
+    near, far = (trial(holes.job, spec, False).result for spec in holes.trials[1:])
+    assert near["success"] and near["failure_location"] is None  # the others still run
+    assert (far["radius_mm"], far["success"], far["failure"]) == (1500.0, False, UNREACHABLE)
+    location = far["failure_location"]
+    assert location["reason"] == UNREACHABLE and location["phase"] == "plan"
+    assert "IK did not reach the pose" in location["detail"]

@@ -277,7 +277,7 @@ def test_hds_run_executes_the_planned_path() -> None:
     assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == plan["start"]
     assert data["dec"] == "feature"  # the default DEC
     for args, message in [
-        (["run", "peg_in_hole"], "cannot run plans in simulation"),
+        (["run", "peg_in_hole", "--dec", "feature"], "unknown DEC 'feature' for peg_in_hole"),
         (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use feature, replay, force"),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),

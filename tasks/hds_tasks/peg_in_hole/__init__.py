@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel
 
-from hds.plugins import Experiment, TaskPlugin
+from hds.plugins import Experiment, RunRequest, TaskPlugin
 
 if TYPE_CHECKING:
     from hds.experiments import Runner
@@ -55,6 +55,12 @@ def _report(result: Mapping[str, Any]) -> str:
     return report(result)
 
 
+def _run_plan(request: RunRequest, runner: Runner) -> Mapping[str, Any]:
+    from hds_tasks.peg_in_hole.run import run_plan
+
+    return run_plan(request, runner)
+
+
 def _render(path: Path) -> Path:
     from hds.sim import Camera, render_png
     from hds_tasks.peg_in_hole.scene import ORIGINAL_HOLE_XY_M, PLATE_TOP_Z_M, PegScene
@@ -92,4 +98,6 @@ plugin = TaskPlugin(
     strategies=("from-left", "from-right", "from-front-high", "hesitant", "overshoot"),
     demonstrate=_demonstrate,
     render=_render,
+    run=_run_plan,
+    task_file=Path(__file__).with_name("peg.yaml"),
 )

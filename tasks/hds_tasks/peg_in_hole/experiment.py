@@ -16,7 +16,7 @@ import json
 import math
 import time
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -31,6 +31,7 @@ from hds.experiments import Runner, Sweep, TrialOutput, TrialRecording, canonica
 from hds.learning.cartesian_dmp import fit_cartesian
 from hds.learning.dmp import Demonstration, fit
 from hds.plugins import CommaSeparated
+from hds.sim.arm import UnreachablePose
 from hds_tasks.peg_in_hole.force import insert
 from hds_tasks.peg_in_hole.model import JOINT_NAMES
 from hds_tasks.peg_in_hole.recording import JointStateLog
@@ -57,6 +58,8 @@ START_HEIGHT_M = 0.10
 """The start is this far above the plate, directly over the original hole."""
 PROTECTIVE_STOP = "protective-stop"
 NOT_INSERTED = "not-inserted"
+UNREACHABLE = "unreachable"
+"""The arm cannot reach the believed hole: the trial fails before it moves."""
 
 Variant = Literal["joint", "joint-dtw", "joint-hoffmann", "joint-amplitude", "cartesian"]
 
@@ -113,6 +116,8 @@ class Trial:
     """Where the robot believes the hole is (default: where it is)."""
     quaternion: tuple[float, float, float, float] = TOOL_DOWN_XYZW
     """The tool orientation the force DEC holds."""
+    unreachable: str | None = None
+    """Why no trajectory goes to the believed hole (the arm cannot reach it), else None."""
 
 
 def hole_positions(settings: PegGeneralizationSettings) -> list[tuple[float, float]]:
@@ -163,6 +168,7 @@ def plan_trials(
         actual.append(hole)
         believed.append(hole + noise)
     info: dict[str, object] = {"final_tip_z_m": final_z, "demonstrations": len(logs)}
+    unreachable: dict[int, str] = {}
     if settings.variant == "cartesian":
         cartesian = fit_cartesian(
             [log.time_s for log in logs],
@@ -200,9 +206,16 @@ def plan_trials(
             degenerate="unscaled",
             names=JOINT_NAMES,
         )
-        goals = np.array(
-            [scene.ik([*b, final_z], final_rotation.as_quat(), rest=goals_joint) for b in believed]
-        )
+        reachable = []
+        for index, b in enumerate(believed):
+            try:
+                reachable.append(
+                    scene.ik([*b, final_z], final_rotation.as_quat(), rest=goals_joint)
+                )
+            except UnreachablePose as problem:  # its trial fails, named; the others run
+                unreachable[index] = str(problem)
+                reachable.append(start)
+        goals = np.array(reachable)
         rollout = model.rollout(start, goals, dt_s=1.0 / SERVO_RATE_HZ)
         paths = list(rollout.position)
         info["tau_s"] = model.tau_s
@@ -218,8 +231,11 @@ def plan_trials(
             np.asarray(path),
             (float(b[0]), float(b[1])),
             quaternion,
+            unreachable.get(index),
         )
-        for (r, a, t), h, b, path in zip(places, actual, believed, paths, strict=True)
+        for index, ((r, a, t), h, b, path) in enumerate(
+            zip(places, actual, believed, paths, strict=True)
+        )
     ]
     return trials, info
 
@@ -247,7 +263,29 @@ def _executed(
 ) -> tuple[dict[str, object], list[TraceRecord]]:
     """The outcome row and (with ``dec=force``) the force phase's HDS trace."""
     trace: list[TraceRecord] = []
+    attempts: list[dict[str, Any]] = []
     phase: dict[str, object] = {"phase": "dmp"}
+    if trial.unreachable is not None:
+        offset = [
+            round(1000 * (b - h), 2)
+            for b, h in zip(trial.believed_xy_m or trial.hole_xy_m, trial.hole_xy_m, strict=True)
+        ]
+        return {
+            "radius_mm": trial.radius_mm,
+            "angle_deg": trial.angle_deg,
+            "trial": trial.trial,
+            "success": False,
+            "failure": UNREACHABLE,
+            "peak_force_n": 0.0,
+            "time_s": 0.0,
+            "failure_location": {
+                "reason": UNREACHABLE,
+                "phase": "plan",
+                "detail": trial.unreachable,
+                "believed_offset_mm": offset,
+            },
+            "attempts": attempts,
+        }, trace
     scene.place_hole(np.array(trial.hole_xy_m))
     scene.start_at(trial.joints[0])
     started = scene.sim.time_s
@@ -275,6 +313,7 @@ def _executed(
         )
         inserted_at = scene.sim.time_s - started if result.success else None
         trace = result.context.trace
+        attempts = [asdict(a) for a in result.context.attempts]
         desired = result.context.desired_event
         phase = {
             "phase": "force",
@@ -315,6 +354,7 @@ def _executed(
             inserted_at if inserted_at is not None and success else scene.sim.time_s - started, 3
         ),
         "failure_location": location,
+        "attempts": attempts,
         **row,
     }, trace
 

@@ -188,7 +188,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
 
 def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
     """The trials of ``hds run`` as a sweep (the task and its logs checked here, first)."""
-    name = dec_name(request.dec)
+    name = dec_name(request.dec or "feature")
     task_file = Path(request.task_file).resolve()
     spec, logs = load(task_file)
     job = {
@@ -228,7 +228,7 @@ def summary(
         "task": spec.name,
         "file": str(request.task_file),
         "disposition": request.disposition or "balanced",
-        "dec": request.dec,
+        "dec": request.dec or "feature",
         "replanning": request.replan,
         "seed": request.seed,
         "settings": {

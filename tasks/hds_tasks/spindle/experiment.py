@@ -409,14 +409,15 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     settings = SpindleTableSettings(
         seed=request.seed,
         trials=request.trials,
-        dec=(dec_name(request.dec),),
+        dec=(dec_name(request.dec or "feature"),),
         replanning="on" if request.replan else "off",
         dispositions=(request.disposition or "balanced",),
     )
     planning = executions_job(request)
     automaton = Automaton.from_spec(spec)
     table = Table.of(spec, logs, planning["weights"], execution_counts(planning, automaton))
-    row = table.row("epp", request.disposition or "balanced", dec_name(request.dec), request.replan)
+    dec = dec_name(request.dec or "feature")
+    row = table.row("epp", request.disposition or "balanced", dec, request.replan)
     outcomes = runner.run(sweep(task_file, logs, [row], settings, "run", planning))
     return {
         "task": spec.name,
