@@ -326,3 +326,26 @@ def test_a_hole_far_outside_the_workspace_fails_with_a_named_reason() -> None:
     location = far["failure_location"]
     assert location["reason"] == UNREACHABLE and location["phase"] == "plan"
     assert "IK did not reach the pose" in location["detail"]
+
+
+def test_a_small_generalisation_experiment_gives_its_outcomes_and_rates() -> None:
+    """Paper 2's experiment on four holes, seed 0 (the committed full run's outcomes there):
+    the pure DMP inserts at 30 mm and at 120 mm / 0°, and the arm stops protectively at
+    120 mm / 180°; the per-radius rates aggregate exactly those."""
+    from hds_tasks.peg_in_hole.experiment import PROTECTIVE_STOP, run
+
+    from hds.experiments import Runner, RunnerOptions
+
+    settings = PegGeneralizationSettings(radii_mm=(30.0, 120.0), angles_deg=(0.0, 180.0))
+    result = run(settings, Runner(RunnerOptions(workers=2, progress=False)))
+    outcomes = [(h["radius_mm"], h["angle_deg"], h["failure"]) for h in result["holes"]]
+    assert outcomes == [
+        (30.0, 0.0, None),
+        (30.0, 180.0, None),
+        (120.0, 0.0, None),
+        (120.0, 180.0, PROTECTIVE_STOP),
+    ]
+    assert [h["success"] for h in result["holes"]] == [True, True, True, False]
+    assert result["success_rate"] == {"30": 1.0, "120": 0.5}
+    assert result["original"]["success"] is True
+    assert result["holes"][3]["peak_force_n"] > result["settings"]["protective_stop_n"]
