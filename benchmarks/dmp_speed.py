@@ -1,6 +1,7 @@
 """DMP speed against the movement_primitives package, plus the peg simulation's speed.
 
-Measures, in one run on this machine (medians of repeats):
+Measures, in one run on this machine, both libraries interleaved in one process (``--repeats``,
+at least 10, of every action; min and median printed, with the installed versions):
 
 - fit: learning a 6-DoF DMP with 50 kernels from one 2000-sample demonstration;
 - rollout: one trajectory (2000 samples) to one goal;
@@ -31,15 +32,7 @@ from hds.learning.dmp import Demonstration, fit
 
 DOF, KERNELS, SAMPLES, GOALS = 6, 50, 2000, 32
 DURATION_S = 2.0
-
-
-def _median_s(action: Callable[[], object], repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        started = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - started)
-    return statistics.median(times)
+Action = Callable[[], object]
 
 
 def demonstration() -> tuple[np.ndarray, np.ndarray]:
@@ -52,19 +45,22 @@ def demonstration() -> tuple[np.ndarray, np.ndarray]:
     return t, y
 
 
-def measure_hds(t: np.ndarray, y: np.ndarray, goals: np.ndarray) -> dict[str, float]:
+def hds_actions(t: np.ndarray, y: np.ndarray, goals: np.ndarray) -> dict[str, Action]:
+    """hds's fit, one rollout, and the batch of ``GOALS`` rollouts (one vectorised call)."""
     demo = Demonstration(t, y)
     model = fit([demo], n_kernels=KERNELS)
     return {
-        "fit": _median_s(lambda: fit([demo], n_kernels=KERNELS), 50),
-        "rollout": _median_s(lambda: model.rollout(goal=goals[0]), 20),
-        "batch": _median_s(lambda: model.rollout(goal=goals), 10),
+        "fit": lambda: fit([demo], n_kernels=KERNELS),
+        "rollout": lambda: model.rollout(goal=goals[0]),
+        "batch": lambda: model.rollout(goal=goals),
     }
 
 
-def measure_movement_primitives(
+def movement_primitives_actions(
     t: np.ndarray, y: np.ndarray, goals: np.ndarray
-) -> dict[str, float] | None:
+) -> dict[str, Action] | None:
+    """The same with ``movement_primitives.dmp.DMP`` (``imitate``; ``configure`` +
+    ``open_loop`` per goal, so the batch is a loop)."""
     try:
         from movement_primitives.dmp import DMP
     except ImportError:
@@ -85,10 +81,28 @@ def measure_movement_primitives(
         dmp.open_loop()
 
     return {
-        "fit": _median_s(make, 10),
-        "rollout": _median_s(lambda: one(goals[0]), 5),
-        "batch": _median_s(lambda: [one(goal) for goal in goals], 2),
+        "fit": make,
+        "rollout": lambda: one(goals[0]),
+        "batch": lambda: [one(goal) for goal in goals],
     }
+
+
+def interleaved(
+    libraries: dict[str, dict[str, Action]], repeats: int
+) -> dict[str, dict[str, list[float]]]:
+    """Every action of every library once per repeat, the libraries' order alternating, so that
+    a drift of the machine's speed affects both alike; the wall times in seconds."""
+    times: dict[str, dict[str, list[float]]] = {
+        name: {key: [] for key in actions} for name, actions in libraries.items()
+    }
+    names = list(libraries)
+    for repeat in range(repeats):
+        for name in names if repeat % 2 == 0 else names[::-1]:
+            for key, action in libraries[name].items():
+                started = time.perf_counter()
+                action()
+                times[name][key].append(time.perf_counter() - started)
+    return times
 
 
 def simulation_speed() -> dict[str, float]:
@@ -121,6 +135,15 @@ def simulation_speed() -> dict[str, float]:
     }
 
 
+def _version(name: str) -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(name.replace("_", "-"))
+    except PackageNotFoundError:
+        return "?"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument(
@@ -128,6 +151,7 @@ def main() -> None:
         action="store_true",
         help="also time the whole 32-hole experiment (about a minute)",
     )
+    parser.add_argument("--repeats", type=int, default=10, help="Repeats of every action.")
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -136,14 +160,29 @@ def main() -> None:
     )
     t, y = demonstration()
     goals = y[-1] + np.random.default_rng(0).normal(0.0, 0.3, (GOALS, DOF))
-    ours = measure_hds(t, y, goals)
-    theirs = measure_movement_primitives(t, y, goals)
+    libraries = {"hds": hds_actions(t, y, goals)}
+    theirs = movement_primitives_actions(t, y, goals)
+    if theirs is not None:
+        libraries["movement_primitives"] = theirs
+    versions = ", ".join(f"{name} {_version(name)}" for name in libraries)
     print(f"DMP: {DOF} DoF, {KERNELS} kernels, {SAMPLES} samples, {GOALS} goals in the batch")
-    print(f"{'':>10} {'hds ms':>10} {'movement_primitives ms':>24} {'ratio':>8}")
+    print(f"interleaved in one process, {args.repeats} repeats each ({versions})")
+    times = interleaved(libraries, args.repeats)
+    print(
+        f"{'':>8} {'hds min/median ms':>20} {'movement_primitives min/median ms':>36} "
+        f"{'ratio of medians':>17}"
+    )
     for key in ("fit", "rollout", "batch"):
-        other = theirs[key] * 1e3 if theirs else float("nan")
-        ratio = f"{theirs[key] / ours[key]:,.0f}x" if theirs else "n/a"
-        print(f"{key:>10} {ours[key] * 1e3:>10.2f} {other:>24.2f} {ratio:>8}")
+        ours = times["hds"][key]
+        line = f"{key:>8} {min(ours) * 1e3:>9.2f} / {statistics.median(ours) * 1e3:<8.2f}"
+        if theirs is not None:
+            other = times["movement_primitives"][key]
+            ratio = statistics.median(other) / statistics.median(ours)
+            line += (
+                f" {min(other) * 1e3:>22.2f} / {statistics.median(other) * 1e3:<11.2f}"
+                f" {ratio:>14,.0f}x"
+            )
+        print(line)
     if theirs is None:
         print("movement_primitives is not installed (pip install -e '.[bench]'): no baseline")
     sim = simulation_speed()
