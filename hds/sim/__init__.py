@@ -6,10 +6,14 @@ a seeded random generator, so a run is reproducible bit for bit. Quaternions are
 PyBullet; positions are metres, forces newtons, times seconds.
 """
 
-from hds.sim.arm import PositionControlledArm
-from hds.sim.render import Camera, render_png, write_gif
-from hds.sim.sensors import ForceTorqueSensor, JointStateSensor, LinkPoseSensor
-from hds.sim.world import Box, Contact, Simulation
+from hds.sim.quiet import import_pybullet_quietly
+
+import_pybullet_quietly()  # before any module below imports it
+
+from hds.sim.arm import PositionControlledArm  # noqa: E402
+from hds.sim.render import Camera, render_png, write_gif  # noqa: E402
+from hds.sim.sensors import ForceTorqueSensor, JointStateSensor, LinkPoseSensor  # noqa: E402
+from hds.sim.world import Box, Contact, Simulation  # noqa: E402
 
 __all__ = [
     "Box",

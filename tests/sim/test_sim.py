@@ -111,3 +111,14 @@ def test_only_hds_sim_imports_pybullet() -> None:
         if "import pybullet" in p.read_text()
     }
     assert users == {"sim"}
+
+
+def test_importing_the_simulator_prints_nothing() -> None:
+    """PyBullet's build-time banner (written from C on stderr) is not shown on every command."""
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-c", "import hds.sim, pybullet"], capture_output=True, text=True
+    )
+    assert done.returncode == 0 and done.stderr == "" and done.stdout == ""
