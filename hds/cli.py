@@ -661,7 +661,13 @@ def _validate_settings(experiment: Experiment, values: dict[str, object]) -> Bas
         raise UsageError("; ".join(problems)) from None
 
 
-@app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
+@app.command(
+    context_settings={
+        "allow_extra_args": True,
+        "ignore_unknown_options": True,
+        "help_option_names": [],  # --help is handled below: it lists the experiment's settings
+    }
+)
 @_handled
 def experiment(
     ctx: typer.Context,
@@ -685,10 +691,18 @@ def experiment(
     record: RecordOption = None,
     quiet: QuietOption = False,
 ) -> None:
-    """Run a plugin's experiment; settings are given as --NAME VALUE (--trials N, --seed S …)."""
+    """Run a plugin's experiment; settings are given as --NAME VALUE (--trials N, --seed S …).
+    'hds experiment NAME --help' lists them."""
     from hds.plugins import find_experiment
 
+    if name in ("--help", "-h"):
+        out.print(ctx.get_help(), markup=False)
+        out.print(f"\nexperiments: {', '.join(_experiment_names())}", markup=False)
+        return
     found = find_experiment(name)
+    if "--help" in ctx.args or "-h" in ctx.args:
+        out.print(ctx.get_help(), markup=False)
+        settings = True
     if settings:
         out.print(f"{found.name}: {found.summary}\n{_settings_help(found.settings)}", markup=False)
         return
@@ -720,6 +734,16 @@ TaskArgument = Annotated[
         show_default=False,
     ),
 ]
+
+
+def _experiment_names() -> list[str]:
+    from hds.plugins import installed_tasks, load_task
+
+    return sorted(
+        experiment.name
+        for entry in installed_tasks()
+        for experiment in load_task(entry.name).experiments
+    )
 
 
 def _piped_json(as_json: bool) -> bool:

@@ -288,3 +288,13 @@ def test_an_output_must_be_named_for_what_it_holds(
     code, text = _run(runner, *command, "-o", str(target))
     assert code == 2 and message in text
     assert target.read_text() == "precious"
+
+
+def test_experiment_help_lists_the_experiments_settings(runner: CliRunner) -> None:
+    result = runner.invoke(app, ["experiment", "spindle-table", "--help"])
+    assert result.exit_code == 0 and "Usage" in result.output
+    assert "--max-time-s (default 40.0): Simulated time limit of a trial." in result.output
+    general = runner.invoke(app, ["experiment", "--help"])
+    assert general.exit_code == 0 and "experiments: peg-generalization, spindle-table" in (
+        general.output
+    )
