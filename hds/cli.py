@@ -952,8 +952,17 @@ def render(
 def discover(
     task: TaskArgument,
     output: Annotated[
-        Path, typer.Option("-o", "--output", help="The task file to write.", show_default=False)
-    ],
+        Path | None,
+        typer.Option("-o", "--output", help="The task file to write.", show_default=False),
+    ] = None,
+    in_place: Annotated[
+        bool,
+        typer.Option(
+            "--in-place",
+            help="Write the automaton into the task file itself, keeping its comments and "
+            "key order.",
+        ),
+    ] = False,
     budget_s: Annotated[
         float, typer.Option("--budget-s", help="Simulated seconds of exploration.")
     ] = 300.0,
@@ -974,10 +983,10 @@ def discover(
     from hds.experiments.progress import BudgetProgress
     from hds.plugins import attach_logs
     from hds.spec.loader import read_task
-    from hds.spec.writer import check_reads_back, write_task
+    from hds.spec.writer import check_reads_back, write_in_place, write_task
 
-    _output_with_suffix(output, (".yaml", ".yml"), "a task file")
     plugin, file, bound = _plugin_offering(task, "discover", "cannot be explored", automaton=False)
+    output = _discover_output(output, in_place, file)
     if budget_s <= 0:
         raise UsageError(f"--budget-s must be positive, not {budget_s}")
     logs = list(include or [])
@@ -996,8 +1005,40 @@ def discover(
     header = (
         f"Written by: hds discover {task} --budget-s {budget_s:g} --seed {seed}{included}\n{report}"
     )
-    write_task(spec, output, header=header)
+    if in_place:
+        write_in_place(spec, output)
+    else:
+        write_task(spec, output, header=header)
     out.print(f"{report}\nwrote {output}", markup=False)
+
+
+def _discover_output(output: Path | None, in_place: bool, file: Path | None) -> Path:
+    """Where discover writes: ``-o FILE``, or the task file itself with ``--in-place``; never
+    over its input without ``--in-place`` (that would drop the file's comments)."""
+    from hds.errors import UsageError
+
+    if in_place:
+        if file is None:
+            raise UsageError("--in-place writes into a task file: give the task file, not a name")
+        if output is not None and not _same_file(output, file):
+            raise UsageError("give either -o FILE or --in-place, not both")
+        return file
+    if output is None:
+        raise UsageError("give -o FILE for the task file to write (or --in-place)")
+    _output_with_suffix(output, (".yaml", ".yml"), "a task file")
+    if file is not None and _same_file(output, file):
+        raise UsageError(
+            f"-o {output} is the task file being explored: give --in-place to write the "
+            "automaton into it (its comments and key order are kept), or another -o FILE"
+        )
+    return output
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve() or (a.exists() and b.exists() and a.samefile(b))
+    except OSError:
+        return False
 
 
 @app.command()

@@ -90,3 +90,59 @@ def check_reads_back(spec: TaskSpec, path: str | os.PathLike[str], header: str =
 def write_task(spec: TaskSpec, path: str | os.PathLike[str], header: str = "") -> Path:
     """Write ``spec`` to ``path`` atomically, after checking the text reads back to ``spec``."""
     return write_atomic(path, check_reads_back(spec, path, header))
+
+
+AUTOMATON_SECTIONS = ("states", "transitions", "start", "goal", "demonstrations", "dispositions")
+"""The top-level sections ``hds discover`` writes; the others are the user's."""
+
+
+def merge_in_place(original: str, discovered: str) -> str:
+    """The text of a task file ``original`` with the automaton sections of ``discovered`` (a
+    task written by :func:`dump_task`) put in: a section whose value is unchanged keeps its text
+    and comments, a changed one is replaced where it stands, a new one goes at the end; every
+    other section, the file's comments and its key order stay (a round-trip YAML writer,
+    ruamel.yaml)."""
+    import io
+    import json
+
+    from ruamel.yaml import YAML
+
+    def normal(value: object) -> object:  # 4 and 4.0 are the same number in a task file
+        if isinstance(value, bool) or value is None or isinstance(value, str):
+            return value
+        if isinstance(value, int | float):
+            return float(value)
+        if isinstance(value, dict):
+            return {str(k): normal(v) for k, v in value.items()}
+        if isinstance(value, list | tuple):
+            return [normal(v) for v in value]
+        return str(value)
+
+    def plain(value: object) -> str:
+        return json.dumps(normal(value), sort_keys=True)
+
+    round_trip = YAML()
+    round_trip.width = 4096  # one line per state, as hds writes them
+    round_trip.indent(mapping=2, sequence=4, offset=2)  # the style hds writes (and its examples)
+    document = round_trip.load(original)
+    written = round_trip.load(discovered)
+    for key, value in written.items():
+        if key in AUTOMATON_SECTIONS and (
+            key not in document or plain(document[key]) != plain(value)
+        ):
+            document[key] = value
+    text = io.StringIO()
+    round_trip.dump(document, text)
+    return text.getvalue()
+
+
+def write_in_place(spec: TaskSpec, path: str | os.PathLike[str]) -> Path:
+    """Write ``spec`` into the task file at ``path`` keeping its comments and key order
+    (:func:`merge_in_place`), after checking the text reads back to ``spec``."""
+    target = Path(path)
+    text = merge_in_place(target.read_text(encoding="utf-8"), dump_task(spec))
+    if parse_task(text, os.fspath(target)).spec != spec:
+        raise ValueError(
+            f"{target}: the task written in place would not read back to the same task"
+        )
+    return write_atomic(target, text)

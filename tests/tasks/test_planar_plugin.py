@@ -398,3 +398,25 @@ def test_a_failed_trial_says_where_it_failed(discovered: Path) -> None:
         output.recording.arrays["trace_state"].shape
         == output.recording.arrays["trace_time_s"].shape
     )
+
+
+def test_discover_in_place_keeps_the_files_comments_and_order(tmp_path: Path) -> None:
+    source = tmp_path / "corner.yaml"
+    original = "# My corner task: keep this note.\n" + (
+        (EXAMPLES / "block_in_corner.yaml").read_text().replace("scene:\n", "scene:  # as built\n")
+    )
+    source.write_text(original)
+    code, output = _hds("discover", source, "-o", source, "--budget-s", "40")
+    assert code == 2 and "give --in-place to write the automaton into it" in output
+    assert source.read_text() == original  # nothing written
+    code, output = _hds("discover", source, "--in-place", "--budget-s", "40")
+    assert code == 0, output
+    written = source.read_text().splitlines()
+    kept = iter(written)
+    assert all(line in kept for line in original.splitlines())  # every line, in order
+    spec = read_task(source)
+    assert spec.discovered and spec.start is not None and len(spec.states) > 2
+    code, output = _hds("discover", "spindle", "--in-place")
+    assert code == 2 and "--in-place writes into a task file" in output
+    code, output = _hds("discover", source)
+    assert code == 2 and "give -o FILE" in output
