@@ -566,7 +566,7 @@ class TaskSpec(_Strict):
                     f"{len(state.bands)} bands for {len(splitting)} refinement"
                     f"{'s' * (len(splitting) != 1)} splitting this formation; give one band "
                     "of each, in the order of 'refine:', or none (after changing 'refine:', "
-                    "run 'hds discover FILE -o FILE' again)",
+                    "run 'hds discover FILE --in-place' again)",
                     state.bands,
                 )
             else:

@@ -290,7 +290,7 @@ def test_regions_of_free_space_refine_discovery_and_rediscovery_replaces_the_aut
         "y_m: [0.0, 0.035]}}}\n"
     )
     source.write_text(text + refine)
-    code, output = _hds("discover", source, "-o", source, "--budget-s", 30)
+    code, output = _hds("discover", source, "--in-place", "--budget-s", 30)
     assert code == 0, output
     spec = read_task(source)
     free = [s for s in spec.states if s.formation.is_free]
@@ -308,8 +308,8 @@ def test_regions_of_free_space_refine_discovery_and_rediscovery_replaces_the_aut
     )
     source.write_text(stale)
     code, output = _hds("validate", source)
-    assert code == 2 and "run 'hds discover FILE -o FILE' again" in output
-    code, output = _hds("discover", source, "-o", source, "--budget-s", 10)
+    assert code == 2 and "run 'hds discover FILE --in-place' again" in output
+    code, output = _hds("discover", source, "--in-place", "--budget-s", 10)
     assert code == 0, output
     assert any(s.bands[:1] == ["t0"] for s in read_task(source).states)
 
