@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -147,11 +147,3 @@ def attempt_counts(entries: Iterable[Entry]) -> dict[Transition, tuple[int, int]
             failed += 1
         counts[entry.attempt.transition] = (done, failed)
     return counts
-
-
-def attempts_from_json(items: Sequence[Mapping[str, Any]]) -> list[Attempt]:
-    """Attempts from a trial result's JSON (``dataclasses.asdict`` of each)."""
-    return [
-        Attempt(i["source"], i["target"], i["outcome"], i.get("reached"), float(i["time_s"]))
-        for i in items
-    ]

@@ -8,7 +8,6 @@ of the plan the robot fails most and knows least of are the ones to demonstrate 
 from __future__ import annotations
 
 import itertools
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -20,6 +19,7 @@ from hds.automaton import Automaton, Transition
 from hds.context import Attempt
 from hds.executions import Entry, ExecutionRecord, attempt_counts
 from hds.experiments import Runner
+from hds.planning.costs import completion_posterior, executed_cost
 from hds.plugins import Run, RunRequest
 
 EXECUTED_WEIGHT = 10.0
@@ -29,15 +29,6 @@ EXECUTED_WEIGHT = 10.0
 def round_seed(seed: int, round_: int) -> int:
     """The cells of round ``round_``: new cells every round, the same for the same seed."""
     return int(np.random.SeedSequence([seed, 7919, round_]).generate_state(1)[0] % 2**31)
-
-
-def executed_cost(counts: tuple[int, int], demonstrations: int) -> float:
-    """``max(0, ln(E₀[p] / E[p]))`` for the prior ``Beta(N + 1, 1)`` and the posterior
-    ``Beta(N + 1 + s, 1 + f)`` (the ``executed`` term's formula)."""
-    completed, failed = counts
-    prior = (demonstrations + 1) / (demonstrations + 2)
-    alpha = demonstrations + 1 + completed
-    return max(0.0, math.log(prior / (alpha / (alpha + 1 + failed))))
 
 
 def entries_of(result: Mapping[str, Any], dec: str, round_: int | None) -> list[Entry]:
@@ -66,40 +57,37 @@ def refine(
     report per round: the path, successes, mean time, the attempts added, the transitions of
     the path whose record changed, and the transitions to demonstrate again."""
     record = ExecutionRecord(request.executions or ExecutionRecord.beside(request.task_file).path)
-    record.read(automaton)  # one of another automaton: a located error before any trial
+    entries = record.read(automaton)  # one of another automaton: a located error before any trial
     weights = {"executed": EXECUTED_WEIGHT, **request.weights}
     reports = []
     for round_ in range(rounds):
-        before = attempt_counts(record.read(automaton))
-        result = run(
-            replace(
-                request,
-                seed=round_seed(request.seed, round_),
-                weights=weights,
-                executions=record.path,
-            ),
-            runner,
-        )
-        added = record.append(entries_of(result, str(result.get("dec", request.dec)), round_))
-        after = attempt_counts(record.read(automaton))
+        before = attempt_counts(entries)
+        seed = round_seed(request.seed, round_)
+        planned = replace(request, seed=seed, weights=weights, executions=record.path)
+        result = run(planned, runner)
+        new = entries_of(result, str(result.get("dec", request.dec)), round_)
+        added = record.append(new)
+        entries += new
+        after = attempt_counts(entries)
         path = list(result["path"])
-        changed = [
-            {
-                "transition": f"{i}->{j}",
-                "completed": after.get((i, j), (0, 0))[0],
-                "failed": after.get((i, j), (0, 0))[1],
-                "executed_cost": round(
-                    executed_cost(after.get((i, j), (0, 0)), demonstrated.get((i, j), 0)), 3
-                ),
-            }
-            for i, j in _path_transitions(path)
-            if after.get((i, j)) != before.get((i, j))
-        ]
+        changed = []
+        for i, j in _path_transitions(path):
+            if after.get((i, j)) != before.get((i, j)):
+                completed, failed = after[i, j]
+                cost = executed_cost(demonstrated.get((i, j), 0), completed, failed)
+                changed.append(
+                    {
+                        "transition": f"{i}->{j}",
+                        "completed": completed,
+                        "failed": failed,
+                        "executed_cost": round(float(cost), 3),
+                    }
+                )
         reports.append(
             {
                 "round": round_,
                 "dec": result.get("dec", request.dec),
-                "seed": round_seed(request.seed, round_),
+                "seed": seed,
                 "path": path,
                 "successes": int(result["successes"]),
                 "trials": int(result["trials"]),
@@ -129,7 +117,7 @@ def demonstrations_to_ask(
         if not failed:
             continue
         demos = demonstrated.get((i, j), 0)
-        success = (demos + 1 + completed) / (demos + 2 + completed + failed)
+        success = float(completion_posterior(demos, completed, failed))
         scored.append((success, demos + completed + failed, f"{i}->{j}", completed, failed, demos))
     scored.sort()
     return [

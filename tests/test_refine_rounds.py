@@ -17,9 +17,9 @@ from hds.errors import TaskSpecError
 from hds.executions import Entry, ExecutionRecord, attempt_counts
 from hds.experiments import Runner, RunnerOptions
 from hds.planning import DemonstrationDatabase, LeastCostPlanner, resolve_weights
-from hds.planning.costs import ExecutedTerm
+from hds.planning.costs import ExecutedTerm, executed_cost
 from hds.plugins import RunRequest
-from hds.refine_rounds import demonstrations_to_ask, executed_cost, refine
+from hds.refine_rounds import demonstrations_to_ask, refine
 from hds.runtime import TIMEOUT
 from hds.testing import corner_refinement
 
@@ -35,7 +35,7 @@ def test_the_executed_term_is_the_beta_posterior_of_completing_the_transition() 
     costs = ExecutedTerm().costs(learned)
     prior, posterior = 3 / 4, (2 + 1 + 3) / (2 + 1 + 3 + 1 + 4)  # Beta(3, 1) → Beta(6, 5)
     assert costs[row] == pytest.approx(math.log(prior / posterior))
-    assert costs[row] == pytest.approx(executed_cost((3, 4), 2))
+    assert costs[row] == pytest.approx(executed_cost(2, 3, 4))
     untouched = database.edge_index["free", "bottom"]
     assert costs[untouched] == 0.0  # no attempts: neutral, whatever the demonstrations
     better = database.with_executions({("left", "corner"): (9, 0)})
@@ -157,7 +157,7 @@ def test_refinement_finds_the_other_route_within_two_rounds(tmp_path: Path) -> N
         "transition": "left->corner",
         "completed": 0,
         "failed": 6,
-        "executed_cost": round(executed_cost((0, 6), 2), 3),
+        "executed_cost": round(float(executed_cost(2, 0, 6)), 3),
     }
     assert rounds[0]["ask_to_demonstrate"][0]["transition"] == "left->corner"
     assert rounds[0]["seed"] != rounds[1]["seed"]  # new cells every round

@@ -24,7 +24,7 @@ from abc import ABC, abstractmethod
 from typing import TYPE_CHECKING, ClassVar
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from hds.errors import UnknownNameError
 
@@ -124,10 +124,28 @@ class ExecutedTerm(CostTerm, name="executed"):
         return float(self.costs(database)[row])
 
     def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
-        prior = (database.count + 1) / (database.count + 2)
-        alpha = database.count + 1 + database.executed_successes
-        posterior = alpha / (alpha + 1 + database.executed_failures)
-        return np.asarray(np.maximum(0.0, np.log(prior / posterior)), dtype=np.float64)
+        return executed_cost(
+            database.count, database.executed_successes, database.executed_failures
+        )
+
+
+def completion_posterior(
+    demonstrations: ArrayLike, completed: ArrayLike, failed: ArrayLike
+) -> NDArray[np.float64]:
+    """``E[p]`` of ``Beta(N + 1 + s, 1 + f)``: how likely the robot completes a transition
+    demonstrated ``N`` times that it completed ``s`` and failed ``f`` times (``s = f = 0``: the
+    prior of the demonstrations alone); element-wise."""
+    alpha = np.asarray(demonstrations, dtype=np.float64) + 1 + np.asarray(completed)
+    return np.asarray(alpha / (alpha + 1 + np.asarray(failed)), dtype=np.float64)
+
+
+def executed_cost(
+    demonstrations: ArrayLike, completed: ArrayLike, failed: ArrayLike
+) -> NDArray[np.float64]:
+    """``Ce = max(0, ln(E₀[p] / E[p]))`` (:class:`ExecutedTerm`), element-wise."""
+    prior = completion_posterior(demonstrations, 0, 0)
+    posterior = completion_posterior(demonstrations, completed, failed)
+    return np.asarray(np.maximum(0.0, np.log(prior / posterior)), dtype=np.float64)
 
 
 def cost_term_names() -> list[str]:
