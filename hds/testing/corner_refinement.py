@@ -18,7 +18,7 @@ import numpy as np
 from hds.automaton import Automaton, Transition
 from hds.control import PolicyTable
 from hds.executions import ExecutionRecord, attempt_counts
-from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
+from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.monitor import ProcessMonitor
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import RunRequest
@@ -76,9 +76,7 @@ def run(request: RunRequest, runner: Runner) -> dict[str, Any]:
         "weights": dict(request.weights),
         "seed": request.seed,
         "executions": str(executions) if executions and executions.exists() else None,
-        "record_lines": len(executions.read_text().splitlines())
-        if executions and executions.exists()
-        else 0,
+        "executions_sha256": digest([executions]) if executions and executions.exists() else None,
     }
     outcomes = runner.run(
         Sweep("corner", job, [{"trial": k} for k in range(request.trials)], trial)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import time
 from collections import Counter
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -41,8 +42,8 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, Any]:
         angles_deg=(0.0,),
         trials=request.trials,
     )
-    trials = sweep(settings)
-    trials = type(trials)(trials.name, trials.job, trials.trials[1:], trials.function, "run")
+    everything = sweep(settings)  # the control hole first: this runs the repetitions alone
+    trials = replace(everything, trials=everything.trials[1:], label="run")
     outcomes = runner.run(trials)
     times = [o["time_s"] for o in outcomes if o["success"]]
     return {
