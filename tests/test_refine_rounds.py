@@ -163,11 +163,34 @@ def test_refinement_finds_the_other_route_within_two_rounds(tmp_path: Path) -> N
     assert rounds[0]["seed"] != rounds[1]["seed"]  # new cells every round
 
 
+def test_plan_and_draw_with_an_execution_record(tmp_path: Path) -> None:
+    record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
+    _failures(record, 6)
+    runner = CliRunner()
+    plain = json.loads(runner.invoke(app, ["plan", str(TASK), "--json"]).stdout)
+    words = ["--executions", str(record.path), "-w", "executed=10"]
+    learned = json.loads(runner.invoke(app, ["plan", str(TASK), "--json", *words]).stdout)
+    assert plain["path"] == ["free", "left", "corner"]
+    assert learned["path"] == ["free", "bottom", "corner"]
+    drawn = runner.invoke(app, ["draw", str(TASK), "-o", str(tmp_path / "p.dot"), *words])
+    assert drawn.exit_code == 0, drawn.output
+    dot = (tmp_path / "p.dot").read_text()
+    runner.invoke(app, ["draw", str(TASK), "-o", str(tmp_path / "q.dot")])
+    assert dot != (tmp_path / "q.dot").read_text()  # the highlighted path moved
+    missing = runner.invoke(app, ["plan", str(TASK), "--executions", str(tmp_path / "no.jsonl")])
+    assert missing.exit_code == 2 and "no such execution record" in missing.output
+
+
 def test_hds_refine_from_the_cli(tmp_path: Path) -> None:
     record = tmp_path / "spindle.executions.jsonl"
     words = ["refine", "spindle", "--rounds", "1", "--trials", "1", "--executions", str(record)]
-    result = CliRunner().invoke(app, [*words, "-d", "reliable", "--json", "--workers", "1"])
+    plot = tmp_path / "rounds.png"
+    result = CliRunner().invoke(
+        app, [*words, "-d", "reliable", "--json", "--workers", "1", "--plot", str(plot)]
+    )
     assert result.exit_code == 0, result.output
+    assert plot.read_bytes()[:4] == b"\x89PNG"
+    assert json.loads(plot.with_suffix(".json").read_text())["rounds"][0]["trials"] == 1
     data = json.loads(result.stdout)
     [first] = data["rounds"]
     assert {"round", "path", "successes", "trials", "mean_time_s", "demonstrations_added"} <= set(

@@ -380,6 +380,25 @@ def test_run_streams_resumes_records_and_a_recording_renders(
     assert code == 2 and "not a readable .npz" in output
 
 
+def test_run_learn_plans_with_and_adds_to_the_execution_record(discovered: Path) -> None:
+    record = discovered.with_name("discovered.executions.jsonl")
+    recorded = 0
+    try:
+        for _ in range(2):  # the second run plans with the first run's attempts
+            result = CliRunner().invoke(
+                app, ["run", str(discovered), "--learn", "--json", "--workers", "1"]
+            )
+            assert result.exit_code == 0, result.output
+            data = json.loads(result.stdout)
+            attempts = sum(len(t["attempts"]) for t in data["trial_attempts"])
+            assert attempts >= 1
+            assert data["attempts_recorded"] == {"file": str(record), "added": attempts}
+            recorded += attempts
+            assert len(record.read_text().splitlines()) == recorded  # appended, never rewritten
+    finally:
+        record.unlink(missing_ok=True)
+
+
 def test_a_failed_trial_says_where_it_failed(discovered: Path) -> None:
     from hds_tasks.planar.run import sweep, trial
 

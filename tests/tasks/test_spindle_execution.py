@@ -293,6 +293,16 @@ def test_hds_run_executes_the_planned_path() -> None:
         assert failed.exit_code == 2 and message in failed.output, failed.output
 
 
+def test_a_failed_run_says_where_in_its_text_output() -> None:
+    result = CliRunner().invoke(app, ["run", "spindle", "--dec", "replay", "--quiet"])
+    assert result.exit_code == 0, result.output
+    assert "successes: 0/1" in result.output  # the paper's replay on a randomised cell
+    assert "trial 0 failed: unexpected-event, in state 9·c1·t1, desired 1·c0->4·c0·t1" in (
+        result.output
+    )
+    assert ", pose [" in result.output and ", formation {" in result.output
+
+
 def test_run_and_table_options_take_effect() -> None:
     runner = CliRunner()
     ran = runner.invoke(
