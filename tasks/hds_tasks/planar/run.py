@@ -210,7 +210,8 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     failures (each located)."""
     started = time.perf_counter()
     trials, spec = sweep(request)
-    path = _prepare(canonical_json(trials.job)).path
+    planner = planner_for(spec, Automaton.from_spec(spec), trials.job)  # ξ alone: no segments
+    path = planner.plan(*endpoints(spec, request.task_file)).states
     outcomes = runner.run(trials)
     return summary(request, spec, list(path), outcomes) | {
         "executor": runner.executor.description,
