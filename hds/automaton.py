@@ -1,18 +1,23 @@
 """The discrete state automaton of a task: contact formations γ and the arcs between them.
 
 States carry their contact formation and the dof ``A_i`` of the moving part; ``S_i`` is the number
-of arcs leaving state ``i`` (paper 1, section 3). The automaton is a thin, typed view over a
-:class:`networkx.DiGraph`, which stays available as :attr:`Automaton.graph`.
+of arcs leaving state ``i`` (paper 1, section 3). Arcs are kept as arrays of state indices (a
+compressed sparse row adjacency), so an automaton of 10^6 arcs is built in a fraction of a second;
+a :class:`networkx.DiGraph` view is built on first use of :attr:`Automaton.graph` (for drawing).
 """
 
 from __future__ import annotations
 
 import difflib
+import itertools
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Protocol
 
 import networkx as nx
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from hds.contacts import ContactFormation
 from hds.errors import UnknownNameError
@@ -66,6 +71,7 @@ class Automaton:
     """States and arcs, with lookups by id and by contact formation."""
 
     def __init__(self, states: Iterable[State], transitions: Iterable[Transition]) -> None:
+        """``transitions`` as pairs of state ids (a repeated pair is one arc)."""
         self._states: dict[StateId, State] = {}
         self._by_formation: dict[ContactFormation, State] = {}
         for state in states:
@@ -76,12 +82,57 @@ class Automaton:
                 raise ValueError(f"state {state.id!r} repeats the formation of state {other!r}")
             self._states[state.id] = state
             self._by_formation[state.formation] = state
-        self.graph: nx.DiGraph[StateId] = nx.DiGraph()
-        self.graph.add_nodes_from(self._states)
-        for source, target in transitions:
-            self.state(source)
-            self.state(target)
-            self.graph.add_edge(source, target)
+        self.ids: list[StateId] = list(self._states)
+        """The state ids in declaration order: the index of a state is its position here."""
+        self.index: dict[StateId, int] = {state_id: i for i, state_id in enumerate(self.ids)}
+        self.dof: NDArray[np.int64] = np.fromiter(
+            (state.dof for state in self._states.values()), np.int64, len(self.ids)
+        )
+        """``A_i`` of every state, by index."""
+        pairs = transitions if isinstance(transitions, Sequence) else list(transitions)
+        try:
+            ends = np.fromiter(
+                map(self.index.__getitem__, itertools.chain.from_iterable(pairs)),
+                np.int64,
+                2 * len(pairs),
+            ).reshape(len(pairs), 2)
+        except (KeyError, TypeError):
+            for source, target in pairs:
+                self.state(source)
+                self.state(target)
+            raise
+        self._set_arcs(ends[:, 0], ends[:, 1])
+
+    @classmethod
+    def from_indices(
+        cls, states: Sequence[State], sources: ArrayLike, targets: ArrayLike
+    ) -> Automaton:
+        """An automaton whose arcs are given as index arrays into ``states`` (the fast way to
+        build a large one)."""
+        automaton = cls(states, ())
+        source_index = np.asarray(sources, dtype=np.int64)
+        target_index = np.asarray(targets, dtype=np.int64)
+        n = len(automaton.ids)
+        if source_index.shape != target_index.shape or source_index.ndim != 1:
+            raise ValueError("sources and targets must be 1-D arrays of the same length")
+        if len(source_index) and (
+            min(source_index.min(), target_index.min()) < 0
+            or max(source_index.max(), target_index.max()) >= n
+        ):
+            raise ValueError(f"arc indices must lie in [0, {n})")
+        automaton._set_arcs(source_index, target_index)
+        return automaton
+
+    def _set_arcs(self, sources: NDArray[np.int64], targets: NDArray[np.int64]) -> None:
+        n = len(self.ids)
+        keys, first = np.unique(sources * n + targets, return_index=True)
+        keep = np.sort(first)  # one arc per pair, in the order first given
+        self.arc_sources: NDArray[np.int64] = sources[keep]
+        """Source index of every arc, in the order the arcs were declared."""
+        self.arc_targets: NDArray[np.int64] = targets[keep]
+        """Target index of every arc."""
+        self._sorted_keys = keys  # source·n + target, ascending: rows of successors
+        self._row_start = np.searchsorted(keys, np.arange(n + 1) * n).astype(np.int64)
 
     @classmethod
     def from_spec(cls, spec: AutomatonDeclaration) -> Automaton:
@@ -100,7 +151,20 @@ class Automaton:
 
     @property
     def transitions(self) -> list[Transition]:
-        return list(self.graph.edges)
+        """Every arc as a pair of ids, in the order declared."""
+        ids = self.ids
+        return [
+            (ids[s], ids[t])
+            for s, t in zip(self.arc_sources.tolist(), self.arc_targets.tolist(), strict=True)
+        ]
+
+    @cached_property
+    def graph(self) -> nx.DiGraph[StateId]:
+        """The automaton as a networkx digraph (built on first use)."""
+        graph: nx.DiGraph[StateId] = nx.DiGraph()
+        graph.add_nodes_from(self.ids)
+        graph.add_edges_from(self.transitions)
+        return graph
 
     def state(self, state_id: StateId) -> State:
         """The state with this id; an unknown id raises with a did-you-mean suggestion."""
@@ -117,11 +181,33 @@ class Automaton:
         return self._by_formation.get(formation)
 
     def has_transition(self, source: StateId, target: StateId) -> bool:
-        return bool(self.graph.has_edge(source, target))
+        try:
+            i, j = self.index[source], self.index[target]
+        except (KeyError, TypeError):
+            return False
+        return bool(self.has_arcs(np.array([i]), np.array([j]))[0])
+
+    def has_arcs(self, sources: NDArray[np.int64], targets: NDArray[np.int64]) -> NDArray[np.bool_]:
+        """Whether each ``sources[k] → targets[k]`` (state indices) is an arc."""
+        keys = np.asarray(sources, dtype=np.int64) * len(self.ids) + targets
+        if not len(self._sorted_keys):
+            return np.zeros(keys.shape, dtype=bool)
+        found = np.minimum(np.searchsorted(self._sorted_keys, keys), len(self._sorted_keys) - 1)
+        matched: NDArray[np.bool_] = self._sorted_keys[found] == keys
+        return matched
 
     def successors(self, state_id: StateId) -> list[StateId]:
-        return list(self.graph.successors(self.state(state_id).id))
+        """The states one arc away from ``state_id`` (in index order)."""
+        i = self.index[self.state(state_id).id]
+        row = self._sorted_keys[self._row_start[i] : self._row_start[i + 1]] - i * len(self.ids)
+        return [self.ids[j] for j in row.tolist()]
+
+    @cached_property
+    def out_degrees(self) -> NDArray[np.int64]:
+        """``S_i`` of every state, by index."""
+        return np.diff(self._row_start)
 
     def out_degree(self, state_id: StateId) -> int:
         """``S_i``: the number of arcs leaving state ``i``."""
-        return int(self.graph.out_degree(self.state(state_id).id))
+        i = self.index[self.state(state_id).id]
+        return int(self._row_start[i + 1] - self._row_start[i])

@@ -207,12 +207,18 @@ def _load(file: Path, *, warn: bool = True) -> TaskDocument:
     """Read a task file, print its warnings (unless printed already), and segment any
     demonstration logs it names; the file must declare its automaton (a scene's is written by
     ``hds discover``)."""
+    return _resolved(read_task_document(file), warn=warn)
+
+
+def _resolved(document: TaskDocument, *, warn: bool = True) -> TaskDocument:
+    """A read task document with its warnings printed and its logs segmented (see
+    :func:`_load`)."""
     from dataclasses import replace
 
     from hds.errors import UsageError
     from hds.plugins import resolve_logs
 
-    document = read_task_document(file)
+    file = document.file
     for warning in document.warnings if warn else ():
         err.print(str(warning), markup=False)
     if not document.spec.discovered:
@@ -267,7 +273,7 @@ def validate(file: TaskFile) -> None:
     spec = document.spec
     unrecorded = _unrecorded(document)
     if spec.discovered and not unrecorded:
-        document = _load(file)  # its logs segment against the automaton
+        document = _resolved(document)  # its logs segment against the automaton
     else:
         for warning in document.warnings:
             err.print(str(warning), markup=False)
@@ -277,8 +283,8 @@ def validate(file: TaskFile) -> None:
         from hds.executions import ExecutionRecord
 
         record = ExecutionRecord.beside(file)
-        attempts = record.read(Automaton.from_spec(spec))  # a mismatch: located errors
-        if attempts:
+        attempts = record.read(Automaton.from_spec(spec)) if record.path.exists() else []
+        if attempts:  # a record that does not match the automaton: located errors
             out.print(f"{record.path}: ok ({len(attempts)} attempts recorded)", markup=False)
     if unrecorded:
         out.print(

@@ -35,7 +35,7 @@ class ContactFormation:
         cls, pairs: Iterable[Iterable[Feature | int]], bands: Iterable[str] = ()
     ) -> ContactFormation:
         """Build a formation from pairs such as ``[("a", 7), ("b", "3")]`` (and its bands)."""
-        return cls(frozenset(frozenset(str(f) for f in pair) for pair in pairs), tuple(bands))
+        return cls(frozenset(frozenset(map(str, pair)) for pair in pairs), tuple(bands))
 
     @property
     def unrefined(self) -> ContactFormation:

@@ -72,12 +72,23 @@ class TransitionRecord:
         return 1
 
 
+@dataclass(frozen=True)
+class IndexedTransitions:
+    """Transitions given as index arrays into a list of state ids (an automaton's
+    :attr:`~hds.automaton.Automaton.ids`): how a large database is built without a Python
+    object per transition."""
+
+    states: Sequence[StateId]
+    source_index: NDArray[np.int64]
+    target_index: NDArray[np.int64]
+
+
 class DemonstrationDatabase:
     """Demonstrated transitions versus their performance measures, as aligned columns."""
 
     def __init__(
         self,
-        transitions: Sequence[Transition],
+        transitions: Sequence[Transition] | IndexedTransitions,
         count: NDArray[np.int64],
         mean_duration_s: NDArray[np.float64],
         source_dof: NDArray[np.int64],
@@ -87,13 +98,21 @@ class DemonstrationDatabase:
     ) -> None:
         """The columns of the paper's measures, and (optional, zeros by default) how often the
         robot completed and failed each transition when it attempted it (its execution
-        record, :mod:`hds.executions`)."""
-        self.transitions: list[Transition] = list(transitions)
+        record, :mod:`hds.executions`). ``transitions`` as pairs of ids or as index arrays."""
+        indexed = (
+            transitions
+            if isinstance(transitions, IndexedTransitions)
+            else _index_pairs(list(transitions))
+        )
+        self.states, self.source_index, self.target_index = _compact(indexed)
+        """The states of the demonstrated transitions (in order of first appearance, or of
+        ``transitions.states``) and each transition's source and target index into them."""
+        self.state_index: dict[StateId, int] = {s: i for i, s in enumerate(self.states)}
         self.count = np.asarray(count, dtype=np.int64)
         self.mean_duration_s = np.asarray(mean_duration_s, dtype=np.float64)
         self.source_dof = np.asarray(source_dof, dtype=np.int64)
         self.source_out_degree = np.asarray(source_out_degree, dtype=np.int64)
-        zeros = np.zeros(len(self.transitions), dtype=np.int64)
+        zeros = np.zeros(len(self.source_index), dtype=np.int64)
         self.executed_successes = np.asarray(
             zeros if executed_successes is None else executed_successes, dtype=np.int64
         )
@@ -108,48 +127,63 @@ class DemonstrationDatabase:
             self.executed_successes,
             self.executed_failures,
         )
-        if any(len(column) != len(self.transitions) for column in columns):
+        if any(len(column) != len(self.source_index) for column in columns):
             raise ValueError("every database column needs one entry per transition")
-        self.states: list[StateId] = []
-        self.state_index: dict[StateId, int] = {}
-        for transition in self.transitions:
-            for state in transition:
-                if state not in self.state_index:
-                    self.state_index[state] = len(self.states)
-                    self.states.append(state)
-        index = self.state_index
-        self.source_index = np.fromiter(
-            (index[s] for s, _ in self.transitions), np.int64, len(self.transitions)
-        )
-        self.target_index = np.fromiter(
-            (index[t] for _, t in self.transitions), np.int64, len(self.transitions)
-        )
+
+    @cached_property
+    def transitions(self) -> list[Transition]:
+        """The demonstrated transitions, in the order they were first demonstrated."""
+        states = self.states
+        return [
+            (states[s], states[t])
+            for s, t in zip(self.source_index.tolist(), self.target_index.tolist(), strict=True)
+        ]
 
     @classmethod
     def from_demonstrations(
         cls, automaton: Automaton, demonstrations: Iterable[Demonstration]
     ) -> DemonstrationDatabase:
         """Count and time every demonstrated step; each must be an arc of ``automaton``."""
-        counts: dict[Transition, int] = {}
-        totals: dict[Transition, float] = {}
+        sources, targets, times = [], [], []
         for path, durations in demonstrations:
             if len(durations) != len(path) - 1:
                 raise ValueError(f"{len(durations)} durations for a path of {len(path)} states")
-            for source, target, duration in zip(path, path[1:], durations, strict=False):
-                if not automaton.has_transition(source, target):
-                    raise UnknownNameError(
-                        f"demonstrated step {source} -> {target} is not a transition of the "
-                        "automaton"
-                    )
-                counts[source, target] = counts.get((source, target), 0) + 1
-                totals[source, target] = totals.get((source, target), 0.0) + float(duration)
-        transitions = list(counts)
+            try:
+                steps = np.fromiter(map(automaton.index.__getitem__, path), np.int64, len(path))
+            except (KeyError, TypeError):
+                unknown = next(s for s in path if s not in automaton)
+                raise UnknownNameError(
+                    f"demonstrated state {unknown!r} is not a state of the automaton"
+                ) from None
+            sources.append(steps[:-1])
+            targets.append(steps[1:])
+            times.append(np.asarray(durations, dtype=np.float64))
+        source = np.concatenate(sources) if sources else np.zeros(0, np.int64)
+        target = np.concatenate(targets) if targets else np.zeros(0, np.int64)
+        duration = np.concatenate(times) if times else np.zeros(0)
+        arcs = automaton.has_arcs(source, target)
+        if not arcs.all():
+            bad = int(np.argmin(arcs))
+            ids = automaton.ids
+            raise UnknownNameError(
+                f"demonstrated step {ids[source[bad]]} -> {ids[target[bad]]} is not a "
+                "transition of the automaton"
+            )
+        keys = source * len(automaton) + target
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        order = np.argsort(first)  # rows in the order transitions were first demonstrated
+        rank = np.empty_like(order)
+        rank[order] = np.arange(len(order))
+        row = rank[inverse.reshape(-1)]
+        counts = np.bincount(row, minlength=len(order))
+        totals = np.bincount(row, weights=duration, minlength=len(order))
+        row_source, row_target = source[first[order]], target[first[order]]
         return cls(
-            transitions,
-            np.array([counts[t] for t in transitions], dtype=np.int64),
-            np.array([totals[t] / counts[t] for t in transitions], dtype=np.float64),
-            np.array([automaton.state(s).dof for s, _ in transitions], dtype=np.int64),
-            np.array([automaton.out_degree(s) for s, _ in transitions], dtype=np.int64),
+            IndexedTransitions(automaton.ids, row_source, row_target),
+            counts,
+            totals / np.maximum(counts, 1),
+            automaton.dof[row_source],
+            automaton.out_degrees[row_source],
         )
 
     @classmethod
@@ -186,7 +220,7 @@ class DemonstrationDatabase:
                 successes[row] += completed
                 failures[row] += failed
         return DemonstrationDatabase(
-            self.transitions,
+            IndexedTransitions(self.states, self.source_index, self.target_index),
             self.count,
             self.mean_duration_s,
             self.source_dof,
@@ -196,7 +230,7 @@ class DemonstrationDatabase:
         )
 
     def __len__(self) -> int:
-        return len(self.transitions)
+        return len(self.source_index)
 
     def __contains__(self, transition: object) -> bool:
         return transition in self.edge_index
@@ -215,6 +249,18 @@ class DemonstrationDatabase:
     def edge_index(self) -> dict[Transition, int]:
         """Row of each transition."""
         return {transition: row for row, transition in enumerate(self.transitions)}
+
+    @cached_property
+    def _row_keys(self) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+        keys = self.source_index * len(self.states) + self.target_index
+        order = np.argsort(keys)
+        return keys[order], order
+
+    def row(self, source_index: int, target_index: int) -> int:
+        """The row of the transition between two state indices (into :attr:`states`)."""
+        keys, order = self._row_keys
+        at = int(np.searchsorted(keys, source_index * len(self.states) + target_index))
+        return int(order[at])
 
     def record(self, source: StateId, target: StateId) -> TransitionRecord:
         """The row of ``source → target``; raises if it was never demonstrated."""
@@ -239,4 +285,31 @@ class DemonstrationDatabase:
 
     def records(self) -> Iterator[TransitionRecord]:
         """Every row, in the order transitions were first demonstrated."""
-        return (self._record(row) for row in range(len(self.transitions)))
+        return (self._record(row) for row in range(len(self)))
+
+
+def _index_pairs(transitions: list[Transition]) -> IndexedTransitions:
+    states: dict[StateId, int] = {}
+    for transition in transitions:
+        for state in transition:
+            states.setdefault(state, len(states))
+    ends = np.array([[states[s], states[t]] for s, t in transitions], dtype=np.int64)
+    ends = ends.reshape(len(transitions), 2)
+    return IndexedTransitions(list(states), ends[:, 0], ends[:, 1])
+
+
+def _compact(
+    indexed: IndexedTransitions,
+) -> tuple[list[StateId], NDArray[np.int64], NDArray[np.int64]]:
+    """Only the states the transitions use, in the order of ``indexed.states``, re-indexed."""
+    source = np.asarray(indexed.source_index, dtype=np.int64)
+    target = np.asarray(indexed.target_index, dtype=np.int64)
+    if source.shape != target.shape or source.ndim != 1:
+        raise ValueError("source and target indices must be 1-D arrays of the same length")
+    mask = np.zeros(len(indexed.states), dtype=bool)
+    mask[source] = True
+    mask[target] = True
+    used = np.flatnonzero(mask)
+    local = np.cumsum(mask) - 1
+    states = [indexed.states[i] for i in used.tolist()]
+    return states, local[source], local[target]

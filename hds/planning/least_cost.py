@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from scipy.sparse.csgraph import dijkstra
 
 from hds.automaton import Automaton, StateId, Transition
+from hds.bulk import paused_collection
 from hds.errors import MappingContractError
 from hds.planning.costs import cost_term
 from hds.planning.database import DemonstrationDatabase
@@ -85,7 +86,8 @@ class LeastCostPlanner(EventPathPlanner):
     ) -> LeastCostPlanner:
         """The planner for a validated task file; with ``executions`` (the robot's
         ``(completed, failed)`` attempts per transition) its database holds them too."""
-        automaton = Automaton.from_spec(spec)
+        with paused_collection():  # 10^5 states: no use scanning them while they are built
+            automaton = Automaton.from_spec(spec)
         database = DemonstrationDatabase.from_spec(spec, automaton)
         if executions:
             database = database.with_executions(executions)
@@ -137,12 +139,11 @@ class LeastCostPlanner(EventPathPlanner):
         if index is None or not table.reaches_goal(index):
             return None
         states = self.database.states
-        rows = self.database.edge_index
         path: list[StateId] = [start]
         steps: list[PlannedTransition] = []
         while index != table.goal:
             following = int(table.next_state[index])
-            row = rows[states[index], states[following]]
+            row = self.database.row(index, following)
             terms = dict(zip(self.term_names, self.term_costs[row].tolist(), strict=True))
             steps.append(
                 PlannedTransition(

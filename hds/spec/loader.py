@@ -9,6 +9,7 @@ from pathlib import Path
 
 from pydantic import ValidationError
 
+from hds.bulk import paused_collection
 from hds.errors import Diagnostic, TaskSpecError
 from hds.spec.diagnostics import diagnostics_from
 from hds.spec.models import TaskSpec, raw_state_ids
@@ -60,7 +61,8 @@ def parse_task(
             "declared_ids": raw_state_ids(document.data),
             "declares_scene": isinstance(document.data, dict) and "scene" in document.data,
         }
-        spec = TaskSpec.model_validate(document.data, context=context)
+        with paused_collection():
+            spec = TaskSpec.model_validate(document.data, context=context)
     except ValidationError as error:
         raise TaskSpecError(diagnostics_from(error, document, TaskSpec)) from None
     warnings = []

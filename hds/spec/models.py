@@ -11,11 +11,13 @@ every section whose own structure is sound.
 from __future__ import annotations
 
 import difflib
+import functools
 import itertools
 from collections.abc import Iterable, Mapping
 from typing import Annotated, Literal
 
-import networkx as nx
+import numpy as np
+import scipy.sparse
 from pydantic import (
     AfterValidator,
     BaseModel,
@@ -30,12 +32,13 @@ from pydantic import (
     model_validator,
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
+from scipy.sparse.csgraph import breadth_first_order
 
 from hds.contacts import ContactFormation
 from hds.planning.costs import cost_term_names, unknown_term_message
 from hds.planning.weights import MAX_WEIGHT
 from hds.spec.controllers import ControllerSpec
-from hds.spec.ids import StateId, check_state_id, describe
+from hds.spec.ids import StateId, StateIdPairs, check_state_id, describe
 from hds.spec.refinement import RefinementSpec, refine_applies
 from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec, unknown_feature
 
@@ -146,6 +149,11 @@ class StateSpec(_Strict):
     @field_validator("contacts")
     @classmethod
     def _check_pairs(cls, pairs: list[tuple[str, str]]) -> list[tuple[str, str]]:
+        if len(pairs) == 1 and pairs[0][0] != pairs[0][1]:
+            return pairs  # the common case (one contact) without a set
+        keys = {frozenset(pair) for pair in pairs}
+        if len(keys) == len(pairs) and all(len(key) == 2 for key in keys):
+            return pairs
         problems = _Problems()
         seen: dict[frozenset[str], int] = {}
         for index, pair in enumerate(pairs):
@@ -162,7 +170,7 @@ class StateSpec(_Strict):
         problems.raise_if_any("StateSpec")
         return pairs
 
-    @property
+    @functools.cached_property
     def formation(self) -> ContactFormation:
         return ContactFormation.of(self.contacts, self.bands)
 
@@ -318,7 +326,7 @@ class TaskSpec(_Strict):
         description="The states of the automaton (at least one; with a scene, hds discover "
         "writes them).",
     )
-    transitions: list[tuple[StateId, StateId]] = Field(
+    transitions: StateIdPairs = Field(
         default_factory=list, description="Arcs of the automaton, each [from, to]."
     )
     start: StateId | None = Field(None, description="Default start state (required with states).")
@@ -382,6 +390,13 @@ class TaskSpec(_Strict):
         cls, transitions: list[tuple[int | str, int | str]], info: ValidationInfo
     ) -> list[tuple[int | str, int | str]]:
         declared = _declared(info)
+        ends = set(itertools.chain.from_iterable(transitions))
+        if (
+            (declared is None or ends <= declared.keys())
+            and len(set(transitions)) == len(transitions)
+            and not any(source == target for source, target in transitions)
+        ):
+            return transitions  # the common case, checked in bulk
         problems = _Problems()
         seen: dict[tuple[int | str, int | str], int] = {}
         for index, (source, target) in enumerate(transitions):
@@ -612,9 +627,7 @@ class TaskSpec(_Strict):
         problems.raise_if_any("TaskSpec")
         start, goal = self.start, self.goal
         assert start is not None and goal is not None  # both required just above
-        graph: nx.DiGraph[StateId] = nx.DiGraph(self.transitions)
-        graph.add_nodes_from(state.id for state in self.states)
-        if not nx.has_path(graph, start, goal):
+        if goal not in self.reachable_states:
             problems = _Problems()
             problems.add(
                 ("goal",),
@@ -624,6 +637,25 @@ class TaskSpec(_Strict):
             )
             problems.raise_if_any("TaskSpec")
         return self
+
+    @functools.cached_property
+    def reachable_states(self) -> frozenset[int | str]:
+        """The states the start reaches over the declared transitions (itself included)."""
+        if self.start is None:
+            return frozenset()
+        ids = [state.id for state in self.states]
+        index = {state_id: i for i, state_id in enumerate(ids)}
+        count = len(self.transitions)
+        ends = np.fromiter(
+            map(index.__getitem__, itertools.chain.from_iterable(self.transitions)),
+            np.int64,
+            2 * count,
+        ).reshape(count, 2)
+        graph = scipy.sparse.csr_array(
+            (np.ones(count, dtype=np.int8), (ends[:, 0], ends[:, 1])), shape=(len(ids), len(ids))
+        )
+        order = breadth_first_order(graph, index[self.start], return_predecessors=False)
+        return frozenset(ids[i] for i in order)
 
     def state(self, state_id: int | str) -> StateSpec:
         """The declared state with this id (``KeyError`` if there is none)."""
@@ -646,12 +678,11 @@ class TaskSpec(_Strict):
         ]
         if not self.states or self.start is None:
             return outside
-        graph: nx.DiGraph[StateId] = nx.DiGraph(self.transitions)
-        graph.add_nodes_from(state.id for state in self.states)
-        reachable = nx.descendants(graph, self.start) | {self.start}
+        reachable = self.reachable_states
+        leaving = {source for source, _ in self.transitions}
         found = outside
         for index, state in enumerate(self.states):
-            if state.id != self.goal and graph.out_degree(state.id) == 0:
+            if state.id != self.goal and state.id not in leaving:
                 found.append(
                     (
                         (("states", index, "id")),

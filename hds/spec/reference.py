@@ -7,6 +7,7 @@ from pydantic.fields import FieldInfo
 
 from hds.planning.costs import cost_term_names
 from hds.spec.controllers import CONTROLLER_MODELS, STRATEGY_MODELS
+from hds.spec.loader import MAX_FILE_BYTES
 from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec, WaypointSpec
 from hds.spec.refinement import BoxSpec, RefinementSpec
 from hds.spec.scene import (
@@ -21,6 +22,7 @@ from hds.spec.scene import (
     StartSpec,
     VariationSpec,
 )
+from hds.spec.yaml_source import MAX_ALIAS_VALUES, MAX_DEPTH, MAX_VALUES
 
 _TYPE_NAMES = {
     ("TaskSpec", "hds"): "the integer 1",
@@ -140,8 +142,12 @@ RULES = [
     "joint); band boundaries increase strictly and the hysteresis is under half the narrowest "
     "band; a state's `bands` name one band of each refinement that splits its formation, in the "
     "order of `refine:` (or none, for an unsplit state such as the goal).",
-    "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors; an "
-    "alias expansion beyond 200,000 values is rejected as an alias bomb.",
+    "YAML is read safely: tags (`!!python/...`), merge keys and duplicate keys are errors. "
+    f"Limits, each enforced while the file is read and named in its message: "
+    f"{MAX_FILE_BYTES // 2**20} MiB per file, {MAX_VALUES:,} values (scalars, sequences, "
+    f"mappings and keys; a file of 10^5 states and 10^6 transitions holds about "
+    f"4,200,000), nesting {MAX_DEPTH} levels deep, and {MAX_ALIAS_VALUES:,} values added by "
+    "expanding aliases (an alias bomb is refused in milliseconds).",
 ]
 
 

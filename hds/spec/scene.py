@@ -383,14 +383,16 @@ class SceneSpec(_Strict):
 
         outlines: list[tuple[_Part, tuple[str | int, ...], list[str], list[str]]] = []
         first_vertex, first_edge = 0, 1
+        generated = letters(sum(len(part.vertices) for part in self.fixed))
         for index, part in enumerate(self.fixed):
             n = len(part.vertices)
-            vertices = part.vertex_labels or letters(first_vertex + n)[first_vertex:]
+            vertices = part.vertex_labels or generated[first_vertex : first_vertex + n]
             edges = part.edge_labels or [str(first_edge + k) for k in range(n)]
             outlines.append((part, ("fixed", index), list(vertices), list(edges)))
             first_vertex, first_edge = first_vertex + n, first_edge + n
-        capitals = [label.upper() for label in letters(60)]
         n = len(self.moving.vertices)
+        compliant_count = len(self.moving.compliant.vertices) if self.moving.compliant else 0
+        capitals = [label.upper() for label in letters(n + compliant_count)]
         outlines.append(
             (
                 self.moving,

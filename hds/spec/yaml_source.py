@@ -1,34 +1,78 @@
 """Safe YAML reading that remembers where every value stands in the file.
 
 Only plain data is read: mappings, sequences, strings, numbers, booleans and null. A YAML tag such
-as ``!!python/object`` is reported, never constructed. Aliases are expanded against a budget of
-:data:`MAX_VALUES` values, so an alias bomb ("billion laughs") fails in milliseconds instead of
-exhausting memory, and a recursive alias is reported. Duplicate mapping keys, which PyYAML would
+as ``!!python/object`` is reported, never constructed. Duplicate mapping keys, which PyYAML would
 silently resolve to the last one, are errors.
 
-Locations are tuples of mapping keys and sequence indices (the shape of pydantic's ``loc``); lines
-and columns are 1-based.
+The file is read once, as a stream of parser events (libyaml's C parser where PyYAML was built
+with it, the pure-Python one otherwise), and the data is built while reading, so the limits apply
+as the file is read, never after the whole of it is in memory:
+
+- :data:`MAX_VALUES` values (scalars, sequences, mappings and keys) in the document;
+- :data:`MAX_ALIAS_VALUES` values added by expanding aliases (an alias bomb, "billion laughs",
+  fails in milliseconds), and an alias inside the value it names is reported;
+- :data:`MAX_DEPTH` levels of nesting.
+
+Positions are kept compactly: one line, column and subtree size per value in document order
+(12 bytes a value), from which :meth:`YamlDocument.mark_for` finds a location when a message
+needs it. Locations are tuples of mapping keys and sequence indices (the shape of pydantic's
+``loc``); lines and columns are 1-based.
 """
 
 from __future__ import annotations
 
+import copy
+import re
+from array import array
 from dataclasses import dataclass, field
+from typing import Any
 
 import yaml
 from yaml.constructor import SafeConstructor
-from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+from yaml.events import (
+    AliasEvent,
+    DocumentStartEvent,
+    MappingEndEvent,
+    MappingStartEvent,
+    ScalarEvent,
+    SequenceEndEvent,
+    SequenceStartEvent,
+    StreamEndEvent,
+)
+from yaml.nodes import ScalarNode
 
+from hds.bulk import paused_collection
 from hds.errors import Diagnostic, TaskSpecError
 
 Loc = tuple[str | int, ...]
 
-MAX_VALUES = 200_000
-"""Most values a task file may expand to (a 10^4-state automaton needs about 10^5)."""
+MAX_VALUES = 20_000_000
+"""Most values a task file may hold (a 10^5-state, 10^6-transition file holds about 4.2·10^6)."""
+
+MAX_ALIAS_VALUES = 1_000_000
+"""Most values that expanding the file's aliases may add."""
+
+MAX_DEPTH = 100
+"""Deepest nesting of sequences and mappings (a task file needs about six levels)."""
 
 _YAML = "tag:yaml.org,2002:"
-_PLAIN_TAGS = {f"{_YAML}{name}" for name in ("str", "int", "float", "bool", "null", "seq", "map")}
+_SCALAR_TAGS = frozenset(f"{_YAML}{name}" for name in ("str", "int", "float", "bool", "null"))
+_SEQUENCE_TAGS = frozenset({f"{_YAML}seq"})
+_MAPPING_TAGS = frozenset({f"{_YAML}map"})
 _TIMESTAMP = f"{_YAML}timestamp"
+_MERGE = f"{_YAML}merge"
 _YAML11_ONLY_BOOLEANS = {"yes", "no", "on", "off", "y", "n"}
+_NOT_PRINTABLE = re.compile(
+    "[^\x09\x0a\x0d\x20-\x7e\x85\xa0-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]"
+)
+"""What YAML does not allow in a stream (PyYAML's reader's set)."""
+_STR, _INT, _FLOAT = f"{_YAML}str", f"{_YAML}int", f"{_YAML}float"
+_DECIMAL = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?")
+"""Numbers read the same by YAML 1.1 and 1.2 and by ``int``/``float``."""
+_LOADER: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_CONSTRUCTOR = SafeConstructor()
+_RESOLVED_FIRST = frozenset(key for key in _LOADER.yaml_implicit_resolvers if key is not None)
+"""First characters of the plain scalars the resolver may read as something other than text."""
 
 
 @dataclass(frozen=True)
@@ -40,116 +84,289 @@ class Mark:
 
 
 @dataclass
+class _Positions:
+    """Where each value stands, in document order, with the size of the subtree it starts."""
+
+    lines: array[int] = field(default_factory=lambda: array("I"))
+    columns: array[int] = field(default_factory=lambda: array("I"))
+    sizes: array[int] = field(default_factory=lambda: array("I"))
+    keys: dict[int, list[object]] = field(default_factory=dict)
+    """Per mapping (by its index), its keys in order."""
+    children: dict[int, list[int]] = field(default_factory=dict)
+    """Per container looked into, the indices of its children (filled on demand)."""
+
+    def mark(self, node: int) -> Mark:
+        return Mark(self.lines[node] + 1, self.columns[node] + 1)
+
+    def child_nodes(self, node: int) -> list[int]:
+        found = self.children.get(node)
+        if found is None:
+            found = []
+            child, end = node + 1, node + self.sizes[node]
+            while child < end:
+                found.append(child)
+                child += self.sizes[child]
+            self.children[node] = found
+        return found
+
+
+@dataclass
 class YamlDocument:
     """Plain data read from YAML, with the position of every value and mapping key."""
 
     data: object
     file: str
-    value_marks: dict[Loc, Mark] = field(default_factory=dict)
-    key_marks: dict[Loc, Mark] = field(default_factory=dict)
     yaml11_booleans: dict[Loc, str] = field(default_factory=dict)
     """Locations where a plain word such as ``on`` or ``no`` was read as a boolean (YAML 1.1)."""
+    positions: _Positions = field(default_factory=_Positions, repr=False)
 
     def mark_for(self, loc: Loc, *, key: bool = False) -> Mark:
-        """The position of ``loc``, or of its nearest enclosing value that has one."""
-        if key and loc in self.key_marks:
-            return self.key_marks[loc]
-        for end in range(len(loc), -1, -1):
-            prefix = loc[:end]
-            if prefix in self.value_marks:
-                return self.value_marks[prefix]
-        return Mark(1, 1)
+        """The position of ``loc`` (of its mapping key with ``key``), or of its nearest
+        enclosing value that has one."""
+        positions = self.positions
+        if not positions.sizes:
+            return Mark(1, 1)
+        node, key_node = 0, None
+        for depth, part in enumerate(loc):
+            children = positions.child_nodes(node)
+            keys = positions.keys.get(node)
+            if keys is not None:
+                position = _key_position(keys, part)
+                if position is None:
+                    break
+                key_node, node = children[2 * position], children[2 * position + 1]
+            elif isinstance(part, int) and 0 <= part < len(children):
+                key_node, node = None, children[part]
+            else:
+                break
+            if depth == len(loc) - 1 and key and key_node is not None:
+                return positions.mark(key_node)
+        return positions.mark(node)
 
 
-def _mark(node: Node) -> Mark:
-    return Mark(node.start_mark.line + 1, node.start_mark.column + 1)
+def _key_position(keys: list[object], part: str | int) -> int | None:
+    for position, key in enumerate(keys):
+        if key == part or (not isinstance(key, str | int) and str(key) == part):
+            return position
+    return None
 
 
 def _display_tag(tag: str) -> str:
     return "!!" + tag[len(_YAML) :] if tag.startswith(_YAML) else tag
 
 
-class _Converter:
-    """Turns a composed node graph into plain Python data, recording marks as it goes."""
+_SKIP = object()
+"""The key of a mapping entry that was reported (complex, merge or duplicate): left out."""
 
-    def __init__(self, document: YamlDocument) -> None:
-        self.document = document
+
+class _Frame:
+    """An open sequence or mapping while its events are read."""
+
+    __slots__ = (
+        "anchor",
+        "expect_key",
+        "first_seen",
+        "key",
+        "keys",
+        "node",
+        "tagged",
+        "value",
+        "values",
+    )
+
+    def __init__(self, value: list[Any] | dict[Any, Any], node: int, values: int) -> None:
+        self.value = value
+        self.node = node
+        self.values = values
+        self.anchor: str | None = None
+        self.tagged = False
+        self.keys: list[object] | None = None
+        self.expect_key = True
+        self.key: object = _SKIP
+        self.first_seen: dict[object, int] = {}
+
+
+class _Builder:
+    """Builds plain data from parser events, recording positions, enforcing the limits."""
+
+    def __init__(self, file: str, loader: yaml.SafeLoader) -> None:
+        self.file = file
+        self.loader = loader
         self.problems: list[Diagnostic] = []
-        self.values = 0
-        self.constructor = SafeConstructor()
+        self.positions = _Positions()
+        self.yaml11_booleans: dict[Loc, str] = {}
+        self.stack: list[_Frame] = []
+        self.anchors: dict[str, tuple[object, int]] = {}
+        self.open_anchors: set[str] = set()
+        self.alias_values = 0
+        self.root: object = None
 
-    def problem(self, node: Node, loc: Loc, message: str) -> None:
-        mark = _mark(node)
+    def loc(self, extra: Loc = ()) -> Loc:
+        """The location of the value being read (from the open containers)."""
+        parts: list[str | int] = []
+        for frame in self.stack:
+            if frame.keys is None:
+                parts.append(len(frame.value))
+            elif not frame.expect_key and frame.key is not _SKIP:
+                key = frame.key
+                parts.append(key if isinstance(key, str | int) else str(key))
+        return (*parts, *extra)
+
+    def problem(self, node: int, loc: Loc, message: str) -> None:
+        mark = self.positions.mark(node)
         self.problems.append(
-            Diagnostic(self.document.file, mark.line, mark.column, format_loc(loc), message)
+            Diagnostic(self.file, mark.line, mark.column, format_loc(loc), message)
         )
 
-    def convert(self, node: Node, loc: Loc, active: frozenset[int]) -> object:
-        self.values += 1
-        if self.values > MAX_VALUES:
-            raise _BudgetExceeded(node)
-        self.document.value_marks.setdefault(loc, _mark(node))
-        if id(node) in active:
-            self.problem(node, loc, "recursive YAML alias: a value cannot contain itself")
+    def start(self, event: Any) -> int:
+        """Record a value's position; its index in document order."""
+        positions = self.positions
+        node = len(positions.sizes)
+        if node >= MAX_VALUES:
+            raise _Limit(
+                event.start_mark,
+                f"the document holds more than {MAX_VALUES:,} values, the most a task file may "
+                "hold; split the task",
+            )
+        positions.lines.append(event.start_mark.line)
+        positions.columns.append(event.start_mark.column)
+        positions.sizes.append(1)
+        return node
+
+    def tag_allowed(self, tag: str | None, node: int, allowed: frozenset[str]) -> bool:
+        if tag is None or tag == "!" or tag in allowed:
+            return True
+        self.problem(
+            node,
+            self.loc(),
+            f"YAML tag {_display_tag(tag)!r} is not allowed; task files hold plain data "
+            "(remove the tag)",
+        )
+        return False
+
+    def scalar(self, event: Any) -> None:
+        node = self.start(event)
+        text: str = event.value
+        tag = event.tag
+        plain = not event.style
+        value: object
+        if tag is None and (not plain or (text and text[0] not in _RESOLVED_FIRST)):
+            value, tag = text, _STR  # quoted, or a word no implicit type starts with
+        elif tag is None and _DECIMAL.fullmatch(text):  # without the resolver's regexes
+            value, tag = (float(text), _FLOAT) if "." in text else (int(text), _INT)
+        else:
+            if tag is None or tag == "!":
+                tag = self.loader.resolve(  # type: ignore[no-untyped-call]
+                    ScalarNode, text, event.implicit
+                )
+            value = self.construct(tag, text, event.style, node)
+            if isinstance(value, bool) and plain and text.lower() in _YAML11_ONLY_BOOLEANS:
+                self.yaml11_booleans[self.loc()] = text
+        if event.anchor is not None:
+            self.anchors[event.anchor] = (value, 1)
+        self.deliver(value, node, is_key=tag != _MERGE)
+
+    def construct(self, tag: str, text: str, style: str | None, node: int) -> object:
+        if tag in (_TIMESTAMP, _MERGE):  # YAML 1.2 has no timestamps: keep the text as written
+            return text
+        if not self.tag_allowed(tag, node, _SCALAR_TAGS):
             return None
-        if node.tag not in _PLAIN_TAGS and node.tag != _TIMESTAMP:
+        constructor = _CONSTRUCTOR.yaml_constructors[tag]
+        try:
+            return constructor(_CONSTRUCTOR, ScalarNode(tag, text, style=style))
+        except (ValueError, yaml.YAMLError):
+            self.problem(node, self.loc(), f"{text!r} is not a {_display_tag(tag)} value")
+            return None
+
+    def open(self, event: Any, value: list[Any] | dict[Any, Any]) -> None:
+        node = self.start(event)
+        if len(self.stack) >= MAX_DEPTH:
+            raise _Limit(
+                event.start_mark,
+                f"the document is nested more than {MAX_DEPTH} levels deep, deeper than a task "
+                "file can be",
+            )
+        frame = _Frame(value, node, len(self.positions.sizes) + self.alias_values)
+        allowed = _MAPPING_TAGS if isinstance(value, dict) else _SEQUENCE_TAGS
+        frame.tagged = not self.tag_allowed(event.tag, node, allowed)
+        if isinstance(value, dict):
+            frame.keys = self.positions.keys[node] = []
+        if event.anchor is not None:
+            frame.anchor = event.anchor
+            self.open_anchors.add(event.anchor)
+        self.stack.append(frame)
+
+    def close(self) -> None:
+        frame = self.stack.pop()
+        positions = self.positions
+        positions.sizes[frame.node] = len(positions.sizes) - frame.node
+        value: object = None if frame.tagged else frame.value
+        if frame.anchor is not None:
+            self.open_anchors.discard(frame.anchor)
+            count = len(positions.sizes) + self.alias_values - frame.values
+            self.anchors[frame.anchor] = (value, count)
+        self.deliver(value, frame.node, is_key=False)
+
+    def alias(self, event: Any) -> None:
+        node = self.start(event)
+        name = event.anchor
+        value: object = None
+        if name in self.open_anchors:
+            self.problem(node, self.loc(), "recursive YAML alias: a value cannot contain itself")
+        elif name not in self.anchors:
+            self.problem(node, self.loc(), f"alias *{name} names no anchor defined before it")
+        else:
+            anchored, count = self.anchors[name]
+            self.alias_values += count
+            if self.alias_values > MAX_ALIAS_VALUES:
+                raise _Limit(
+                    event.start_mark,
+                    f"expanding the aliases adds more than {MAX_ALIAS_VALUES:,} values (an "
+                    "alias bomb?); write the data out without nested aliases",
+                )
+            value = copy.deepcopy(anchored)
+        self.deliver(value, node, is_key=False)
+
+    def deliver(self, value: object, node: int, *, is_key: bool) -> None:
+        """Hand a finished value to the container it is in (as a key or a value in a mapping);
+        ``is_key`` says whether it may be a mapping key (a scalar that is not ``<<``)."""
+        if not self.stack:
+            self.root = value
+            return
+        frame = self.stack[-1]
+        if frame.keys is None:
+            frame.value.append(value)  # type: ignore[union-attr]
+        elif not frame.expect_key:
+            if frame.key is not _SKIP:
+                frame.value[frame.key] = value  # type: ignore[call-overload]
+            frame.expect_key = True
+        else:
+            self.key(frame, value, node, is_key=is_key)
+
+    def key(self, frame: _Frame, key: object, node: int, *, is_key: bool) -> None:
+        assert frame.keys is not None
+        frame.key, frame.expect_key = _SKIP, False
+        if not is_key:
+            what = "merge keys (<<)" if key == "<<" else "complex keys"
+            self.problem(node, self.loc(), f"{what} are not supported; write the keys out")
+        elif key in frame.first_seen:
+            seen = self.positions.mark(frame.first_seen[key])
             self.problem(
                 node,
-                loc,
-                f"YAML tag {_display_tag(node.tag)!r} is not allowed; task files hold plain data "
-                "(remove the tag)",
+                self.loc((str(key),)),
+                f"duplicate key {key!r} (first at line {seen.line}); keep one of them",
             )
-            return None
-        if isinstance(node, ScalarNode):
-            return self.scalar(node, loc)
-        active = active | {id(node)}
-        if isinstance(node, SequenceNode):
-            return [self.convert(item, (*loc, i), active) for i, item in enumerate(node.value)]
-        if isinstance(node, MappingNode):
-            return self.mapping(node, loc, active)
-        self.problem(node, loc, f"unsupported YAML node {type(node).__name__}")
-        return None
-
-    def scalar(self, node: ScalarNode, loc: Loc) -> object:
-        if node.tag == _TIMESTAMP:  # YAML 1.2 has no timestamps: keep the text as written
-            return node.value
-        value = self.constructor.construct_object(node, deep=True)
-        plain = isinstance(value, bool) and node.style is None
-        if plain and node.value.lower() in _YAML11_ONLY_BOOLEANS:
-            self.document.yaml11_booleans[loc] = node.value
-        return value
-
-    def mapping(self, node: MappingNode, loc: Loc, active: frozenset[int]) -> dict[object, object]:
-        result: dict[object, object] = {}
-        first_seen: dict[object, Mark] = {}
-        for key_node, value_node in node.value:
-            if not isinstance(key_node, ScalarNode) or key_node.tag == f"{_YAML}merge":
-                what = "merge keys (<<)" if key_node.tag == f"{_YAML}merge" else "complex keys"
-                self.problem(key_node, loc, f"{what} are not supported; write the keys out")
-                continue
-            key = self.scalar(key_node, loc)
-            if key in first_seen:
-                seen = first_seen[key]
-                self.problem(
-                    key_node,
-                    (*loc, str(key)),
-                    f"duplicate key {key!r} (first at line {seen.line}); keep one of them",
-                )
-                continue
-            first_seen[key] = _mark(key_node)
-            child_loc = (*loc, key if isinstance(key, str | int) else str(key))
-            self.document.key_marks[child_loc] = _mark(key_node)
-            result[key] = self.convert(value_node, child_loc, active)
-        return result
+        else:
+            frame.first_seen[key] = node
+            frame.key = key
+        frame.keys.append(frame.key)
 
 
-class _BudgetExceeded(Exception):
-    def __init__(self, node: Node) -> None:
-        self.node = node
+class _Limit(Exception):
+    """A limit of :data:`MAX_VALUES`, :data:`MAX_ALIAS_VALUES` or :data:`MAX_DEPTH` reached."""
 
-
-def _too_deep(file: str) -> Diagnostic:
-    return Diagnostic(file, 1, 1, "", "the document is nested too deeply to be a task file")
+    def __init__(self, mark: Any, message: str) -> None:
+        self.line, self.column, self.message = mark.line + 1, mark.column + 1, message
 
 
 def format_loc(loc: Loc) -> str:
@@ -160,16 +377,111 @@ def format_loc(loc: Loc) -> str:
     return text
 
 
-def _code(character: int | str) -> int:
-    """A character's code point (PyYAML's reader gives an int or a one-character str)."""
-    return character if isinstance(character, int) else ord(character)
+def _not_printable(text: str, file: str) -> Diagnostic | None:
+    """A character YAML does not allow (a control character), located, or None."""
+    found = _NOT_PRINTABLE.search(text)
+    if found is None:
+        return None
+    position = found.start()
+    line = text.count("\n", 0, position) + 1
+    column = position - (text.rfind("\n", 0, position) + 1) + 1
+    return Diagnostic(
+        file,
+        line,
+        column,
+        "",
+        f"character #x{ord(found.group()):04x} is not allowed in YAML (a control character); "
+        "remove it",
+    )
+
+
+def _read_events(loader: yaml.SafeLoader, builder: _Builder) -> bool:
+    """Feed every parser event to ``builder``; whether the stream held a document. A plain
+    decimal integer inside a container (most of a big automaton) is handled inline."""
+    get_event = loader.get_event
+    scalar, open_, close, alias = builder.scalar, builder.open, builder.close, builder.alias
+    stack, positions = builder.stack, builder.positions
+    lines, columns, sizes = positions.lines, positions.columns, positions.sizes
+    documents = 0
+    while True:
+        event = get_event()  # type: ignore[no-untyped-call]
+        kind = type(event)
+        if kind is ScalarEvent:
+            text = event.value
+            if (
+                stack
+                and event.tag is None
+                and event.anchor is None
+                and not event.style
+                and text.isdigit()
+                and text.isascii()
+                and text[0] != "0"
+                and len(sizes) < MAX_VALUES
+            ):
+                frame = stack[-1]
+                if frame.keys is None:
+                    frame.value.append(int(text))  # type: ignore[union-attr]
+                elif not frame.expect_key:
+                    if frame.key is not _SKIP:
+                        frame.value[frame.key] = int(text)  # type: ignore[call-overload]
+                    frame.expect_key = True
+                else:
+                    scalar(event)
+                    continue
+                mark = event.start_mark
+                lines.append(mark.line)
+                columns.append(mark.column)
+                sizes.append(1)
+                continue
+            scalar(event)
+        elif kind is SequenceStartEvent:
+            if event.tag is None and event.anchor is None and len(stack) < MAX_DEPTH:
+                node = len(sizes)
+                if node >= MAX_VALUES:
+                    builder.start(event)  # raises the limit
+                mark = event.start_mark
+                lines.append(mark.line)
+                columns.append(mark.column)
+                sizes.append(1)
+                stack.append(_Frame([], node, node + builder.alias_values))
+                continue
+            open_(event, [])
+        elif kind is MappingStartEvent:
+            open_(event, {})
+        elif kind is SequenceEndEvent or kind is MappingEndEvent:
+            frame = stack[-1]
+            if frame.anchor is None and not frame.tagged and len(stack) > 1:
+                parent = stack[-2]
+                if parent.keys is None:
+                    stack.pop()
+                    sizes[frame.node] = len(sizes) - frame.node
+                    parent.value.append(frame.value)  # type: ignore[union-attr]
+                    continue
+            close()
+        elif kind is AliasEvent:
+            alias(event)
+        elif kind is DocumentStartEvent:
+            documents += 1
+            if documents > 1:
+                raise _Limit(
+                    event.start_mark,
+                    "YAML syntax error: a task file is one YAML document, and another starts "
+                    "here; remove the '---' and what follows, or merge the two",
+                )
+        elif kind is StreamEndEvent:
+            return documents > 0
 
 
 def read_yaml(text: str, file: str) -> YamlDocument:
     """Read one YAML document safely; raise :class:`TaskSpecError` for anything but plain data."""
-    document = YamlDocument(data=None, file=file)
+    unprintable = _not_printable(text, file)
+    if unprintable is not None:
+        raise TaskSpecError([unprintable])
+    loader = _LOADER(text)
+    builder = _Builder(file, loader)
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        with paused_collection():
+            found = _read_events(loader, builder)
     except yaml.MarkedYAMLError as error:
         problem = error.problem_mark or error.context_mark
         line, column = (problem.line + 1, problem.column + 1) if problem else (1, 1)
@@ -177,48 +489,18 @@ def read_yaml(text: str, file: str) -> YamlDocument:
         raise TaskSpecError(
             [Diagnostic(file, line, column, "", f"YAML syntax error: {message}")]
         ) from None
-    except yaml.reader.ReaderError as error:  # a character YAML does not allow: locate it
-        line = text.count("\n", 0, error.position) + 1
-        column = error.position - (text.rfind("\n", 0, error.position) + 1) + 1
-        raise TaskSpecError(
-            [
-                Diagnostic(
-                    file,
-                    line,
-                    column,
-                    "",
-                    f"character #x{_code(error.character):04x} is not allowed in YAML (a "
-                    "control character); remove it",
-                )
-            ]
-        ) from None
     except yaml.YAMLError as error:
         raise TaskSpecError([Diagnostic(file, 1, 1, "", f"YAML error: {error}")]) from None
-    except RecursionError:
-        raise TaskSpecError([_too_deep(file)]) from None
-    if root is None:
+    except _Limit as limit:
+        raise TaskSpecError(
+            [Diagnostic(file, limit.line, limit.column, "", limit.message)]
+        ) from None
+    finally:
+        loader.dispose()
+    if not found:
         raise TaskSpecError(
             [Diagnostic(file, 1, 1, "", "the file is empty; a task file starts with 'hds: 1'")]
         )
-    converter = _Converter(document)
-    try:
-        document.data = converter.convert(root, (), frozenset())
-    except RecursionError:
-        raise TaskSpecError([_too_deep(file)]) from None
-    except _BudgetExceeded as exceeded:
-        mark = _mark(exceeded.node)
-        raise TaskSpecError(
-            [
-                Diagnostic(
-                    file,
-                    mark.line,
-                    mark.column,
-                    "",
-                    f"the document expands to more than {MAX_VALUES} values (an alias bomb?); "
-                    "write the data out without nested aliases",
-                )
-            ]
-        ) from None
-    if converter.problems:
-        raise TaskSpecError(converter.problems)
-    return document
+    if builder.problems:
+        raise TaskSpecError(builder.problems)
+    return YamlDocument(builder.root, file, builder.yaml11_booleans, builder.positions)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hds import Automaton, ContactFormation, DemonstrationDatabase, State, read_task
 from hds.errors import UnknownNameError
+from hds.planning.database import IndexedTransitions
 
 
 def _chain() -> Automaton:
@@ -51,3 +53,35 @@ def test_steps_must_be_arcs_and_undemonstrated_rows_are_errors() -> None:
     database = DemonstrationDatabase.from_demonstrations(_chain(), [([2, 1], [1.0])])
     with pytest.raises(UnknownNameError, match="never demonstrated"):
         database.record(2, 3)
+
+
+def test_index_arrays_and_id_pairs_build_the_same_database() -> None:
+    automaton = _chain()
+    demonstrated = DemonstrationDatabase.from_demonstrations(
+        automaton, [([2, 3, 2, 3, 1], [1.0, 2.0, 3.0, 5.0])]
+    )
+    assert demonstrated.transitions == [(2, 3), (3, 2), (3, 1)]  # first demonstrated first
+    columns = (
+        demonstrated.count,
+        demonstrated.mean_duration_s,
+        demonstrated.source_dof,
+        demonstrated.source_out_degree,
+    )
+    by_pairs = DemonstrationDatabase(demonstrated.transitions, *columns)
+    index = automaton.index
+    by_index = DemonstrationDatabase(
+        IndexedTransitions(
+            automaton.ids,
+            np.array([index[s] for s, _ in demonstrated.transitions]),
+            np.array([index[t] for _, t in demonstrated.transitions]),
+        ),
+        *columns,
+    )
+    for database in (by_pairs, by_index):
+        assert database.transitions == demonstrated.transitions
+        assert set(database.states) == {2, 3, 1}
+        assert database.record(2, 3) == demonstrated.record(2, 3)
+        i, j = database.state_index[3], database.state_index[1]
+        assert database.transitions[database.row(i, j)] == (3, 1)
+    with pytest.raises(UnknownNameError, match="demonstrated state 9 is not a state"):
+        DemonstrationDatabase.from_demonstrations(automaton, [([2, 9], [1.0])])

@@ -316,3 +316,24 @@ def test_an_invalid_scene_is_one_error_not_one_per_demonstration(runner: CliRunn
     """Waypoint demonstrations are not told to 'add a scene' when the scene is there but wrong."""
     code, output = _validate(runner, "scene_error_no_cascade.yaml")
     assert code == 2 and "1 error" in output and "add a 'scene:'" not in output
+
+
+def test_validate_reads_a_task_file_once(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from hds.spec import loader
+
+    states = "".join(f"  - {{id: {i}, contacts: [[v{i}, e]], dof: 1}}\n" for i in range(300))
+    arcs = "".join(f"  - [{i}, {(i + k) % 300}]\n" for i in range(300) for k in (1, 2, 5))
+    path = tmp_path / "ring.yaml"
+    path.write_text(
+        "hds: 1\nname: ring\nstates:\n" + states + "transitions:\n" + arcs + "start: 0\n"
+        "goal: 7\ndemonstrations:\n  - {name: d, path: [0, 1, 2, 7], durations: [1, 1, 1]}\n"
+    )
+    reads: list[str] = []
+    original = loader.read_yaml
+    monkeypatch.setattr(
+        loader, "read_yaml", lambda text, file: reads.append(file) or original(text, file)
+    )
+    result = CliRunner().invoke(app, ["validate", str(path)])
+    assert result.exit_code == 0, result.output
+    assert "300 states, 900 transitions" in result.output
+    assert reads == [str(path)]

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import pytest
+import yaml
 
 from hds.errors import TaskSpecError
+from hds.spec import yaml_source
 from hds.spec.yaml_source import Mark, format_loc, read_yaml
 
 
@@ -53,6 +55,61 @@ def test_format_loc() -> None:
     assert format_loc(()) == ""
 
 
-def test_absurd_nesting_is_an_error_not_a_crash() -> None:
-    with pytest.raises(TaskSpecError, match="nested too deeply"):
-        read_yaml("a: " + "[" * 50_000 + "]" * 50_000 + "\n", "f.yaml")
+@pytest.mark.parametrize("depth", [150, 50_000])
+def test_absurd_nesting_is_an_error_not_a_crash(depth: int) -> None:
+    with pytest.raises(TaskSpecError, match=r"f\.yaml:1:[0-9]+: .*nest"):
+        read_yaml("a: " + "[" * depth + "]" * depth + "\n", "f.yaml")
+
+
+_SAMPLE = (
+    "hds: 1\nname: 'x'\nstates:\n  - {id: 1, contacts: [[a, 7]], dof: 3, label: on}\n"
+    "  - id: -2\n    dof: 0.5\n    contacts: []\ntransitions: [[1, -2], [-2, 1]]\n"
+    "goal: &g 017\nstart: *g\nnull: ~\nwhen: 2026-12-14\n"
+)
+
+
+@pytest.mark.parametrize("loader", ["C", "pure Python"])
+def test_libyaml_and_the_pure_python_parser_read_the_same(
+    loader: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    if loader == "pure Python":
+        monkeypatch.setattr(yaml_source, "_LOADER", yaml.SafeLoader)
+    elif not yaml.__with_libyaml__:
+        pytest.skip("PyYAML built without libyaml")
+    document = read_yaml(_SAMPLE, "f.yaml")
+    assert document.data == yaml.safe_load(_SAMPLE.replace("2026-12-14", "'2026-12-14'"))
+    assert document.mark_for(("states", 0, "label")) == Mark(4, 48)
+    assert document.mark_for(("states", 1, "dof"), key=True) == Mark(6, 5)
+    assert document.mark_for(("transitions", 1, 0)) == Mark(8, 25)
+    assert document.mark_for(("start",)) == Mark(10, 8)  # an alias: where it is used
+    assert document.yaml11_booleans == {("states", 0, "label"): "on"}
+
+
+def test_every_limit_is_named_where_it_is_reached(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(yaml_source, "MAX_VALUES", 10)
+    with pytest.raises(TaskSpecError, match=r"f\.yaml:1:\d+: the document holds more than 10 "):
+        read_yaml("a: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n", "f.yaml")
+    monkeypatch.setattr(yaml_source, "MAX_VALUES", 10**6)
+    monkeypatch.setattr(yaml_source, "MAX_ALIAS_VALUES", 100)
+    bomb = (
+        "a: &a [1, 2, 3, 4, 5, 6, 7, 8, 9]\nb: &b [*a, *a, *a, *a, *a, *a, *a, *a, *a]\n"
+        "c: [*b, *b]\n"
+    )
+    with pytest.raises(TaskSpecError, match=r"f\.yaml:3:\d+: expanding the aliases adds more"):
+        read_yaml(bomb, "f.yaml")
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("a: *nowhere\n", "f.yaml:1:4: a: alias *nowhere names no anchor defined before it"),
+        ("a: !!int abc\n", "f.yaml:1:4: a: 'abc' is not a !!int value"),
+        ("a: !!float [1]\n", "f.yaml:1:4: a: YAML tag '!!float' is not allowed"),
+        ("a: 1\nb: \x07\n", "f.yaml:2:4: character #x0007 is not allowed in YAML"),
+        ("", "f.yaml:1:1: the file is empty"),
+    ],
+)
+def test_reader_problems_are_located(text: str, message: str) -> None:
+    with pytest.raises(TaskSpecError) as caught:
+        read_yaml(text, "f.yaml")
+    assert str(caught.value).startswith(message)
