@@ -88,14 +88,18 @@ def write_log(
 
 
 def read_log(
-    path: str | os.PathLike[str], required: Collection[str], error: Callable[[str], Exception]
+    path: str | os.PathLike[str],
+    required: Collection[str],
+    error: Callable[[str], Exception],
+    *,
+    text: Collection[str] = (),
 ) -> tuple[dict[str, Any], dict[str, Any]]:
     """The arrays of a ``.npz`` log and the metadata of the ``.json`` beside it (``source``
     added); every problem is raised as ``error(message)`` naming the file: an unreadable or
-    truncated archive, a missing array, a complex or non-finite number (a NaN would silently
-    change what the log says), metadata that is not a JSON object in UTF-8."""
+    truncated archive, a missing array, a required array (other than those named in ``text``)
+    that does not hold numbers, a complex or non-finite number (a NaN would silently change
+    what the log says), metadata that is not a JSON object in UTF-8."""
     import json
-    import zipfile
 
     import numpy as np
 
@@ -108,13 +112,22 @@ def read_log(
             arrays = {key: np.asarray(data[key]) for key in data.files}
     except FileNotFoundError:
         raise error(f"{npz}: no such file") from None
-    except (OSError, ValueError, EOFError, zipfile.BadZipFile) as problem:
+    except Exception as problem:
+        # whatever a damaged archive makes zipfile, zlib or numpy's header parser raise
+        # (BadZipFile, zlib.error, EOFError, TokenError, SyntaxError, ValueError, …): the file
+        # is not a readable log
         reason = str(problem) or type(problem).__name__
         raise error(f"{npz}: not a readable .npz log ({reason})") from None
     if missing:
         raise error(
             f"{npz}: missing arrays {sorted(missing)}; this log holds {', '.join(sorted(required))}"
         )
+    for key in sorted(set(required) - set(text)):
+        if arrays[key].dtype.kind not in "biufc":  # complex: said just below
+            raise error(
+                f"{npz}: array {key!r} holds {arrays[key].dtype} values; a log's {key!r} holds "
+                "numbers"
+            )
     for key, values in arrays.items():
         if values.dtype.kind == "c":
             raise error(f"{npz}: array {key!r} holds complex numbers; a log holds real ones")

@@ -43,9 +43,12 @@ class TrialRecording:
         return write_log(Path(folder) / self.name, self.arrays, meta)
 
 
-def read_recording(path: str | os.PathLike[str], required: tuple[str, ...]) -> TrialRecording:
-    """A recording written by :meth:`TrialRecording.save` holding at least ``required``."""
-    arrays, metadata = read_log(path, required, RecordingError)
+def read_recording(
+    path: str | os.PathLike[str], required: tuple[str, ...], *, text: tuple[str, ...] = ()
+) -> TrialRecording:
+    """A recording written by :meth:`TrialRecording.save` holding at least ``required`` (the
+    arrays in ``text`` hold text, the others numbers)."""
+    arrays, metadata = read_log(path, required, RecordingError, text=text)
     if metadata.get("format") != FORMAT:
         raise RecordingError(
             f"{path}: not a trial recording (its .json has no format {FORMAT!r}); record "

@@ -34,8 +34,11 @@ _EXAMPLES_AT: dict[Loc, str] = {
     ("scene", "goal"): "goal: {pose: {x_m: 0.0, y_m: 0.0}}",
     ("scene", "fixed"): "fixed: [{vertices: [[-0.1, -0.01], [0.1, -0.01], [0.1, 0], [-0.1, 0]]}]",
     ("scene", "moving"): "moving: {vertices: [[-0.01, 0], [0.01, 0], [0.01, 0.02], [-0.01, 0.02]]}",
+    ("scene", "fixed", "name"): "name: left-support",
+    ("demonstrations", "name"): "name: first-try",
 }
-"""Examples of a missing field where its name alone would suggest the wrong one."""
+"""Examples of a missing field where its name alone would suggest the wrong one (by location,
+list indices left out)."""
 
 
 def _unwrap(annotation: object) -> list[object]:
@@ -109,7 +112,8 @@ def _message(root: type[BaseModel], error: ErrorDetails, loc: Loc, document: Yam
         return f"unknown field {key!r} (valid fields: {', '.join(valid)}){_suggest(key, valid)}"
     if kind == "missing":
         field = str(loc[-1])
-        sample = _EXAMPLES_AT.get(loc) or _EXAMPLES.get(field)
+        where = tuple(part for part in loc if not isinstance(part, int))
+        sample = _EXAMPLES_AT.get(where) or _EXAMPLES.get(field)
         example = f" (for example '{sample}')" if sample else ""
         return f"required field {field!r} is missing; add it{example}"
     if kind == "literal_error" and loc == ("hds",):

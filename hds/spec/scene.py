@@ -132,15 +132,7 @@ class _Outline(_Strict):
                     f"vertices {index} and {(index + 1) % len(vertices)} are the same point; "
                     "remove one"
                 )
-        polygon = shapely.Polygon(vertices)
-        if not polygon.is_valid:
-            raise _error(
-                f"the polygon is not simple: {_crossing(vertices)}; list the vertices in order "
-                "around the outline"
-            )
-        if polygon.area < 1e-10:
-            raise _error("the polygon has no area; give at least three vertices not on one line")
-        return vertices
+        return vertices  # crossing edges are checked by the scene, which knows their labels
 
     @model_validator(mode="after")
     def _label_counts(self) -> _Outline:
@@ -155,8 +147,26 @@ class _Outline(_Strict):
         return shapely.Polygon(np.asarray(self.vertices) + np.asarray(offset))
 
 
-def _crossing(vertices: list[tuple[float, float]]) -> str:
-    """Which two edges of an outline cross or touch (edge k runs from vertex k to k + 1)."""
+def _outline_problem(
+    vertices: list[tuple[float, float]], vertex_labels: list[str], edge_labels: list[str]
+) -> str | None:
+    """What makes an outline no simple polygon (crossing edges, no area), or None."""
+    polygon = shapely.Polygon(vertices)
+    if not polygon.is_valid:
+        crossing = _crossing(vertices, vertex_labels, edge_labels)
+        return (
+            f"the polygon is not simple: {crossing}; list the vertices in order around the outline"
+        )
+    if polygon.area < 1e-10:
+        return "the polygon has no area; give at least three vertices not on one line"
+    return None
+
+
+def _crossing(
+    vertices: list[tuple[float, float]], vertex_labels: list[str], edge_labels: list[str]
+) -> str:
+    """Which two edges of an outline cross or touch, by label (edge k runs from vertex k to
+    k + 1)."""
     n = len(vertices)
     edges = [shapely.LineString([vertices[k], vertices[(k + 1) % n]]) for k in range(n)]
     for i in range(n):
@@ -166,10 +176,11 @@ def _crossing(vertices: list[tuple[float, float]]) -> str:
             meeting = edges[i].intersection(edges[j])
             if not meeting.is_empty:
                 x, y = meeting.representative_point().coords[0]
-                return (
-                    f"edge {i} (vertices {i}–{(i + 1) % n}) and edge {j} (vertices "
-                    f"{j}–{(j + 1) % n}) cross or touch at ({x:g}, {y:g})"
+                first, second = (
+                    f"edge {edge_labels[k]} ({vertex_labels[k]}–{vertex_labels[(k + 1) % n]})"
+                    for k in (i, j)
                 )
+                return f"{first} and {second} cross or touch at ({x:g}, {y:g})"
     return "its edges cross or touch each other"
 
 
@@ -363,6 +374,11 @@ class SceneSpec(_Strict):
     @model_validator(mode="after")
     def _check_scene(self) -> SceneSpec:
         errors: list[_Problem] = []
+        for part, loc, vertex_labels, edge_labels in self._outlines():
+            problem = _outline_problem(part.vertices, vertex_labels, edge_labels)
+            if problem is not None:
+                errors.append(((*loc, "vertices"), problem, part.vertices))
+        _raise(errors, "SceneSpec")  # the checks below need simple polygons
         self._check_labels(errors)
         self._check_start(errors)
         self._check_goal(errors)

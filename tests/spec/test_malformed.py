@@ -161,8 +161,7 @@ CASES = [
         "scene_self_intersecting.yaml",
         6,
         "scene.fixed[0].vertices",
-        "the polygon is not simple: edge 0 (vertices 0–1) and edge 2 (vertices 2–3) cross or "
-        "touch at (0.05, 0.05)",
+        "the polygon is not simple: edge 1 (a–b) and edge 3 (c–d) cross or touch at (0.05, 0.05)",
     ),
     (
         "scene_starts_inside.yaml",
@@ -337,3 +336,24 @@ def test_validate_reads_a_task_file_once(tmp_path: Path, monkeypatch: pytest.Mon
     assert result.exit_code == 0, result.output
     assert "300 states, 900 transitions" in result.output
     assert reads == [str(path)]
+
+
+def test_a_missing_part_or_demonstration_name_gets_its_own_example(tmp_path: Path) -> None:
+    path = tmp_path / "t.yaml"
+    path.write_text(
+        "hds: 1\nname: t\nscene:\n  fixed:\n    - vertices: [[0, 0], [0.1, 0], [0.1, 0.01], "
+        "[0, 0.01]]\n  moving: {vertices: [[-0.01, 0], [0.01, 0], [0.01, 0.02], [-0.01, 0.02]]}\n"
+        "  start: {pose: {x_m: 0.0, y_m: 0.05}}\n  goal: {pose: {x_m: 0.0, y_m: 0.02}}\n"
+        "demonstrations:\n  - {waypoints: [{x_m: 0, y_m: 0.05}, {x_m: 0, y_m: 0.02}]}\n"
+    )
+    result = CliRunner().invoke(app, ["validate", str(path)])
+    assert result.exit_code == 2
+    assert (
+        "scene.fixed[0].name: required field 'name' is missing; add it (for example "
+        "'name: left-support')" in result.output
+    )
+    assert (
+        "demonstrations[0].name: required field 'name' is missing; add it (for example "
+        "'name: first-try')" in result.output
+    )
+    assert "my-task" not in result.output

@@ -113,3 +113,4 @@ def test_reader_problems_are_located(text: str, message: str) -> None:
     with pytest.raises(TaskSpecError) as caught:
         read_yaml(text, "f.yaml")
     assert str(caught.value).startswith(message)
+    assert "position" not in str(caught.value) and "<unicode string>" not in str(caught.value)

@@ -85,6 +85,22 @@ def _placement(folder: Path) -> None:
     meta.write_text(json.dumps(data))
 
 
+def _damaged_member(folder: Path) -> None:
+    """A byte flipped inside a compressed array: the archive opens, the member does not."""
+    npz = folder / "demos" / f"{LOG}.npz"
+    raw = bytearray(npz.read_bytes())
+    raw[1022] ^= 0xFF
+    npz.write_bytes(bytes(raw))
+
+
+def _text_numbers(folder: Path) -> None:
+    _rewrite(folder, lambda a: a.__setitem__("compression_m", np.array(["x"] * 364)))
+
+
+def _short_truth(folder: Path) -> None:
+    _rewrite(folder, lambda a: a.__setitem__("truth", a["truth"][:10]))
+
+
 CASES = {
     "truncated npz": (_truncated, "not a readable .npz log"),
     "empty npz": (_empty, "not a readable .npz log"),
@@ -97,6 +113,9 @@ CASES = {
     "metadata nested deeply": (_metadata("[" * 100_000 + "]" * 100_000), "nested too deeply"),
     "placement not a mapping": (_placement, "placement_m must map each fixed part"),
     "a pipe, not a file": (_fifo, "not a regular file"),
+    "damaged compressed array": (_damaged_member, "not a readable .npz log"),
+    "numbers written as text": (_text_numbers, "array 'compression_m' holds <U1 values"),
+    "truth of the wrong length": (_short_truth, "truth is (10,), expected (364,)"),
 }
 
 

@@ -100,7 +100,10 @@ class JointStateLog:
     def load(cls, path: str | os.PathLike[str]) -> JointStateLog:
         """Read a log written by :meth:`save` (give the ``.npz``); errors name the file."""
         arrays, metadata = read_log(
-            path, ("time_s", "position", "velocity", "effort", "names"), DemonstrationFileError
+            path,
+            ("time_s", "position", "velocity", "effort", "names"),
+            DemonstrationFileError,
+            text=("names",),
         )
         times, names = arrays["time_s"], arrays["names"]
         if times.ndim != 1 or names.ndim != 1:

@@ -133,7 +133,13 @@ class PlanarLog:
                 raise PlanarLogError(f"{npz}: {key} is {arrays[key].shape}, expected {shape}")
         if samples < 2 or not np.all(np.diff(arrays["time_s"]) > 0):
             raise PlanarLogError(f"{npz}: time_s must hold 2 or more increasing times")
-        truth = tuple(str(t) for t in arrays.get("truth", np.array([""] * samples)))
+        truth_array = arrays.get("truth", np.array([""] * samples))
+        if truth_array.shape != (samples,):
+            raise PlanarLogError(
+                f"{npz}: truth is {truth_array.shape}, expected ({samples},) (one formation "
+                "label per sample)"
+            )
+        truth = tuple(str(t) for t in truth_array)
         return cls(
             arrays["time_s"].astype(float),
             arrays["pose"].astype(float),

@@ -129,7 +129,11 @@ class PlanarTrace:
 def read_trial(path: Path) -> PlanarTrace:
     """A recording written by :func:`recording_of`; the trace's state and desired event at each
     observation (the step at or before it)."""
-    recording = read_recording(path, (*SENSOR_CHANNELS, *TRACE_CHANNELS))
+    recording = read_recording(
+        path,
+        (*SENSOR_CHANNELS, *TRACE_CHANNELS),
+        text=("trace_state", "trace_event", "trace_desired"),
+    )
     arrays, metadata = recording.arrays, recording.metadata
     parts = metadata.get("parts")
     count, steps_count = len(arrays["time_s"]), len(arrays["trace_time_s"])
