@@ -19,9 +19,7 @@ Goals (issue 14): 10^5 states / 10^6 transitions validate and plan in ≤ 10 s a
 from __future__ import annotations
 
 import argparse
-import datetime
 import os
-import platform
 import subprocess
 import sys
 import tempfile
@@ -30,6 +28,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+from bench_header import machine_line
 
 
 def automaton_file(states: int, transitions: int, rng: np.random.Generator) -> str:
@@ -101,14 +100,8 @@ def main() -> None:
     parser.add_argument("--scene-parts", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=7)
     args = parser.parse_args()
-    print(
-        f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
-        f"cores, {platform.system()} {platform.release()}"
-    )
-    print(
-        f"python {platform.python_version()}, PyYAML {yaml.__version__} (libyaml: "
-        f"{yaml.__with_libyaml__}); seed {args.seed}"
-    )
+    print(machine_line())
+    print(f"PyYAML {yaml.__version__} (libyaml: {yaml.__with_libyaml__}); seed {args.seed}")
     hds = [sys.executable, "-m", "hds"]
     baseline = "import sys, yaml; yaml.load(open(sys.argv[1]).read(), Loader=yaml.CSafeLoader)"
     print(

@@ -25,9 +25,6 @@ Goals (issue 2): 10^6 transitions prepared in under 1 s, a query under 20 µs, a
 from __future__ import annotations
 
 import argparse
-import datetime
-import os
-import platform
 import time
 from dataclasses import dataclass
 
@@ -35,6 +32,7 @@ import networkx as nx
 import numpy as np
 import scipy
 import scipy.sparse as sp
+from bench_header import machine_line
 from numpy.typing import NDArray
 from scipy.sparse.csgraph import dijkstra
 
@@ -179,12 +177,9 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=7)
     parser.add_argument("--baseline-queries", type=int, default=10)
     args = parser.parse_args()
+    print(machine_line())
     print(
-        f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
-        f"cores, {platform.system()} {platform.release()}"
-    )
-    print(
-        f"python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, "
+        f"numpy {np.__version__}, scipy {scipy.__version__}, "
         f"networkx {nx.__version__}; seed {args.seed}; weights time=10, others 1"
     )
     header = (

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 import time
 from pathlib import Path
@@ -357,3 +358,18 @@ def test_a_missing_part_or_demonstration_name_gets_its_own_example(tmp_path: Pat
         "'name: first-try')" in result.output
     )
     assert "my-task" not in result.output
+
+
+def test_a_file_of_more_than_the_old_value_budget_reads(tmp_path: Path) -> None:
+    """A 2,000-state file of 60,000 transitions (about 250,000 values) was refused as "an alias
+    bomb?" when every file was limited to 200,000 values; it holds no alias at all."""
+    states = "".join(f"  - {{id: {i}, contacts: [[v{i}, e]], dof: 1}}\n" for i in range(2000))
+    arcs = "".join(f"  - [{i}, {(i + k) % 2000}]\n" for i in range(2000) for k in range(1, 31))
+    path = tmp_path / "big.yaml"
+    path.write_text(
+        "hds: 1\nname: big\nstates:\n" + states + "transitions:\n" + arcs + "start: 0\n"
+        "goal: 60\ndemonstrations:\n  - {name: d, path: [0, 30, 60], durations: [1, 2]}\n"
+    )
+    result = CliRunner().invoke(app, ["plan", str(path), "--json"])
+    assert result.exit_code == 0, result.output
+    assert json.loads(result.output)["path"] == [0, 30, 60]
