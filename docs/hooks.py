@@ -3,16 +3,11 @@ so they cannot drift."""
 
 from __future__ import annotations
 
-import importlib
 import json
 import re
 from pathlib import Path
 from typing import Any
 
-MARKERS = {
-    "<!-- hds:yaml-reference -->": "hds.spec.reference:markdown_reference",
-    "<!-- hds:cli-reference -->": "hds.cli_docs:markdown_cli_reference",
-}
 PEG_RESULTS = "<!-- hds:peg-results -->"
 PEG_VARIANTS = (
     "joint",
@@ -63,12 +58,6 @@ def spindle_summary(docs_dir: Path) -> str:
 
 
 def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
-    for marker, target in MARKERS.items():
-        if marker in markdown:
-            module, function = target.split(":")
-            markdown = markdown.replace(
-                marker, getattr(importlib.import_module(module), function)()
-            )
     if PEG_RESULTS in markdown:
         markdown = markdown.replace(PEG_RESULTS, peg_results(Path(config["docs_dir"])))
     if SPINDLE_SUMMARY in markdown:

@@ -277,6 +277,8 @@ def validate(file: TaskFile) -> None:
     else:
         for warning in document.warnings:
             err.print(str(warning), markup=False)
+    for warning in document.shape_warnings:
+        err.print(str(warning), markup=False)
     if not spec.discovered:
         out.print(f"{file}: no states yet; 'hds discover {file} -o FILE' writes them", markup=False)
     else:
@@ -295,7 +297,7 @@ def validate(file: TaskFile) -> None:
     out.print(
         f"{file}: ok ({len(spec.states)} states, {len(spec.transitions)} transitions, "
         f"{len(spec.demonstrations)} demonstrations, {len(spec.dispositions)} "
-        f"dispositions, {len(document.warnings)} warnings)",
+        f"dispositions, {len(document.warnings) + len(document.shape_warnings)} warnings)",
         markup=False,
     )
 
@@ -1016,6 +1018,15 @@ def discover(
     else:
         write_task(spec, output, header=header)
     out.print(f"{report}\nwrote {output}", markup=False)
+    dead_ends = spec.dead_ends()
+    if dead_ends:
+        out.print(
+            f"dead ends: {', '.join(map(str, dead_ends))} (formations the exploration entered "
+            "but never saw left; a trial that reaches one fails unless replanning finds a way "
+            "on, and a longer --budget-s or a demonstration through it may find its exits; "
+            "hds validate lists them, no other command repeats this)",
+            markup=False,
+        )
 
 
 def _discover_output(output: Path | None, in_place: bool, file: Path | None) -> Path:

@@ -107,6 +107,9 @@ def test_validate_reports_ok_and_warnings(
     code, output = _run(runner, "validate", str(warned))
     assert code == 0
     assert f"{warned}:4:10: warning: states[0].id: state 9 is a dead end" in output
+    assert "1 warnings)" in output
+    code, output = _run(runner, "plan", str(warned))
+    assert code == 0 and "dead end" not in output  # validate says it; other commands do not
 
 
 def test_db_lists_every_demonstrated_transition(runner: CliRunner, spindle_file: Path) -> None:

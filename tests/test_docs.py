@@ -23,7 +23,8 @@ def test_generated_references_cover_every_field_and_command() -> None:
         for name in model.model_fields:
             assert (model.__name__, name) in _TYPE_NAMES, f"describe {model.__name__}.{name}"
     reference = markdown_reference()
-    assert "| `dof` | integer ≥ 0 | yes |" in reference
+    assert "| `dof` | integer ≥ 0 | required |" in reference
+    assert "| `tolerance_m` | number | `0.002` |" in reference  # defaults are listed
     cli = markdown_cli_reference()
     for command in ("validate", "schema", "db", "plan", "draw", "tasks"):
         assert f"## `hds {command}`" in cli
@@ -68,3 +69,12 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
     assert "| EPP reliable | feature | off |" in randomised and "| EPP reliable (replay) |" in (
         randomised
     )
+
+
+def test_the_committed_reference_pages_are_current() -> None:
+    from hds.reference_pages import PAGES as GENERATED
+    from hds.reference_pages import stale_pages
+
+    assert stale_pages(PAGES) == [], "regenerate them: python -m hds.reference_pages docs/pages"
+    for page in GENERATED:
+        assert "| --- |" in (PAGES / page).read_text()  # generated text, not a placeholder

@@ -25,7 +25,11 @@ class TaskDocument:
     spec: TaskSpec
     file: str
     warnings: tuple[Diagnostic, ...]
+    """About the input (every command prints them)."""
     source: YamlDocument
+    shape_warnings: tuple[Diagnostic, ...] = ()
+    """About the automaton's shape: dead ends, unreachable states (``hds validate`` prints
+    them)."""
 
 
 AUTOMATON_FIELDS = ("states", "transitions", "start", "goal")
@@ -65,13 +69,17 @@ def parse_task(
             spec = TaskSpec.model_validate(document.data, context=context)
     except ValidationError as error:
         raise TaskSpecError(diagnostics_from(error, document, TaskSpec)) from None
-    warnings = []
-    for loc, message in spec.warnings():
-        mark = document.mark_for(loc)
-        warnings.append(
+
+    def located(found: list[tuple[tuple[str | int, ...], str]]) -> tuple[Diagnostic, ...]:
+        marks = ((loc, message, document.mark_for(loc)) for loc, message in found)
+        return tuple(
             Diagnostic(file, mark.line, mark.column, format_loc(loc), message, "warning")
+            for loc, message, mark in marks
         )
-    return TaskDocument(spec, file, tuple(warnings), document)
+
+    return TaskDocument(
+        spec, file, located(spec.warnings()), document, located(spec.shape_warnings())
+    )
 
 
 def read_task_document(

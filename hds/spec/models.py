@@ -40,9 +40,13 @@ from hds.planning.weights import MAX_WEIGHT
 from hds.spec.controllers import ControllerSpec
 from hds.spec.ids import StateId, StateIdPairs, check_state_id, describe
 from hds.spec.refinement import RefinementSpec, refine_applies
-from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec, unknown_feature
+from hds.spec.scene import SCENE_PLUGIN, PoseSpec, SceneSpec, pose_text, unknown_feature
 
 LANGUAGE_VERSION = 1
+
+FAR_START_M = 0.005
+"""A waypoint demonstration starting further than this from the scene's start is warned of (a
+heading turned in free space is not: the stage turns it on the way)."""
 
 
 def check_feature(value: object) -> str:
@@ -533,6 +537,19 @@ class TaskSpec(_Strict):
             return self
         labels = self.scene.labels()
         problems = _Problems()
+        for index, demo in enumerate(self.demonstrations):
+            if demo.waypoints is None:
+                continue
+            first = demo.waypoints[0].as_tuple()
+            found = self.scene.overlap(first)
+            if found is not None:
+                problems.add(
+                    ("demonstrations", index, "waypoints", 0),
+                    f"the first waypoint puts the moving part inside fixed part {found[0]!r} "
+                    f"(overlap {found[1] * 1e6:.1f} mm² at {pose_text(first)}); the "
+                    "simulator would fling the part out: start the demonstration clear of it",
+                    demo.waypoints[0].model_dump(exclude_none=True),
+                )
         for index, state in enumerate(self.states):
             for pair_index, pair in enumerate(state.contacts):
                 for end, feature in enumerate(pair):
@@ -657,6 +674,28 @@ class TaskSpec(_Strict):
         order = breadth_first_order(graph, index[self.start], return_predecessors=False)
         return frozenset(ids[i] for i in order)
 
+    def _far_starts(self) -> list[tuple[tuple[str | int, ...], str]]:
+        """Waypoint demonstrations that start away from the scene's start (maybe meant)."""
+        found: list[tuple[tuple[str | int, ...], str]] = []
+        if self.scene is None:
+            return found
+        for index, demo in enumerate(self.demonstrations):
+            if demo.waypoints is None:
+                continue
+            first = demo.waypoints[0].as_tuple()
+            distance_m = self.scene.start_offset(first)
+            if distance_m > FAR_START_M:
+                found.append(
+                    (
+                        ("demonstrations", index, "waypoints", 0),
+                        f"demonstration {demo.name!r} starts {distance_m * 1e3:.1f} mm from "
+                        "the scene's start; trials start there, so its "
+                        "first segment may not fit them (start it at the scene's start, or "
+                        "ignore this if the detour is meant)",
+                    )
+                )
+        return found
+
     def state(self, state_id: int | str) -> StateSpec:
         """The declared state with this id (``KeyError`` if there is none)."""
         for state in self.states:
@@ -665,8 +704,8 @@ class TaskSpec(_Strict):
         raise KeyError(state_id)
 
     def warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
-        """Located warnings: logs read from outside the task file's folder, dead-end states and
-        states the start cannot reach."""
+        """Located warnings about the input: logs read from outside the task file's folder,
+        waypoint demonstrations that start away from the scene's start."""
         outside: list[tuple[tuple[str | int, ...], str]] = [
             (
                 ("demonstrations", index, "log"),
@@ -676,11 +715,17 @@ class TaskSpec(_Strict):
             for index, demo in enumerate(self.demonstrations)
             if demo.log is not None and leaves_folder(demo.log)
         ]
+        return outside + self._far_starts()
+
+    def shape_warnings(self) -> list[tuple[tuple[str | int, ...], str]]:
+        """Located warnings about the automaton's shape: dead-end states (no arc leaves them and
+        they are not the goal) and states the start cannot reach. ``hds validate`` prints them;
+        for an automaton ``hds discover`` wrote, its summary says them once."""
         if not self.states or self.start is None:
-            return outside
+            return []
         reachable = self.reachable_states
         leaving = {source for source, _ in self.transitions}
-        found = outside
+        found: list[tuple[tuple[str | int, ...], str]] = []
         for index, state in enumerate(self.states):
             if state.id != self.goal and state.id not in leaving:
                 found.append(
@@ -698,6 +743,11 @@ class TaskSpec(_Strict):
                     )
                 )
         return found
+
+    def dead_ends(self) -> list[int | str]:
+        """States no transition leaves, other than the goal."""
+        leaving = {source for source, _ in self.transitions}
+        return [s.id for s in self.states if s.id != self.goal and s.id not in leaving]
 
 
 def leaves_folder(relative: str) -> bool:

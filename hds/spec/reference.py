@@ -137,7 +137,10 @@ RULES = [
     "area); every feature label of the scene is unique; the moving part does not start inside a "
     "fixed part (checked at the start pose, or the start region's centre and corners); a goal "
     "contact pairs a vertex with an edge, one of the moving part and one of a fixed part, both "
-    "declared (or generated) labels. Waypoint demonstrations need a scene.",
+    "declared (or generated) labels. Waypoint demonstrations need a scene; "
+    "a waypoint demonstration's first pose is clear of every fixed part (one more than 5 mm "
+    "from the scene's start is a warning); a pose goal does not put the moving part into a fixed "
+    "part by more than its tolerance: all checked before anything is simulated.",
     "A `refine:` section refines each channel once (compression needs the scene's compliant "
     "joint); band boundaries increase strictly and the hysteresis is under half the narrowest "
     "band; a state's `bands` name one band of each refinement that splits its formation, in the "
@@ -151,14 +154,29 @@ RULES = [
 ]
 
 
+def _default(field: FieldInfo) -> str:
+    """How a field's default reads in the table (``required`` when it has none)."""
+    if field.is_required():
+        return "required"
+    value = field.get_default(call_default_factory=True, validated_data={})
+    if value is None:
+        return "—"
+    if isinstance(value, bool):
+        return f"`{str(value).lower()}`"
+    if isinstance(value, BaseModel):
+        return "see below"
+    if isinstance(value, tuple):
+        value = list(value)
+    return f"`{value}`"
+
+
 def _field_row(model: type[BaseModel], name: str, field: FieldInfo) -> str:
     kind = _TYPE_NAMES.get((model.__name__, name), "")
-    required = "yes" if field.is_required() else "no"
-    return f"| `{name}` | {kind} | {required} | {field.description or ''} |"
+    return f"| `{name}` | {kind} | {_default(field)} | {field.description or ''} |"
 
 
 def _table(model: type[BaseModel]) -> list[str]:
-    lines = ["| field | type | required | meaning |", "| --- | --- | --- | --- |"]
+    lines = ["| field | type | default | meaning |", "| --- | --- | --- | --- |"]
     lines += [_field_row(model, name, field) for name, field in model.model_fields.items()]
     return lines
 

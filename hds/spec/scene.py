@@ -147,6 +147,11 @@ class _Outline(_Strict):
         return shapely.Polygon(np.asarray(self.vertices) + np.asarray(offset))
 
 
+def pose_text(pose: tuple[float, float, float]) -> str:
+    """``x = 0.1 m, y = 0.02 m, θ = 15°`` for messages."""
+    return f"x = {pose[0]:g} m, y = {pose[1]:g} m, θ = {math.degrees(pose[2]):g}°"
+
+
 def _outline_problem(
     vertices: list[tuple[float, float]], vertex_labels: list[str], edge_labels: list[str]
 ) -> str | None:
@@ -478,26 +483,62 @@ class SceneSpec(_Strict):
         c, s = math.cos(theta), math.sin(theta)
         return shapely.affinity.affine_transform(union, [c, -s, s, c, x, y])
 
+    def overlap(
+        self, pose: tuple[float, float, float], inset_m: float = 0.0
+    ) -> tuple[str, float] | None:
+        """The first fixed part the moving part overlaps at ``pose`` (shrunk by ``inset_m``
+        all round) and the overlap in m², or None when it is clear of every one."""
+        moving = self.moving_shape(pose)
+        if inset_m > 0:
+            moving = moving.buffer(-inset_m)
+        for part in self.fixed:
+            area = moving.intersection(part.shape()).area
+            if area > 1e-9:
+                return part.name, area
+        return None
+
     def _check_start(self, errors: list[_Problem]) -> None:
         for pose in self.start.poses():
-            moving = self.moving_shape(pose)
-            for _index, part in enumerate(self.fixed):
-                overlap = moving.intersection(part.shape()).area
-                if overlap > 1e-9:
-                    loc = ("start", "pose") if self.start.pose is not None else ("start", "region")
-                    errors.append(
-                        (
-                            loc,
-                            f"the moving part starts inside fixed part {part.name!r} "
-                            f"(overlap {overlap * 1e6:.1f} mm² at x = {pose[0]:g} m, "
-                            f"y = {pose[1]:g} m, θ = {math.degrees(pose[2]):g}°); move the "
-                            "start clear of it",
-                            list(pose),
-                        )
+            found = self.overlap(pose)
+            if found is not None:
+                loc = ("start", "pose") if self.start.pose is not None else ("start", "region")
+                errors.append(
+                    (
+                        loc,
+                        f"the moving part starts inside fixed part {found[0]!r} (overlap "
+                        f"{found[1] * 1e6:.1f} mm² at {pose_text(pose)}); move the start clear "
+                        "of it",
+                        list(pose),
                     )
-                    return
+                )
+                return
+
+    def start_offset(self, pose: tuple[float, float, float]) -> float:
+        """How far ``pose`` lies from the start (m): from the start pose, or outside the start
+        region's box (0 inside it); headings are not compared."""
+        if self.start.pose is not None:
+            return math.hypot(pose[0] - self.start.pose.x_m, pose[1] - self.start.pose.y_m)
+        region = self.start.region
+        assert region is not None  # a start is a pose or a region (validated)
+        dx = max(region.x_m[0] - pose[0], 0.0, pose[0] - region.x_m[1])
+        dy = max(region.y_m[0] - pose[1], 0.0, pose[1] - region.y_m[1])
+        return math.hypot(dx, dy)
 
     def _check_goal(self, errors: list[_Problem]) -> None:
+        if self.goal.pose is not None:
+            pose = self.goal.pose.as_tuple()
+            found = self.overlap(pose, inset_m=self.goal.tolerance_m)
+            if found is not None:
+                errors.append(
+                    (
+                        ("goal", "pose"),
+                        f"the goal pose puts the moving part inside fixed part {found[0]!r} "
+                        f"(overlap {found[1] * 1e6:.1f} mm² at {pose_text(pose)}, more than "
+                        f"its {self.goal.tolerance_m * 1e3:g} mm tolerance); no trial can "
+                        "reach it: move the goal clear of the part",
+                        list(pose),
+                    )
+                )
         labels = self.labels()
         moving = {
             label

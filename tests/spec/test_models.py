@@ -69,7 +69,8 @@ def test_dead_ends_and_unreachable_states_are_warnings(tmp_path: Path) -> None:
         "  - {id: 3, contacts: [[a, 2]], dof: 0}\ntransitions: [[1, 2]]\nstart: 1\ngoal: 2\n"
     )
     document = parse_task(text, "t.yaml")
-    assert [str(w) for w in document.warnings] == [
+    assert document.warnings == ()  # about the automaton's shape, not the input
+    assert [str(w) for w in document.shape_warnings] == [
         "t.yaml:6:10: warning: states[2].id: state 3 is a dead end: no transition leaves it and "
         "it is not the goal",
         "t.yaml:6:10: warning: states[2].id: state 3 cannot be reached from start 1",

@@ -43,8 +43,11 @@ def discovered(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPath
     assert "formations" in output and f"wrote {target}" in output
     budget = BUDGETS_S[request.param]
     assert f"discover: {budget}/{budget} simulated s" in output  # progress, on stderr
+    dead_ends = read_task(target).dead_ends()
+    assert ("dead ends: " in output) == bool(dead_ends)  # said once, here, with what it means
     code, output = _hds("demonstrate", target, "--all")
     assert code == 0, output
+    assert "dead end" not in output
     return target
 
 
