@@ -262,7 +262,19 @@ def _weights(document: TaskDocument, disposition: str | None, weight: list[str] 
 
 
 def _fmt(value: float) -> str:
-    return f"{value:.6g}"
+    """A cost or term for display: two decimals from 1 up (``77``, not ``76.9998``), three
+    significant digits below; JSON output keeps the values (see :func:`_json_number`)."""
+    if value != value or value in (float("inf"), float("-inf")):
+        return str(value)
+    if abs(value) >= 1 or value == 0:
+        return f"{value:.2f}".rstrip("0").rstrip(".")
+    return f"{value:.3g}"
+
+
+def _json_number(value: float) -> float:
+    """A computed cost for JSON, without float noise (``2.4``, not ``2.4000000000000004``):
+    twelve significant digits, far beyond what a demonstration measures."""
+    return float(f"{value:.12g}")
 
 
 @app.command()
@@ -470,9 +482,14 @@ def plan_json(
         "start": path.states[0],
         "goal": path.states[-1],
         "path": list(path.states),
-        "cost": path.cost,
+        "cost": _json_number(path.cost),
         "transitions": [
-            {"from": step.source, "to": step.target, "cost": step.cost, "terms": dict(step.terms)}
+            {
+                "from": step.source,
+                "to": step.target,
+                "cost": _json_number(step.cost),
+                "terms": {term: _json_number(value) for term, value in step.terms.items()},
+            }
             for step in path.steps
         ],
     }
@@ -540,7 +557,8 @@ def plan(
     out.print(f"path: {' → '.join(str(s) for s in path.states)}   cost: {_fmt(path.cost)}")
     if not path.steps:
         return
-    table = Table()
+    weighted = " + ".join(f"{_fmt(w)}·{term}" for term, w in weights.items())
+    table = Table(caption=f"each column a cost term of the step; C = {weighted}")
     table.add_column("from", justify="right")
     table.add_column("to", justify="right")
     for term in weights:

@@ -301,3 +301,23 @@ def test_experiment_help_lists_the_experiments_settings(runner: CliRunner) -> No
     assert general.exit_code == 0 and "experiments: peg-generalization, spindle-table" in (
         general.output
     )
+
+
+def test_plan_output_rounds_for_display_explains_c_and_keeps_json_clean(
+    runner: CliRunner, tmp_path: Path
+) -> None:
+    task = tmp_path / "t.yaml"
+    task.write_text(
+        "hds: 1\nname: t\nstates:\n  - {id: 1, dof: 2}\n  - {id: 2, contacts: [[a, 1]], dof: 0}\n"
+        "transitions: [[1, 2]]\nstart: 1\ngoal: 2\ndemonstrations:\n"
+        "  - {name: a, path: [1, 2], durations: [0.1]}\n"
+        "  - {name: b, path: [1, 2], durations: [0.2]}\n"
+        "  - {name: c, path: [1, 2], durations: [0.69997]}\n"
+    )
+    code, output = _run(runner, "plan", str(task), "-w", "time=100")
+    assert code == 0
+    assert "cost: 38.33\n" in output  # 1 + 33.3323… + 3 + 1: two decimals for display
+    assert "C = 1·count + 100·time + 1·reliability + 1·length" in output
+    code, output = _run(runner, "plan", str(task), "--json")
+    terms = json.loads(output)["transitions"][0]["terms"]
+    assert terms["time"] == 0.333323333333  # (0.1 + 0.2 + 0.69997) / 3, twelve digits
