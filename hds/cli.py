@@ -229,6 +229,28 @@ def _resolved(document: TaskDocument, *, warn: bool = True) -> TaskDocument:
     return replace(document, spec=resolve_logs(document.spec, Path(file).parent, document.source))
 
 
+def _check_recordings(document: TaskDocument) -> None:
+    """Located errors for recordings made from another version of the task file (the task's
+    plugin knows what a recording depends on); nothing for a task without a plugin."""
+    from hds.errors import Diagnostic, TaskSpecError
+    from hds.plugins import load_task
+    from hds.spec.yaml_source import format_loc
+
+    name = document.spec.plugin
+    if name is None:
+        return
+    stale = load_task(name).stale
+    problems = stale(document.spec, Path(document.file)) if stale is not None else []
+    if problems:
+        marks = [(loc, message, document.source.mark_for(loc)) for loc, message in problems]
+        raise TaskSpecError(
+            [
+                Diagnostic(document.file, m.line, m.column, format_loc(loc), message)
+                for loc, message, m in marks
+            ]
+        )
+
+
 def _unrecorded(document: TaskDocument) -> list[str]:
     """Waypoint demonstrations of a task file whose logs have not been recorded yet."""
     folder = Path(document.file).parent
@@ -283,6 +305,7 @@ def validate(file: TaskFile) -> None:
     """Check a task file; print every problem as FILE:LINE:COL: field: message."""
     document = read_task_document(file)
     spec = document.spec
+    _check_recordings(document)
     unrecorded = _unrecorded(document)
     if spec.discovered and not unrecorded:
         document = _resolved(document)  # its logs segment against the automaton

@@ -148,6 +148,12 @@ class Bind(Protocol):
     def __call__(self, task_file: Path, /) -> TaskPlugin: ...
 
 
+class Stale(Protocol):
+    def __call__(
+        self, spec: Any, task_file: Path, /
+    ) -> Sequence[tuple[tuple[str | int, ...], str]]: ...
+
+
 @dataclass(frozen=True)
 class TaskPlugin:
     """What an ``hds.tasks`` entry point refers to."""
@@ -178,6 +184,9 @@ class TaskPlugin:
     """``entries(task_file)`` → every demonstrated entry into a state with its channel values
     and the exit taken (:class:`hds.planning.diagnose.Entry`): what ``hds db --diagnose``
     reads to suggest a ``refine:`` band."""
+    stale: Stale | None = field(default=None)
+    """``stale(spec, task_file)`` → ``(location, message)`` of every recording beside the file
+    that was made from another version of it (``hds validate`` reports them, located)."""
     bind: Bind | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""

@@ -442,3 +442,27 @@ def test_discover_in_place_keeps_the_files_comments_and_order(tmp_path: Path) ->
     assert code == 2 and "--in-place writes into a task file" in output
     code, output = _hds("discover", source)
     assert code == 2 and "give -o FILE" in output
+
+
+def test_validate_flags_recordings_made_from_other_waypoints(tmp_path: Path) -> None:
+    source = tmp_path / "corner.yaml"
+    shutil.copy(EXAMPLES / "block_in_corner.yaml", source)
+    code, output = _hds("demonstrate", source, "--all")
+    assert code == 0, output
+    code, output = _hds("validate", source)
+    assert code == 0 and "recorded from another version" not in output
+    text = source.read_text()
+    edited = text.replace(
+        "{x_m: 0.025, y_m: 0.05, speed_m_s: 0.03", "{x_m: 0.024, y_m: 0.05, speed_m_s: 0.03", 1
+    )
+    assert edited != text
+    source.write_text(edited)
+    line = next(n for n, row in enumerate(edited.splitlines(), 1) if "wall-first" in row) + 2
+    code, output = _hds("validate", source)
+    assert code == 2
+    assert (
+        f"{source}:{line}:7: demonstrations[1].waypoints: demos/block-in-corner/"
+        "wall-first.npz was recorded from another version of the scene or of these waypoints"
+        in output
+    )
+    assert "down-then-slide" not in output  # its waypoints did not change

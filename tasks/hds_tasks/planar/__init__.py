@@ -55,6 +55,36 @@ def segment_log(
     return result.path, [round(d, 4) for d in result.durations], report
 
 
+def stale_recordings(task: TaskSpec, task_file: Path) -> list[tuple[tuple[str | int, ...], str]]:
+    """Recorded waypoint demonstrations whose scene or waypoints have changed since (read from
+    each recording's metadata, not segmented)."""
+    import json
+
+    from hds_tasks.planar.waypoints import digest
+
+    if task.scene is None:
+        return []
+    found: list[tuple[tuple[str | int, ...], str]] = []
+    for index, demo in enumerate(task.demonstrations):
+        recording = demo.recording(task.name)
+        if demo.waypoints is None or recording is None:
+            continue
+        metadata = (task_file.parent / recording).with_suffix(".json")
+        try:
+            recorded = json.loads(metadata.read_text(encoding="utf-8")).get("digest")
+        except (OSError, ValueError, AttributeError):
+            continue  # not recorded yet, or unreadable: reported when it is read
+        if recorded != digest(task.scene, demo):
+            found.append(
+                (
+                    ("demonstrations", index, "waypoints"),
+                    f"{recording} was recorded from another version of the scene or of these "
+                    "waypoints; record it again with 'hds demonstrate FILE --all'",
+                )
+            )
+    return found
+
+
 def demonstrated_entries(task_file: Path) -> list[Entry]:
     """Every demonstrated entry into a state: the compliant joint's compression (m) and the
     heading (°) at the moment ψ confirmed the state, and the state the demonstrator left it
@@ -153,6 +183,7 @@ def bind(task_file: Path) -> TaskPlugin:
         task_file=Path(task_file),
         run=run,
         entries=demonstrated_entries,
+        stale=stale_recordings,
     )
 
 
@@ -161,5 +192,6 @@ plugin = TaskPlugin(
     summary="Any planar task declared in a task file's scene: section (give the file)",
     segment=segment_log,
     entries=demonstrated_entries,
+    stale=stale_recordings,
     bind=bind,
 )
