@@ -182,10 +182,11 @@ class Automaton:
 
     def has_transition(self, source: StateId, target: StateId) -> bool:
         try:
-            i, j = self.index[source], self.index[target]
+            key = self.index[source] * len(self.ids) + self.index[target]
         except (KeyError, TypeError):
             return False
-        return bool(self.has_arcs(np.array([i]), np.array([j]))[0])
+        at = int(self._sorted_keys.searchsorted(key))
+        return at < len(self._sorted_keys) and int(self._sorted_keys[at]) == key
 
     def has_arcs(self, sources: NDArray[np.int64], targets: NDArray[np.int64]) -> NDArray[np.bool_]:
         """Whether each ``sources[k] → targets[k]`` (state indices) is an arc."""

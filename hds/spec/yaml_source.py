@@ -90,8 +90,9 @@ class _Positions:
     lines: array[int] = field(default_factory=lambda: array("I"))
     columns: array[int] = field(default_factory=lambda: array("I"))
     sizes: array[int] = field(default_factory=lambda: array("I"))
-    keys: dict[int, list[object]] = field(default_factory=dict)
-    """Per mapping (by its index), its keys in order."""
+    keys: dict[int, dict[object, int]] = field(default_factory=dict)
+    """Per mapping (by its index), each key and the index of the key's own node (its value's
+    node follows it: a key is a scalar)."""
     children: dict[int, list[int]] = field(default_factory=dict)
     """Per container looked into, the indices of its children (filled on demand)."""
 
@@ -128,27 +129,31 @@ class YamlDocument:
             return Mark(1, 1)
         node, key_node = 0, None
         for depth, part in enumerate(loc):
-            children = positions.child_nodes(node)
             keys = positions.keys.get(node)
             if keys is not None:
-                position = _key_position(keys, part)
-                if position is None:
+                key_node = _key_node(keys, part)
+                if key_node is None:
                     break
-                key_node, node = children[2 * position], children[2 * position + 1]
-            elif isinstance(part, int) and 0 <= part < len(children):
-                key_node, node = None, children[part]
+                node = key_node + 1
             else:
-                break
+                children = positions.child_nodes(node)
+                if not (isinstance(part, int) and 0 <= part < len(children)):
+                    break
+                key_node, node = None, children[part]
             if depth == len(loc) - 1 and key and key_node is not None:
                 return positions.mark(key_node)
         return positions.mark(node)
 
 
-def _key_position(keys: list[object], part: str | int) -> int | None:
-    for position, key in enumerate(keys):
-        if key == part or (not isinstance(key, str | int) and str(key) == part):
-            return position
-    return None
+def _key_node(keys: dict[object, int], part: str | int) -> int | None:
+    """The node of the key a location part names (a key that is neither text nor an integer,
+    such as ``null``, is named by its text)."""
+    found = keys.get(part)
+    if found is not None:
+        return found
+    return next(
+        (n for k, n in keys.items() if not isinstance(k, str | int) and str(k) == part), None
+    )
 
 
 def _display_tag(tag: str) -> str:
@@ -165,7 +170,6 @@ class _Frame:
     __slots__ = (
         "anchor",
         "expect_key",
-        "first_seen",
         "key",
         "keys",
         "node",
@@ -180,10 +184,10 @@ class _Frame:
         self.values = values
         self.anchor: str | None = None
         self.tagged = False
-        self.keys: list[object] | None = None
+        self.keys: dict[object, int] | None = None
+        """For a mapping: each key read so far and its node (None for a sequence)."""
         self.expect_key = True
         self.key: object = _SKIP
-        self.first_seen: dict[object, int] = {}
 
 
 class _Builder:
@@ -290,7 +294,7 @@ class _Builder:
         allowed = _MAPPING_TAGS if isinstance(value, dict) else _SEQUENCE_TAGS
         frame.tagged = not self.tag_allowed(event.tag, node, allowed)
         if isinstance(value, dict):
-            frame.keys = self.positions.keys[node] = []
+            frame.keys = self.positions.keys[node] = {}
         if event.anchor is not None:
             frame.anchor = event.anchor
             self.open_anchors.add(event.anchor)
@@ -349,17 +353,16 @@ class _Builder:
         if not is_key:
             what = "merge keys (<<)" if key == "<<" else "complex keys"
             self.problem(node, self.loc(), f"{what} are not supported; write the keys out")
-        elif key in frame.first_seen:
-            seen = self.positions.mark(frame.first_seen[key])
+        elif key in frame.keys:
+            seen = self.positions.mark(frame.keys[key])
             self.problem(
                 node,
                 self.loc((str(key),)),
                 f"duplicate key {key!r} (first at line {seen.line}); keep one of them",
             )
         else:
-            frame.first_seen[key] = node
+            frame.keys[key] = node
             frame.key = key
-        frame.keys.append(frame.key)
 
 
 class _Limit(Exception):
