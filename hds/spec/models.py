@@ -724,10 +724,10 @@ class TaskSpec(_Strict):
         if not self.states or self.start is None:
             return []
         reachable = self.reachable_states
-        leaving = {source for source, _ in self.transitions}
+        dead_ends = set(self.dead_ends())
         found: list[tuple[tuple[str | int, ...], str]] = []
         for index, state in enumerate(self.states):
-            if state.id != self.goal and state.id not in leaving:
+            if state.id in dead_ends:
                 found.append(
                     (
                         (("states", index, "id")),

@@ -70,6 +70,7 @@ def test_dead_ends_and_unreachable_states_are_warnings(tmp_path: Path) -> None:
     )
     document = parse_task(text, "t.yaml")
     assert document.warnings == ()  # about the automaton's shape, not the input
+    assert document.spec.dead_ends() == [3]
     assert [str(w) for w in document.shape_warnings] == [
         "t.yaml:6:10: warning: states[2].id: state 3 is a dead end: no transition leaves it and "
         "it is not the goal",

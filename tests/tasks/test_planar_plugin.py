@@ -462,7 +462,7 @@ def test_validate_flags_recordings_made_from_other_waypoints(tmp_path: Path) -> 
     assert code == 2
     assert (
         f"{source}:{line}:7: demonstrations[1].waypoints: demos/block-in-corner/"
-        "wall-first.npz was recorded from another version of the scene or of these waypoints"
-        in output
+        "wall-first.npz: recorded from another version of the scene or of the waypoints of "
+        "'wall-first'" in output
     )
     assert "down-then-slide" not in output  # its waypoints did not change

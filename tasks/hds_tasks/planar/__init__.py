@@ -27,22 +27,17 @@ def segment_log(
     from hds_tasks.planar.logs import PlanarLog, PlanarLogError
     from hds_tasks.planar.segmentation import segment
     from hds_tasks.planar.spec import planar_spec
-    from hds_tasks.planar.waypoints import digest
+    from hds_tasks.planar.waypoints import stale_message
 
     spec = planar_spec(task, log_path)
     log = PlanarLog.load(log_path)
     demo = next(
         (d for d in spec.demonstrations if d.name == log.metadata.get("demonstration")), None
     )
-    if (
-        demo is not None
-        and demo.waypoints is not None
-        and log.metadata.get("digest") != digest(spec.scene, demo)
-    ):
-        raise PlanarLogError(
-            f"{log_path}: recorded from another version of the scene or of the waypoints of "
-            f"{demo.name!r}; record it again with 'hds demonstrate FILE --all'"
-        )
+    if demo is not None and demo.waypoints is not None:
+        stale = stale_message(demo, spec.scene, log.metadata)
+        if stale is not None:
+            raise PlanarLogError(f"{log_path}: {stale}")
     result = segment(log, spec)
     similarity = difflib.SequenceMatcher(a=result.path, b=result.truth_path).ratio()
     report = {
@@ -60,7 +55,7 @@ def stale_recordings(task: TaskSpec, task_file: Path) -> list[tuple[tuple[str | 
     each recording's metadata, not segmented)."""
     import json
 
-    from hds_tasks.planar.waypoints import digest
+    from hds_tasks.planar.waypoints import stale_message
 
     if task.scene is None:
         return []
@@ -71,17 +66,12 @@ def stale_recordings(task: TaskSpec, task_file: Path) -> list[tuple[tuple[str | 
             continue
         metadata = (task_file.parent / recording).with_suffix(".json")
         try:
-            recorded = json.loads(metadata.read_text(encoding="utf-8")).get("digest")
-        except (OSError, ValueError, AttributeError):
+            recorded = json.loads(metadata.read_text(encoding="utf-8"))
+        except (OSError, ValueError):
             continue  # not recorded yet, or unreadable: reported when it is read
-        if recorded != digest(task.scene, demo):
-            found.append(
-                (
-                    ("demonstrations", index, "waypoints"),
-                    f"{recording} was recorded from another version of the scene or of these "
-                    "waypoints; record it again with 'hds demonstrate FILE --all'",
-                )
-            )
+        stale = stale_message(demo, task.scene, recorded)
+        if stale is not None:
+            found.append((("demonstrations", index, "waypoints"), f"{recording}: {stale}"))
     return found
 
 

@@ -131,6 +131,20 @@ def digest(scene: SceneSpec, demonstration: DemonstrationSpec) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
 
 
+def stale_message(
+    demonstration: DemonstrationSpec, scene: SceneSpec, metadata: object
+) -> str | None:
+    """Why a recording with this metadata no longer fits the demonstration (its scene or its
+    waypoints changed since), or None when it fits."""
+    recorded = metadata.get("digest") if isinstance(metadata, dict) else None
+    if recorded == digest(scene, demonstration):
+        return None
+    return (
+        f"recorded from another version of the scene or of the waypoints of "
+        f"{demonstration.name!r}; record it again with 'hds demonstrate FILE --all'"
+    )
+
+
 def record(spec: TaskSpec, demonstration: DemonstrationSpec, seed: int = 0) -> PlanarLog:
     """Execute one waypoint demonstration on the nominal cell and record it at the log rate."""
     scene, waypoints = spec.scene, demonstration.waypoints
