@@ -79,8 +79,9 @@ def scene_file(parts: int) -> str:
     return "\n".join(lines) + "\n"
 
 
-def timed(command: list[str]) -> tuple[float, float, int]:
-    """Wall seconds, peak resident MB and exit code of ``command`` in a fresh process."""
+def timed(command: list[str]) -> tuple[float, float]:
+    """Wall seconds and peak resident MB of ``command`` in a fresh process (which must
+    succeed)."""
     started = time.perf_counter()
     process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     _, status, usage = os.wait4(process.pid, 0)
@@ -91,7 +92,7 @@ def timed(command: list[str]) -> tuple[float, float, int]:
     code = os.waitstatus_to_exitcode(status)
     if code != 0:
         raise SystemExit(f"{' '.join(command)} exited {code}:\n{problem}")
-    return elapsed, usage.ru_maxrss / 1024, code
+    return elapsed, usage.ru_maxrss / 1024
 
 
 def main() -> None:
@@ -120,9 +121,9 @@ def main() -> None:
         for name, text, plans in jobs:
             path = Path(folder) / "task.yaml"
             path.write_text(text)
-            validate_s, validate_mb, _ = timed([*hds, "validate", str(path)])
+            validate_s, validate_mb = timed([*hds, "validate", str(path)])
             plan = timed([*hds, "plan", str(path), "-w", "time=1"]) if plans else None
-            load_s, _, _ = timed([sys.executable, "-c", baseline, str(path)])
+            load_s, _ = timed([sys.executable, "-c", baseline, str(path)])
             plan_text = f"{plan[0]:>7.2f} {plan[1]:>8.0f}" if plan else f"{'—':>7} {'—':>8}"
             print(
                 f"{name:>26} {len(text) / 1e6:>6.1f} {validate_s:>11.2f} {validate_mb:>8.0f} "

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import os
 import sys
 from collections.abc import Callable
@@ -286,7 +287,7 @@ def _weights(document: TaskDocument, disposition: str | None, weight: list[str] 
 def _fmt(value: float) -> str:
     """A cost or term for display: two decimals from 1 up (``77``, not ``76.9998``), three
     significant digits below; JSON output keeps the values (see :func:`_json_number`)."""
-    if value != value or value in (float("inf"), float("-inf")):
+    if not math.isfinite(value):
         return str(value)
     if abs(value) >= 1 or value == 0:
         return f"{value:.2f}".rstrip("0").rstrip(".")
