@@ -16,7 +16,7 @@ def _flow(value: object) -> str:
     text = yaml.safe_dump(
         value, default_flow_style=True, width=10_000, sort_keys=False, allow_unicode=True
     )
-    return text.removesuffix("\n...\n").strip()  # a bare scalar ends its document
+    return text.removesuffix("\n...\n").rstrip("\n")  # a bare scalar ends its document
 
 
 def dump_task(spec: TaskSpec, header: str = "") -> str:

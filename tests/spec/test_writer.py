@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from hds.spec import parse_task, read_task
@@ -58,6 +58,7 @@ def _scene_task(
 
 
 @settings(max_examples=60, deadline=None)
+@example(description="\xa0", axis=(0.0, 1.0), offset=0.0, size=0.0625)  # a bare no-break space
 @given(
     description=st.none() | st.text(max_size=40),
     axis=st.tuples(st.floats(-1, 1, allow_nan=False), st.floats(-1, 1, allow_nan=False)).filter(
