@@ -286,9 +286,16 @@ class GoalSpec(_Strict):
     """The goal: a contact formation, or a pose within a tolerance."""
 
     contacts: list[tuple[Label | int, Label | int]] | None = Field(
-        None, description="The goal formation: pairs of feature labels, e.g. [[A, '1']]."
+        None,
+        description="The contacts that must hold at the goal: pairs of feature labels, e.g. "
+        "[[A, '1']]. Any formation holding them all is the goal; contacts it has besides "
+        "(a corner touching in the seat) do not matter.",
     )
-    pose: PoseSpec | None = Field(None, description="The goal pose of the moving part.")
+    pose: PoseSpec | None = Field(
+        None,
+        description="The goal pose of the moving part, resting against a fixed part: any "
+        "formation in contact with the pose within the tolerance is the goal.",
+    )
     tolerance_m: Positive = Field(0.002, description="Position tolerance of a pose goal (m).")
     tolerance_deg: Positive = Field(3.0, description="Heading tolerance of a pose goal (°).")
 
@@ -528,6 +535,19 @@ class SceneSpec(_Strict):
         if self.goal.pose is not None:
             pose = self.goal.pose.as_tuple()
             found = self.overlap(pose, inset_m=self.goal.tolerance_m)
+            shape = self.moving_shape(pose)
+            gap = min(shape.distance(part.shape()) for part in self.fixed)
+            if gap > self.goal.tolerance_m:
+                errors.append(
+                    (
+                        ("goal", "pose"),
+                        f"the goal pose touches no fixed part (the nearest is {gap * 1e3:.1f} mm "
+                        f"away, beyond the goal's {self.goal.tolerance_m * 1e3:g} mm tolerance): "
+                        "a pose goal is where the part comes to rest against the fixed parts; "
+                        "move it onto them or give a larger tolerance_m",
+                        list(pose),
+                    )
+                )
             if found is not None:
                 errors.append(
                     (

@@ -62,3 +62,15 @@ def test_a_goal_pose_inside_a_fixed_part_is_a_located_error(tmp_path: Path) -> N
     touching = "    pose: {x_m: 0.02, y_m: 0.0145, theta_deg: 0}"  # 0.5 mm in: within tolerance
     code, output, _ = _validate(tmp_path, GOAL, touching)
     assert code == 0, output
+
+
+def test_a_goal_pose_touching_no_fixed_part_is_a_located_error(tmp_path: Path) -> None:
+    floating = "    pose: {x_m: -0.05, y_m: 0.05, theta_deg: 0}"
+    code, output, line = _validate(tmp_path, GOAL, floating)
+    assert code == 2
+    assert (
+        f"task.yaml:{line}:11: scene.goal.pose: the goal pose touches no fixed part (the "
+        "nearest is 35.0 mm away, beyond the goal's 2 mm tolerance)" in output
+    )
+    just_above = "    pose: {x_m: 0.02, y_m: 0.0165, theta_deg: 0}"  # 1.5 mm: within tolerance
+    assert _validate(tmp_path, GOAL, just_above)[0] == 0

@@ -140,9 +140,8 @@ def test_an_unreachable_goal_is_a_clear_message_and_exit_1(tmp_path: Path) -> No
     source.write_text(text[: text.index("demonstrations:")])
     code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "3")
     assert code == 1
-    assert "exploration did not reach the goal formation {6-A, 6-B} within 3 simulated seconds" in (
-        output
-    )
+    assert "exploration did not reach the goal formation {6-A, 6-B} (closest reached" in output
+    assert "within 3 simulated seconds; give a larger --budget-s" in output
     assert not (tmp_path / "out.yaml").exists()
 
 

@@ -91,9 +91,7 @@ def test_replay_segment_offsets_and_rate() -> None:
     offset, rate = segment.target_at(5.0)
     assert offset == pytest.approx([0.1, 0.1, 0.2]) and not rate.any()
     assert segment.force_at(1.5) == pytest.approx([3.0, 0.5])  # summed over the parts
-    assert segment.contact_s(1.0) == 1.0 and segment.contact_s(10.0) is None
     assert segment.push_at(0.2, 1.0) == pytest.approx([2.0, 0.0])  # the nearest firm push
-    assert segment.approach_direction(1.0) == pytest.approx([1.0, 0.0])
 
 
 def test_a_demonstration_copied_on_its_own_cell_reaches_the_goal(table) -> None:
@@ -209,6 +207,15 @@ def test_spindle_table_bad_settings(option: str, value: str, message: str) -> No
     assert message in result.output and "Traceback" not in result.output
 
 
+def _pressed_s(segment) -> float | None:
+    """When the demonstrator first pressed with the force DEC's threshold or more."""
+    from hds_tasks.planar.force_replay import PUSH_FORCE_N
+
+    total = np.linalg.norm(segment.forces_n.sum(axis=1), axis=1)
+    strong = np.flatnonzero(total >= PUSH_FORCE_N)
+    return None if strong.size == 0 else float(segment.time_s[strong[0]])
+
+
 def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     from hds_tasks.planar.calibration import CellModel
     from hds_tasks.planar.cell import PlanarCell, PlanarSample
@@ -239,7 +246,7 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
         (a, b)
         for a, b in itertools.pairwise(plan.states)
         if not automaton.state(a).formation.is_free
-        and any(s.transition == (a, b) and s.contact_s(PUSH_FORCE_N) is not None for s in segments)
+        and any(s.transition == (a, b) and _pressed_s(s) is not None for s in segments)
     )
     context = RunContext.starting(automaton, source, spec.goal)
     context.plan = _row(rows, "epp-reliable").planner.plan(source, spec.goal)
@@ -249,7 +256,7 @@ def test_the_force_dec_presses_as_the_demonstrator_did(table) -> None:
     context.state_entry_observation = PlanarSample(0.0, pose, 0.0, free)
     segment = controller.segment(context)
     assert segment is not None and segment.transition == (source, target)
-    context.time_s = float(segment.contact_s(PUSH_FORCE_N))  # type: ignore[arg-type]
+    context.time_s = float(_pressed_s(segment))  # type: ignore[arg-type]
     reference = controller.reference(context, PlanarSample(context.time_s, pose, 0.0, free))
     push = segment.push_at(context.time_s, PUSH_FORCE_N)
     assert push is not None

@@ -105,6 +105,7 @@ class PlanarCell:
         self.axis = np.zeros(2) if moving.compliant is None else np.asarray(moving.compliant.axis)
         self.fixed_names = [part.name for part in self.fixed]
         self._frames: dict[tuple[str, str], Pose2] = {}
+        self._goal: ContactFormation | None = None
 
     def offsets_m(self) -> dict[str, list[float]]:
         """Each fixed part's placement error as given: ``[dx, dy]`` or ``[dx, dy, dθ]``."""
@@ -191,6 +192,79 @@ class PlanarCell:
             found.append(outward if part.name in moving else -outward)
         return found
 
+    def gaps(
+        self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
+    ) -> list[tuple[float, Array]]:
+        """For each vertex–edge pair (pairs naming no edge are left out): how far the vertex is
+        from the edge segment at the sensed pose (m), and the unit direction in the plane in
+        which the moving part must move to close that gap (towards the segment's nearest point;
+        for a pair in contact or past the edge, 0 and the press direction of
+        :meth:`press_directions`)."""
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        moving = set(self.scene.moving_names())
+        edges = {
+            label: (part, index)
+            for part in parts
+            for index, label in enumerate(part.polygon.edge_labels)
+        }
+        vertices = {
+            label: (part, part.world_vertices()[index])
+            for part in parts
+            for index, label in enumerate(part.polygon.vertex_labels)
+        }
+        found = []
+        for pair in sorted(pairs, key=sorted):
+            edge = next((label for label in pair if label in edges), None)
+            if edge is None:
+                continue
+            (vertex,) = pair - {edge}
+            part, index = edges[edge]
+            i, j = part.polygon.edges[index]
+            corners = part.world_vertices()
+            vertex_part, point = vertices[vertex]
+            along = corners[j] - corners[i]
+            t = float(np.clip((point - corners[i]) @ along / (along @ along), 0.0, 1.0))
+            towards = corners[i] + t * along - point
+            if vertex_part.name not in moving:
+                towards = -towards  # the moving edge goes to the fixed vertex
+            gap = float(np.linalg.norm(towards))
+            (press,) = self.press_directions(sample, [pair])
+            if gap < 1e-6 or float(towards @ press) < 0:  # touching, or past the edge already
+                found.append((0.0, press))
+            else:
+                found.append((gap, towards / gap))
+        return found
+
+    def flush_turn(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> float | None:
+        """The turn of the moving part (rad, within ±90°) that lays flush the faces ``pairs``
+        name: two vertices of one part on one edge of the other are a face on that edge, and
+        the part must turn until the face is parallel to the edge. None when no two pairs name
+        a face; the mean turn when several do."""
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        moving = set(self.scene.moving_names())
+        owner = {
+            label: part
+            for part in parts
+            for label in (*part.polygon.vertex_labels, *part.polygon.edge_labels)
+        }
+        by_edge: dict[str, set[str]] = {}
+        for pair in pairs:
+            edge = next((label for label in pair if _is_edge(owner, label)), None)
+            if edge is not None:
+                by_edge.setdefault(edge, set()).update(pair - {edge})
+        turns = []
+        for edge, vertices in by_edge.items():
+            if len(vertices) < 2:
+                continue
+            edge_part = owner[edge]
+            face = _face(owner, sorted(vertices))
+            if face is None:
+                continue
+            edge_angle = _edge_angle(edge_part, edge)
+            turn = math.remainder(edge_angle - face, math.pi)
+            turns.append(turn if edge_part.name not in moving else -turn)
+        return None if not turns else float(np.mean(turns))
+
     @staticmethod
     def channels(sample: PlanarSample) -> dict[str, float | tuple[float, float]]:
         """The continuous channels a ``refine:`` section can band (:mod:`hds.refinement`)."""
@@ -204,10 +278,32 @@ class PlanarCell:
     def formation(
         self, sample: PlanarSample, refiner: Refiner | None = None, *, gated: bool = True
     ) -> ContactFormation:
-        """ψ: the formation the recorded channels show, in its bands when a ``refiner`` of the
-        task's refined channels is given (it keeps the bands' hysteresis: one per sequence)."""
-        formation = formation_of(self.contacts(sample, gated=gated))
+        """ψ: the state's formation the recorded channels show — the goal formation wherever
+        :meth:`reaches_goal` says the goal holds, in its bands when a ``refiner`` of the task's
+        refined channels is given (it keeps the bands' hysteresis: one per sequence)."""
+        return self.as_state(self.contact_formation(sample, gated=gated), sample, refiner)
+
+    def contact_formation(self, sample: PlanarSample, *, gated: bool = True) -> ContactFormation:
+        """Every vertex–edge pair in contact in ``sample``, as it is (no goal, no bands)."""
+        return formation_of(self.contacts(sample, gated=gated))
+
+    def as_state(
+        self, formation: ContactFormation, sample: PlanarSample, refiner: Refiner | None = None
+    ) -> ContactFormation:
+        """The formation of the state ``formation`` seen in ``sample`` belongs to: the goal
+        formation where the goal holds, else ``formation`` in its bands."""
+        if self.reaches_goal(formation, sample.pose):
+            formation = self.goal_formation()
         return formation if refiner is None else refiner.refine(formation, self.channels(sample))
+
+    def reaches_goal(self, formation: ContactFormation, pose: Pose2) -> bool:
+        """Whether ``formation`` at ``pose`` is the goal: for a goal given as contacts, when it
+        holds every declared contact (incidental ones besides do not matter); for a pose goal,
+        when it is in contact with the pose within the goal's tolerance."""
+        goal = self.goal_formation()
+        if self.scene.goal.contacts is not None:
+            return goal.pairs <= formation.pairs
+        return not formation.is_free and self.at_goal_pose(pose)
 
     def dof(self, sample: PlanarSample, *, gated: bool = True) -> int:
         """``A_i`` of the formation in ``sample``, from its contact constraints."""
@@ -215,15 +311,33 @@ class PlanarCell:
         return formation_dof(moving, self.fixed, self.contacts(sample, gated=gated))
 
     def goal_formation(self) -> ContactFormation:
-        """The goal as a formation: the declared one, or the one at the goal pose (geometry,
-        with the compliant part extended)."""
+        """The goal state's formation: the declared contacts, or for a pose goal the nearest
+        contacts at the goal pose in the nominal cell (geometry, the compliant part extended:
+        those within the scene's contact tolerance of the closest one, which validation puts
+        within the goal's tolerance), the same whatever this cell's placements."""
+        if self._goal is None:
+            self._goal = self._goal_formation()
+        return self._goal
+
+    def _goal_formation(self) -> ContactFormation:
         goal = self.scene.goal
         if goal.contacts is not None:
             return ContactFormation.of(goal.pairs())
         if goal.pose is None:
             raise ValueError("a goal is contacts or a pose (validated on load)")
         pose = Pose2(*goal.pose.as_tuple())
-        return formation_of(self.contacts(PlanarSample(0.0, pose, 0.0), gated=False))
+        nominal = self if not any(map(any, self._offsets.values())) else PlanarCell(self.scene)
+        near = [
+            contact
+            for part in nominal.moving_parts(pose)
+            for contact in classify(part, nominal.fixed, goal.tolerance_m)
+        ]
+        if not near:
+            return ContactFormation.free()
+        closest = min(contact.distance_m for contact in near)
+        return formation_of(
+            [c for c in near if c.distance_m <= closest + self.scene.contact_tolerance_m]
+        )
 
     def at_goal_pose(self, pose: Pose2) -> bool:
         """Whether ``pose`` is within a pose goal's tolerance (always true for a formation)."""
@@ -236,3 +350,31 @@ class PlanarCell:
             math.hypot(pose.x_m - x, pose.y_m - y) <= goal.tolerance_m
             and abs(math.degrees(heading)) <= goal.tolerance_deg
         )
+
+
+def _is_edge(owner: Mapping[str, Part], label: str) -> bool:
+    return label in owner and label in owner[label].polygon.edge_labels
+
+
+def _edge_angle(part: Part, label: str) -> float:
+    """The direction of edge ``label`` of a placed part (rad)."""
+    i, j = part.polygon.edges[part.polygon.edge_labels.index(label)]
+    corners = part.world_vertices()
+    along = corners[j] - corners[i]
+    return math.atan2(float(along[1]), float(along[0]))
+
+
+def _face(owner: Mapping[str, Part], vertices: Sequence[str]) -> float | None:
+    """The direction (rad) of the line through the two farthest apart of ``vertices``, when
+    they are vertices of one part; None otherwise."""
+    parts = {owner[label].name for label in vertices}
+    if len(parts) != 1:
+        return None
+    part = owner[vertices[0]]
+    corners = part.world_vertices()
+    points = [corners[part.polygon.vertex_labels.index(label)] for label in vertices]
+    a, b = max(
+        ((p, q) for k, p in enumerate(points) for q in points[k + 1 :]),
+        key=lambda pq: float(np.linalg.norm(pq[1] - pq[0])),
+    )
+    return math.atan2(float(b[1] - a[1]), float(b[0] - a[0]))

@@ -12,21 +12,20 @@ channels and is confirmed with the debounce of segmentation (``DEBOUNCE_SAMPLES`
 return to free motion after its dwell), so a demonstration explored here and its recorded log
 name the same transitions; every change between two such formations is a transition. A state's
 dof is computed from its contacts where it was first seen. The goal state is the goal
-formation, or for a pose goal the formation seen most often with the pose within the goal's
-tolerance.
+formation ψ reports wherever the goal holds (:meth:`PlanarCell.reaches_goal`: every declared
+contact held, or in contact within a pose goal's tolerance).
 """
 
 from __future__ import annotations
 
 import time
-from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from hds.contacts import ContactFormation
-from hds.debounce import DEBOUNCE_SAMPLES, Debouncer
+from hds.debounce import Debouncer
 from hds.errors import NoPathError
 from hds.planar import Pose2
 from hds.planning.weights import PAPER_DISPOSITIONS
@@ -61,7 +60,6 @@ class Discovery:
     dof: dict[ContactFormation, int] = field(default_factory=dict)
     transitions: dict[tuple[ContactFormation, ContactFormation], int] = field(default_factory=dict)
     first_seen_s: list[float] = field(default_factory=list)
-    goal_hits: Counter[ContactFormation] = field(default_factory=Counter)
     simulated_s: float = 0.0
     wall_s: float = 0.0
     in_contact_fraction: float = 0.0
@@ -76,19 +74,9 @@ class Discovery:
         return [(float(t), self.coverage(float(t))) for t in times]
 
     def goal(self, cell: PlanarCell) -> ContactFormation | None:
-        """The goal state's formation, if exploration reached it: the goal formation; for a
-        pose goal the one geometry gives at the goal pose, or if that is free motion the
-        contact formation seen most often within the pose's tolerance (free motion only when
-        no contact was seen there)."""
+        """The goal state's formation, if exploration reached the goal."""
         wanted = cell.goal_formation()
-        if cell.scene.goal.contacts is not None:
-            return wanted if wanted in self.dof else None
-        if not wanted.is_free and wanted in self.dof:
-            return wanted
-        in_contact = [f for f in self.goal_hits if not f.is_free]
-        if in_contact:  # a goal pose a little off the contact it means
-            return max(in_contact, key=lambda f: (self.goal_hits[f], len(f.pairs)))
-        return wanted if self.goal_hits else None
+        return wanted if wanted in self.dof else None
 
     def report(self) -> str:
         contacts = len({formation.unrefined for formation in self.formations})
@@ -109,11 +97,9 @@ class Discovery:
 
 
 def discovery_refiner(spec: PlanarSpec) -> Refiner:
-    """The refiner of exploration: the file's ``refine:`` section, a declared goal formation
+    """The refiner of exploration: the file's ``refine:`` section, the goal formation
     unsplit."""
-    goal = spec.scene.goal
-    unsplit = [] if goal.contacts is None else [ContactFormation.of(goal.pairs())]
-    return Refiner(spec.refine, unsplit)
+    return Refiner(spec.refine, [PlanarCell(spec.scene).goal_formation()])
 
 
 class _Recorder:
@@ -135,16 +121,13 @@ class _Recorder:
         debouncer = self.debouncer
         previous = debouncer.current
         visit = debouncer.update(formation, sample.time_s, self.samples)
-        settled = debouncer.candidate == formation and debouncer.run >= DEBOUNCE_SAMPLES
-        if settled and cell.scene.goal.pose is not None and cell.at_goal_pose(sample.pose):
-            self.found.goal_hits[formation] += 1
         if visit is None:
             return
         found = self.found
         if formation not in found.dof:
             found.formations.append(formation)
             found.first_seen_s.append(sample.time_s)
-            found.dof[formation] = cell.dof(sample)
+            found.dof[formation] = _dof(cell, formation, sample)
         if previous is not None:
             arc = (previous, formation)
             found.transitions[arc] = found.transitions.get(arc, 0) + 1
@@ -313,7 +296,7 @@ def _read_log(world: PlanarWorld, recorder: _Recorder, log: PlanarLog) -> None:
         if formation not in found.dof:
             found.formations.append(formation)
             found.first_seen_s.append(0.0)
-            found.dof[formation] = cell.dof(samples[visit.entry_index])
+            found.dof[formation] = _dof(cell, formation, samples[visit.entry_index])
         if previous is not None:
             arc = (previous, formation)
             found.transitions[arc] = found.transitions.get(arc, 0) + 1
@@ -371,14 +354,10 @@ def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> Task
     cell = PlanarCell(spec.scene)
     goal = found.goal(cell)
     if goal is None:
-        wanted = (
-            f"the goal formation {cell.goal_formation()}"
-            if spec.scene.goal.contacts is not None
-            else "the goal pose"
-        )
         raise NoPathError(
-            f"exploration did not reach {wanted} within {budget_s:g} simulated seconds; give a "
-            "larger --budget-s, or a waypoint demonstration that reaches the goal"
+            f"exploration did not reach {_goal_text(cell, found)} within {budget_s:g} "
+            "simulated seconds; give a larger --budget-s, or a waypoint demonstration that "
+            "reaches the goal"
         )
     start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]
     start = _start_formation(cell, start_pose, found, discovery_refiner(spec))
@@ -412,6 +391,32 @@ def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> Task
             f"exploration reached the goal but found no sequence of transitions from the start "
             f"to it within {budget_s:g} simulated seconds; give a larger --budget-s"
         ) from None
+
+
+def _dof(cell: PlanarCell, formation: ContactFormation, sample: PlanarSample) -> int:
+    """A state's dof from its contacts where it was first seen; a pose goal's from its contacts
+    at the goal pose (it is entered anywhere within the tolerance)."""
+    goal = cell.scene.goal.pose
+    if goal is None or formation.unrefined != cell.goal_formation():
+        return cell.dof(sample)
+    return cell.dof(PlanarSample(0.0, Pose2(*goal.as_tuple()), 0.0), gated=False)
+
+
+def _goal_text(cell: PlanarCell, found: Discovery) -> str:
+    """The goal exploration missed, with the reached formations that came closest to a goal
+    given as contacts (those holding the most of its contacts)."""
+    if cell.scene.goal.contacts is None:
+        return "the goal pose"
+    wanted = cell.goal_formation()
+    held = {f.unrefined: len(f.pairs & wanted.pairs) for f in found.formations}
+    most = max(held.values(), default=0)
+    if not most:
+        return f"the goal formation {wanted}"
+    closest = ", ".join(str(f) for f, n in held.items() if n == most)
+    return (
+        f"the goal formation {wanted} (closest reached, holding {most} of its "
+        f"{len(wanted.pairs)} contacts: {closest})"
+    )
 
 
 def _start_formation(

@@ -1,45 +1,61 @@
 """The force DEC on a planar cell: the paper's replay, with the demonstrator's push.
 
-In every state the stage still replays the demonstrator's relative motion (:mod:`replay`), but
-through the :class:`~hds.control.force.ForceController`:
+In every state the stage replays the demonstrator's relative motion (:mod:`replay`) through the
+:class:`~hds.control.force.ForceController`:
 
-- in a contact state where the demonstration shows the moving part pressing on the fixed parts
-  (a total horizontal force of ``PUSH_FORCE_N`` or more, at this moment of the segment or the
-  nearest one), the directions the state's contacts constrain (their normals, from the geometry
-  at the sensed pose) are force-controlled to the demonstrated force's components along them:
-  the robot presses as the demonstrator did, wherever its entry happened and wherever the parts
-  are in this cell. The replay then contributes its rate only in the plane (no position
-  tracking) and tracks the heading; where the demonstrated push also pressed on a contact this
-  state lacks (the floor, while the robot still slides down the wall), a guarded move goes
-  that way;
-- in free motion, once the demonstrator had touched and the robot has not (the parts are
-  elsewhere in this cell), a guarded move continues the demonstrator's approach direction at
-  ``GUARDED_SPEED_M_S`` until the sensors read the contact, then presses as above;
-- elsewhere the replay runs as is, within the velocity and acceleration limits.
+- **the state's contacts** (their normals, from the geometry at the sensed pose in the robot's
+  belief of the cell): where the demonstrator pressed on one with ``PUSH_FORCE_N`` or more at
+  some moment of the segment, the robot presses along it with the demonstrated component at
+  this moment (or where that was a lighter touch, at the nearest moment it was not, so the
+  contact holds), wherever its entry happened
+  and wherever the parts are in this cell; where the demonstrator barely touched it, the replay
+  runs along it as recorded. Either way the force along it is capped at what the demonstration
+  shows there (``FORCE_MARGIN`` times its peak plus ``FORCE_MARGIN_N``), not at the stage's
+  limit. Along the contacts (the tangent directions) the replay keeps tracking the demonstrated
+  course, so a pivot or a slide goes where the demonstrator's did. Where none of the state's
+  contacts is found at the sensed pose, the demonstrated push's own direction is pressed;
+- **the contact the segment expects** (the pairs of the next state the current one lacks): while
+  the nearest of them is more than ``NEAR_M`` away the replay runs at its own speed (past the
+  end of the replayed motion, the robot moves on towards it at ``GUARDED_SPEED_M_S``); within
+  ``NEAR_M`` it approaches at ``GUARDED_SPEED_M_S``, slowing as the load builds, and presses
+  with the demonstrated push at the event;
+- **patience**: a segment times out ``FORCE_HOLD_S`` after the replayed motion ends, unless the
+  expected contact is still getting closer (by ``PROGRESS_M`` within ``FORCE_HOLD_S``): a long
+  slide at the guarded speed is waited for, a jam is not.
 
 This is the force control paper 1's robot lacked.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from hds.context import RunContext
 from hds.control.force import ForceController, ForceLimits, ForceReference
+from hds.runtime import TIMEOUT
 from hds_tasks.planar.calibration import CellModel
 from hds_tasks.planar.cell import Array, PlanarSample
-from hds_tasks.planar.replay import ReplayController, ReplaySegment
+from hds_tasks.planar.replay import TAIL_S, ReplayController, ReplaySegment
 
 PUSH_FORCE_N = 0.3
-"""The push is force-controlled where the demonstrator pressed at least this hard."""
+"""A contact is force-controlled where the demonstrator pressed on it at least this hard."""
 GUARDED_SPEED_M_S = 0.01
-"""Speed of the guarded approach towards a contact the demonstrator made and the robot has not
-yet."""
+"""Speed of the guarded approach towards the contact a segment expects."""
+NEAR_M = 0.003
+"""Within this gap of the expected contact the approach is guarded."""
+PROGRESS_M = 2e-4
+"""The expected contact counts as getting closer when its gap shrinks by this much."""
+FORCE_MARGIN = 1.5
+FORCE_MARGIN_N = 1.0
+"""The force along a contact is capped at ``FORCE_MARGIN`` × the demonstrated peak along it
++ ``FORCE_MARGIN_N``."""
 FORCE_HOLD_S = 2.0
-"""How long past a segment's end the force DEC keeps pushing for the event (the replay: its
-``HOLD_S``)."""
+"""How long past a segment's end (or past the last approach to the expected contact) the force
+DEC keeps pushing for the event (the replay: its ``HOLD_S``)."""
 ACCELERATION_PER_S = 250.0
 """Acceleration limits: the velocity limits times this (1/s)."""
 ADMITTANCE_M_S_N = 2.5e-4
@@ -76,8 +92,46 @@ def applied_force(observation: PlanarSample) -> Array:
     return np.array([total[0], total[1], 0.0])
 
 
+@dataclass
+class _Approach:
+    """The progress towards the contact the current segment expects, since entry."""
+
+    entry_s: float
+    gap_m: float = math.inf
+    progress_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class _Rows:
+    """Force-controlled or force-capped directions in the plane, and their data."""
+
+    rows: list[Array] = field(default_factory=list)
+    targets: list[float] = field(default_factory=list)
+    caps: list[float] = field(default_factory=list)
+    pressed: list[bool] = field(default_factory=list)
+    """Whether each row is force-controlled (else replayed with its force capped)."""
+
+    def add(self, row: Array, target: float, cap: float, pressed: bool) -> None:
+        self.rows.append(row)
+        self.targets.append(target)
+        self.caps.append(cap)
+        self.pressed.append(pressed)
+
+
+def _pressing(series: Array, time_s: Array, elapsed_s: float) -> float:
+    """The demonstrated press along a contact ``elapsed_s`` into the segment, or where it was
+    weaker than ``PUSH_FORCE_N`` (a light touch while sliding), the press at the nearest moment
+    it was not: the robot keeps the contact closed as the demonstrator did when pressing."""
+    now = float(np.interp(elapsed_s, time_s, series))
+    if now >= PUSH_FORCE_N:
+        return now
+    strong = np.flatnonzero(series >= PUSH_FORCE_N)
+    return float(series[strong[np.argmin(np.abs(time_s[strong] - elapsed_s))]])
+
+
 class ForceReplayController(ReplayController):
-    """φ: the replay with the demonstrated push force-controlled."""
+    """φ: the replay with the state's contacts force-controlled and a guarded approach to the
+    expected one (see the module docstring)."""
 
     def __init__(
         self,
@@ -92,68 +146,140 @@ class ForceReplayController(ReplayController):
         super().__init__(segments, schedule, max_velocity=max_velocity, hold_s=FORCE_HOLD_S)
         self.controller = controller
         self.cell = cell
+        self._approach = _Approach(-1.0)
 
     def reference(self, context: RunContext, observation: PlanarSample) -> ForceReference:
-        """While pushing, the replay's rate without its position tracking in the plane (the
-        admittance to the demonstrated force replaces it: the parts need not be where they were
-        in the demonstrator's cell); otherwise the whole replay."""
+        """The step's reference: tangential tracking of the replay, the state's contacts
+        pressed (or capped) as demonstrated, the expected contact approached."""
         rate, tracking = self.feedforward_and_tracking(context, observation)
         nominal = rate + tracking
         segment = self.segment(context)
         if segment is None:
             return ForceReference(nominal)
         elapsed = context.time_s - context.state_entry_time_s
-        heading_only = tracking * np.array([0.0, 0.0, 1.0])
-        measured = float(np.linalg.norm(applied_force(observation)[:2]))
-        if context.formation.is_free:  # push once the demonstrator did
-            contact_s = segment.contact_s(PUSH_FORCE_N)
-            if contact_s is None or elapsed < contact_s:
-                return ForceReference(nominal)
-            if measured < PUSH_FORCE_N:  # not touching yet: approach as the demonstrator did
-                approach = segment.approach_direction(contact_s)
-                if approach is None:
-                    return ForceReference(nominal)
-                return ForceReference(np.array([*approach * GUARDED_SPEED_M_S, 0.0]) + heading_only)
-        push = segment.push_at(elapsed, PUSH_FORCE_N)  # in contact: press as demonstrated
-        if push is None:
-            return ForceReference(nominal)
-        rows, targets = self.constrained(context, observation, push)
-        motion = rate + heading_only
-        residual = push - rows.T @ (rows @ push)  # pressed on a contact the robot lacks yet
-        if float(np.linalg.norm(residual)) >= PUSH_FORCE_N:
-            towards = np.array([*residual, 0.0]) / float(np.linalg.norm(residual))
-            motion = motion - towards * float(towards @ motion) + towards * GUARDED_SPEED_M_S
-        applied = applied_force(observation)[:2]  # over the cap already: room to back off
-        speed = float(np.linalg.norm(self.max_velocity[:2]))
+        applied = applied_force(observation)[:2]
+        rows = self._held(context, observation, segment, elapsed, applied)
+        target = context.automaton.state(segment.target).formation.unrefined
+        expected = target.pairs - context.formation.unrefined.pairs
+        motion = nominal.copy()
+        for row, pressed in zip(rows.rows, rows.pressed, strict=True):
+            if pressed:  # the force loop moves along it, not the replay
+                motion[:2] -= row * float(row @ motion[:2])
+        if expected:
+            motion = self._approach_step(
+                context, observation, segment, elapsed, applied, expected, rows, motion
+            )
+        turn = self.cell.cell.flush_turn(observation, target.pairs)
+        if turn is not None:  # lay the next state's faces flush, in the robot's belief
+            limit = float(self.max_velocity[2])
+            motion[2] = float(np.clip(self.gain_per_s * turn, -limit, limit))
+        if not rows.rows:
+            return ForceReference(motion)
+        normals = np.array(rows.rows)
+        measured = normals @ applied
         return ForceReference(
             motion,
-            np.hstack([rows, np.zeros((len(rows), 1))]),
-            targets,
-            np.full(len(rows), speed),
-            np.maximum(1.5 * targets + 5.0, 1.1 * (rows @ applied) + 1.0),
+            np.hstack([normals, np.zeros((len(normals), 1))]),
+            np.where(rows.pressed, rows.targets, measured),
+            np.full(len(normals), float(np.linalg.norm(self.max_velocity[:2]))),
+            np.maximum(rows.caps, 1.1 * measured + FORCE_MARGIN_N),  # room to back off
         )
 
-    def constrained(
-        self, context: RunContext, observation: PlanarSample, push: Array
-    ) -> tuple[Array, Array]:
-        """The force-controlled directions (orthonormal rows in the plane) and their target
-        forces: the demonstrated push projected on the directions the current formation's
-        contacts constrain (their normals); the push's own direction where no contact of the
-        formation is found at the sensed pose."""
+    def _held(
+        self,
+        context: RunContext,
+        observation: PlanarSample,
+        segment: ReplaySegment,
+        elapsed: float,
+        applied: Array,
+    ) -> _Rows:
+        """The state's contacts' normals (orthonormal, pointing into the fixed parts): pressed
+        as demonstrated where the demonstrator pressed on them, else replayed; capped at the
+        demonstrated peak with a margin."""
+        found = _Rows()
+        if context.formation.is_free:
+            return found
         normals = self.cell.cell.push_directions(observation, context.formation)
-        if normals:
-            _, values, basis = np.linalg.svd(np.array(normals))
-            span = basis[: int(np.sum(values > 1e-6 * values[0]))]
-            rows, targets = [], []
-            for row in span:
-                component = float(row @ push)
-                if abs(component) >= PUSH_FORCE_N / 2:
-                    rows.append(np.sign(component) * row)
-                    targets.append(abs(component))
-            if rows:
-                return np.array(rows), np.array(targets)
-        magnitude = float(np.linalg.norm(push))
-        return (push / magnitude)[None], np.array([magnitude])
+        if not normals:  # none of them where the robot believes: the demonstrated push's way
+            push = segment.push_at(elapsed, PUSH_FORCE_N)
+            if push is not None:
+                magnitude = float(np.linalg.norm(push))
+                cap = FORCE_MARGIN * magnitude + FORCE_MARGIN_N
+                found.add(push / magnitude, magnitude, cap, True)
+            return found
+        _, values, basis = np.linalg.svd(np.array(normals))
+        demonstrated = segment.forces_n.sum(axis=1)
+        for row in basis[: int(np.sum(values > 1e-6 * values[0]))]:
+            if float(np.mean(np.array(normals) @ row)) < 0:
+                row = -row  # into the contacts
+            series = demonstrated @ row
+            peak = max(float(series.max()), 0.0)
+            cap = FORCE_MARGIN * peak + FORCE_MARGIN_N
+            if peak >= PUSH_FORCE_N:
+                found.add(row, _pressing(series, segment.time_s, elapsed), cap, True)
+            else:
+                found.add(row, 0.0, cap, False)
+        return found
+
+    def _approach_step(
+        self,
+        context: RunContext,
+        observation: PlanarSample,
+        segment: ReplaySegment,
+        elapsed: float,
+        applied: Array,
+        expected: frozenset[frozenset[str]],
+        rows: _Rows,
+        motion: Array,
+    ) -> Array:
+        """The motion towards the expected contact, the pushing row added to ``rows`` once it
+        is near; records the approach's progress for the patience."""
+        gaps = self.cell.cell.gaps(observation, expected)
+        if not gaps:
+            return motion
+        gap, direction = min(gaps, key=lambda found: found[0])
+        self._progress(context, gap)
+        for row in rows.rows:  # towards it within what the state's contacts leave free
+            direction = direction - row * float(row @ direction)
+        norm = float(np.linalg.norm(direction))
+        if norm < 0.3:
+            return motion
+        direction = direction / norm
+        along = float(direction @ motion[:2])
+        replaying = elapsed < segment.duration_s - TAIL_S
+        if gap > NEAR_M and replaying:
+            return motion
+        peak = float(np.max(segment.forces_n.sum(axis=1) @ direction, initial=0.0))
+        target = max(peak, PUSH_FORCE_N)  # the demonstrated push into it
+        if gap > NEAR_M:  # past the replayed motion: on towards it
+            speed = max(along, GUARDED_SPEED_M_S)
+        else:  # near: guarded, slowing as the load builds
+            load = float(applied @ direction)
+            speed = GUARDED_SPEED_M_S * float(np.clip(1.0 - load / target, 0.0, 1.0))
+            rows.add(direction, target, FORCE_MARGIN * target + FORCE_MARGIN_N, True)
+        adjusted = motion.copy()
+        adjusted[:2] += direction * (speed - along)
+        return adjusted
+
+    def _progress(self, context: RunContext, gap: float) -> None:
+        approach = self._approach
+        if approach.entry_s != context.state_entry_time_s:
+            approach = self._approach = _Approach(context.state_entry_time_s)
+        if gap <= approach.gap_m - PROGRESS_M or approach.gap_m == math.inf:
+            approach.gap_m, approach.progress_s = gap, context.time_s
+
+    def failure(self, context: RunContext) -> str | None:
+        """As the replay's (no segment, or out of time), with patience for an expected contact
+        still getting closer."""
+        reason = super().failure(context)
+        approach = self._approach
+        if (
+            reason == TIMEOUT
+            and approach.entry_s == context.state_entry_time_s
+            and context.time_s - approach.progress_s <= self.hold_s
+        ):
+            return None
+        return reason
 
     def command(self, context: RunContext, observation: PlanarSample) -> Array:
         reference = self.reference(context, observation)

@@ -67,21 +67,6 @@ class ReplaySegment:
         total = self.forces_n.sum(axis=1)
         return np.array([np.interp(elapsed_s, self.time_s, column) for column in total.T])
 
-    def contact_s(self, at_least_n: float) -> float | None:
-        """When the demonstrator first pressed on a fixed part with ``at_least_n`` or more."""
-        total = np.linalg.norm(self.forces_n.sum(axis=1), axis=1)
-        strong = np.flatnonzero(total >= at_least_n)
-        return None if strong.size == 0 else float(self.time_s[strong[0]])
-
-    def approach_direction(self, until_s: float, window_s: float = 0.2) -> Array | None:
-        """The unit direction (x, y) the demonstrator moved in over ``window_s`` before
-        ``until_s`` (None when it did not move)."""
-        before = np.array([np.interp(until_s - window_s, self.time_s, c) for c in self.offset.T])
-        at = np.array([np.interp(until_s, self.time_s, c) for c in self.offset.T])
-        motion = (at - before)[:2]
-        norm = float(np.linalg.norm(motion))
-        return None if norm < 1e-5 else motion / norm
-
     def push_at(self, elapsed_s: float, at_least_n: float) -> Array | None:
         """The demonstrated force ``elapsed_s`` after entry, or where it is weaker than
         ``at_least_n``, the force at the nearest moment of the segment it was not (None when

@@ -97,16 +97,15 @@ def task_refiner(spec: TaskSpec) -> Refiner:
     return Refiner(spec.refine, [formation for formation in goal if not formation.bands])
 
 
-def formations_of(log: PlanarLog, cell: PlanarCell, refiner: Refiner) -> list[ContactFormation]:
-    """ψ on every sample of a log, with the fixed parts where the recording cell had them."""
-    return [cell.formation(sample, refiner) for sample in log.samples()]
-
-
 def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
-    """Segment one log against the automaton of ``spec``."""
+    """Segment one log against the automaton of ``spec``. The path is of states (ψ: the goal
+    wherever it holds, formations in their bands); the agreement with the simulator's contacts
+    is measured on the contact formations as read, before either."""
     cell = PlanarCell(spec.scene, log.offsets_m)
     samples = log.samples()
-    observed = formations_of(log, cell, task_refiner(spec))
+    seen = [cell.contact_formation(sample) for sample in samples]
+    refiner = task_refiner(spec)
+    observed = [cell.as_state(f, s, refiner) for f, s in zip(seen, samples, strict=True)]
     times = [sample.time_s for sample in samples]
     path, durations, unknown = _states(observed, times, spec)
     if len(path) < 2:
@@ -114,17 +113,12 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
             f"{log.metadata.get('source', 'log')}: the log visits fewer than two states of the "
             "automaton; nothing to learn from (does the demonstration make contact?)"
         )
-    if all(log.truth):
-        refiner = task_refiner(spec)
-        truth = [
-            refiner.refine(parse_formation(text), cell.channels(sample))
-            for text, sample in zip(log.truth, samples, strict=True)
-        ]
-    else:
-        truth = observed
+    true = [parse_formation(text) for text in log.truth] if all(log.truth) else seen
+    refiner = task_refiner(spec)
+    truth = [cell.as_state(f, s, refiner) for f, s in zip(true, samples, strict=True)]
     truth_path, _, _ = _states(truth, times, spec)
     loaded = [i for i, s in enumerate(samples) if max(s.support_forces_n.values()) > 0.05]
-    contacts = [(observed[i].unrefined, truth[i].unrefined) for i in loaded]
-    exact = sum(seen == true for seen, true in contacts) / max(len(loaded), 1)
-    consistent = sum(flush_consistent(seen, true) for seen, true in contacts) / max(len(loaded), 1)
+    contacts = [(seen[i], true[i]) for i in loaded]
+    exact = sum(a == b for a, b in contacts) / max(len(loaded), 1)
+    consistent = sum(flush_consistent(a, b) for a, b in contacts) / max(len(loaded), 1)
     return Segmentation(path, durations, truth_path, exact, consistent, unknown)

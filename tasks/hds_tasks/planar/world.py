@@ -348,25 +348,39 @@ class PlanarWorld:
         return ContactFormation.of(pairs)
 
 
+def _segment_distances(point: Array, part: Part) -> Array:
+    """The distance of ``point`` from each edge of ``part``."""
+    corners = part.world_vertices()
+    found = []
+    for i, j in part.polygon.edges:
+        segment = corners[j] - corners[i]
+        t = np.clip((point - corners[i]) @ segment / (segment @ segment), 0.0, 1.0)
+        found.append(float(np.linalg.norm(point - (corners[i] + t * segment))))
+    return np.array(found)
+
+
+def _feature_vertex(point: Array, part: Part) -> tuple[float, int]:
+    """The vertex of ``part`` a point on (or near) its outline belongs to, and its distance: the
+    nearer end of the outline edge the point lies on. Not merely the nearest vertex: a convex
+    piece of a non-convex part touches with corners that are no vertex of the part (where it
+    was cut), and the nearest vertex to such a corner can be across the part (the inner corner
+    of an L above its foot)."""
+    corners = part.world_vertices()
+    i, j = part.polygon.edges[int(np.argmin(_segment_distances(point, part)))]
+    ends = [(float(np.linalg.norm(corners[k] - point)), k) for k in (i, j)]
+    return min(ends)
+
+
 def nearest_pair(point: Array, a: Part, b: Part) -> tuple[str, str]:
-    """The vertex (of either part) nearest to a contact point, and the other part's edge
+    """The vertex (of either part) a contact point belongs to, and the other part's edge
     nearest to that vertex."""
-    candidates = []
-    for vertex_part, edge_part in ((a, b), (b, a)):
-        corners = vertex_part.world_vertices()
-        index = int(np.argmin(np.linalg.norm(corners - point, axis=1)))
-        candidates.append(
-            (float(np.linalg.norm(corners[index] - point)), vertex_part, index, edge_part)
-        )
-    _, vertex_part, index, edge_part = min(candidates, key=lambda candidate: candidate[0])
+    candidates = [
+        (*_feature_vertex(point, vertex_part), vertex_part, edge_part)
+        for vertex_part, edge_part in ((a, b), (b, a))
+    ]
+    _, index, vertex_part, edge_part = min(candidates, key=lambda candidate: candidate[0])
     vertex = vertex_part.world_vertices()[index]
-    edge_corners = edge_part.world_vertices()
-    distances = []
-    for i, j in edge_part.polygon.edges:
-        segment = edge_corners[j] - edge_corners[i]
-        t = np.clip((vertex - edge_corners[i]) @ segment / (segment @ segment), 0.0, 1.0)
-        distances.append(float(np.linalg.norm(vertex - (edge_corners[i] + t * segment))))
-    edge = edge_part.polygon.edge_labels[int(np.argmin(distances))]
+    edge = edge_part.polygon.edge_labels[int(np.argmin(_segment_distances(vertex, edge_part)))]
     return vertex_part.polygon.vertex_labels[index], edge
 
 

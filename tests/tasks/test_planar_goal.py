@@ -1,0 +1,137 @@
+"""What a planar task's goal means (issue 15, items 1, 3 and 5): a goal given as contacts is
+every formation that holds them, a pose goal every formation in contact within its tolerance;
+the simulator's contacts of a non-convex part are named by its own features; and the force DEC
+carries a 100 mm slide into a notch (an L-shaped part, a task written for these tests)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from hds.cli import app
+from hds.contacts import ContactFormation
+from hds.errors import NoPathError
+from hds.planar import Part, Polygon, Pose2
+from hds.spec import read_task
+
+DATA = Path(__file__).resolve().parents[1] / "data" / "shapes"
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+SEAT = ContactFormation.of([("A", "7"), ("B", "7"), ("B", "6"), ("C", "6")])
+
+
+def _cell(path: Path):
+    from hds_tasks.planar.cell import PlanarCell
+    from hds_tasks.planar.spec import planar_spec
+
+    return PlanarCell(planar_spec(read_task(path), path).scene)
+
+
+def _sample(x: float, y: float, loaded: str = "base", theta: float = 0.0):
+    from hds_tasks.planar.cell import PlanarSample
+
+    return PlanarSample(0.0, Pose2(x, y, theta), 0.0, {loaded: (1.0, 0.0)})
+
+
+def test_a_contacts_goal_is_every_formation_holding_the_declared_contacts() -> None:
+    cell = _cell(DATA / "l_in_notch.yaml")
+    seated = _sample(0.04, 0.0)
+    seen = cell.contact_formation(seated)
+    assert seen.pairs > SEAT.pairs  # the notch's corner g touches the foot's faces too
+    assert cell.formation(seated) == SEAT  # ψ: the goal state
+    on_floor = _sample(0.0, 0.0)
+    assert cell.formation(on_floor) == cell.contact_formation(on_floor) != SEAT
+
+
+def test_a_pose_goal_is_every_formation_in_contact_within_its_tolerance() -> None:
+    cell = _cell(EXAMPLES / "block_in_corner.yaml")
+    goal = cell.goal_formation()
+    assert goal.pairs >= {frozenset({"4", "B"}), frozenset({"5", "A"})}
+    off_centre = _sample(0.0193, 0.015, "corner")  # on the floor, 0.7 mm short of the wall
+    assert cell.contact_formation(off_centre) != goal
+    assert cell.formation(off_centre) == goal
+    on_the_floor_away = _sample(0.0, 0.015, "corner")  # 20 mm off
+    assert cell.formation(on_the_floor_away) != goal
+    unloaded = _sample(0.0193, 0.015, "none")  # within tolerance, no sensor loaded: free
+    assert cell.formation(unloaded).is_free
+    placed = type(cell)(cell.scene, {"corner": (0.0007, -0.0004)})
+    assert placed.goal_formation() == goal  # the same whatever the cell's placements
+
+
+def test_discover_names_the_formations_closest_to_a_missed_contacts_goal() -> None:
+    from hds_tasks.planar.discovery import Discovery, discovered_spec
+    from hds_tasks.planar.spec import planar_spec
+
+    path = DATA / "l_in_notch.yaml"
+    spec = planar_spec(read_task(path), path)
+    found = Discovery()
+    for formation in (ContactFormation.free(), ContactFormation.of([("A", "7"), ("B", "7")])):
+        found.formations.append(formation)
+        found.dof[formation] = 3
+    with pytest.raises(NoPathError) as raised:
+        discovered_spec(spec, found, 30.0)
+    assert (
+        "did not reach the goal formation {6-B, 6-C, 7-A, 7-B} (closest reached, holding 2 "
+        "of its 4 contacts: {7-A, 7-B}) within 30 simulated seconds" in str(raised.value)
+    )
+
+
+def test_ground_truth_names_a_convex_piece_s_corner_by_the_part_s_own_vertex() -> None:
+    from hds_tasks.planar.world import nearest_pair
+
+    ell = Polygon(
+        np.array(
+            [[-0.03, 0.0], [0.03, 0.0], [0.03, 0.008], [-0.02, 0.008], [-0.02, 0.04], [-0.03, 0.04]]
+        ),
+        ("A", "B", "C", "D", "E", "F"),
+        ("s1", "s2", "s3", "s4", "s5", "s6"),
+    )
+    floor = Polygon(
+        np.array([[-0.2, -0.02], [0.1, -0.02], [0.1, 0.0], [-0.2, 0.0]]),
+        ("a", "b", "c", "d"),
+        ("1", "2", "3", "4"),
+    )
+    moving, fixed = Part("ell", ell, Pose2(0.0, 0.0)), Part("floor", floor, Pose2(0.0, 0.0))
+    # where the L is cut into a foot and an upright, the foot's corner touches the floor:
+    # the inner corner D is nearer it than A, but 8 mm above the floor
+    assert nearest_pair(np.array([-0.02, 0.0]), moving, fixed) == ("A", "3")
+    assert nearest_pair(np.array([0.0299, 0.0]), moving, fixed) == ("B", "3")
+
+
+@pytest.fixture(scope="module")
+def l_task(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("l-in-notch")
+    source = folder / "l.yaml"
+    source.write_text((DATA / "l_in_notch.yaml").read_text())
+    runner = CliRunner()
+    out = folder / "l-discovered.yaml"
+    explored = runner.invoke(app, ["discover", str(source), "-o", str(out), "--budget-s", "120"])
+    assert explored.exit_code == 0, explored.output
+    recorded = runner.invoke(app, ["demonstrate", str(out), "--all"])
+    assert recorded.exit_code == 0, recorded.output
+    return out
+
+
+def test_discover_reaches_a_goal_named_by_the_seat_alone(l_task: Path) -> None:
+    spec = read_task(l_task)
+    assert spec.state(spec.goal).formation == SEAT
+    logs = sorted((l_task.parent / "demos" / "l-in-notch").glob("*.npz"))
+    assert logs
+    for log in logs:
+        result = CliRunner().invoke(app, ["segment", str(l_task), str(log), "--json"])
+        assert result.exit_code == 0, result.output
+        data = json.loads(result.stdout)
+        assert data["path"][-1] == spec.goal
+        assert data["samples agreeing with ground truth (exact)"] >= 0.7  # 0.0 before
+
+
+def test_the_force_dec_carries_a_long_slide_into_the_notch(l_task: Path) -> None:
+    result = CliRunner().invoke(
+        app, ["run", str(l_task), "-d", "reliable", "--dec", "force", "--trials", "3", "--json"]
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    assert data["successes"] == 3, data  # timed out ~2 mm short of the wall before
