@@ -9,9 +9,13 @@ Prints, measured in one run on this machine, for each example task:
 - ``hds discover``'s simulated seconds per wall second for ``--budget-s``;
 - with ``--execute``, the whole pipeline as a user runs it — discover (``--budget-s``),
   record the demonstrations, then ``--trials`` executions of the balanced plan on randomised
-  cells with each DEC, replanning off and on — and the successes.
+  cells with each DEC, replanning off and on — and the successes;
+- with ``--shapes``, the same pipeline on the six new shapes of issue 15's acceptance
+  (``tests/data/shapes/``: an L slid 100 mm into a notch, a wedge between slanted posts, a T-peg
+  in a T-slot, a hexagon in a V of inclined stops, a bar pivoted into a slot, a plate slid under
+  an overhang), with the reliable plan and the force DEC, replanning off, 120 s of discovery.
 
-    python benchmarks/planar_speed.py [--budget-s 60] [--execute [--trials 6]]
+    python benchmarks/planar_speed.py [--budget-s 60] [--execute [--trials 6]] [--shapes]
 """
 
 from __future__ import annotations
@@ -36,6 +40,7 @@ from hds.spec.loader import read_task
 
 EXAMPLES = Path(__file__).parents[1] / "examples"
 TASKS = ("block_in_corner.yaml", "peg_in_slot.yaml")
+SHAPES = sorted((Path(__file__).parents[1] / "tests" / "data" / "shapes").glob("*.yaml"))
 
 
 def pieces(vertices: list[tuple[float, float]]) -> tuple[int, int]:
@@ -80,8 +85,18 @@ def measure(name: str, budget_s: float) -> float:
     return rate
 
 
-def execute(name: str, budget_s: float, trials: int) -> None:
-    """Discover, demonstrate and run one example in a temporary folder; print the successes."""
+def execute(
+    name: str,
+    budget_s: float,
+    trials: int,
+    *,
+    folder: Path = EXAMPLES,
+    decs: tuple[str, ...] | None = None,
+    replanning: tuple[bool, ...] = (False, True),
+    disposition: str | None = None,
+) -> None:
+    """Discover, demonstrate and run one task file of ``folder`` in a temporary folder; print
+    the successes of every DEC of ``decs`` (default: all), with and without replanning."""
     import shutil
     import tempfile
 
@@ -96,16 +111,16 @@ def execute(name: str, budget_s: float, trials: int) -> None:
 
     with tempfile.TemporaryDirectory() as folder:
         source = Path(folder) / name
-        shutil.copy(EXAMPLES / name, source)
+        shutil.copy(folder / name, source)
         spec = read_task(source)
         task = Path(folder) / "discovered.yaml"
         write_task(discovered_spec(spec, explore(spec, budget_s, 0), budget_s), task)
         spec = read_task(task)
         for demo in spec.demonstrations:
             record(spec, demo).save((task.parent / str(demo.recording(spec.name))).with_suffix(""))
-        for dec in DECS:
-            for replan in (False, True):
-                request = RunRequest(task, None, dec, trials, 0, replan)
+        for dec in decs or DECS:
+            for replan in replanning:
+                request = RunRequest(task, disposition, dec, trials, 0, replan)
                 result = run_plan(request, Runner(RunnerOptions(progress=False)))
                 print(
                     f"{spec.name}: {dec} DEC, replanning {'on' if replan else 'off'}: "
@@ -119,6 +134,7 @@ def main() -> None:
     parser.add_argument("--budget-s", type=float, default=60.0)
     parser.add_argument("--execute", action="store_true", help="also run the whole pipeline")
     parser.add_argument("--trials", type=int, default=6)
+    parser.add_argument("--shapes", action="store_true", help="issue 15's six new shapes")
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -130,6 +146,16 @@ def main() -> None:
         print(f"steps/s relative to {TASKS[0]} (boxes only): {name}: {rate / baseline:.2f}")
     for name in TASKS if args.execute else ():
         execute(name, args.budget_s, args.trials)
+    for path in SHAPES if args.shapes else ():
+        execute(
+            path.name,
+            120.0,
+            args.trials,
+            folder=path.parent,
+            decs=("force",),
+            replanning=(False,),
+            disposition="reliable",
+        )
 
 
 if __name__ == "__main__":

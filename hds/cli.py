@@ -963,6 +963,8 @@ def demonstrate(
     for name in names:
         path = record(name, output, seed)
         out.print(f"wrote {path}", markup=False)
+        for warning in plugin.check_log(path) if plugin.check_log is not None else ():
+            err.print(f"warning: {warning}", markup=False)
 
 
 @app.command()
@@ -1127,7 +1129,10 @@ def segment(
     out.print(f"path: {' → '.join(str(s) for s in path)}", markup=False)
     out.print("durations (s): " + ", ".join(f"{d:.2f}" for d in durations), markup=False)
     for key, value in report.items():
-        out.print(f"{key}: {value}", markup=False)
+        if key != "warnings":
+            out.print(f"{key}: {value}", markup=False)
+    for warning in report.get("warnings", []):
+        err.print(f"warning: {warning}", markup=False)
 
 
 @app.command()

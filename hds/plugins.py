@@ -154,6 +154,10 @@ class Stale(Protocol):
     ) -> Sequence[tuple[tuple[str | int, ...], str]]: ...
 
 
+class CheckLog(Protocol):
+    def __call__(self, log: Path, /) -> Sequence[str]: ...
+
+
 @dataclass(frozen=True)
 class TaskPlugin:
     """What an ``hds.tasks`` entry point refers to."""
@@ -187,6 +191,9 @@ class TaskPlugin:
     stale: Stale | None = field(default=None)
     """``stale(spec, task_file)`` → ``(location, message)`` of every recording beside the file
     that was made from another version of it (``hds validate`` reports them, located)."""
+    check_log: CheckLog | None = field(default=None)
+    """``check_log(log)`` → warnings about a freshly recorded log (``hds demonstrate`` prints
+    them): a load the task's ψ does not explain, for example."""
     bind: Bind | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""

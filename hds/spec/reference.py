@@ -94,6 +94,7 @@ _SCENE_TYPES = {
     "theta_deg": "degrees, or [low, high]",
     "theta_rad": "radians",
     "contact_stiffness_n_m": "N/m > 0, or null",
+    "contact_tolerance_m": "m > 0, or null (derived)",
     "localise_from_contacts": "true or false",
 }
 for _title, _model in SCENE_SECTIONS:

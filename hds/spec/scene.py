@@ -352,10 +352,12 @@ class SceneSpec(_Strict):
         "anti-aliasing filter does before the 48 Hz process monitor samples them; 0 for raw "
         "readings.",
     )
-    contact_tolerance_m: Positive = Field(
-        3e-4,
+    contact_tolerance_m: Positive | None = Field(
+        None,
         description="How close a vertex must be to an edge to be in contact with it (m); ψ "
-        "reads contacts geometrically from the pose (0.1–0.5 mm agrees with the simulator).",
+        "reads contacts geometrically from the pose. Default (null): derived from how the "
+        "simulator builds the two parts, 0.3 mm, or 0.5 mm between two parts that both have "
+        "a non-rectangular convex piece (their convex meshes rest 0.36–0.40 mm apart).",
     )
     contact_stiffness_n_m: Positive | None = Field(
         1e5,

@@ -46,6 +46,7 @@ def segment_log(
         "samples agreeing with ground truth (exact)": round(result.exact_agreement, 3),
         "samples agreeing up to the near-flush rule": round(result.consistent_agreement, 3),
         "transient samples outside the automaton": result.unknown_samples,
+        "warnings": result.warnings,
     }
     return result.path, [round(d, 4) for d in result.durations], report
 
@@ -161,6 +162,15 @@ def bind(task_file: Path) -> TaskPlugin:
 
         return run_plan(request, runner)
 
+    def check_log(path: Path) -> list[str]:
+        from hds_tasks.planar.cell import PlanarCell
+        from hds_tasks.planar.logs import PlanarLog
+        from hds_tasks.planar.segmentation import unseen_loads
+
+        log = PlanarLog.load(path)
+        cell = PlanarCell(spec.scene, log.offsets_m)
+        return unseen_loads(log, cell, [cell.contact_formation(s) for s in log.samples()])
+
     return TaskPlugin(
         name=spec.name,
         summary=spec.description or f"planar task {spec.name}",
@@ -174,6 +184,7 @@ def bind(task_file: Path) -> TaskPlugin:
         run=run,
         entries=demonstrated_entries,
         stale=stale_recordings,
+        check_log=check_log,
     )
 
 

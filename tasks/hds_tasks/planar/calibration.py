@@ -30,9 +30,8 @@ import numpy as np
 import scipy.optimize
 
 from hds.planar import Part
-from hds.planar.decompose import as_rectangle, convex_pieces
 from hds.spec.scene import SceneSpec
-from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample, placement
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample, has_mesh_pieces, placement
 
 Pair = tuple[Part, int, bool, int]
 """A moving part, its feature index, whether that feature is the vertex, and the fixed part's
@@ -82,12 +81,6 @@ def calibrate(
             float((turn[0] if turn else 0.0) + error[2]),
         ]
     return believed
-
-
-def _has_mesh(vertices: Sequence[Sequence[float]]) -> bool:
-    """Whether a part's convex decomposition has a piece that is no rectangle (a mesh)."""
-    pieces = convex_pieces(np.asarray(vertices, dtype=np.float64))
-    return any(as_rectangle(piece) is None for piece in pieces)
 
 
 def _edge_frame(part: Part, edge: int) -> tuple[Array, Array, float]:
@@ -155,7 +148,8 @@ class CellModel:
         """The friction coefficient contact forces are explained with (the most the scene's
         variation allows: the robot does not know a cell's friction)."""
         self.measurement_sigma_m = {
-            part.name: MEASUREMENT_SIGMA_M + (MESH_SIGMA_M if _has_mesh(part.vertices) else 0.0)
+            part.name: MEASUREMENT_SIGMA_M
+            + (MESH_SIGMA_M if has_mesh_pieces(part.vertices) else 0.0)
             for part in scene.fixed
         }
         """How far a touching vertex may read from each part's edges."""
@@ -199,7 +193,7 @@ class CellModel:
         measured load: of the pairs within the gate of the belief, those whose contact normals
         a non-negative combination of explains the sensed force (the nearest pair always)."""
         fixed = self._part(name, self.estimate[name])
-        gate = GATE_SIGMAS * self._sigma(name) + self.scene.contact_tolerance_m
+        gate = GATE_SIGMAS * self._sigma(name) + self.cell.contact_tolerance_m(name)
         candidates: list[tuple[float, Pair, Array]] = []
         for moving in self.cell.moving_parts(sample.pose, sample.compression_m):
             # the moving vertices push the part inwards, against its edges' normals; the moving

@@ -19,12 +19,27 @@ from numpy.typing import NDArray
 
 from hds.contacts import ContactFormation
 from hds.planar import Part, PlanarContact, Polygon, Pose2, classify, formation_dof, formation_of
+from hds.planar.decompose import as_rectangle, convex_pieces
 from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
 
 Array = NDArray[np.float64]
 
 FORCE_THRESHOLD_N = 0.05
+BOX_TOLERANCE_M = 3e-4
+"""ψ's default contact tolerance: a box, or a box and an inset convex mesh, rest within
+0.1–0.2 mm of their polygons (:data:`hds_tasks.planar.world.MESH_INSET_M`)."""
+MESH_PAIR_TOLERANCE_M = 5e-4
+"""... and between two parts that both have a convex mesh piece: pressed together they rest
+0.36–0.40 mm apart (measured: a wedge between slanted posts, a hexagon in a V of inclined
+stops), each mesh's collision margin adding to the other's."""
+
+
+def has_mesh_pieces(vertices: Sequence[Sequence[float]]) -> bool:
+    """Whether a part's convex decomposition has a piece that is no rectangle: the simulator
+    builds it as a convex mesh, not a box."""
+    pieces = convex_pieces(np.asarray(vertices, dtype=np.float64))
+    return any(as_rectangle(piece) is None for piece in pieces)
 
 
 @dataclass(frozen=True)
@@ -106,6 +121,33 @@ class PlanarCell:
         self.fixed_names = [part.name for part in self.fixed]
         self._frames: dict[tuple[str, str], Pose2] = {}
         self._goal: ContactFormation | None = None
+        moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
+        if moving.compliant is not None:
+            moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
+        self._tolerance = {
+            (name, part.name): (
+                scene.contact_tolerance_m
+                if scene.contact_tolerance_m is not None
+                else MESH_PAIR_TOLERANCE_M
+                if mesh and has_mesh_pieces(part.vertices)
+                else BOX_TOLERANCE_M
+            )
+            for name, mesh in moving_meshes.items()
+            for part in scene.fixed
+        }
+
+    def contact_tolerance_m(self, fixed: str, moving: str | None = None) -> float:
+        """ψ's tolerance between fixed part ``fixed`` and moving part ``moving`` (the largest
+        over the moving parts when None): the scene's, or derived from how both are built."""
+        if moving is not None:
+            return self._tolerance[(moving, fixed)]
+        return max(value for (_, name), value in self._tolerance.items() if name == fixed)
+
+    def tolerance_of(self, contact: PlanarContact) -> float:
+        """ψ's tolerance for the two parts of ``contact``."""
+        if contact.edge_part in self.fixed_names:
+            return self.contact_tolerance_m(contact.edge_part, contact.vertex_part)
+        return self.contact_tolerance_m(contact.vertex_part, contact.edge_part)
 
     def offsets_m(self) -> dict[str, list[float]]:
         """Each fixed part's placement error as given: ``[dx, dy]`` or ``[dx, dy, dθ]``."""
@@ -146,7 +188,8 @@ class PlanarCell:
         ]
         found = []
         for part in self.moving_parts(sample.pose, sample.compression_m):
-            found += classify(part, loaded, self.scene.contact_tolerance_m)
+            for fixed in loaded:
+                found += classify(part, [fixed], self.contact_tolerance_m(fixed.name, part.name))
         return found
 
     def push_directions(
@@ -194,12 +237,12 @@ class PlanarCell:
 
     def gaps(
         self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
-    ) -> list[tuple[float, Array]]:
+    ) -> list[tuple[float, Array, str]]:
         """For each vertex–edge pair (pairs naming no edge are left out): how far the vertex is
         from the edge segment at the sensed pose (m), and the unit direction in the plane in
         which the moving part must move to close that gap (towards the segment's nearest point;
         for a pair in contact or past the edge, 0 and the press direction of
-        :meth:`press_directions`)."""
+        :meth:`press_directions`), and the fixed part the pair is on."""
         parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
         moving = set(self.scene.moving_names())
         edges = {
@@ -229,10 +272,12 @@ class PlanarCell:
                 towards = -towards  # the moving edge goes to the fixed vertex
             gap = float(np.linalg.norm(towards))
             (press,) = self.press_directions(sample, [pair])
-            if gap < 1e-6 or float(towards @ press) < 0:  # touching, or past the edge already
-                found.append((0.0, press))
+            fixed = part.name if part.name not in moving else vertex_part.name
+            inside = 0.0 < t < 1.0  # the vertex faces the edge, not one of its ends
+            if gap < 1e-6 or (inside and float(towards @ press) < 0):  # touching, or past it
+                found.append((0.0, press, fixed))
             else:
-                found.append((gap, towards / gap))
+                found.append((gap, towards / gap, fixed))
         return found
 
     def flush_turn(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> float | None:
@@ -335,9 +380,7 @@ class PlanarCell:
         if not near:
             return ContactFormation.free()
         closest = min(contact.distance_m for contact in near)
-        return formation_of(
-            [c for c in near if c.distance_m <= closest + self.scene.contact_tolerance_m]
-        )
+        return formation_of([c for c in near if c.distance_m <= closest + nominal.tolerance_of(c)])
 
     def at_goal_pose(self, pose: Pose2) -> bool:
         """Whether ``pose`` is within a pose goal's tolerance (always true for a formation)."""

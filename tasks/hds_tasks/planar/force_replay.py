@@ -3,8 +3,9 @@
 In every state the stage replays the demonstrator's relative motion (:mod:`replay`) through the
 :class:`~hds.control.force.ForceController`:
 
-- **the state's contacts** (their normals, from the geometry at the sensed pose in the robot's
-  belief of the cell): where the demonstrator pressed on one with ``PUSH_FORCE_N`` or more at
+- **the state's contacts the next state keeps** (their normals, from the geometry at the sensed
+  pose in the robot's belief of the cell; a contact the next state drops is left to the
+  replay): where the demonstrator pressed on one with ``PUSH_FORCE_N`` or more at
   some moment of the segment, the robot presses along it with the demonstrated component at
   this moment (or where that was a lighter touch, at the nearest moment it was not, so the
   contact holds), wherever its entry happened
@@ -14,11 +15,17 @@ In every state the stage replays the demonstrator's relative motion (:mod:`repla
   limit. Along the contacts (the tangent directions) the replay keeps tracking the demonstrated
   course, so a pivot or a slide goes where the demonstrator's did. Where none of the state's
   contacts is found at the sensed pose, the demonstrated push's own direction is pressed;
-- **the contact the segment expects** (the pairs of the next state the current one lacks): while
-  the nearest of them is more than ``NEAR_M`` away the replay runs at its own speed (past the
-  end of the replayed motion, the robot moves on towards it at ``GUARDED_SPEED_M_S``); within
-  ``NEAR_M`` it approaches at ``GUARDED_SPEED_M_S``, slowing as the load builds, and presses
-  with the demonstrated push at the event;
+- **the contacts the segment expects** (the pairs of the next state the current one lacks):
+  those made already (within ``TOUCH_M`` in the robot's belief, their part's sensor loaded) are
+  pressed with the
+  demonstrated push along them; while the nearest of the others is more than ``NEAR_M`` away
+  the replay runs at its own speed (past the end of the replayed motion, the robot moves on
+  towards them at ``GUARDED_SPEED_M_S``); within ``NEAR_M`` it approaches at
+  ``GUARDED_SPEED_M_S``, slowing as the load on the nearest one's part rises above what it was
+  when the guarded approach began (what the contacts held there press already). The approach
+  goes along the step that closes every expected gap at once while keeping the contacts made
+  (least squares over their directions): into the seat between two flanks, not onto the nearer
+  flank and then along it;
 - **patience**: a segment times out ``FORCE_HOLD_S`` after the replayed motion ends, unless the
   expected contact is still getting closer (by ``PROGRESS_M`` within ``FORCE_HOLD_S``): a long
   slide at the guarded speed is waited for, a jam is not.
@@ -34,11 +41,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from hds.contacts import ContactFormation
 from hds.context import RunContext
 from hds.control.force import ForceController, ForceLimits, ForceReference
 from hds.runtime import TIMEOUT
 from hds_tasks.planar.calibration import CellModel
-from hds_tasks.planar.cell import Array, PlanarSample
+from hds_tasks.planar.cell import FORCE_THRESHOLD_N, Array, PlanarSample
 from hds_tasks.planar.replay import TAIL_S, ReplayController, ReplaySegment
 
 PUSH_FORCE_N = 0.3
@@ -47,6 +55,14 @@ GUARDED_SPEED_M_S = 0.01
 """Speed of the guarded approach towards the contact a segment expects."""
 NEAR_M = 0.003
 """Within this gap of the expected contact the approach is guarded."""
+TOUCH_M = 3e-4
+"""An expected contact this close in the robot's belief, on a part whose sensor reads more than
+ψ's gate (``FORCE_THRESHOLD_N``), is made: it is pressed as the state's own contacts are, and
+the approach goes on to close the others."""
+LINES_RCOND = 0.05
+"""Directions of expected contacts closer than this (relative singular value: within about 6°)
+are one constraint in the approach step (the two ends of a flush face), not a near-singular
+pair."""
 PROGRESS_M = 2e-4
 """The expected contact counts as getting closer when its gap shrinks by this much."""
 FORCE_MARGIN = 1.5
@@ -99,6 +115,9 @@ class _Approach:
     entry_s: float
     gap_m: float = math.inf
     progress_s: float = 0.0
+    baseline_n: dict[str, Array] = field(default_factory=dict)
+    """Each part's load when the guarded approach towards a contact on it began: what the
+    contacts the robot holds there already press (the load that counts is the rise above it)."""
 
 
 @dataclass(frozen=True)
@@ -116,6 +135,15 @@ class _Rows:
         self.targets.append(target)
         self.caps.append(cap)
         self.pressed.append(pressed)
+
+
+def _orthogonal(direction: Array, rows: Sequence[Array]) -> Array | None:
+    """``direction`` without its components along the orthonormal ``rows``, made unit; None
+    when little of it is left (it is what the rows constrain already)."""
+    for row in rows:
+        direction = direction - row * float(row @ direction)
+    norm = float(np.linalg.norm(direction))
+    return None if norm < 0.3 else direction / norm
 
 
 def _pressing(series: Array, time_s: Array, elapsed_s: float) -> float:
@@ -199,7 +227,11 @@ class ForceReplayController(ReplayController):
         found = _Rows()
         if context.formation.is_free:
             return found
-        normals = self.cell.cell.push_directions(observation, context.formation)
+        target = context.automaton.state(segment.target).formation.unrefined
+        kept = ContactFormation.of(context.formation.unrefined.pairs & target.pairs)
+        if not kept.pairs:  # the next state leaves every contact: nothing to hold
+            return found
+        normals = self.cell.cell.push_directions(observation, kept)
         if not normals:  # none of them where the robot believes: the demonstrated push's way
             push = segment.push_at(elapsed, PUSH_FORCE_N)
             if push is not None:
@@ -232,31 +264,54 @@ class ForceReplayController(ReplayController):
         rows: _Rows,
         motion: Array,
     ) -> Array:
-        """The motion towards the expected contact, the pushing row added to ``rows`` once it
-        is near; records the approach's progress for the patience."""
+        """The motion that closes the expected contacts not yet made, the ones made already added
+        to ``rows`` to be pressed; records the approach's progress for the patience."""
         gaps = self.cell.cell.gaps(observation, expected)
         if not gaps:
             return motion
-        gap, direction = min(gaps, key=lambda found: found[0])
-        self._progress(context, gap)
-        for row in rows.rows:  # towards it within what the state's contacts leave free
-            direction = direction - row * float(row @ direction)
-        norm = float(np.linalg.norm(direction))
-        if norm < 0.3:
+        demonstrated = segment.forces_n.sum(axis=1)
+        loads = observation.support_forces_n
+        made = [
+            gap <= TOUCH_M and loads.get(part, 0.0) > FORCE_THRESHOLD_N for gap, _, part in gaps
+        ]
+        for (_, direction, _), done in zip(gaps, made, strict=True):
+            free = _orthogonal(direction, rows.rows)
+            if done and free is not None:  # made already: pressed, as the state's own contacts
+                target = max(float(np.max(demonstrated @ free, initial=0.0)), PUSH_FORCE_N)
+                rows.add(free, target, FORCE_MARGIN * target + FORCE_MARGIN_N, True)
+                motion[:2] -= free * float(free @ motion[:2])
+        opened = [found for found, done in zip(gaps, made, strict=True) if not done]
+        if not opened:
+            self._progress(context, 0.0)
             return motion
-        direction = direction / norm
+        # the step that closes every expected gap at once and keeps the contacts made (least
+        # squares): to the seat between two flanks, not to the nearer flank first; a contact
+        # the belief puts within reach but no sensor feels is closed by at least TOUCH_M more
+        lines = [*rows.rows, *(direction for _, direction, _ in gaps)]
+        wanted = [0.0] * len(rows.rows) + [
+            0.0 if done else max(gap, TOUCH_M) for (gap, _, _), done in zip(gaps, made, strict=True)
+        ]
+        step = np.linalg.lstsq(np.array(lines), np.array(wanted), rcond=LINES_RCOND)[0]
+        gap = float(np.linalg.norm(step))
+        self._progress(context, gap)
+        free = None if gap < 1e-6 else _orthogonal(step / gap, rows.rows)
+        if free is None:
+            return motion
+        direction = free  # along the contacts made: the force loop holds them
+        part = min(opened, key=lambda found: found[0])[2]
         along = float(direction @ motion[:2])
         replaying = elapsed < segment.duration_s - TAIL_S
         if gap > NEAR_M and replaying:
             return motion
-        peak = float(np.max(segment.forces_n.sum(axis=1) @ direction, initial=0.0))
+        peak = float(np.max(demonstrated @ direction, initial=0.0))
         target = max(peak, PUSH_FORCE_N)  # the demonstrated push into it
         if gap > NEAR_M:  # past the replayed motion: on towards it
             speed = max(along, GUARDED_SPEED_M_S)
-        else:  # near: guarded, slowing as the load builds
-            load = float(applied @ direction)
+        else:  # near: guarded, slowing as the load on the part it is on rises
+            sensed = np.asarray(observation.forces_n.get(part, (0.0, 0.0)), dtype=np.float64)
+            baseline = self._approach.baseline_n.setdefault(part, sensed)
+            load = float((sensed - baseline) @ direction)
             speed = GUARDED_SPEED_M_S * float(np.clip(1.0 - load / target, 0.0, 1.0))
-            rows.add(direction, target, FORCE_MARGIN * target + FORCE_MARGIN_N, True)
         adjusted = motion.copy()
         adjusted[:2] += direction * (speed - along)
         return adjusted

@@ -13,18 +13,28 @@ is measured against.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable, Hashable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from hds.contacts import ContactFormation
 from hds.debounce import Debouncer, Visit
+from hds.planar import classify
 from hds.refinement import Refiner
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import PlanarCell
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
 from hds_tasks.planar.spec import PlanarSpec
 
+UNSEEN_LOAD_N = 0.5
+"""A fixed part's sensor reading above this where ψ sees no contact with the part is a load ψ
+missed (a firmer gate than ψ's own, so that it is a touch and not noise)."""
+UNSEEN_SAMPLES = 5
+NEAREST_M = 0.005
+"""How far the nearest feature pair is looked for when ψ missed a load."""
 FREE_DWELL_S = 0.3
 """A return to free motion shorter than this is a contact blip, not a state of the path (the
 contact formation does not record a compliant joint's compression, so a blip would otherwise
@@ -41,6 +51,7 @@ class Segmentation:
     exact_agreement: float
     consistent_agreement: float
     unknown_samples: int
+    warnings: list[str]
 
 
 def parse_formation(text: str) -> ContactFormation:
@@ -121,4 +132,46 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
     contacts = [(seen[i], true[i]) for i in loaded]
     exact = sum(a == b for a, b in contacts) / max(len(loaded), 1)
     consistent = sum(flush_consistent(a, b) for a, b in contacts) / max(len(loaded), 1)
-    return Segmentation(path, durations, truth_path, exact, consistent, unknown)
+    warnings = unseen_loads(log, cell, seen)
+    return Segmentation(path, durations, truth_path, exact, consistent, unknown, warnings)
+
+
+def unseen_loads(log: PlanarLog, cell: PlanarCell, seen: Sequence[ContactFormation]) -> list[str]:
+    """Warnings for fixed parts the log shows loaded (``UNSEEN_LOAD_N``) in at least
+    ``UNSEEN_SAMPLES`` samples where ψ saw no contact with them: the parts rest farther apart
+    there than ψ's tolerance, and the message says how far and what tolerance would do."""
+    samples = log.samples()
+    labels = cell.scene.part_labels()
+    found = []
+    for part in cell.fixed:
+        own = {label for group in labels[part.name] for label in group}
+        missed = [
+            index
+            for index, sample in enumerate(samples)
+            if sample.support_forces_n.get(part.name, 0.0) > UNSEEN_LOAD_N
+            and not any(pair & own for pair in seen[index].pairs)
+        ]
+        if len(missed) < UNSEEN_SAMPLES:
+            continue
+        gaps = [
+            min(
+                (
+                    c.distance_m
+                    for m in cell.moving_parts(samples[i].pose, samples[i].compression_m)
+                    for c in classify(m, [part], NEAREST_M)
+                ),
+                default=NEAREST_M,
+            )
+            for i in missed
+        ]
+        gap = float(np.median(gaps))
+        peak = max(samples[i].support_forces_n[part.name] for i in missed)
+        tolerance = cell.contact_tolerance_m(part.name)
+        found.append(
+            f"{log.metadata.get('source', 'log')}: fixed part {part.name!r} is loaded (up to "
+            f"{peak:.1f} N) in {len(missed)} samples where ψ sees no contact with it; the parts "
+            f"rest {gap * 1e3:.2f} mm apart there, beyond ψ's {tolerance * 1e3:g} mm tolerance: "
+            f"give the scene 'contact_tolerance_m: {math.ceil(gap * 1e4 + 1) / 1e4:g}' and "
+            "record the demonstrations again"
+        )
+    return found

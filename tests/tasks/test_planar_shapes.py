@@ -1,0 +1,40 @@
+"""Issue 15's acceptance: six planar tasks of new shapes, written for these tests (not the
+examples), each taken through discover → demonstrate → plan → ``run --dec force --trials 6``
+with nothing set beyond the scene, must succeed in at least 5 of 6 randomised cells. Slow
+(about 25 s a shape): ``python -m pytest -m slow tests/tasks/test_planar_shapes.py``;
+``benchmarks/planar_speed.py --shapes`` prints the same figures."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from hds.cli import app
+
+SHAPES = sorted((Path(__file__).resolve().parents[1] / "data" / "shapes").glob("*.yaml"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("shape", SHAPES, ids=lambda path: path.stem)
+def test_a_new_shape_succeeds_with_the_force_dec(shape: Path, tmp_path: Path) -> None:
+    source = tmp_path / shape.name
+    source.write_text(shape.read_text())
+    task = tmp_path / "discovered.yaml"
+    runner = CliRunner()
+    steps = [
+        ["discover", str(source), "-o", str(task), "--budget-s", "120"],
+        ["demonstrate", str(task), "--all"],
+        ["plan", str(task), "-d", "reliable"],
+    ]
+    for step in steps:
+        result = runner.invoke(app, step)
+        assert result.exit_code == 0, result.output
+    ran = runner.invoke(
+        app, ["run", str(task), "-d", "reliable", "--dec", "force", "--trials", "6", "--json"]
+    )
+    assert ran.exit_code == 0, ran.output
+    data = json.loads(ran.stdout)
+    assert data["successes"] >= 5, data
