@@ -43,9 +43,33 @@ if TYPE_CHECKING:
 
 INTERNAL_ERROR = 3
 
+
+class _Commands(typer.core.TyperGroup):
+    """The command group: its commands' help lists flags without a type column (typer prints
+    ``<bool>`` for every flag, ``--help`` included, where there is no value to give)."""
+
+    def get_params(self, ctx: Any) -> Any:  # typer's vendored click types
+        return _without_flag_types(super().get_params(ctx))
+
+    def get_command(self, ctx: Any, cmd_name: str) -> Any:
+        command = super().get_command(ctx, cmd_name)
+        if command is not None:
+            _without_flag_types(command.get_params(ctx))
+        return command
+
+
+def _without_flag_types(params: list[Any]) -> list[Any]:
+    """``params`` with every flag's type column emptied."""
+    for param in params:
+        if getattr(param, "is_flag", False) and param.metavar is None:
+            param.metavar = ""
+    return params
+
+
 app = typer.Typer(
     name="hds",
     help="Programming robots by demonstration with hybrid dynamic systems.",
+    cls=_Commands,
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,

@@ -321,3 +321,13 @@ def test_plan_output_rounds_for_display_explains_c_and_keeps_json_clean(
     code, output = _run(runner, "plan", str(task), "--json")
     terms = json.loads(output)["transitions"][0]["terms"]
     assert terms["time"] == 0.333323333333  # (0.1 + 0.2 + 0.69997) / 3, twelve digits
+
+
+def test_help_shows_no_type_for_flags() -> None:
+    """A flag takes no value: its help line has no ``<bool>`` (typer prints one for each)."""
+    runner = CliRunner()
+    for args in (["--help"], ["plan", "--help"], ["run", "--help"], ["validate", "--help"]):
+        result = runner.invoke(app, args)
+        assert result.exit_code == 0, result.output
+        assert "<bool>" not in result.output and "--help" in result.output
+    assert "<str>" in runner.invoke(app, ["plan", "--help"]).output  # options keep theirs
