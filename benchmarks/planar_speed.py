@@ -90,12 +90,12 @@ def execute(
     budget_s: float,
     trials: int,
     *,
-    folder: Path = EXAMPLES,
+    files: Path = EXAMPLES,
     decs: tuple[str, ...] | None = None,
     replanning: tuple[bool, ...] = (False, True),
     disposition: str | None = None,
 ) -> None:
-    """Discover, demonstrate and run one task file of ``folder`` in a temporary folder; print
+    """Discover, demonstrate and run one task file of ``files`` in a temporary folder; print
     the successes of every DEC of ``decs`` (default: all), with and without replanning."""
     import shutil
     import tempfile
@@ -111,7 +111,7 @@ def execute(
 
     with tempfile.TemporaryDirectory() as folder:
         source = Path(folder) / name
-        shutil.copy(folder / name, source)
+        shutil.copy(files / name, source)
         spec = read_task(source)
         task = Path(folder) / "discovered.yaml"
         write_task(discovered_spec(spec, explore(spec, budget_s, 0), budget_s), task)
@@ -151,7 +151,7 @@ def main() -> None:
             path.name,
             120.0,
             args.trials,
-            folder=path.parent,
+            files=path.parent,
             decs=("force",),
             replanning=(False,),
             disposition="reliable",
