@@ -135,3 +135,25 @@ def test_the_force_dec_carries_a_long_slide_into_the_notch(l_task: Path) -> None
     assert result.exit_code == 0, result.output
     data = json.loads(result.stdout)
     assert data["successes"] == 3, data  # timed out ~2 mm short of the wall before
+
+
+def test_gaps_and_press_directions_of_expected_contacts() -> None:
+    cell = _cell(DATA / "l_in_notch.yaml")
+    back = frozenset({"C", "6"})  # the foot's top corner on the notch's back wall
+    floor = frozenset({"A", "7"})
+    (gap, towards, part), (touching, press, _) = cell.gaps(_sample(0.0, 0.0), [back, floor])
+    assert gap == pytest.approx(0.04) and towards == pytest.approx([1.0, 0.0]) and part == "base"
+    assert touching == 0.0 and press == pytest.approx([0.0, -1.0])
+    ((past, into, _),) = cell.gaps(_sample(0.05, 0.0), [back])  # C 10 mm beyond the wall
+    assert past == 0.0 and into == pytest.approx([1.0, 0.0])
+    above = frozenset({"B", "6"})  # B below the wall's lower end is not past it
+    ((below_end, _, _),) = cell.gaps(_sample(0.05, -0.002), [above])
+    assert below_end == pytest.approx(np.hypot(0.01, 0.002))
+
+
+def test_flush_turn_lays_a_tilted_face_flat() -> None:
+    cell = _cell(DATA / "l_in_notch.yaml")
+    face = [frozenset({"A", "7"}), frozenset({"B", "7"})]
+    assert cell.flush_turn(_sample(0.0, 0.001, theta=0.01), face) == pytest.approx(-0.01)
+    assert cell.flush_turn(_sample(0.0, 0.001, theta=-0.02), face) == pytest.approx(0.02)
+    assert cell.flush_turn(_sample(0.0, 0.001, theta=0.01), face[:1]) is None  # no face

@@ -208,6 +208,25 @@ class PlanarCell:
         ]
         return self.press_directions(sample, present)
 
+    def _edges(self, sample: PlanarSample) -> dict[str, tuple[Part, int]]:
+        """Every edge label of the placed parts (the moving ones at the sensed pose): its part
+        and index."""
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        return {
+            label: (part, index)
+            for part in parts
+            for index, label in enumerate(part.polygon.edge_labels)
+        }
+
+    def _press(self, part: Part, index: int) -> Array:
+        """The unit direction in which the moving part closes a pair on edge ``index`` of
+        ``part``: into a fixed edge, or along a moving edge's outward normal."""
+        i, j = part.polygon.edges[index]
+        corners = part.world_vertices()
+        along = corners[j] - corners[i]
+        outward: Array = np.array([along[1], -along[0]]) / np.linalg.norm(along)
+        return outward if part.name in self.scene.moving_names() else -outward
+
     def press_directions(
         self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
     ) -> list[Array]:
@@ -215,24 +234,12 @@ class PlanarCell:
         which the moving part at the sensed pose must move to close it: into a fixed edge
         (against its outward normal), or with a moving edge towards a fixed vertex (along the
         edge's outward normal)."""
-        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
-        moving = set(self.scene.moving_names())
-        edges = {
-            label: (part, index)
-            for part in parts
-            for index, label in enumerate(part.polygon.edge_labels)
-        }
+        edges = self._edges(sample)
         found = []
         for pair in sorted(pairs, key=sorted):  # an order that does not depend on str hashes
             edge = next((label for label in pair if label in edges), None)
-            if edge is None:
-                continue
-            part, index = edges[edge]
-            i, j = part.polygon.edges[index]
-            corners = part.world_vertices()
-            along = corners[j] - corners[i]
-            outward = np.array([along[1], -along[0]]) / np.linalg.norm(along)
-            found.append(outward if part.name in moving else -outward)
+            if edge is not None:
+                found.append(self._press(*edges[edge]))
         return found
 
     def gaps(
@@ -243,18 +250,8 @@ class PlanarCell:
         which the moving part must move to close that gap (towards the segment's nearest point;
         for a pair in contact or past the edge, 0 and the press direction of
         :meth:`press_directions`), and the fixed part the pair is on."""
-        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        edges = self._edges(sample)
         moving = set(self.scene.moving_names())
-        edges = {
-            label: (part, index)
-            for part in parts
-            for index, label in enumerate(part.polygon.edge_labels)
-        }
-        vertices = {
-            label: (part, part.world_vertices()[index])
-            for part in parts
-            for index, label in enumerate(part.polygon.vertex_labels)
-        }
         found = []
         for pair in sorted(pairs, key=sorted):
             edge = next((label for label in pair if label in edges), None)
@@ -262,16 +259,17 @@ class PlanarCell:
                 continue
             (vertex,) = pair - {edge}
             part, index = edges[edge]
+            vertex_part = next(p for p, _ in edges.values() if vertex in p.polygon.vertex_labels)
+            point = vertex_part.world_vertices()[vertex_part.polygon.vertex_labels.index(vertex)]
             i, j = part.polygon.edges[index]
             corners = part.world_vertices()
-            vertex_part, point = vertices[vertex]
             along = corners[j] - corners[i]
             t = float(np.clip((point - corners[i]) @ along / (along @ along), 0.0, 1.0))
             towards = corners[i] + t * along - point
             if vertex_part.name not in moving:
                 towards = -towards  # the moving edge goes to the fixed vertex
             gap = float(np.linalg.norm(towards))
-            (press,) = self.press_directions(sample, [pair])
+            press = self._press(part, index)
             fixed = part.name if part.name not in moving else vertex_part.name
             inside = 0.0 < t < 1.0  # the vertex faces the edge, not one of its ends
             if gap < 1e-6 or (inside and float(towards @ press) < 0):  # touching, or past it

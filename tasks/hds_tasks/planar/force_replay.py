@@ -120,7 +120,7 @@ class _Approach:
     contacts the robot holds there already press (the load that counts is the rise above it)."""
 
 
-@dataclass(frozen=True)
+@dataclass
 class _Rows:
     """Force-controlled or force-capped directions in the plane, and their data."""
 
@@ -186,8 +186,8 @@ class ForceReplayController(ReplayController):
             return ForceReference(nominal)
         elapsed = context.time_s - context.state_entry_time_s
         applied = applied_force(observation)[:2]
-        rows = self._held(context, observation, segment, elapsed, applied)
         target = context.automaton.state(segment.target).formation.unrefined
+        rows = self._held(context, observation, segment, elapsed, target)
         expected = target.pairs - context.formation.unrefined.pairs
         motion = nominal.copy()
         for row, pressed in zip(rows.rows, rows.pressed, strict=True):
@@ -195,7 +195,7 @@ class ForceReplayController(ReplayController):
                 motion[:2] -= row * float(row @ motion[:2])
         if expected:
             motion = self._approach_step(
-                context, observation, segment, elapsed, applied, expected, rows, motion
+                context, observation, segment, elapsed, expected, rows, motion
             )
         turn = self.cell.cell.flush_turn(observation, target.pairs)
         if turn is not None:  # lay the next state's faces flush, in the robot's belief
@@ -219,7 +219,7 @@ class ForceReplayController(ReplayController):
         observation: PlanarSample,
         segment: ReplaySegment,
         elapsed: float,
-        applied: Array,
+        target: ContactFormation,
     ) -> _Rows:
         """The state's contacts' normals (orthonormal, pointing into the fixed parts): pressed
         as demonstrated where the demonstrator pressed on them, else replayed; capped at the
@@ -227,7 +227,6 @@ class ForceReplayController(ReplayController):
         found = _Rows()
         if context.formation.is_free:
             return found
-        target = context.automaton.state(segment.target).formation.unrefined
         kept = ContactFormation.of(context.formation.unrefined.pairs & target.pairs)
         if not kept.pairs:  # the next state leaves every contact: nothing to hold
             return found
@@ -259,7 +258,6 @@ class ForceReplayController(ReplayController):
         observation: PlanarSample,
         segment: ReplaySegment,
         elapsed: float,
-        applied: Array,
         expected: frozenset[frozenset[str]],
         rows: _Rows,
         motion: Array,
