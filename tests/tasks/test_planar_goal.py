@@ -157,3 +157,17 @@ def test_flush_turn_lays_a_tilted_face_flat() -> None:
     assert cell.flush_turn(_sample(0.0, 0.001, theta=0.01), face) == pytest.approx(-0.01)
     assert cell.flush_turn(_sample(0.0, 0.001, theta=-0.02), face) == pytest.approx(0.02)
     assert cell.flush_turn(_sample(0.0, 0.001, theta=0.01), face[:1]) is None  # no face
+
+
+def test_hds_segment_prints_the_recording_warnings(
+    l_task: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from hds_tasks.planar import segmentation
+
+    monkeypatch.setattr(segmentation, "unseen_loads", lambda log, cell, seen: ["part 'base' …"])
+    log = sorted((l_task.parent / "demos" / "l-in-notch").glob("*.npz"))[0]
+    result = CliRunner().invoke(app, ["segment", str(l_task), str(log)])
+    assert result.exit_code == 0, result.output
+    assert "warning: part 'base' …" in result.output
+    as_json = CliRunner().invoke(app, ["segment", str(l_task), str(log), "--json"])
+    assert json.loads(as_json.stdout)["warnings"] == ["part 'base' …"]
