@@ -42,9 +42,7 @@ class PlanarContact:
         return (self.vertex, self.edge)
 
 
-def _vertex_edge_distances(
-    points: Array, corners: Array, edges: Sequence[tuple[int, int]]
-) -> Array:
+def vertex_edge_distances(points: Array, corners: Array, edges: Sequence[tuple[int, int]]) -> Array:
     """The distance of every point from every edge segment (edges × points)."""
     starts = corners[[i for i, _ in edges]]
     alongs = corners[[j for _, j in edges]] - starts
@@ -57,7 +55,7 @@ def _vertex_edge_distances(
 
 
 def _contacts(vertex_part: Part, edge_part: Part, tolerance_m: float) -> list[PlanarContact]:
-    distances = _vertex_edge_distances(
+    distances = vertex_edge_distances(
         vertex_part.world_vertices(), edge_part.world_vertices(), edge_part.polygon.edges
     )
     return [

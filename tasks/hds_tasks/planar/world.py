@@ -27,6 +27,7 @@ import numpy as np
 from hds.contacts import ContactFormation
 from hds.io import write_atomic
 from hds.planar import Part, Pose2
+from hds.planar.contacts import vertex_edge_distances
 from hds.planar.decompose import as_rectangle, convex_pieces, inset
 from hds.sim import ForceTorqueSensor, JointStateSensor, LinkPoseSensor, Simulation
 from hds.spec.scene import SceneSpec
@@ -350,13 +351,10 @@ class PlanarWorld:
 
 def _segment_distances(point: Array, part: Part) -> Array:
     """The distance of ``point`` from each edge of ``part``."""
-    corners = part.world_vertices()
-    found = []
-    for i, j in part.polygon.edges:
-        segment = corners[j] - corners[i]
-        t = np.clip((point - corners[i]) @ segment / (segment @ segment), 0.0, 1.0)
-        found.append(float(np.linalg.norm(point - (corners[i] + t * segment))))
-    return np.array(found)
+    distances: Array = vertex_edge_distances(
+        point[None, :], part.world_vertices(), part.polygon.edges
+    )[:, 0]
+    return distances
 
 
 def _feature_vertex(point: Array, part: Part) -> tuple[float, int]:
