@@ -4,8 +4,9 @@ Prints, measured in one run on this machine:
 
 - for each QP solver that ships with CasADi here: the median and 99th percentile of one
   control step of :class:`hds.control.force.ForceController` (building the step's data in NumPy
-  and solving the QP), on 3 DoF (the peg tip) and 6 DoF, against the 1 kHz (1 ms) and 500 Hz
-  (2 ms) budgets — the goal is a median under 0.2 ms;
+  and solving the QP) pressing on a spring–damper floor with the peg's limits (the force cap
+  along the normal and on the whole force's magnitude), on 3 DoF (the peg tip) and 6 DoF,
+  against the 1 kHz (1 ms) and 500 Hz (2 ms) budgets — the goal is a median under 0.2 ms;
 - the controller's share of the wall time of one simulated peg-in-hole insertion with the force
   DEC (a 2 mm error in the believed hole position).
 
@@ -31,13 +32,20 @@ from hds.control.strategies import ContactState, GuardedMove
 
 DT_S = 0.008
 STIFFNESS_N_M = 2.5e5
+DAMPING_N_S_M = 400.0
 
 
 def step_times(solver: str, dof: int, steps: int) -> list[float]:
     """Per-step wall times pressing onto a spring floor (contact, force regulation, limits)."""
-    limits = ForceLimits(np.full(dof, 0.02), np.full(dof, 0.5), 60.0)
+    limits = ForceLimits(np.full(dof, 0.02), np.full(dof, 0.5), 60.0, magnitude_n=60.0)
     controller = ForceController(
-        dof, DT_S, limits, solver=solver, admittance_m_s_n=1e-4, stiffness_n_m=STIFFNESS_N_M
+        dof,
+        DT_S,
+        limits,
+        solver=solver,
+        admittance_m_s_n=1e-4,
+        stiffness_n_m=STIFFNESS_N_M,
+        damping_n_s_m=DAMPING_N_S_M,
     )
     direction = np.zeros(dof)
     direction[2] = -1.0
@@ -45,10 +53,13 @@ def step_times(solver: str, dof: int, steps: int) -> list[float]:
     position = np.zeros(dof)
     position[2] = 0.002
     entry = ContactState(0.0, position.copy(), np.zeros(dof))
+    velocity = np.zeros(dof)
     times = []
     for k in range(steps):
         applied = np.zeros(dof)
-        applied[2] = -STIFFNESS_N_M * max(0.0, -position[2])
+        depth = max(0.0, -position[2])
+        rate = -velocity[2] if depth > 0 else 0.0
+        applied[2] = -max(0.0, STIFFNESS_N_M * depth + DAMPING_N_S_M * rate)
         state = ContactState(k * DT_S, position.copy(), applied)
         started = time.perf_counter()
         velocity = controller(strategy.reference(state, entry, None), applied, k * DT_S)

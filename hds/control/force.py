@@ -14,10 +14,19 @@ and the controller solves::
 
     min_v  w_t ‖P (v − v_nom)‖² + w_f ‖C v − v_c‖² + w_s ‖v − v_prev‖²      P = I − CᵀC
     s.t.   |v| ≤ v_max,  |v − v_prev| ≤ a_max dt,  |C v| ≤ speed cap,
-           |C f + k_e dt C v| ≤ f_cap ≤ f_max                 (the force one step ahead)
+           |C f̂| ≤ f_cap ≤ f_max,   u·f̂ ≤ f_mag                (the force one step ahead)
 
-``k_e`` is an estimate of the contact stiffness; for a stable force loop keep
-``k_e·dt·K_a`` well under 1. The QP is built once as a CasADi function of
+    f̂ = f + k_e dt v + c_e (v − v_prev)
+
+``k_e`` and ``c_e`` are estimates of the contact's stiffness and damping (the force read now
+already holds ``c_e v_prev``). For a stable force loop keep ``k_e·dt·K_a`` and ``c_e·K_a`` well
+under 1: a command that reacts to force within one step, against a contact whose force is mostly
+damping, oscillates at half the control rate. ``f_max`` caps the force along the reference's
+normals; the optional ``f_mag`` (:attr:`ForceLimits.magnitude_n`) caps the whole applied force,
+along the direction ``u = f/|f|`` it acts in now, so that loads the nominal motion builds in
+the unconstrained directions (a tip dragged against a rim) are bounded too; that row is relaxed
+to what the acceleration limit can reach, so it never makes a step infeasible by itself.
+The QP is built once as a CasADi function of
 its numeric data (the solver — DAQP, OSQP, qpOASES, … — chosen by name) and warm-started with
 the previous command. A solution that is not finite or violates the constraints counts as a
 solver failure: the controller then holds still for ``hold_steps`` and then backs off against
@@ -68,6 +77,10 @@ class ForceLimits:
     velocity: Array
     acceleration: Array
     force_n: float
+    """Cap of the applied force along the reference's normals."""
+    magnitude_n: float | None = None
+    """Cap of the magnitude of the whole applied force (every command axis); None: no cap
+    beyond the normals'. Meaningful when the command axes share one unit (all linear)."""
 
 
 @dataclass(frozen=True)
@@ -91,6 +104,7 @@ class ForceController:
         solver: str = "daqp",
         admittance_m_s_n: float = 0.002,
         stiffness_n_m: float = 2e4,
+        damping_n_s_m: float = 0.0,
         tracking_weight: float = 1.0,
         force_weight: float = 1.0,
         smoothing_weight: float = 1e-3,
@@ -104,6 +118,7 @@ class ForceController:
             raise UsageError(f"unknown QP solver {solver!r}; available: {available}")
         self.dof, self.dt_s, self.limits, self.solver = dof, dt_s, limits, solver
         self.admittance_m_s_n, self.stiffness_n_m = admittance_m_s_n, stiffness_n_m
+        self.damping_n_s_m = damping_n_s_m
         self.weights = (tracking_weight, force_weight, smoothing_weight)
         self.hold_steps, self.back_off_m_s = hold_steps, back_off_m_s
         self.fallbacks: list[Fallback] = []
@@ -182,11 +197,35 @@ class ForceController:
         f_max = np.full(n, self.limits.force_n)
         if len(reference.force_limit_n):
             f_max[:m] = np.minimum(reference.force_limit_n, self.limits.force_n)
-        k = self.stiffness_n_m * dt
-        constraint = np.vstack([C, k * C])
-        row_lower = np.concatenate([-speed, np.where(np.arange(n) < m, -f_max - along, -1.0)])
-        row_upper = np.concatenate([speed, np.where(np.arange(n) < m, f_max - along, 1.0)])
+        k, c = self.stiffness_n_m * dt, self.damping_n_s_m
+        held = along - _damping_share(c * (C @ self.previous), along)  # f̂ at v = 0
+        used = np.arange(n) < m
+        u, bound = self._magnitude_row(force_n, lower, upper, k + c)
+        constraint = np.vstack([C, (k + c) * C, (k + c) * u[None]])
+        row_lower = np.concatenate([-speed, np.where(used, -f_max - held, -1.0), [-np.inf]])
+        row_upper = np.concatenate([speed, np.where(used, f_max - held, 1.0), [bound]])
         return _QP(hessian, gradient, constraint, lower, upper, row_lower, row_upper, self.previous)
+
+    def _magnitude_row(
+        self, force_n: Array, lower: Array, upper: Array, gain: float
+    ) -> tuple[Array, float]:
+        """The cap of the whole force one step ahead, along its present direction ``u``, as a
+        row ``gain·u·v ≤ bound``, relaxed to the least ``u·v`` the box lets this step reach."""
+        cap = self.limits.magnitude_n
+        size = float(np.linalg.norm(force_n))
+        if cap is None or size < 1e-9:
+            return np.zeros(self.dof), np.inf
+        u = force_n / size
+        held = size - float(_damping_share(self.damping_n_s_m * (u @ self.previous), size))
+        reachable = float(np.minimum(u * lower, u * upper).sum()) * gain
+        return u, max(cap - held, reachable)
+
+
+def _damping_share(damping_force: Array | float, force: Array | float) -> Array:
+    """The part of the force read that is the contact's damping of the last command, ``c·v``
+    (negative while moving out of the contact), never more than the force read; none out of
+    contact (no force read)."""
+    return np.where(np.asarray(force) > 0, np.minimum(damping_force, force), 0.0)
 
 
 @dataclass(frozen=True)
@@ -233,7 +272,8 @@ def _build(n: int, solver: str) -> casadi.Function:
     """The QP as one CasADi function of its packed numeric data, returning the solution."""
     import casadi as ca
 
-    p = ca.MX.sym("qp", n * n + n + 2 * n * n + 2 * n + 4 * n + n)
+    rows = 2 * n + 1
+    p = ca.MX.sym("qp", n * n + n + rows * n + 2 * n + 2 * rows + n)
     offset = 0
 
     def take(rows: int, columns: int = 1) -> ca.MX:
@@ -242,12 +282,12 @@ def _build(n: int, solver: str) -> casadi.Function:
         offset += rows * columns
         return ca.reshape(block, rows, columns) if columns > 1 else block
 
-    hessian, gradient, constraint = take(n, n), take(n), take(2 * n, n)
-    lower, upper, row_lower, row_upper, warm = take(n), take(n), take(2 * n), take(2 * n), take(n)
+    hessian, gradient, constraint = take(n, n), take(n), take(rows, n)
+    lower, upper, row_lower, row_upper, warm = take(n), take(n), take(rows), take(rows), take(n)
     conic = ca.conic(
         "force_qp",
         solver,
-        {"h": ca.Sparsity.dense(n, n), "a": ca.Sparsity.dense(2 * n, n)},
+        {"h": ca.Sparsity.dense(n, n), "a": ca.Sparsity.dense(rows, n)},
         {"error_on_fail": False, **_SOLVER_OPTIONS.get(solver, {})},
     )
     result = conic(

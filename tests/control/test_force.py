@@ -3,6 +3,7 @@ wall stands in for the contact."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from pathlib import Path
@@ -59,6 +60,75 @@ def test_a_guarded_move_settles_on_the_target_force(solver: str) -> None:
     assert max(forces) <= 1.5 * 8.0 + 0.5  # the force cap of the guarded move holds
     assert np.mean(forces[-100:]) == pytest.approx(8.0, abs=0.2)
     assert not controller.fallbacks
+
+
+def _drag_into_a_side_wall(controller: ForceController, steps: int = 400) -> list[float]:
+    """Press 8 N on a spring floor while the nominal motion drags the point at 4 mm/s into a
+    spring wall at x = 1 mm (a tip caught on a rim); the magnitudes of the applied force."""
+    reference_of = GuardedMove(np.array([0.0, 0.0, -1.0]), 0.005, 8.0)
+    position = np.array([0.0, 0.0, -8.0 / STIFFNESS])
+    forces = []
+    for k in range(steps):
+        applied = np.array(
+            [STIFFNESS * max(0.0, position[0] - 0.001), 0.0, -STIFFNESS * max(0.0, -position[2])]
+        )
+        press = reference_of.reference(
+            ContactState(k * DT, position, applied), ContactState(0, position, applied), None
+        )
+        drag = ForceReference(
+            press.nominal_velocity + np.array([0.004, 0.0, 0.0]), *dataclasses.astuple(press)[1:]
+        )
+        position = position + controller(drag, applied, k * DT) * DT
+        forces.append(float(np.linalg.norm(applied)))
+    return forces
+
+
+def test_the_magnitude_cap_bounds_loads_built_outside_the_normals() -> None:
+    capped = ForceLimits(LIMITS.velocity, LIMITS.acceleration, 60.0, magnitude_n=60.0)
+    controller = ForceController(3, DT, capped, admittance_m_s_n=2e-4, stiffness_n_m=STIFFNESS)
+    assert max(_drag_into_a_side_wall(controller)) <= 60.0 + 0.5
+    assert not controller.fallbacks  # the cap's row is relaxed to what the step can reach
+    assert max(_drag_into_a_side_wall(_controller())) > 200.0  # only the normals were capped
+
+
+def test_a_load_over_the_magnitude_cap_is_backed_off_as_fast_as_the_limits_allow() -> None:
+    capped = ForceLimits(LIMITS.velocity, LIMITS.acceleration, 60.0, magnitude_n=60.0)
+    controller = ForceController(3, DT, capped, stiffness_n_m=STIFFNESS)
+    reference = ForceReference(np.array([0.02, 0.0, 0.0]))  # still pushing into the load
+    command = controller(reference, np.array([90.0, 0.0, 0.0]))
+    assert command == pytest.approx([-LIMITS.acceleration[0] * DT, 0.0, 0.0])
+    assert not controller.fallbacks
+
+
+def test_the_force_one_step_ahead_counts_the_contact_damping() -> None:
+    """A guarded move onto a spring–damper floor: the force read holds c·v, so a controller
+    that knows the damping keeps the move's 12 N cap; one that does not overshoots it."""
+
+    def peak(damping_estimate: float) -> float:
+        controller = ForceController(
+            3,
+            DT,
+            LIMITS,
+            admittance_m_s_n=2e-4,
+            stiffness_n_m=STIFFNESS,
+            damping_n_s_m=damping_estimate,
+        )
+        strategy = GuardedMove(np.array([0.0, 0.0, -1.0]), 0.02, 8.0)
+        position, velocity = np.array([0.0, 0.0, 0.002]), np.zeros(3)
+        entry = ContactState(0.0, position.copy(), np.zeros(3))
+        forces = []
+        for k in range(300):
+            depth = max(0.0, -position[2])
+            press = STIFFNESS * depth + 2000.0 * (-velocity[2] if depth > 0 else 0.0)
+            applied = np.array([0.0, 0.0, -max(0.0, press)])
+            state = ContactState(k * DT, position.copy(), applied)
+            velocity = controller(strategy.reference(state, entry, None), applied, k * DT)
+            position = position + velocity * DT
+            forces.append(-applied[2])
+        return max(forces)
+
+    assert peak(2000.0) <= 12.0 + 0.5
+    assert peak(0.0) > 12.0 + 3.0
 
 
 def test_limits_hold_for_free_motion() -> None:
