@@ -7,17 +7,28 @@ import json
 
 import numpy as np
 import pytest
-from hds_tasks.peg_in_hole.force import PATH, TASK_FILE, PegPlant, force_dec, insert
+from hds_tasks.peg_in_hole.force import (
+    FORCE_LIMIT_N,
+    PATH,
+    TASK_FILE,
+    PegDetector,
+    PegObservation,
+    PegPlant,
+    force_dec,
+    insert,
+)
 from hds_tasks.peg_in_hole.scene import (
     ORIGINAL_HOLE_XY_M,
     PLATE_TOP_Z_M,
     PROTECTIVE_STOP_N,
     TOOL_DOWN_XYZW,
     PegScene,
+    Sample,
 )
 from typer.testing import CliRunner
 
 from hds.cli import app
+from hds.contacts import ContactFormation
 from hds.control.strategies import GuardedMove
 from hds.spec import read_task
 
@@ -61,6 +72,33 @@ def test_inserts_with_a_two_millimetre_error_in_the_believed_hole(scene) -> None
     assert result.path == list(PATH)  # the strategies switched on each event
     assert scene.inserted() and not scene.stopped
     assert scene.peak_force_n < PROTECTIVE_STOP_N
+
+
+@pytest.mark.parametrize(("radius_mm", "angle_deg"), [(2.0, 0.0), (1.6, 240.0), (2.5, 240.0)])
+def test_the_search_keeps_the_force_cap_where_the_tip_catches_the_rim(
+    scene, radius_mm: float, angle_deg: float
+) -> None:
+    """Holes where the spiral's path crosses the rim. Before the cell's contact damping was made
+    physical and a tip over the rim counted as in the hole, these peaked at 117, 118 and 93 N
+    (the 8 ms average) against the DEC's 60 N cap, with QP fallbacks."""
+    angle = np.radians(angle_deg)
+    scene.place_hole(HOLE + radius_mm / 1000 * np.array([np.cos(angle), np.sin(angle)]))
+    _above(scene, HOLE, 0.01)
+    result, dec = insert(scene, HOLE, np.array(TOOL_DOWN_XYZW), max_time_s=30.0)
+    assert result.success, (result.reason, result.path)
+    assert scene.peak_force_n <= FORCE_LIMIT_N and not dec.controller.fallbacks
+
+
+def test_a_tip_whose_edge_dropped_over_the_rim_is_in_the_hole() -> None:
+    def formation(depth_m: float, force_z_n: float) -> ContactFormation:
+        tip = np.array([*HOLE, PLATE_TOP_Z_M - depth_m])
+        zero = np.zeros(6)
+        sample = Sample(0.0, zero, zero, zero, np.array([0.0, 0.0, force_z_n]), tip)
+        return PegDetector.formation(PegObservation(sample))
+
+    assert formation(0.0005, 5.0) == ContactFormation.of([("tip", "bore")])
+    assert formation(0.0001, 12.0) == ContactFormation.of([("tip", "top")])  # sunk, pressing
+    assert formation(-0.002, 0.0) == ContactFormation.free()
 
 
 def test_a_strategy_timeout_ends_the_run(scene) -> None:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -295,6 +296,59 @@ def test_hole_geometry() -> None:
     boxes = plate_boxes()
     assert len(boxes) == 4 + 24
     assert pytest.approx(0.012) == HOLE_DIAMETER_M
+    ring = plate_boxes(0.0106)[4:]  # the 24 segments around the hole
+    inner = [math.hypot(*b.position_m[:2]) - b.half_extents_m[0] for b in ring]
+    assert inner == pytest.approx([0.0053] * len(inner))  # a 0.2 mm radial clearance
+
+
+def test_a_tilted_hole_turns_the_plate_about_the_hole_s_top_centre() -> None:
+    from scipy.spatial.transform import Rotation
+
+    cell = PegScene(hole_diameter_m=0.0106)
+    try:
+        hole = np.array(ORIGINAL_HOLE_XY_M) + 0.03
+        cell.place_hole(hole, tilt_deg=5.0, towards_deg=90.0)
+        origin, quaternion = cell.sim.body_pose(cell.plate)
+        rotation = Rotation.from_quat(quaternion)
+        top = origin + rotation.apply([0.0, 0.0, PLATE_TOP_Z_M])
+        assert top == pytest.approx([*hole, PLATE_TOP_Z_M], abs=1e-9)  # the pivot stays put
+        axis = rotation.apply([0.0, 0.0, 1.0])
+        assert axis == pytest.approx([0.0, math.sin(math.radians(5)), math.cos(math.radians(5))])
+    finally:
+        cell.close()
+
+
+def test_the_fit_and_tilt_settings_reach_the_cell() -> None:
+    """One hole at a 0.2 mm radial clearance and a 1° hole-axis error, with the force DEC."""
+    result = CliRunner().invoke(
+        app,
+        [
+            *("experiment", "peg-generalization", "--dec", "force", "--workers", "1", "--json"),
+            *("--radii-mm", "60", "--angles-deg", "45", "--hole-noise-mm", "2"),
+            *("--clearance-mm", "0.2", "--hole-tilt-deg", "1"),
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.stdout)
+    settings = data["settings"]
+    assert (settings["clearance_mm"], settings["hole_tilt_deg"]) == (0.2, 1.0)
+    assert settings["hole_diameter_mm"] == pytest.approx(10.6)
+    [hole] = data["holes"]
+    assert hole["success"] and hole["peak_force_n"] <= 60.0, hole
+
+
+@pytest.mark.parametrize(
+    ("option", "value", "message"),
+    [
+        ("--clearance-mm", "0", "--clearance-mm: Input should be greater than 0"),
+        ("--hole-tilt-deg", "20", "--hole-tilt-deg: Input should be less than or equal to 10"),
+    ],
+)
+def test_fit_and_tilt_settings_out_of_range_are_refused(
+    option: str, value: str, message: str
+) -> None:
+    result = CliRunner().invoke(app, ["experiment", "peg-generalization", option, value])
+    assert result.exit_code == 2 and message in result.output, result.output
 
 
 def test_hds_run_peg_in_hole_runs_the_planned_path_with_the_force_dec() -> None:

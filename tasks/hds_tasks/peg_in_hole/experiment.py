@@ -33,11 +33,10 @@ from hds.learning.dmp import Demonstration, fit
 from hds.plugins import CommaSeparated
 from hds.sim.arm import UnreachablePose
 from hds_tasks.peg_in_hole.force import insert
-from hds_tasks.peg_in_hole.model import JOINT_NAMES
+from hds_tasks.peg_in_hole.model import JOINT_NAMES, PEG_DIAMETER_M
 from hds_tasks.peg_in_hole.recording import JointStateLog
 from hds_tasks.peg_in_hole.scene import (
     FORCE_FILTER_S,
-    HOLE_DIAMETER_M,
     INSERTION_DEPTH_M,
     ORIGINAL_HOLE_XY_M,
     PHYSICS_DT_S,
@@ -88,6 +87,19 @@ class PegGeneralizationSettings(BaseModel):
     force_time_s: float = Field(30.0, gt=0, description="With dec=force: time allowed to insert.")
     solver: Solver = Field("daqp", description="With dec=force: the QP solver.")
     hole_noise_mm: float = Field(0.0, ge=0, description="Error of the believed hole position.")
+    clearance_mm: float = Field(
+        0.9,
+        gt=0,
+        le=5,
+        description="Radial clearance of the holes around the 10.2 mm peg (0.9: a 12 mm hole).",
+    )
+    hole_tilt_deg: float = Field(
+        0.0,
+        ge=0,
+        le=10,
+        description="Hole axis error: each hole's plate tilted this much, towards a direction "
+        "drawn per hole.",
+    )
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
     demos: str | None = Field(
@@ -118,6 +130,13 @@ class Trial:
     """The tool orientation the force DEC holds."""
     unreachable: str | None = None
     """Why no trajectory goes to the believed hole (the arm cannot reach it), else None."""
+    tilt_towards_deg: float = 0.0
+    """The azimuth the hole's axis leans towards (with ``hole_tilt_deg``)."""
+
+
+def hole_diameter_m(settings: PegGeneralizationSettings) -> float:
+    """The diameter of the holes: the peg's plus twice the radial clearance."""
+    return PEG_DIAMETER_M + 2 * settings.clearance_mm / 1000
 
 
 def hole_positions(settings: PegGeneralizationSettings) -> list[tuple[float, float]]:
@@ -158,6 +177,7 @@ def plan_trials(
     places = [(0.0, 0.0, 0)] + [
         (r, a, t) for r, a in hole_positions(settings) for t in range(settings.trials)
     ]
+    towards = np.random.default_rng([settings.seed, 1]).uniform(0, 360, len(places))
     believed, actual = [], []
     for radius, angle, _ in places:
         hole = original + _offset(radius, angle)
@@ -232,6 +252,7 @@ def plan_trials(
             (float(b[0]), float(b[1])),
             quaternion,
             unreachable.get(index),
+            float(towards[index]),
         )
         for index, ((r, a, t), h, b, path) in enumerate(
             zip(places, actual, believed, paths, strict=True)
@@ -240,14 +261,14 @@ def plan_trials(
     return trials, info
 
 
-_scene: PegScene | None = None
+_scenes: dict[float, PegScene] = {}
 
 
-def _worker_scene() -> PegScene:
-    global _scene
-    if _scene is None:
-        _scene = PegScene()
-    return _scene
+def _worker_scene(hole_diameter: float) -> PegScene:
+    """This process's cell with holes of ``hole_diameter`` (m), built once."""
+    if hole_diameter not in _scenes:
+        _scenes[hole_diameter] = PegScene(hole_diameter_m=hole_diameter)
+    return _scenes[hole_diameter]
 
 
 def execute(
@@ -255,7 +276,7 @@ def execute(
 ) -> dict[str, object]:
     """Run one trajectory on the simulated cell (with ``dec=force``, its approach and then the
     force DEC); return its outcome row."""
-    return _executed(trial, settings, scene or _worker_scene())[0]
+    return _executed(trial, settings, scene or _worker_scene(hole_diameter_m(settings)))[0]
 
 
 def _executed(
@@ -286,7 +307,7 @@ def _executed(
             },
             "attempts": attempts,
         }, trace
-    scene.place_hole(np.array(trial.hole_xy_m))
+    scene.place_hole(np.array(trial.hole_xy_m), settings.hole_tilt_deg, trial.tilt_towards_deg)
     scene.start_at(trial.joints[0])
     started = scene.sim.time_s
     handover = PLATE_TOP_Z_M + settings.approach_clearance_m
@@ -377,7 +398,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
     arm, the sensor and the force filter)."""
     trials, _ = _prepare(canonical_json(job))
     settings = PegGeneralizationSettings.model_validate(job)
-    scene = _worker_scene()
+    scene = _worker_scene(hole_diameter_m(settings))
     scene.recorded = [] if record else None
     try:
         row, trace = _executed(trials[int(spec["index"])], settings, scene)
@@ -458,8 +479,8 @@ def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, object
         "settings": {
             **settings.model_dump(),
             **info,
-            "hole_diameter_mm": HOLE_DIAMETER_M * 1000,
-            "peg_diameter_mm": 10.2,
+            "hole_diameter_mm": round(hole_diameter_m(settings) * 1000, 4),
+            "peg_diameter_mm": PEG_DIAMETER_M * 1000,
             "insertion_depth_mm": INSERTION_DEPTH_M * 1000,
             "protective_stop_n": PROTECTIVE_STOP_N,
             "force_filter_s": FORCE_FILTER_S,

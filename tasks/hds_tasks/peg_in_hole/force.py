@@ -40,8 +40,11 @@ from hds_tasks.peg_in_hole.scene import (
 TASK_FILE = Path(__file__).with_name("peg.yaml")
 SURFACE_FORCE_N = 2.0
 """Applied downward force above which the tip counts as pressing on the plate."""
-SURFACE_BAND_M = 0.0015
-"""The tip counts as below the surface (in the hole) this far under the top face."""
+SURFACE_BAND_M = 0.0004
+"""The tip counts as below the surface (in the hole) this far under the top face: deeper than
+the contact's compliance lets it sink at the forces the DEC holds on the plate (≤ 0.1 mm at
+12 N), shallow enough that a tip whose edge has dropped over the rim is in the hole. At 1.5 mm
+the spiral went on dragging such a tip sideways against the rim (lateral loads to 150 N)."""
 SURFACE_GAP_M = 0.0003
 """Closer than this above the top face, the tip is on the surface (or its edge over the rim)."""
 DEBOUNCE_SAMPLES = 3
@@ -51,6 +54,8 @@ FORCE_LIMIT_N = 60.0
 """The force DEC keeps the applied force under this, far below the 150 N protective stop."""
 CONTACT_STIFFNESS_N_M = 2.5e5
 """Measured at the tip pressing on the plate: 100 N at 0.4 mm (the cell's contact compliance)."""
+CONTACT_DAMPING_N_S_M = 400.0
+"""The cell's 100 N·s/m per contact point, at the four points of the tip's face on the flat."""
 ADMITTANCE_M_S_N = 1e-4
 """Force-loop gain k·dt·K_a = 0.2 on the measured stiffness; 2e-4 oscillated (5–26 N for 10 N)
 in the arm, whose position servo adds lag the stiffness estimate does not model."""
@@ -133,7 +138,10 @@ def force_dec(
 ) -> ForceDEC[PegObservation]:
     """φ: the strategies of ``spec``'s controllers through one force controller."""
     limits = ForceLimits(
-        np.full(3, MAX_VELOCITY_M_S), np.full(3, MAX_ACCELERATION_M_S2), FORCE_LIMIT_N
+        np.full(3, MAX_VELOCITY_M_S),
+        np.full(3, MAX_ACCELERATION_M_S2),
+        FORCE_LIMIT_N,
+        magnitude_n=FORCE_LIMIT_N,
     )
     controller = ForceController(
         3,
@@ -142,6 +150,7 @@ def force_dec(
         solver=solver,
         admittance_m_s_n=ADMITTANCE_M_S_N,
         stiffness_n_m=CONTACT_STIFFNESS_N_M,
+        damping_n_s_m=CONTACT_DAMPING_N_S_M,
     )
     strategies = {c.transition: strategy_from_spec(c) for c in spec.controllers}
     return ForceDEC(
