@@ -30,6 +30,38 @@ def peg_results(docs_dir: Path) -> str:
     return results_table([json.loads((folder / f"{v}.json").read_text()) for v in PEG_VARIANTS])
 
 
+PEG_ROBUSTNESS = "<!-- hds:peg-robustness -->"
+PEG_FITS = "<!-- hds:peg-fits -->"
+PEG_FIT_RUNS = (
+    "dmp-fit-seed0",
+    "dmp-fit-tilt1-seed0",
+    *(f"fit-seed{seed}" for seed in range(5)),
+    "fit-seed0-tilt2",
+    "fit-seed0-tilt3",
+    "fit-seed0-tilt5",
+)
+
+
+def _peg_runs(docs_dir: Path, names: list[str] | tuple[str, ...]) -> list[dict[str, Any]]:
+    folder = docs_dir / "images" / "peg" / "seeds"
+    return [json.loads((folder / f"{name}.json").read_text()) for name in names]
+
+
+def peg_robustness(docs_dir: Path) -> str:
+    """The force DEC on seeds 0–4 with 0, 2 and 3 mm of believed-hole error."""
+    from hds_tasks.peg_in_hole.plots import robustness_table
+
+    names = [f"force-seed{seed}-noise{noise}" for seed in range(5) for noise in (0, 2, 3)]
+    return robustness_table(_peg_runs(docs_dir, names))
+
+
+def peg_fits(docs_dir: Path) -> str:
+    """The pure DMP and the force DEC on a 0.2 mm radial clearance, with a tilted hole axis."""
+    from hds_tasks.peg_in_hole.plots import robustness_table
+
+    return robustness_table(_peg_runs(docs_dir, PEG_FIT_RUNS))
+
+
 SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results ([\w-]+) -->")
 SPINDLE_SUMMARY = "<!-- hds:spindle-summary -->"
 SPINDLE_RUNS = {
@@ -60,6 +92,10 @@ def spindle_summary(docs_dir: Path) -> str:
 def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
     if PEG_RESULTS in markdown:
         markdown = markdown.replace(PEG_RESULTS, peg_results(Path(config["docs_dir"])))
+    if PEG_ROBUSTNESS in markdown:
+        markdown = markdown.replace(PEG_ROBUSTNESS, peg_robustness(Path(config["docs_dir"])))
+    if PEG_FITS in markdown:
+        markdown = markdown.replace(PEG_FITS, peg_fits(Path(config["docs_dir"])))
     if SPINDLE_SUMMARY in markdown:
         markdown = markdown.replace(SPINDLE_SUMMARY, spindle_summary(Path(config["docs_dir"])))
     return SPINDLE_RESULTS.sub(

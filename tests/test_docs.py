@@ -44,6 +44,14 @@ def test_results_page_table_is_generated_from_the_committed_runs() -> None:
     assert "| `joint` | force | 0 | 2 | inserted | 100.0 % | 100.0 % | 100.0 % | 100.0 % |" in table
     page = (PAGES / "results" / "peg-generalization.md").read_text()
     assert hooks.PEG_RESULTS in page
+    robust = hooks.peg_robustness(PAGES)
+    assert robust.count("\n") == 5 * 3 + 2 and hooks.PEG_ROBUSTNESS in page
+    assert "| force | 3 | 2 | 0.9 | 0 | inserted | 100.0 % | 100.0 % | 100.0 % | 100.0 % | 0 |" in (
+        robust
+    )
+    fits = hooks.peg_fits(PAGES)
+    assert fits.count("\n") == len(hooks.PEG_FIT_RUNS) + 2 and hooks.PEG_FITS in page
+    assert "| force | 2 | 2 | 0.2 | 1 | inserted | 100.0 % |" in fits
 
 
 def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:

@@ -142,3 +142,32 @@ def results_table(results: list[Mapping[str, Any]]) -> str:
             f"{mean_time} | {result['wall_time_s']:g} |"
         )
     return "\n".join(lines) + "\n"
+
+
+def robustness_table(results: list[Mapping[str, Any]]) -> str:
+    """A Markdown table of ``peg-generalization`` runs across seeds, believed-hole errors, fits
+    and hole tilts: success per radius, protective stops, the largest peak force
+    (8 ms average) against the DEC's cap, and the QP fallbacks of all trials."""
+    lines = [
+        "| dec | seed | hole error (mm) | clearance (mm) | tilt (°) | original hole | 30 mm "
+        "| 60 mm | 90 mm | 120 mm | protective stops | largest peak (N) | QP fallbacks "
+        "| mean insertion time (s) |",
+        "| --- | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+        "| ---: |",
+    ]
+    for result in results:
+        settings, rate = result["settings"], result["success_rate"]
+        trials = [result["original"], *result["holes"]]
+        stops = sum(t["failure"] == "protective-stop" for t in trials)
+        peak = max(t["peak_force_n"] for t in trials)
+        fallbacks = sum(t.get("force_phase", {}).get("fallbacks", 0) for t in trials)
+        times = [t["time_s"] for t in result["holes"] if t["success"]]
+        mean_time = f"{sum(times) / len(times):.1f}" if times else "—"
+        cells = " | ".join(f"{100 * rate[k]:.1f} %" for k in ("30", "60", "90", "120"))
+        original = "inserted" if result["original"]["success"] else "failed"
+        lines.append(
+            f"| {result['dec']} | {result['seed']} | {result['hole_noise_mm']:g} | "
+            f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} | {original} | "
+            f"{cells} | {stops} | {peak:.1f} | {fallbacks} | {mean_time} |"
+        )
+    return "\n".join(lines) + "\n"
