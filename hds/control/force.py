@@ -68,6 +68,9 @@ class ForceReference:
     target_force_n: Array = field(default_factory=lambda: np.zeros(0))  # (m,)
     speed_limit: Array = field(default_factory=lambda: np.zeros(0))  # (m,) cap of |C v|
     force_limit_n: Array = field(default_factory=lambda: np.zeros(0))  # (m,) cap, or the limit
+    magnitude_limit_n: float | None = None
+    """This step's cap of the whole applied force's magnitude (with the controller's
+    :attr:`ForceLimits.magnitude_n`, the lower of the two); None: the controller's."""
 
 
 @dataclass(frozen=True)
@@ -200,18 +203,19 @@ class ForceController:
         k, c = self.stiffness_n_m * dt, self.damping_n_s_m
         held = along - _damping_share(c * (C @ self.previous), along)  # f̂ at v = 0
         used = np.arange(n) < m
-        u, bound = self._magnitude_row(force_n, lower, upper, k + c)
+        u, bound = self._magnitude_row(reference, force_n, lower, upper, k + c)
         constraint = np.vstack([C, (k + c) * C, (k + c) * u[None]])
         row_lower = np.concatenate([-speed, np.where(used, -f_max - held, -1.0), [-np.inf]])
         row_upper = np.concatenate([speed, np.where(used, f_max - held, 1.0), [bound]])
         return _QP(hessian, gradient, constraint, lower, upper, row_lower, row_upper, self.previous)
 
     def _magnitude_row(
-        self, force_n: Array, lower: Array, upper: Array, gain: float
+        self, reference: ForceReference, force_n: Array, lower: Array, upper: Array, gain: float
     ) -> tuple[Array, float]:
         """The cap of the whole force one step ahead, along its present direction ``u``, as a
         row ``gain·u·v ≤ bound``, relaxed to the least ``u·v`` the box lets this step reach."""
-        cap = self.limits.magnitude_n
+        caps = [c for c in (self.limits.magnitude_n, reference.magnitude_limit_n) if c is not None]
+        cap = min(caps, default=None)
         size = float(np.linalg.norm(force_n))
         if cap is None or size < 1e-9:
             return np.zeros(self.dof), np.inf

@@ -91,6 +91,18 @@ def test_the_magnitude_cap_bounds_loads_built_outside_the_normals() -> None:
     assert max(_drag_into_a_side_wall(_controller())) > 200.0  # only the normals were capped
 
 
+def test_a_reference_can_lower_the_magnitude_cap_for_its_step() -> None:
+    capped = ForceLimits(LIMITS.velocity, LIMITS.acceleration, 60.0, magnitude_n=60.0)
+    controller = ForceController(3, DT, capped, stiffness_n_m=STIFFNESS)
+    load = np.array([30.0, 0.0, 0.0])
+    pushing = ForceReference(np.array([0.004, 0.0, 0.0]))
+    assert controller(pushing, load)[0] > 0  # under the controller's 60 N: on into it
+    controller.reset()
+    lowered = dataclasses.replace(pushing, magnitude_limit_n=20.0)
+    assert controller(lowered, load)[0] < 0  # over this step's 20 N: backed off
+    assert not controller.fallbacks
+
+
 def test_a_load_over_the_magnitude_cap_is_backed_off_as_fast_as_the_limits_allow() -> None:
     capped = ForceLimits(LIMITS.velocity, LIMITS.acceleration, 60.0, magnitude_n=60.0)
     controller = ForceController(3, DT, capped, stiffness_n_m=STIFFNESS)

@@ -90,6 +90,19 @@ def test_plan_and_run_with_every_controller(discovered: Path) -> None:
         assert all(path[0] == plan["start"] for path in result["executed_paths"])
 
 
+def test_the_force_dec_with_replanning_completes_both_examples(discovered: Path) -> None:
+    """The chamfered slot's 2 → 3 leaves the chamfer for the wall: with the force capped at the
+    demonstrated push there, the peg slides off the chamfer instead of jamming on it (0 of 6
+    with replanning before the cap)."""
+    code, output = _hds(
+        *("run", discovered, "-d", "reliable", "--dec", "force", "--trials", "6", "--replan"),
+        "--json",
+    )
+    assert code == 0, output
+    result = json.loads(output[output.index("{") :])
+    assert result["successes"] >= 5, result["failures"]
+
+
 def test_render_draws_the_labelled_scene(discovered: Path, tmp_path: Path) -> None:
     code, output = _hds("render", discovered, "-o", tmp_path / "scene.png")
     assert code == 0, output

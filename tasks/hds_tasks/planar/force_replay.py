@@ -26,6 +26,10 @@ In every state the stage replays the demonstrator's relative motion (:mod:`repla
   goes along the step that closes every expected gap at once while keeping the contacts made
   (least squares over their directions): into the seat between two flanks, not onto the nearer
   flank and then along it;
+- **leaving**: in a state none of whose contacts the next state keeps, the whole force is
+  capped at the segment's demonstrated peak (``FORCE_MARGIN`` × it + ``FORCE_MARGIN_N``), so
+  the replay slides off the contact it leaves (a chamfer into a slot) instead of jamming on it
+  where the cell differs;
 - **patience**: a segment times out ``FORCE_HOLD_S`` after the replayed motion ends, unless the
   expected contact is still getting closer (by ``PROGRESS_M`` within ``FORCE_HOLD_S``): a long
   slide at the guarded speed is waited for, a jam is not.
@@ -202,7 +206,7 @@ class ForceReplayController(ReplayController):
             limit = float(self.max_velocity[2])
             motion[2] = float(np.clip(self.gain_per_s * turn, -limit, limit))
         if not rows.rows:
-            return ForceReference(motion)
+            return ForceReference(motion, magnitude_limit_n=self._leaving_cap(context, segment))
         normals = np.array(rows.rows)
         measured = normals @ applied
         return ForceReference(
@@ -212,6 +216,16 @@ class ForceReplayController(ReplayController):
             np.full(len(normals), float(np.linalg.norm(self.max_velocity[:2]))),
             np.maximum(rows.caps, 1.1 * measured + FORCE_MARGIN_N),  # room to back off
         )
+
+    @staticmethod
+    def _leaving_cap(context: RunContext, segment: ReplaySegment) -> float | None:
+        """In contact with nothing the next state keeps, the whole force is capped at what the
+        demonstration shows in the segment: the replay slides off the contacts it leaves (a
+        chamfer into a slot) instead of jamming on them where the cell differs."""
+        if context.formation.is_free:
+            return None
+        peak = float(np.linalg.norm(segment.forces_n.sum(axis=1), axis=1).max(initial=0.0))
+        return FORCE_MARGIN * peak + FORCE_MARGIN_N
 
     def _held(
         self,
