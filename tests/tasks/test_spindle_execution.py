@@ -211,7 +211,7 @@ def _pressed_s(segment) -> float | None:
     """When the demonstrator first pressed with the force DEC's threshold or more."""
     from hds_tasks.planar.force_replay import PUSH_FORCE_N
 
-    total = np.linalg.norm(segment.forces_n.sum(axis=1), axis=1)
+    total = np.linalg.norm(segment.load_n, axis=1)
     strong = np.flatnonzero(total >= PUSH_FORCE_N)
     return None if strong.size == 0 else float(segment.time_s[strong[0]])
 

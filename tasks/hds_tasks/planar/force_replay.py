@@ -224,8 +224,7 @@ class ForceReplayController(ReplayController):
         chamfer into a slot) instead of jamming on them where the cell differs."""
         if context.formation.is_free:
             return None
-        peak = float(np.linalg.norm(segment.forces_n.sum(axis=1), axis=1).max(initial=0.0))
-        return FORCE_MARGIN * peak + FORCE_MARGIN_N
+        return FORCE_MARGIN * segment.peak_load_n + FORCE_MARGIN_N
 
     def _held(
         self,
@@ -253,7 +252,7 @@ class ForceReplayController(ReplayController):
                 found.add(push / magnitude, magnitude, cap, True)
             return found
         _, values, basis = np.linalg.svd(np.array(normals))
-        demonstrated = segment.forces_n.sum(axis=1)
+        demonstrated = segment.load_n
         for row in basis[: int(np.sum(values > 1e-6 * values[0]))]:
             if float(np.mean(np.array(normals) @ row)) < 0:
                 row = -row  # into the contacts
@@ -281,7 +280,7 @@ class ForceReplayController(ReplayController):
         gaps = self.cell.cell.gaps(observation, expected)
         if not gaps:
             return motion
-        demonstrated = segment.forces_n.sum(axis=1)
+        demonstrated = segment.load_n
         loads = observation.support_forces_n
         made = [
             gap <= TOUCH_M and loads.get(part, 0.0) > FORCE_THRESHOLD_N for gap, _, part in gaps

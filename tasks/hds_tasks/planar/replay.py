@@ -17,6 +17,7 @@ transition i → j whose entry (pose and compression) is nearest the robot's act
 
 from __future__ import annotations
 
+import functools
 import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -57,6 +58,17 @@ class ReplaySegment:
     def transition(self) -> Transition:
         return (self.source, self.target)
 
+    @functools.cached_property
+    def load_n(self) -> Array:
+        """T × 2: the total horizontal force the demonstrator applied to the fixed parts."""
+        total: Array = self.forces_n.sum(axis=1)
+        return total
+
+    @functools.cached_property
+    def peak_load_n(self) -> float:
+        """The largest magnitude of :attr:`load_n` over the segment (N)."""
+        return float(np.linalg.norm(self.load_n, axis=1).max(initial=0.0))
+
     @property
     def duration_s(self) -> float:
         """The replayed time, tail included."""
@@ -64,8 +76,7 @@ class ReplaySegment:
 
     def force_at(self, elapsed_s: float) -> Array:
         """The total horizontal force the demonstrator applied to the fixed parts (N)."""
-        total = self.forces_n.sum(axis=1)
-        return np.array([np.interp(elapsed_s, self.time_s, column) for column in total.T])
+        return np.array([np.interp(elapsed_s, self.time_s, column) for column in self.load_n.T])
 
     def push_at(self, elapsed_s: float, at_least_n: float) -> Array | None:
         """The demonstrated force ``elapsed_s`` after entry, or where it is weaker than
@@ -74,7 +85,7 @@ class ReplaySegment:
         force = self.force_at(elapsed_s)
         if float(np.linalg.norm(force)) >= at_least_n:
             return force
-        total = self.forces_n.sum(axis=1)
+        total = self.load_n
         strong = np.flatnonzero(np.linalg.norm(total, axis=1) >= at_least_n)
         if strong.size == 0:
             return None
