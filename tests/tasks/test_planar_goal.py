@@ -164,7 +164,9 @@ def test_hds_segment_prints_the_recording_warnings(
 ) -> None:
     from hds_tasks.planar import segmentation
 
-    monkeypatch.setattr(segmentation, "unseen_loads", lambda log, cell, seen: ["part 'base' …"])
+    monkeypatch.setattr(
+        segmentation, "unseen_loads", lambda samples, cell, seen, source: ["part 'base' …"]
+    )
     log = sorted((l_task.parent / "demos" / "l-in-notch").glob("*.npz"))[0]
     result = CliRunner().invoke(app, ["segment", str(l_task), str(log)])
     assert result.exit_code == 0, result.output

@@ -169,7 +169,9 @@ def bind(task_file: Path) -> TaskPlugin:
 
         log = PlanarLog.load(path)
         cell = PlanarCell(spec.scene, log.offsets_m)
-        return unseen_loads(log, cell, [cell.contact_formation(s) for s in log.samples()])
+        samples = log.samples()
+        seen = [cell.contact_formation(sample) for sample in samples]
+        return unseen_loads(samples, cell, seen, str(log.metadata.get("source", path.name)))
 
     return TaskPlugin(
         name=spec.name,

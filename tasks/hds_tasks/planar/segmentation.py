@@ -25,7 +25,7 @@ from hds.debounce import Debouncer, Visit
 from hds.planar import classify
 from hds.refinement import Refiner
 from hds.spec.models import TaskSpec
-from hds_tasks.planar.cell import PlanarCell
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
 from hds_tasks.planar.spec import PlanarSpec
 
@@ -125,22 +125,27 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
             "automaton; nothing to learn from (does the demonstration make contact?)"
         )
     true = [parse_formation(text) for text in log.truth] if all(log.truth) else seen
-    refiner = task_refiner(spec)
     truth = [cell.as_state(f, s, refiner) for f, s in zip(true, samples, strict=True)]
     truth_path, _, _ = _states(truth, times, spec)
     loaded = [i for i, s in enumerate(samples) if max(s.support_forces_n.values()) > 0.05]
     contacts = [(seen[i], true[i]) for i in loaded]
     exact = sum(a == b for a, b in contacts) / max(len(loaded), 1)
     consistent = sum(flush_consistent(a, b) for a, b in contacts) / max(len(loaded), 1)
-    warnings = unseen_loads(log, cell, seen)
+    source = str(log.metadata.get("source", "log"))
+    warnings = unseen_loads(samples, cell, seen, source)
     return Segmentation(path, durations, truth_path, exact, consistent, unknown, warnings)
 
 
-def unseen_loads(log: PlanarLog, cell: PlanarCell, seen: Sequence[ContactFormation]) -> list[str]:
-    """Warnings for fixed parts the log shows loaded (``UNSEEN_LOAD_N``) in at least
-    ``UNSEEN_SAMPLES`` samples where ψ saw no contact with them: the parts rest farther apart
-    there than ψ's tolerance, and the message says how far and what tolerance would do."""
-    samples = log.samples()
+def unseen_loads(
+    samples: Sequence[PlanarSample],
+    cell: PlanarCell,
+    seen: Sequence[ContactFormation],
+    source: str,
+) -> list[str]:
+    """Warnings for fixed parts the log ``source`` shows loaded (``UNSEEN_LOAD_N``) in at least
+    ``UNSEEN_SAMPLES`` of its ``samples`` where ψ saw no contact with them (``seen``: the
+    contact formation of each): the parts rest farther apart there than ψ's tolerance, and the
+    message says how far and what tolerance would do."""
     labels = cell.scene.part_labels()
     found = []
     for part in cell.fixed:
@@ -168,7 +173,7 @@ def unseen_loads(log: PlanarLog, cell: PlanarCell, seen: Sequence[ContactFormati
         peak = max(samples[i].support_forces_n[part.name] for i in missed)
         tolerance = cell.contact_tolerance_m(part.name)
         found.append(
-            f"{log.metadata.get('source', 'log')}: fixed part {part.name!r} is loaded (up to "
+            f"{source}: fixed part {part.name!r} is loaded (up to "
             f"{peak:.1f} N) in {len(missed)} samples where ψ sees no contact with it; the parts "
             f"rest {gap * 1e3:.2f} mm apart there, beyond ψ's {tolerance * 1e3:g} mm tolerance: "
             f"give the scene 'contact_tolerance_m: {math.ceil(gap * 1e4 + 1) / 1e4:g}' and "
