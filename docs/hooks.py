@@ -32,6 +32,9 @@ def peg_results(docs_dir: Path) -> str:
 
 PEG_ROBUSTNESS = "<!-- hds:peg-robustness -->"
 PEG_FITS = "<!-- hds:peg-fits -->"
+PEG_ROBUSTNESS_RUNS = tuple(
+    f"force-seed{seed}-noise{noise}" for seed in range(5) for noise in (0, 2, 3)
+)
 PEG_FIT_RUNS = (
     "dmp-fit-seed0",
     "dmp-fit-tilt1-seed0",
@@ -42,7 +45,7 @@ PEG_FIT_RUNS = (
 )
 
 
-def _peg_runs(docs_dir: Path, names: list[str] | tuple[str, ...]) -> list[dict[str, Any]]:
+def _peg_runs(docs_dir: Path, names: tuple[str, ...]) -> list[dict[str, Any]]:
     folder = docs_dir / "images" / "peg" / "seeds"
     return [json.loads((folder / f"{name}.json").read_text()) for name in names]
 
@@ -51,8 +54,7 @@ def peg_robustness(docs_dir: Path) -> str:
     """The force DEC on seeds 0–4 with 0, 2 and 3 mm of believed-hole error."""
     from hds_tasks.peg_in_hole.plots import robustness_table
 
-    names = [f"force-seed{seed}-noise{noise}" for seed in range(5) for noise in (0, 2, 3)]
-    return robustness_table(_peg_runs(docs_dir, names))
+    return robustness_table(_peg_runs(docs_dir, PEG_ROBUSTNESS_RUNS))
 
 
 def peg_fits(docs_dir: Path) -> str:

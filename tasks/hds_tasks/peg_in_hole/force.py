@@ -29,6 +29,7 @@ from hds.monitor import EventDetector, ProcessMonitor
 from hds.planning import FixedPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec import TaskSpec, read_task
+from hds_tasks.peg_in_hole.scene import CONTACT_DAMPING_N_S_M as POINT_DAMPING_N_S_M
 from hds_tasks.peg_in_hole.scene import (
     INSERTION_DEPTH_M,
     PLATE_TOP_Z_M,
@@ -54,8 +55,10 @@ FORCE_LIMIT_N = 60.0
 """The force DEC keeps the applied force under this, far below the 150 N protective stop."""
 CONTACT_STIFFNESS_N_M = 2.5e5
 """Measured at the tip pressing on the plate: 100 N at 0.4 mm (the cell's contact compliance)."""
-CONTACT_DAMPING_N_S_M = 400.0
-"""The cell's 100 N·s/m per contact point, at the four points of the tip's face on the flat."""
+FLAT_CONTACT_POINTS = 4
+"""Contact points of the tip's face on the flat plate (up to 10 on the hole's ring)."""
+CONTACT_DAMPING_N_S_M = FLAT_CONTACT_POINTS * POINT_DAMPING_N_S_M
+"""The cell's damping per contact point, at the points of the tip's face on the flat."""
 ADMITTANCE_M_S_N = 1e-4
 """Force-loop gain k·dt·K_a = 0.2 on the measured stiffness; 2e-4 oscillated (5–26 N for 10 N)
 in the arm, whose position servo adds lag the stiffness estimate does not model."""

@@ -116,6 +116,19 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     write_atomic(path, buffer.getvalue())
 
 
+RADII = ("30", "60", "90", "120")
+
+
+def _outcome_cells(result: Mapping[str, Any]) -> tuple[str, str, str]:
+    """A result's original-hole outcome, success per radius (table cells) and mean insertion
+    time of the successful holes."""
+    original = "inserted" if result["original"]["success"] else "failed"
+    cells = " | ".join(f"{100 * result['success_rate'][k]:.1f} %" for k in RADII)
+    times = [hole["time_s"] for hole in result["holes"] if hole["success"]]
+    mean_time = f"{sum(times) / len(times):.1f}" if times else "—"
+    return original, cells, mean_time
+
+
 def results_table(results: list[Mapping[str, Any]]) -> str:
     """A Markdown table of ``peg-generalization`` results: success per radius, failures, peak
     force and mean insertion time of the successful trials."""
@@ -125,17 +138,13 @@ def results_table(results: list[Mapping[str, Any]]) -> str:
         "| --- | --- | ---: | ---: | --- | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: |",
     ]
     for result in results:
-        rate = result["success_rate"]
         failures: dict[str, int] = {}
         for hole in result["holes"]:
             if hole["failure"]:
                 failures[hole["failure"]] = failures.get(hole["failure"], 0) + 1
-        cells = " | ".join(f"{100 * rate[k]:.1f} %" for k in ("30", "60", "90", "120"))
         failed = ", ".join(f"{k}: {n}" for k, n in failures.items()) or "none"
-        original = "inserted" if result["original"]["success"] else "failed"
+        original, cells, mean_time = _outcome_cells(result)
         peak = max(hole["peak_force_n"] for hole in result["holes"])
-        times = [hole["time_s"] for hole in result["holes"] if hole["success"]]
-        mean_time = f"{sum(times) / len(times):.1f}" if times else "—"
         lines.append(
             f"| `{result['variant']}` | {result['dec']} | {result['seed']} | "
             f"{result['hole_noise_mm']:g} | {original} | {cells} | {failed} | {peak:.0f} | "
@@ -156,15 +165,12 @@ def robustness_table(results: list[Mapping[str, Any]]) -> str:
         "| ---: |",
     ]
     for result in results:
-        settings, rate = result["settings"], result["success_rate"]
+        settings = result["settings"]
         trials = [result["original"], *result["holes"]]
         stops = sum(t["failure"] == "protective-stop" for t in trials)
         peak = max(t["peak_force_n"] for t in trials)
         fallbacks = sum(t.get("force_phase", {}).get("fallbacks", 0) for t in trials)
-        times = [t["time_s"] for t in result["holes"] if t["success"]]
-        mean_time = f"{sum(times) / len(times):.1f}" if times else "—"
-        cells = " | ".join(f"{100 * rate[k]:.1f} %" for k in ("30", "60", "90", "120"))
-        original = "inserted" if result["original"]["success"] else "failed"
+        original, cells, mean_time = _outcome_cells(result)
         lines.append(
             f"| {result['dec']} | {result['seed']} | {result['hole_noise_mm']:g} | "
             f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} | {original} | "
