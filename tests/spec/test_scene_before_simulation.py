@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
 from typer.testing import CliRunner
 
 from hds.cli import app
@@ -26,17 +27,6 @@ def _validate(tmp_path: Path, old: str, new: str) -> tuple[int, str, int]:
     return result.exit_code, result.output, line
 
 
-def test_a_first_waypoint_inside_a_fixed_part_is_a_located_error(tmp_path: Path) -> None:
-    inside = "      - {x_m: -0.06, y_m: 0.005}\n      - {x_m: -0.06, y_m: 0.012,"
-    code, output, line = _validate(tmp_path, FIRST_WAYPOINT, inside)
-    assert code == 2
-    assert (
-        f"task.yaml:{line}:9: demonstrations[0].waypoints[0]: the first waypoint puts the "
-        "moving part inside fixed part 'corner'" in output
-    )
-    assert "fling" in output
-
-
 def test_a_demonstration_starting_away_from_the_start_is_warned_of(tmp_path: Path) -> None:
     away = "      - {x_m: -0.03, y_m: 0.05}\n      - {x_m: -0.06, y_m: 0.012,"
     code, output, line = _validate(tmp_path, FIRST_WAYPOINT, away)
@@ -50,27 +40,55 @@ def test_a_demonstration_starting_away_from_the_start_is_warned_of(tmp_path: Pat
     assert code == 0 and "warning:" not in output  # turning in free space is the stage's job
 
 
-def test_a_goal_pose_inside_a_fixed_part_is_a_located_error(tmp_path: Path) -> None:
-    sunk = "    pose: {x_m: 0.02, y_m: 0.01, theta_deg: 0}"
-    code, output, line = _validate(tmp_path, GOAL, sunk)
+@pytest.mark.parametrize(
+    ("old", "new", "column", "message", "hints"),
+    [
+        pytest.param(
+            FIRST_WAYPOINT,
+            "      - {x_m: -0.06, y_m: 0.005}\n      - {x_m: -0.06, y_m: 0.012,",
+            9,
+            "demonstrations[0].waypoints[0]: the first waypoint puts the moving part inside "
+            "fixed part 'corner'",
+            ("fling",),
+            id="first-waypoint-inside-a-part",
+        ),
+        pytest.param(
+            GOAL,
+            "    pose: {x_m: 0.02, y_m: 0.01, theta_deg: 0}",
+            11,
+            "scene.goal.pose: the goal pose puts the moving part inside fixed part 'corner'",
+            ("more than its 2 mm tolerance",),
+            id="goal-pose-inside-a-part",
+        ),
+        pytest.param(
+            GOAL,
+            "    pose: {x_m: -0.05, y_m: 0.05, theta_deg: 0}",
+            11,
+            "scene.goal.pose: the goal pose touches no fixed part (the nearest is 35.0 mm away, "
+            "beyond the goal's 2 mm tolerance)",
+            (),
+            id="goal-pose-touching-nothing",
+        ),
+    ],
+)
+def test_a_scene_that_cannot_work_is_a_located_error(
+    tmp_path: Path, old: str, new: str, column: int, message: str, hints: tuple[str, ...]
+) -> None:
+    code, output, line = _validate(tmp_path, old, new)
     assert code == 2
-    assert (
-        f"task.yaml:{line}:11: scene.goal.pose: the goal pose puts the moving part inside "
-        "fixed part 'corner'" in output
-    )
-    assert "more than its 2 mm tolerance" in output
-    touching = "    pose: {x_m: 0.02, y_m: 0.0145, theta_deg: 0}"  # 0.5 mm in: within tolerance
-    code, output, _ = _validate(tmp_path, GOAL, touching)
+    assert f"task.yaml:{line}:{column}: {message}" in output
+    assert all(hint in output for hint in hints)
+
+
+@pytest.mark.parametrize(
+    "near",
+    [
+        "    pose: {x_m: 0.02, y_m: 0.0145, theta_deg: 0}",  # 0.5 mm in: within tolerance
+        "    pose: {x_m: 0.02, y_m: 0.0165, theta_deg: 0}",  # 1.5 mm above: within tolerance
+    ],
+)
+def test_a_goal_pose_within_its_tolerance_of_the_contact_validates(
+    tmp_path: Path, near: str
+) -> None:
+    code, output, _ = _validate(tmp_path, GOAL, near)
     assert code == 0, output
-
-
-def test_a_goal_pose_touching_no_fixed_part_is_a_located_error(tmp_path: Path) -> None:
-    floating = "    pose: {x_m: -0.05, y_m: 0.05, theta_deg: 0}"
-    code, output, line = _validate(tmp_path, GOAL, floating)
-    assert code == 2
-    assert (
-        f"task.yaml:{line}:11: scene.goal.pose: the goal pose touches no fixed part (the "
-        "nearest is 35.0 mm away, beyond the goal's 2 mm tolerance)" in output
-    )
-    just_above = "    pose: {x_m: 0.02, y_m: 0.0165, theta_deg: 0}"  # 1.5 mm: within tolerance
-    assert _validate(tmp_path, GOAL, just_above)[0] == 0
