@@ -42,6 +42,7 @@ PEG_FIT_RUNS = (
     "fit-seed0-tilt2",
     "fit-seed0-tilt3",
     "fit-seed0-tilt5",
+    "fit-seed1-tilt5",
 )
 
 
