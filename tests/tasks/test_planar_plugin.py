@@ -103,6 +103,27 @@ def test_the_force_dec_with_replanning_completes_both_examples(discovered: Path)
     assert result["successes"] >= 5, result["failures"]
 
 
+def test_the_force_is_capped_only_where_every_contact_is_being_left() -> None:
+    from types import SimpleNamespace
+
+    from hds_tasks.planar.force_replay import FORCE_MARGIN, FORCE_MARGIN_N, ForceReplayController
+
+    from hds.contacts import ContactFormation
+
+    chamfer, wall = ("4", "B"), ("5", "B")
+    segment = SimpleNamespace(peak_load_n=2.0)  # the demonstrator's strongest push there
+
+    def cap(now: ContactFormation, then: ContactFormation) -> float | None:
+        context = SimpleNamespace(formation=now)
+        return ForceReplayController._leaving_cap(context, segment, then)  # type: ignore[arg-type]
+
+    leaving = cap(ContactFormation.of([chamfer]), ContactFormation.of([wall]))
+    assert leaving == pytest.approx(FORCE_MARGIN * 2.0 + FORCE_MARGIN_N)
+    kept = ContactFormation.of([chamfer, wall])
+    assert cap(ContactFormation.of([chamfer]), kept) is None  # the chamfer is kept: held
+    assert cap(ContactFormation.free(), kept) is None  # in free space: nothing to press on
+
+
 def test_render_draws_the_labelled_scene(discovered: Path, tmp_path: Path) -> None:
     code, output = _hds("render", discovered, "-o", tmp_path / "scene.png")
     assert code == 0, output

@@ -206,7 +206,8 @@ class ForceReplayController(ReplayController):
             limit = float(self.max_velocity[2])
             motion[2] = float(np.clip(self.gain_per_s * turn, -limit, limit))
         if not rows.rows:
-            return ForceReference(motion, magnitude_limit_n=self._leaving_cap(context, segment))
+            cap = self._leaving_cap(context, segment, target)
+            return ForceReference(motion, magnitude_limit_n=cap)
         normals = np.array(rows.rows)
         measured = normals @ applied
         return ForceReference(
@@ -218,11 +219,14 @@ class ForceReplayController(ReplayController):
         )
 
     @staticmethod
-    def _leaving_cap(context: RunContext, segment: ReplaySegment) -> float | None:
+    def _leaving_cap(
+        context: RunContext, segment: ReplaySegment, target: ContactFormation
+    ) -> float | None:
         """In contact with nothing the next state keeps, the whole force is capped at what the
         demonstration shows in the segment: the replay slides off the contacts it leaves (a
         chamfer into a slot) instead of jamming on them where the cell differs."""
-        if context.formation.is_free:
+        formation = context.formation.unrefined
+        if formation.is_free or formation.pairs & target.pairs:
             return None
         return FORCE_MARGIN * segment.peak_load_n + FORCE_MARGIN_N
 
