@@ -51,6 +51,9 @@ PHASE_AT_END = 0.01
 """x(τ): the phase decays to 1 % at the end of the demonstration, so α_x = −ln(0.01)."""
 DEGENERATE_FRACTION = 0.05
 """A DoF whose |g − y0| is below this fraction of its excursion barely moves start to goal."""
+RELEVANT_SHARE = 0.01
+"""In a weighted fit, the demonstrations whose excursion counts for that test: those weighing at
+least this fraction of the heaviest (all of them with equal weights)."""
 
 
 KERNEL_CUTOFF = -36.0
@@ -381,6 +384,21 @@ def _uneven(demo: Demonstration) -> Array | None:
     return None if steps.max() - steps.min() <= 1e-9 * steps[0] else demo.time_s
 
 
+def _shares(weights: Sequence[float] | Array | None, count: int) -> Array:
+    """Demonstration weights normalised to sum 1 (equal without ``weights``)."""
+    if weights is None:
+        return np.full(count, 1.0 / count)
+    share = np.asarray(weights, dtype=np.float64)
+    if share.shape != (count,) or not np.all(np.isfinite(share)) or np.any(share < 0):
+        raise DmpFitError(
+            f"weights: need {count} finite, non-negative values, one per demonstration"
+        )
+    if share.sum() <= 0:
+        raise DmpFitError("weights: at least one demonstration needs a positive weight")
+    normalised: Array = share / share.sum()
+    return normalised
+
+
 def fit(
     demonstrations: Sequence[Demonstration],
     *,
@@ -390,6 +408,7 @@ def fit(
     degenerate: Literal["raise", "unscaled"] = "raise",
     alpha_z: float = ALPHA_Z,
     names: Sequence[str] = (),
+    weights: Sequence[float] | Array | None = None,
 ) -> Dmp:
     """Learn one DMP from one or more demonstrations (eq. 9 averaged, then eq. 10).
 
@@ -398,10 +417,12 @@ def fit(
     normalised time; ``dtw``: warped onto the median-duration demonstration, whose sample times
     give the phase) and averaged; start, goal and duration are the demonstrations' means. An
     unevenly sampled log (a ROS-bag import) is learned on its ``time_s``, not its sample
-    index.
+    index. ``weights`` (one per demonstration, default equal) make every one of these means a
+    weighted mean: a locally weighted fit around a query (:mod:`hds.learning.dmp_library`).
     """
     if not demonstrations:
         raise DmpFitError("fit() needs at least one demonstration")
+    share = _shares(weights, len(demonstrations))
     dof = demonstrations[0].values.shape[1]
     if any(demo.values.shape[1] != dof for demo in demonstrations):
         raise DmpFitError("all demonstrations must have the same number of DoFs")
@@ -430,11 +451,14 @@ def fit(
         positions = [dtw_align(reference.values, d.values) for d in demonstrations]
     else:
         raise DmpFitError(f"unknown alignment {alignment!r}; choose 'stretch' or 'dtw'")
-    f_target = np.mean(aligned, axis=0)
-    y0 = np.mean([d.values[0] for d in demonstrations], axis=0)
-    goal = np.mean([d.values[-1] for d in demonstrations], axis=0)
-    tau = float(np.mean([d.duration_s for d in demonstrations]))
-    excursion = np.max([np.ptp(p, axis=0) for p in positions], axis=0)
+    f_target = np.tensordot(share, np.asarray(aligned), axes=1)
+    y0 = share @ np.array([d.values[0] for d in demonstrations])
+    goal = share @ np.array([d.values[-1] for d in demonstrations])
+    tau = float(share @ np.array([d.duration_s for d in demonstrations]))
+    shaping = share >= RELEVANT_SHARE * share.max()  # the demonstrations that shape the model
+    excursion = np.max(
+        [np.ptp(p, axis=0) for p, k in zip(positions, shaping, strict=True) if k], axis=0
+    )
     unscaled: tuple[int, ...] = ()
     if rule.name == PerDofScaling.name:
         weak = np.abs(goal - y0) < np.maximum(DEGENERATE_FRACTION * excursion, 1e-9)

@@ -182,3 +182,28 @@ def test_neighbouring_kernels_cross_at_the_overlap_as_documented() -> None:
     middle = (centers[3] + centers[4]) / 2
     for i in (3, 4):
         assert np.exp(-widths[3] * (middle - centers[i]) ** 2) == pytest.approx(0.5, rel=1e-9)
+
+
+def test_weights_make_every_mean_of_the_fit_a_weighted_mean() -> None:
+    low, high = _demo(wiggle=0.1), _demo(wiggle=0.3, start=0.5)
+    assert np.allclose(fit([low, high]).weights, fit([low, high], weights=[2.0, 2.0]).weights)
+    alone = fit([high])
+    dominated = fit([low, high], weights=[0.0, 1.0])
+    assert np.allclose(dominated.weights, alone.weights)
+    assert np.allclose(dominated.y0, high.values[0]) and np.allclose(dominated.goal, alone.goal)
+    quarter = fit([low, high], weights=[3.0, 1.0])
+    assert np.allclose(quarter.y0, 0.75 * low.values[0] + 0.25 * high.values[0])
+
+
+@pytest.mark.parametrize(
+    ("weights", "message"),
+    [
+        ([1.0], "need 2 finite, non-negative values"),
+        ([1.0, -1.0], "need 2 finite, non-negative values"),
+        ([1.0, math.nan], "need 2 finite, non-negative values"),
+        ([0.0, 0.0], "at least one demonstration needs a positive weight"),
+    ],
+)
+def test_bad_demonstration_weights_are_refused(weights: list[float], message: str) -> None:
+    with pytest.raises(DmpFitError, match=message):
+        fit([_demo(), _demo(wiggle=0.2)], weights=weights)
