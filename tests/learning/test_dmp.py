@@ -207,3 +207,15 @@ def test_weights_make_every_mean_of_the_fit_a_weighted_mean() -> None:
 def test_bad_demonstration_weights_are_refused(weights: list[float], message: str) -> None:
     with pytest.raises(DmpFitError, match=message):
         fit([_demo(), _demo(wiggle=0.2)], weights=weights)
+
+
+def test_a_demonstration_that_weighs_nothing_does_not_decide_which_dofs_are_scaled() -> None:
+    """A DoF is left unscaled when its |g - y0| is small against its excursion; a far-off
+    demonstration with a wild excursion but no weight must not make that call."""
+    t = np.linspace(0.0, 1.0, 300)
+    s = 10 * t**3 - 15 * t**4 + 6 * t**5
+    reach = Demonstration(t, np.stack([s, 2 * s], axis=1))
+    wild = Demonstration(t, np.stack([s + 100 * np.sin(np.pi * t), 2 * s], axis=1))
+    assert fit([reach, wild], degenerate="unscaled").unscaled == (0,)  # equal weights: it counts
+    alone = fit([reach, wild], weights=[1.0, 0.0], degenerate="unscaled")
+    assert alone.unscaled == fit([reach]).unscaled == ()
