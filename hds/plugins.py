@@ -36,7 +36,7 @@ GROUP = "hds.tasks"
 
 def _split_commas(value: object) -> object:
     if isinstance(value, str):
-        return tuple(part for part in value.replace(" ", "").split(",") if part)
+        return tuple(part.strip() for part in value.split(",") if part.strip())
     return value
 
 
@@ -194,6 +194,10 @@ class TaskPlugin:
     check_log: CheckLog | None = field(default=None)
     """``check_log(log)`` → warnings about a freshly recorded log (``hds demonstrate`` prints
     them): a load the task's ψ does not explain, for example."""
+    refine_skill: Experiment | None = field(default=None)
+    """The plugin's refinement of a learned skill from the robot's own executions (PbD's
+    fourth step for a skill rather than a plan): ``hds refine NAME`` runs it, with ``--rounds``,
+    ``--seed`` (and ``--trials``) and its settings as ``--NAME VALUE``."""
     bind: Bind | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""

@@ -63,3 +63,18 @@ def test_import_hds_loads_no_plugin_and_no_cli() -> None:
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     )
     assert result.stdout.strip() == "[]"
+
+
+def test_comma_separated_settings_keep_spaces_inside_a_value() -> None:
+    from typing import Annotated
+
+    from pydantic import BaseModel
+
+    from hds.plugins import CommaSeparated
+
+    class Settings(BaseModel):
+        folders: Annotated[tuple[str, ...], CommaSeparated] = ()
+        radii: Annotated[tuple[float, ...], CommaSeparated] = ()
+
+    parsed = Settings.model_validate({"folders": "my runs/round-1, b,", "radii": " 30, 60 "})
+    assert parsed.folders == ("my runs/round-1", "b") and parsed.radii == (30.0, 60.0)

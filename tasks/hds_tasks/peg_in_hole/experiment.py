@@ -22,14 +22,15 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 from scipy.spatial.transform import Rotation
 
 from hds.context import TraceRecord
 from hds.control.force import Solver
 from hds.experiments import Runner, Sweep, TrialOutput, TrialRecording, canonical_json
 from hds.learning.cartesian_dmp import fit_cartesian
-from hds.learning.dmp import Demonstration, fit
+from hds.learning.dmp import Demonstration, Dmp
+from hds.learning.dmp_library import DmpLibrary
 from hds.plugins import CommaSeparated
 from hds.sim.arm import UnreachablePose
 from hds_tasks.peg_in_hole.force import insert
@@ -55,6 +56,12 @@ RADII_MM = (30, 60, 90, 120)
 ANGLES_DEG = tuple(range(0, 360, 45))
 START_HEIGHT_M = 0.10
 """The start is this far above the plate, directly over the original hole."""
+LIBRARY_BANDWIDTH_MM = 10.0
+"""The DMP library's kernel width over hole positions. The holes are 30–92 mm apart, so an
+execution's weight at the next hole is about 1 % (e^−4.5 at 30 mm): blending movements to
+different holes moves the model's g − y0 away from the hole's, and the paper's per-DoF scaling
+then rescales a joint that barely moves by up to a factor two (measured: with 20 mm a hole with
+its own execution failed, its neighbour 30 mm away weighing 25 %)."""
 PROTECTIVE_STOP = "protective-stop"
 NOT_INSERTED = "not-inserted"
 UNREACHABLE = "unreachable"
@@ -107,12 +114,41 @@ class PegGeneralizationSettings(BaseModel):
         description="Folder of recorded .npz joint-state logs to "
         "learn from instead of the scripted teacher.",
     )
+    executions: Annotated[tuple[str, ...], CommaSeparated] = Field(
+        (),
+        description="Folders of executed insertions (joint-state logs naming their hole; "
+        "'hds refine peg_in_hole' writes them), comma-separated: learned with the "
+        "demonstrations, each at its own hole (a locally weighted DMP library).",
+    )
+    library_bandwidth_mm: float = Field(
+        LIBRARY_BANDWIDTH_MM,
+        gt=0,
+        le=1000,
+        description="With executions: how far (mm) a demonstration's weight reaches from its hole.",
+    )
     radii_mm: Annotated[tuple[float, ...], CommaSeparated] = Field(
         RADII_MM, description="Circle radii, comma-separated."
     )
     angles_deg: Annotated[tuple[float, ...], CommaSeparated] = Field(
         ANGLES_DEG, description="Angles on each circle, comma-separated."
     )
+
+    @field_validator("demos", "executions")
+    @classmethod
+    def _absolute(cls, value: str | tuple[str, ...] | None) -> str | tuple[str, ...] | None:
+        """Folders as absolute paths: worker processes may run in another folder (joblib's
+        loky keeps its workers between runs)."""
+        if isinstance(value, tuple):
+            return tuple(str(Path(folder).resolve()) for folder in value)
+        return None if value is None else str(Path(value).resolve())
+
+    @model_validator(mode="after")
+    def _executions_need_joint_space(self) -> PegGeneralizationSettings:
+        if self.executions and self.variant == "cartesian":
+            raise ValueError(
+                "executions are learned in joint space: use a joint variant with --executions"
+            )
+        return self
 
 
 @dataclass(frozen=True)
@@ -149,22 +185,71 @@ def _offset(radius_mm: float, angle_deg: float) -> Array:
     return radius_mm / 1000 * np.array([math.cos(angle), math.sin(angle)])
 
 
-def demonstrations(settings: PegGeneralizationSettings, scene: PegScene) -> list[JointStateLog]:
+def demonstrations(settings: PegGeneralizationSettings) -> list[JointStateLog]:
     """The logs to learn from: recorded files, or the five scripted strategies."""
     if settings.demos:
-        files = sorted(Path(settings.demos).glob("*.npz"))
-        if not files:
+        return _logs_in(Path(settings.demos))
+    return list(_taught(settings.seed))
+
+
+@functools.cache
+def _taught(seed: int) -> tuple[JointStateLog, ...]:
+    """The scripted teacher's five demonstrations, recorded once per process and seed."""
+    scene = PegScene(seed=seed)
+    try:
+        return tuple(teach(scene, name, seed=seed + i) for i, name in enumerate(STRATEGIES))
+    finally:
+        scene.close()
+
+
+def executions(settings: PegGeneralizationSettings) -> list[JointStateLog]:
+    """The executed insertions of ``settings.executions``; each must name its hole."""
+    logs = [log for folder in settings.executions for log in _logs_in(Path(folder))]
+    for log in logs:
+        if _hole_of(log) is None:
             from hds_tasks.peg_in_hole.recording import DemonstrationFileError
 
-            raise DemonstrationFileError(f"{settings.demos}: no .npz joint-state logs")
-        return [JointStateLog.load(f).select(JOINT_NAMES) for f in files]
-    return [teach(scene, name, seed=settings.seed + i) for i, name in enumerate(STRATEGIES)]
+            raise DemonstrationFileError(
+                f"{log.metadata.get('source', 'log')}: an execution needs 'hole_xy_m' (the hole "
+                "it inserted into, two numbers in m) in its metadata"
+            )
+    return logs
+
+
+def _logs_in(folder: Path) -> list[JointStateLog]:
+    files = sorted(folder.glob("*.npz"))
+    if not files:
+        from hds_tasks.peg_in_hole.recording import DemonstrationFileError
+
+        raise DemonstrationFileError(f"{folder}: no .npz joint-state logs")
+    return [JointStateLog.load(f).select(JOINT_NAMES) for f in files]
+
+
+def _hole_of(log: JointStateLog) -> tuple[float, float] | None:
+    """The hole a log inserted into (its metadata's ``hole_xy_m``), None when it names none."""
+    hole = log.metadata.get("hole_xy_m")
+    if not isinstance(hole, list | tuple) or len(hole) != 2:
+        return None
+    try:
+        x, y = (float(v) for v in hole)
+    except (TypeError, ValueError):
+        return None
+    return (x, y) if math.isfinite(x) and math.isfinite(y) else None
 
 
 def plan_trials(
-    settings: PegGeneralizationSettings, scene: PegScene, logs: list[JointStateLog]
+    settings: PegGeneralizationSettings,
+    scene: PegScene,
+    logs: list[JointStateLog],
+    executed: list[JointStateLog] | None = None,
 ) -> tuple[list[Trial], dict[str, object]]:
-    """Learn the DMP and generate one joint trajectory per hole (and the original, radius 0)."""
+    """Learn the DMP and generate one joint trajectory per hole (and the original, radius 0).
+
+    The start and the tool's orientation come from the demonstrations ``logs``; in joint space
+    the DMP of each hole is the library's locally weighted fit around it, from the
+    demonstrations (each at the hole its metadata names, the original by default) and the
+    ``executed`` insertions (each at its hole). Without executions every hole gets paper 2's
+    one DMP averaged over all demonstrations."""
     rng = np.random.default_rng(settings.seed)
     original = np.array(ORIGINAL_HOLE_XY_M)
     goals_joint = np.mean([log.position[-1] for log in logs], axis=0)
@@ -212,34 +297,12 @@ def plan_trials(
         info["tau_s"] = cartesian.position.tau_s
         info["unscaled_axes"] = [("x", "y", "z")[i] for i in cartesian.position.unscaled]
     else:
-        scaling = {"joint-hoffmann": "hoffmann", "joint-amplitude": "amplitude"}.get(
-            settings.variant, "per-dof"
+        paths, unreachable, central = _joint_paths(
+            settings, scene, [*logs, *(executed or [])], start, believed, final_rotation
         )
-        alignment: Literal["stretch", "dtw"] = (
-            "dtw" if settings.variant == "joint-dtw" else "stretch"
-        )
-        model = fit(
-            [Demonstration(log.time_s, log.position) for log in logs],
-            n_kernels=settings.n_kernels,
-            alignment=alignment,
-            scaling=scaling,
-            degenerate="unscaled",
-            names=JOINT_NAMES,
-        )
-        reachable = []
-        for index, b in enumerate(believed):
-            try:
-                reachable.append(
-                    scene.ik([*b, final_z], final_rotation.as_quat(), rest=goals_joint)
-                )
-            except UnreachablePose as problem:  # its trial fails, named; the others run
-                unreachable[index] = str(problem)
-                reachable.append(start)
-        goals = np.array(reachable)
-        rollout = model.rollout(start, goals, dt_s=1.0 / SERVO_RATE_HZ)
-        paths = list(rollout.position)
-        info["tau_s"] = model.tau_s
-        info["unscaled_joints"] = [JOINT_NAMES[i] for i in model.unscaled]
+        info["tau_s"] = central.tau_s
+        info["unscaled_joints"] = [JOINT_NAMES[i] for i in central.unscaled]
+        info["executions"] = len(executed or [])
     qx, qy, qz, qw = (float(v) for v in final_rotation.as_quat())
     quaternion = (qx, qy, qz, qw)
     trials = [
@@ -259,6 +322,54 @@ def plan_trials(
         )
     ]
     return trials, info
+
+
+def _joint_paths(
+    settings: PegGeneralizationSettings,
+    scene: PegScene,
+    logs: list[JointStateLog],
+    start: Array,
+    believed: list[Array],
+    rotation: Rotation,
+) -> tuple[list[Array], dict[int, str], Dmp]:
+    """Joint trajectories from ``start`` to every believed hole, each from the library's DMP
+    around that hole, ending at the weighted depth of the demonstrations' final tips; the holes
+    the arm cannot reach (index → why); the DMP at the original hole."""
+    scaling = {"joint-hoffmann": "hoffmann", "joint-amplitude": "amplitude"}.get(
+        settings.variant, "per-dof"
+    )
+    library = DmpLibrary(
+        [Demonstration(log.time_s, log.position) for log in logs],
+        np.array([_hole_of(log) or ORIGINAL_HOLE_XY_M for log in logs]),
+        settings.library_bandwidth_mm / 1000,
+        {
+            "n_kernels": settings.n_kernels,
+            "alignment": "dtw" if settings.variant == "joint-dtw" else "stretch",
+            "scaling": scaling,
+            "degenerate": "unscaled",
+            "names": JOINT_NAMES,
+        },
+    )
+    final_z = np.array([scene.arm.forward(scene.tip, log.position[-1:])[0][0, 2] for log in logs])
+    unreachable: dict[int, str] = {}
+    groups: dict[int, tuple[Dmp, list[int], list[Array]]] = {}
+    for index, b in enumerate(believed):
+        model = library.model(b)
+        depth = float(library.weights(b) @ final_z)
+        try:
+            goal = scene.ik([*b, depth], rotation.as_quat(), rest=model.goal)
+        except UnreachablePose as problem:  # its trial fails, named; the others run
+            unreachable[index] = str(problem)
+            goal = start
+        _, members, goals = groups.setdefault(id(model), (model, [], []))
+        members.append(index)
+        goals.append(goal)
+    paths: list[Array] = [start] * len(believed)
+    for model, members, goals in groups.values():
+        rollout = model.rollout(start, np.array(goals), dt_s=1.0 / SERVO_RATE_HZ)
+        for index, path in zip(members, rollout.position, strict=True):
+            paths[index] = path
+    return paths, unreachable, library.model(np.array(ORIGINAL_HOLE_XY_M))
 
 
 _scenes: dict[float, PegScene] = {}
@@ -387,7 +498,7 @@ def _prepare(job_text: str) -> tuple[list[Trial], dict[str, object]]:
     settings = PegGeneralizationSettings.model_validate(json.loads(job_text))
     scene = PegScene(seed=settings.seed)
     try:
-        return plan_trials(settings, scene, demonstrations(settings, scene))
+        return plan_trials(settings, scene, demonstrations(settings), executions(settings))
     finally:
         scene.close()
 
@@ -423,6 +534,7 @@ def _recording(
         "time_s": np.array([s.time_s for s in samples]),
         "joint_position": np.array([s.joint_position for s in samples]).reshape(-1, 6),
         "joint_velocity": np.array([s.joint_velocity for s in samples]).reshape(-1, 6),
+        "joint_effort": np.array([s.joint_effort for s in samples]).reshape(-1, 6),
         "force_n": np.array([s.force_n for s in samples]).reshape(-1, 3),
         "tip_position_m": np.array([s.tip_position_m for s in samples]).reshape(-1, 3),
         "trace_time_s": np.array([r.time_s for r in trace]),
@@ -436,6 +548,7 @@ def _recording(
         "time_s": "servo period time (s, simulator clock)",
         "joint_position": "UR5 joint angles (rad)",
         "joint_velocity": "UR5 joint velocities (rad/s)",
+        "joint_effort": "UR5 joint torques (N·m)",
         "force_n": "wrist force (N, tared at the start)",
         "tip_position_m": "peg tip position (m, world)",
         "trace_time_s": "force DEC control step time (s from hand-over)",
@@ -462,7 +575,7 @@ def sweep(settings: PegGeneralizationSettings) -> Sweep:
     )
 
 
-def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, object]:
+def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, Any]:
     """The experiment's JSON object (DESIGN §5, experiment outputs)."""
     started = time.perf_counter()
     trials = sweep(settings)
