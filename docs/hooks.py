@@ -65,6 +65,21 @@ def peg_fits(docs_dir: Path) -> str:
     return robustness_table(_peg_runs(docs_dir, PEG_FIT_RUNS))
 
 
+PEG_REFINEMENT = "<!-- hds:peg-refinement -->"
+PEG_REFINEMENT_RUNS = ("seed0", "seed2", "seed4", "seed6", "seed4-rotated")
+
+
+def peg_refinement(docs_dir: Path) -> str:
+    """``hds refine peg_in_hole``: the pure DMP per round, refined on one seed, measured on
+    another."""
+    from hds_tasks.peg_in_hole.plots import refinement_table
+
+    folder = docs_dir / "images" / "peg" / "refine"
+    return refinement_table(
+        [json.loads((folder / f"{name}.json").read_text()) for name in PEG_REFINEMENT_RUNS]
+    )
+
+
 SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results ([\w-]+) -->")
 SPINDLE_SUMMARY = "<!-- hds:spindle-summary -->"
 SPINDLE_RUNS = {
@@ -99,6 +114,8 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
         markdown = markdown.replace(PEG_ROBUSTNESS, peg_robustness(Path(config["docs_dir"])))
     if PEG_FITS in markdown:
         markdown = markdown.replace(PEG_FITS, peg_fits(Path(config["docs_dir"])))
+    if PEG_REFINEMENT in markdown:
+        markdown = markdown.replace(PEG_REFINEMENT, peg_refinement(Path(config["docs_dir"])))
     if SPINDLE_SUMMARY in markdown:
         markdown = markdown.replace(SPINDLE_SUMMARY, spindle_summary(Path(config["docs_dir"])))
     return SPINDLE_RESULTS.sub(

@@ -782,7 +782,14 @@ def experiment(
         return
     validated = _validate_settings(found, dict(_extra_settings(list(ctx.args))))
     runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
-    result = found.run(validated, runner)
+    _print_experiment(found, found.run(validated, runner), plot, as_json)
+
+
+def _print_experiment(
+    found: Experiment, result: dict[str, Any], plot: Path | None, as_json: bool
+) -> None:
+    """An experiment's result: drawn to ``plot`` (its JSON beside it), printed as JSON or as
+    the experiment's report."""
     text = json.dumps(result, indent=2) + "\n"
     if plot is not None:
         from hds.io import write_atomic
@@ -1264,9 +1271,10 @@ def run(
         out.print(f"recordings: {record}/ (draw one: hds render FILE --trace NPZ -o trial.gif)")
 
 
-@app.command()
+@app.command(context_settings={"allow_extra_args": True, "ignore_unknown_options": True})
 @_handled
 def refine(
+    ctx: typer.Context,
     task: Annotated[
         str,
         typer.Argument(
@@ -1275,7 +1283,15 @@ def refine(
         ),
     ],
     rounds: Annotated[int, typer.Option("--rounds", min=1, help="Rounds of refinement.")] = 3,
-    trials: Annotated[int, typer.Option("--trials", min=1, help="Executions per round.")] = 20,
+    trials: Annotated[
+        int | None,
+        typer.Option(
+            "--trials",
+            min=1,
+            help="Executions per round (20); for a skill, the skill's own trial count.",
+            show_default=False,
+        ),
+    ] = None,
     disposition: DispositionOption = None,
     weight: WeightOption = None,
     dec: Annotated[
@@ -1308,13 +1324,52 @@ def refine(
     quiet: QuietOption = False,
 ) -> None:
     """Refinement, PbD's fourth step: plan, execute, record every attempted transition, replan
-    with what the robot did (the 'executed' cost term; weight 10 unless -w names it)."""
+    with what the robot did (the 'executed' cost term; weight 10 unless -w names it). A plugin
+    that refines a learned skill (peg_in_hole: its DMP from the force DEC's insertions) does
+    that when named, with its settings as --NAME VALUE ('hds refine NAME --settings')."""
     from hds.errors import UsageError
     from hds.executions import ExecutionRecord
     from hds.planning import DemonstrationDatabase
-    from hds.plugins import RunRequest
+    from hds.plugins import RunRequest, load_task
     from hds.refine_rounds import EXECUTED_WEIGHT, plot_rounds
     from hds.refine_rounds import refine as refine_plan
+
+    skill = None if _is_file(task) else load_task(task).refine_skill
+    if skill is not None:
+        plan_only = {
+            "--disposition": disposition,
+            "-w": weight,
+            "--dec": dec,
+            "--replan": replan or None,
+            "--executions": executions,
+        }
+        given = [name for name, value in plan_only.items() if value]
+        if given:
+            raise UsageError(
+                f"{', '.join(given)}: for refining a plan; {task!r} refines its skill "
+                f"({skill.summary}); its settings: hds refine {task} --settings"
+            )
+        words = list(ctx.args)
+        if "--settings" in words:
+            out.print(
+                f"{skill.name}: {skill.summary}\n{_settings_help(skill.settings)}", markup=False
+            )
+            return
+        if plot is not None:
+            _output_with_suffix(plot, (".png",), "a PNG picture")
+        chosen: dict[str, object] = {"rounds": rounds, "seed": seed}
+        if trials is not None:
+            chosen["trials"] = trials
+        validated = _validate_settings(skill, {**_extra_settings(words), **chosen})
+        runner = _runner(workers, executor, scheduler, None, None, quiet or _piped_json(as_json))
+        _print_experiment(skill, skill.run(validated, runner), plot, as_json)
+        return
+    if ctx.args:
+        raise UsageError(
+            f"unexpected {' '.join(ctx.args)!r}: settings as --NAME VALUE are for a task plugin "
+            "that refines a skill (hds refine peg_in_hole --settings)"
+        )
+    trials = 20 if trials is None else trials
 
     plugin, task_file, _ = _plugin_offering(task, "run", "cannot run plans in simulation")
     file = task_file or plugin.task_file

@@ -55,6 +55,30 @@ def _report(result: Mapping[str, Any]) -> str:
     return report(result)
 
 
+def _refine_settings() -> type[BaseModel]:
+    from hds_tasks.peg_in_hole.refine import PegRefineSettings
+
+    return PegRefineSettings
+
+
+def _refine(settings: Any, runner: Runner) -> dict[str, Any]:
+    from hds_tasks.peg_in_hole.refine import refine
+
+    return refine(settings, runner)
+
+
+def _plot_refinement(result: Mapping[str, Any], path: Path) -> None:
+    from hds_tasks.peg_in_hole.plots import plot_refinement
+
+    plot_refinement(result, path)
+
+
+def _refinement_report(result: Mapping[str, Any]) -> str:
+    from hds_tasks.peg_in_hole.plots import refinement_report
+
+    return refinement_report(result)
+
+
 def _run_plan(request: RunRequest, runner: Runner) -> Mapping[str, Any]:
     from hds_tasks.peg_in_hole.run import run_plan
 
@@ -99,5 +123,13 @@ plugin = TaskPlugin(
     demonstrate=_demonstrate,
     render=_render,
     run=_run_plan,
+    refine_skill=Experiment(
+        "peg-refinement",
+        "the pure DMP refit from the force DEC's insertions where it failed, round by round",
+        _refine_settings(),
+        _refine,
+        _plot_refinement,
+        _refinement_report,
+    ),
     task_file=Path(__file__).with_name("peg.yaml"),
 )

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import io
 import math
+import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -176,4 +177,115 @@ def robustness_table(results: list[Mapping[str, Any]]) -> str:
             f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} | {original} | "
             f"{cells} | {stops} | {peak:.1f} | {fallbacks} | {mean_time} |"
         )
+    return "\n".join(lines) + "\n"
+
+
+def _refinement_series(result: Mapping[str, Any]) -> list[tuple[str, list[Mapping[str, Any]]]]:
+    """(label, per-round success rates) of the seed refined on and of each evaluation."""
+    rounds = result["rounds"]
+    series = [(f"seed {result['seed']}, refined on", [r["success_rate"] for r in rounds])]
+    for index, evaluation in enumerate(rounds[0]["evaluation"]):
+        rotated = evaluation["angle_offset_deg"]
+        label = f"seed {evaluation['seed']}, noise {evaluation['hole_noise_mm']:g} mm" + (
+            f", holes +{rotated:g}°" if rotated else ""
+        )
+        series.append((label, [r["evaluation"][index]["success_rate"] for r in rounds]))
+    return series
+
+
+def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
+    """Pure-DMP success per radius against the round, on the seed refined on and on the
+    evaluation seed(s)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounds = [r["round"] for r in result["rounds"]]
+    radii = list(result["rounds"][0]["success_rate"])
+    colours = plt.get_cmap("viridis")([i / max(len(radii) - 1, 1) for i in range(len(radii))])
+    series = _refinement_series(result)
+    figure, panels = plt.subplots(1, len(series), figsize=(4.2 * len(series), 4), squeeze=False)
+    for axes, (label, rates) in zip(panels[0], series, strict=True):
+        for radius, colour in zip(radii, colours, strict=True):
+            axes.plot(
+                rounds,
+                [100 * rate[radius] for rate in rates],
+                marker="o",
+                color=colour,
+                label=f"{radius} mm",
+            )
+        axes.set_xticks(rounds)
+        axes.set_ylim(-5, 105)
+        axes.set_xlabel("round (refits from the force DEC's insertions)", fontsize=8)
+        axes.set_title(label, fontsize=9)
+        axes.grid(alpha=0.3)
+    panels[0][0].set_ylabel("pure-DMP success (%)")
+    panels[0][0].legend(fontsize=7, loc="lower right")
+    figure.suptitle("peg-in-hole: the DMP refined from its executions", fontsize=10)
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110)
+    plt.close(figure)
+    write_atomic(path, buffer.getvalue())
+
+
+def refinement_report(result: Mapping[str, Any]) -> str:
+    """Per round: success per radius (refined seed and evaluations), what was learned."""
+    lines = [
+        f"peg_in_hole · DMP refined from force-DEC insertions · seed {result['seed']}, "
+        f"measured also on seed {result['evaluate_seed']}"
+    ]
+    for report in result["rounds"]:
+        rates = ", ".join(f"{r} mm {100 * v:.1f} %" for r, v in report["success_rate"].items())
+        lines.append(
+            f"round {report['round']}: {rates} · {report['executions_learned']} executions learned"
+        )
+        for evaluation in report["evaluation"]:
+            rates = ", ".join(
+                f"{r} mm {100 * v:.1f} %" for r, v in evaluation["success_rate"].items()
+            )
+            offset = evaluation["angle_offset_deg"]
+            lines.append(
+                f"  seed {evaluation['seed']}, noise {evaluation['hole_noise_mm']:g} mm"
+                + (f", holes rotated {offset:g}°" if offset else "")
+                + f": {rates}"
+            )
+        if report["attempted"]:
+            lines.append(
+                f"  force DEC at the {report['attempted']} failures: {report['inserted']} "
+                "inserted, learned for the next round"
+            )
+    folders = [os.path.relpath(folder) for folder in result["executions"]]
+    lines.append(f"executions: {', '.join(folders) or 'none'}")
+    return "\n".join(lines)
+
+
+def refinement_table(results: list[Mapping[str, Any]]) -> str:
+    """A Markdown table of ``hds refine peg_in_hole`` runs: per round, the pure DMP's success per
+    radius on the seed refined on and on each evaluation."""
+    lines = [
+        "| refined on seed | round | executions learned | measured on seed | hole noise (mm) "
+        "| holes rotated (°) | original hole | 30 mm | 60 mm | 90 mm | 120 mm |",
+        "| ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: |",
+    ]
+    for result in results:
+        for report in result["rounds"]:
+            measured = [
+                {
+                    "seed": result["seed"],
+                    "hole_noise_mm": result["settings"]["hole_noise_mm"],
+                    "angle_offset_deg": 0.0,
+                    "success_rate": report["success_rate"],
+                    "original": report["original"],
+                },
+                *report["evaluation"],
+            ]
+            for row in measured:
+                cells = " | ".join(f"{100 * row['success_rate'][k]:.1f} %" for k in RADII)
+                lines.append(
+                    f"| {result['seed']} | {report['round']} | {report['executions_learned']} | "
+                    f"{row['seed']} | {row['hole_noise_mm']:g} | {row['angle_offset_deg']:g} | "
+                    f"{'inserted' if row['original'] else 'failed'} | {cells} |"
+                )
     return "\n".join(lines) + "\n"
