@@ -52,6 +52,10 @@ def test_results_page_table_is_generated_from_the_committed_runs() -> None:
     fits = hooks.peg_fits(PAGES)
     assert fits.count("\n") == len(hooks.PEG_FIT_RUNS) + 2 and hooks.PEG_FITS in page
     assert "| force | 2 | 2 | 0.2 | 1 | inserted | 100.0 % |" in fits
+    refined = hooks.peg_refinement(PAGES)
+    # 4 runs × 4 rounds × (the seed refined on + 2 evaluations), the rotated run × 4 × 2
+    assert refined.count("\n") == 4 * 4 * 3 + 4 * 2 + 2 and hooks.PEG_REFINEMENT in page
+    assert "| 4 | 1 | 7 | 5 | 0 | 0 | inserted | 100.0 % | 100.0 % | 100.0 % | 100.0 % |" in refined
 
 
 def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
