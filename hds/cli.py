@@ -22,7 +22,7 @@ from rich.console import Console
 from rich.table import Table
 
 from hds import __version__
-from hds.automaton import Automaton, StateId
+from hds.automaton import Automaton, StateId, Transition
 from hds.errors import HdsError, TaskSpecError, UnknownNameError
 from hds.planning import (
     EventPath,
@@ -36,7 +36,7 @@ from hds.spec import TaskDocument, json_schema, read_task_document
 if TYPE_CHECKING:
     from pydantic import BaseModel
 
-    from hds.executions import ExecutionRecord
+    from hds.executions import ExecutionRecord, TransitionOutcomes
     from hds.experiments import Runner
     from hds.planning.diagnose import BandSuggestion
     from hds.plugins import Experiment, TaskPlugin
@@ -132,8 +132,8 @@ ExecutionsOption = Annotated[
     Path | None,
     typer.Option(
         "--executions",
-        help="Plan with this execution record too (the 'executed' term; weigh it with -w "
-        "executed=W).",
+        help="Plan with this execution record too (the 'executed', 'executed_time' and "
+        "'executed_reliability' terms; weigh them with -w executed=W).",
     ),
 ]
 ExecutorOption = Annotated[
@@ -393,16 +393,26 @@ def db(
         ),
     ] = False,
     as_json: JsonOption = False,
+    executions: ExecutionsOption = None,
 ) -> None:
-    """Print the demonstration database: N, T, R, L and the costs per demonstrated transition."""
+    """Print the demonstration database: N, T, R, L and the costs per demonstrated transition
+    (with --executions, also the robot's completions s, failures f and where they landed)."""
     document = _load(file)
     suggestions = _diagnosis(file) if diagnose else None
     weights = _weights(document, disposition, weight)
-    planner = LeastCostPlanner.for_spec(document.spec, weights)
+    planner = LeastCostPlanner.for_spec(document.spec, weights, _outcomes(document, executions))
     database = planner.database
     rows: list[dict[str, Any]] = []
     for row, record in enumerate(database.records()):
         terms = dict(zip(planner.term_names, planner.term_costs[row].tolist(), strict=True))
+        robot = {}
+        if executions is not None:
+            landed = database.landed.get((record.source, record.target), {})
+            robot = {
+                "s": int(database.executed_successes[row]),
+                "f": int(database.executed_failures[row]),
+                "landed": {str(k): n for k, n in landed.items()},
+            }
         rows.append(
             {
                 "from": record.source,
@@ -411,6 +421,7 @@ def db(
                 "T": record.mean_duration_s,
                 "R": record.reliability,
                 "L": record.length,
+                **robot,
                 "terms": terms,
                 "cost": float(planner.edge_cost[row]),
             }
@@ -439,9 +450,19 @@ def db(
         title=f"{document.spec.name}: demonstration database (N_max = {database.max_count})"
     )
     table.caption = f"T in seconds, R = A·S; C = weighted sum ({_weights_text(weights)})"
-    for column in ("from", "to", "N", "T", "R", "L", *planner.term_names, "C"):
+    robot_columns = ("s", "f", "landed") if executions is not None else ()
+    for column in ("from", "to", "N", "T", "R", "L", *robot_columns, *planner.term_names, "C"):
         table.add_column(column, justify="right")
     for entry in rows:
+        robot_cells = (
+            (
+                str(entry["s"]),
+                str(entry["f"]),
+                ", ".join(f"{k}×{n}" for k, n in entry["landed"].items()) or "—",
+            )
+            if executions is not None
+            else ()
+        )
         table.add_row(
             str(entry["from"]),
             str(entry["to"]),
@@ -449,6 +470,7 @@ def db(
             _fmt(entry["T"]),
             str(entry["R"]),
             str(entry["L"]),
+            *robot_cells,
             *(_fmt(v) for v in entry["terms"].values()),
             _fmt(entry["cost"]),
         )
@@ -564,21 +586,25 @@ def _request(
 ) -> _Request:
     document = _load(file)
     weights = _weights(document, disposition, weight)
-    counts = None
-    if executions is not None:
-        from hds.executions import ExecutionRecord, attempt_counts
-
-        if not executions.is_file():
-            from hds.errors import UsageError
-
-            raise UsageError(f"--executions {executions}: no such execution record")
-        counts = attempt_counts(
-            ExecutionRecord(executions).read(Automaton.from_spec(document.spec))
-        )
-    planner = LeastCostPlanner.for_spec(document.spec, weights, counts)
+    planner = LeastCostPlanner.for_spec(document.spec, weights, _outcomes(document, executions))
     begin = _state_arg(planner.automaton, start, document.spec.start)
     end = _state_arg(planner.automaton, goal, document.spec.goal)
     return _Request(document, weights, planner, begin, end)
+
+
+def _outcomes(
+    document: TaskDocument, executions: Path | None
+) -> dict[Transition, TransitionOutcomes] | None:
+    """The robot's outcomes per transition in the record ``--executions`` names (None: none)."""
+    if executions is None:
+        return None
+    from hds.executions import ExecutionRecord, attempt_outcomes
+
+    if not executions.is_file():
+        from hds.errors import UsageError
+
+        raise UsageError(f"--executions {executions}: no such execution record")
+    return attempt_outcomes(ExecutionRecord(executions).read(Automaton.from_spec(document.spec)))
 
 
 @app.command()

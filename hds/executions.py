@@ -5,21 +5,21 @@ The loop (:class:`~hds.runtime.HybridSystem`) notes every desired event i → j 
 *elsewhere* (an unexpected state k), *skipped* (a later state of the plan: counted neither
 way), or the run's failure reason (``timeout``, a fault) when it ended during the attempt. An
 :class:`ExecutionRecord` keeps attempts beside the task file, append-only, one JSON line each,
-and :func:`attempt_counts` counts them per transition for
-:meth:`~hds.planning.database.DemonstrationDatabase.with_executions` (the ``executed`` cost
-term).
+and :func:`attempt_outcomes` sums them per transition (:class:`TransitionOutcomes`) for
+:meth:`~hds.planning.database.DemonstrationDatabase.with_executions`: the ``executed``,
+``executed_time`` and ``executed_reliability`` cost terms, and where failures landed.
 """
 
 from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterable
-from dataclasses import asdict, dataclass
+from collections.abc import Iterable, Mapping
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from hds.automaton import Automaton, Transition
+from hds.automaton import Automaton, StateId, Transition
 from hds.context import COMPLETED, Attempt
 from hds.errors import Diagnostic, TaskSpecError
 from hds.io import output_error
@@ -136,14 +136,46 @@ def _entry(line: str, automaton: Automaton) -> tuple[Entry | None, str]:
     return Entry(attempt, str(data["dec"]), data["seed"], data.get("cell"), data.get("round")), ""
 
 
-def attempt_counts(entries: Iterable[Entry]) -> dict[Transition, tuple[int, int]]:
-    """``(completed, failed)`` attempts per transition (skipped ones count neither way)."""
-    counts: dict[Transition, tuple[int, int]] = {}
+@dataclass(frozen=True)
+class TransitionOutcomes:
+    """What the robot did when it attempted one transition i → j (skipped attempts count
+    neither way)."""
+
+    completed: int = 0
+    failed: int = 0
+    completed_time_s: float = 0.0
+    """The summed duration of the completions (s)."""
+    landed: Mapping[StateId, int] = field(default_factory=dict)
+    """The unexpected states k it reached instead (the observed i → k), with how often."""
+
+    @property
+    def counts(self) -> tuple[int, int]:
+        """``(completed, failed)``."""
+        return self.completed, self.failed
+
+    def with_attempt(self, attempt: Attempt) -> TransitionOutcomes:
+        """These outcomes and one more attempt."""
+        if attempt.outcome == COMPLETED:
+            return TransitionOutcomes(
+                self.completed + 1,
+                self.failed,
+                self.completed_time_s + attempt.time_s,
+                self.landed,
+            )
+        if not attempt.failed:
+            return self
+        landed = dict(self.landed)
+        if attempt.reached is not None:
+            landed[attempt.reached] = landed.get(attempt.reached, 0) + 1
+        return TransitionOutcomes(self.completed, self.failed + 1, self.completed_time_s, landed)
+
+
+def attempt_outcomes(entries: Iterable[Entry]) -> dict[Transition, TransitionOutcomes]:
+    """The robot's outcomes per attempted transition."""
+    outcomes: dict[Transition, TransitionOutcomes] = {}
     for entry in entries:
-        done, failed = counts.get(entry.attempt.transition, (0, 0))
-        if entry.attempt.outcome == COMPLETED:
-            done += 1
-        elif entry.attempt.failed:
-            failed += 1
-        counts[entry.attempt.transition] = (done, failed)
-    return counts
+        transition = entry.attempt.transition
+        outcomes[transition] = outcomes.get(transition, TransitionOutcomes()).with_attempt(
+            entry.attempt
+        )
+    return outcomes

@@ -17,7 +17,7 @@ import numpy as np
 
 from hds.automaton import Automaton, Transition
 from hds.context import Attempt
-from hds.executions import Entry, ExecutionRecord, attempt_counts
+from hds.executions import Entry, ExecutionRecord, TransitionOutcomes, attempt_outcomes
 from hds.experiments import Runner
 from hds.planning.costs import completion_posterior, executed_cost
 from hds.plugins import Run, RunRequest
@@ -61,19 +61,20 @@ def refine(
     weights = {"executed": EXECUTED_WEIGHT, **request.weights}
     reports = []
     for round_ in range(rounds):
-        before = attempt_counts(entries)
+        before = attempt_outcomes(entries)
         seed = round_seed(request.seed, round_)
         planned = replace(request, seed=seed, weights=weights, executions=record.path)
         result = run(planned, runner)
         new = entries_of(result, str(result.get("dec", request.dec)), round_)
         added = record.append(new)
         entries += new
-        after = attempt_counts(entries)
+        after = attempt_outcomes(entries)
         path = list(result["path"])
         changed = []
         for i, j in _path_transitions(path):
             if after.get((i, j)) != before.get((i, j)):
-                completed, failed = after[i, j]
+                outcome = after[i, j]
+                completed, failed = outcome.counts
                 cost = executed_cost(demonstrated.get((i, j), 0), completed, failed)
                 changed.append(
                     {
@@ -81,6 +82,7 @@ def refine(
                         "completed": completed,
                         "failed": failed,
                         "executed_cost": round(float(cost), 3),
+                        "landed": {str(k): n for k, n in outcome.landed.items()},
                     }
                 )
         reports.append(
@@ -104,7 +106,7 @@ def refine(
 
 def demonstrations_to_ask(
     path: Sequence[Any],
-    counts: Mapping[Transition, tuple[int, int]],
+    counts: Mapping[Transition, TransitionOutcomes],
     demonstrated: Mapping[Transition, int],
     limit: int = 2,
 ) -> list[dict[str, Any]]:
@@ -113,7 +115,7 @@ def demonstrations_to_ask(
     those it failed at least once."""
     scored = []
     for i, j in _path_transitions(path):
-        completed, failed = counts.get((i, j), (0, 0))
+        completed, failed = counts.get((i, j), TransitionOutcomes()).counts
         if not failed:
             continue
         demos = demonstrated.get((i, j), 0)

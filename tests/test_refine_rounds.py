@@ -14,10 +14,17 @@ import hds
 from hds.cli import app
 from hds.context import Attempt
 from hds.errors import TaskSpecError
-from hds.executions import Entry, ExecutionRecord, attempt_counts
+from hds.executions import Entry, ExecutionRecord, TransitionOutcomes, attempt_outcomes
 from hds.experiments import Runner, RunnerOptions
 from hds.planning import DemonstrationDatabase, LeastCostPlanner, resolve_weights
-from hds.planning.costs import ExecutedTerm, executed_cost
+from hds.planning.costs import (
+    ExecutedReliabilityTerm,
+    ExecutedTerm,
+    ExecutedTimeTerm,
+    ReliabilityTerm,
+    TimeTerm,
+    executed_cost,
+)
 from hds.plugins import RunRequest
 from hds.refine_rounds import demonstrations_to_ask, refine
 from hds.runtime import TIMEOUT
@@ -31,17 +38,57 @@ def test_the_executed_term_is_the_beta_posterior_of_completing_the_transition() 
     database = DemonstrationDatabase.from_spec(spec)
     row = database.edge_index["left", "corner"]
     assert database.count[row] == 2
-    learned = database.with_executions({("left", "corner"): (3, 4), ("top", "free"): (1, 1)})
+    learned = database.with_executions(
+        {("left", "corner"): TransitionOutcomes(3, 4), ("top", "free"): TransitionOutcomes(1, 1)}
+    )
     costs = ExecutedTerm().costs(learned)
     prior, posterior = 3 / 4, (2 + 1 + 3) / (2 + 1 + 3 + 1 + 4)  # Beta(3, 1) → Beta(6, 5)
     assert costs[row] == pytest.approx(math.log(prior / posterior))
     assert costs[row] == pytest.approx(executed_cost(2, 3, 4))
     untouched = database.edge_index["free", "bottom"]
     assert costs[untouched] == 0.0  # no attempts: neutral, whatever the demonstrations
-    better = database.with_executions({("left", "corner"): (9, 0)})
+    better = database.with_executions({("left", "corner"): TransitionOutcomes(9, 0)})
     assert ExecutedTerm().costs(better)[row] == 0.0  # as good as promised costs nothing
     assert ("top", "free") not in learned  # never demonstrated: not planned with
     assert "executed" not in resolve_weights(spec.dispositions)  # the paper's planner by default
+
+
+def test_the_execution_aware_time_and_reliability_terms() -> None:
+    """T' is the mean over the demonstrator's and the robot's completions; R' is the paper's R
+    scaled by the completion probability lost; both are the paper's until the robot tries."""
+    spec = hds.read_task(TASK)
+    database = DemonstrationDatabase.from_spec(spec)
+    row = database.edge_index["left", "corner"]
+    n, t = int(database.count[row]), float(database.mean_duration_s[row])
+    r = float(database.reliability[row] + 1)
+    assert ExecutedTimeTerm().costs(database) == pytest.approx(TimeTerm().costs(database))
+    paper_r = ReliabilityTerm().costs(database)
+    assert ExecutedReliabilityTerm().costs(database) == pytest.approx(paper_r)
+    slow = database.with_executions({("left", "corner"): TransitionOutcomes(3, 1, 3 * 9.0)})
+    assert ExecutedTimeTerm().costs(slow)[row] == pytest.approx((n * t + 27.0) / (n + 3))
+    prior, posterior = (n + 1) / (n + 2), (n + 1 + 3) / (n + 1 + 3 + 1 + 1)
+    assert ExecutedReliabilityTerm().costs(slow)[row] == pytest.approx(r * prior / posterior)
+    assert ExecutedReliabilityTerm().cost(database.record("left", "corner"), slow) == (
+        pytest.approx(r * prior / posterior)
+    )
+    assert {"executed_time", "executed_reliability"}.isdisjoint(resolve_weights(spec.dispositions))
+
+
+def test_where_failures_land_is_recorded_per_transition(tmp_path: Path) -> None:
+    spec = hds.read_task(TASK)
+    record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
+    record.append(
+        [
+            Entry(Attempt("left", "corner", "elsewhere", "bottom", 1.0), "toy", 0, 1),
+            Entry(Attempt("left", "corner", "elsewhere", "bottom", 1.5), "toy", 0, 2),
+            Entry(Attempt("left", "corner", TIMEOUT, None, 3.0), "toy", 0, 3),
+            Entry(Attempt("left", "corner", "completed", None, 2.0), "toy", 0, 4),
+        ]
+    )
+    outcomes = attempt_outcomes(record.read(hds.Automaton.from_spec(spec)))
+    assert outcomes[("left", "corner")] == TransitionOutcomes(1, 3, 2.0, {"bottom": 2})
+    database = DemonstrationDatabase.from_spec(spec).with_executions(outcomes)
+    assert database.landed == {("left", "corner"): {"bottom": 2}}
 
 
 def _failures(record: ExecutionRecord, count: int) -> None:
@@ -54,8 +101,8 @@ def test_the_planner_leaves_a_transition_the_robot_keeps_failing(tmp_path: Path)
     spec = hds.read_task(TASK)
     record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
     _failures(record, 6)
-    counts = attempt_counts(record.read(hds.Automaton.from_spec(spec)))
-    assert counts == {("left", "corner"): (0, 6)}
+    counts = attempt_outcomes(record.read(hds.Automaton.from_spec(spec)))
+    assert {t: o.counts for t, o in counts.items()} == {("left", "corner"): (0, 6)}
     paper = LeastCostPlanner.for_spec(spec, resolve_weights(spec.dispositions), counts)
     assert paper.plan("free", "corner").states == ("free", "left", "corner")
     weights = resolve_weights(spec.dispositions, None, {"executed": 10})
@@ -158,6 +205,7 @@ def test_refinement_finds_the_other_route_within_two_rounds(tmp_path: Path) -> N
         "completed": 0,
         "failed": 6,
         "executed_cost": round(float(executed_cost(2, 0, 6)), 3),
+        "landed": {},  # timeouts: they landed nowhere else
     }
     assert rounds[0]["ask_to_demonstrate"][0]["transition"] == "left->corner"
     assert rounds[0]["seed"] != rounds[1]["seed"]  # new cells every round
@@ -200,3 +248,24 @@ def test_hds_refine_from_the_cli(tmp_path: Path) -> None:
     record.write_text('{"format": "hds-executions"}\n')
     bad = CliRunner().invoke(app, words)
     assert bad.exit_code == 2 and f"{record}:1:1: not an execution entry" in bad.output
+
+
+def test_hds_db_shows_what_the_robot_did(tmp_path: Path) -> None:
+    record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
+    record.append(
+        [
+            Entry(Attempt("left", "corner", "elsewhere", "bottom", 1.0), "toy", 0, 1),
+            Entry(Attempt("left", "corner", "completed", None, 2.0), "toy", 0, 2),
+        ]
+    )
+    words = ["db", str(TASK), "--executions", str(record.path), "-w", "executed_time=1"]
+    result = CliRunner().invoke(app, [*words, "--json"])
+    assert result.exit_code == 0, result.output
+    rows = {(r["from"], r["to"]): r for r in json.loads(result.stdout)["transitions"]}
+    left = rows["left", "corner"]
+    assert (left["s"], left["f"], left["landed"]) == (1, 1, {"bottom": 1})
+    assert left["terms"]["executed_time"] == pytest.approx((2 * left["T"] + 2.0) / 3)
+    table = CliRunner().invoke(app, words)
+    assert table.exit_code == 0 and "bottom×1" in table.stdout, table.output
+    missing = CliRunner().invoke(app, ["db", str(TASK), "--executions", str(tmp_path / "no")])
+    assert missing.exit_code == 2 and "no such execution record" in missing.output

@@ -107,7 +107,20 @@ class LengthTerm(CostTerm, name="length"):
         return np.ones(len(database), dtype=np.float64)
 
 
-class ExecutedTerm(CostTerm, name="executed"):
+class ColumnTerm(CostTerm):
+    """A term computed for the whole database at once (:meth:`costs`); one transition's cost
+    is its row."""
+
+    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
+        row = database.edge_index[record.source, record.target]
+        return float(self.costs(database)[row])
+
+    @abstractmethod
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        """The cost of every transition, aligned with ``database.transitions``."""
+
+
+class ExecutedTerm(ColumnTerm, name="executed"):
     """``Ce_ij = max(0, ln(E₀[p_ij] / E[p_ij]))``: how much less likely the robot is to complete
     τ_ij than its demonstrations promised. The prior is ``Beta(N_ij + 1, 1)`` (the
     demonstrations as successes); the posterior ``Beta(N_ij + 1 + s_ij, 1 + f_ij)`` adds the
@@ -119,14 +132,42 @@ class ExecutedTerm(CostTerm, name="executed"):
 
     default_weight = 0.0
 
-    def cost(self, record: TransitionRecord, database: DemonstrationDatabase) -> float:
-        row = database.edge_index[record.source, record.target]
-        return float(self.costs(database)[row])
-
     def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
         return executed_cost(
             database.count, database.executed_successes, database.executed_failures
         )
+
+
+class ExecutedTimeTerm(ColumnTerm, name="executed_time"):
+    """``Ct'_ij = (N_ij·Tav_ij + Σ t) / (N_ij + s_ij)``: the paper's time term over every
+    completion of τ_ij, the demonstrator's ``N_ij`` and the robot's ``s_ij`` (``Σ t`` their
+    durations, from its execution record): ``Tav_ij`` until the robot has completed it, then
+    moving towards how long the robot takes. Weight 0 unless a disposition names it."""
+
+    default_weight = 0.0
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        demonstrated = database.count * database.mean_duration_s
+        completions = database.count + database.executed_successes
+        return np.asarray((demonstrated + database.executed_time_s) / completions, dtype=np.float64)
+
+
+class ExecutedReliabilityTerm(ColumnTerm, name="executed_reliability"):
+    """``Cr'_ij = (A_i·S_i + 1) · E₀[p_ij] / E[p_ij]``: the paper's reliability term, which
+    judges τ_ij by its source state's dof and exits, scaled by how much less likely the robot is
+    to complete it than its demonstrations promised (the Beta prior and posterior of
+    :class:`ExecutedTerm`): the paper's ``Cr`` until the robot has tried, larger where it fails,
+    slightly smaller where it does better than the prior. Weight 0 unless a disposition names
+    it."""
+
+    default_weight = 0.0
+
+    def costs(self, database: DemonstrationDatabase) -> NDArray[np.float64]:
+        prior = completion_posterior(database.count, 0, 0)
+        posterior = completion_posterior(
+            database.count, database.executed_successes, database.executed_failures
+        )
+        return np.asarray((database.reliability + 1) * prior / posterior, dtype=np.float64)
 
 
 def completion_posterior(
@@ -146,6 +187,18 @@ def executed_cost(
     prior = completion_posterior(demonstrations, 0, 0)
     posterior = completion_posterior(demonstrations, completed, failed)
     return np.asarray(np.maximum(0.0, np.log(prior / posterior)), dtype=np.float64)
+
+
+BUILT_IN = (
+    "count",
+    "time",
+    "reliability",
+    "length",
+    "executed",
+    "executed_time",
+    "executed_reliability",
+)
+"""The terms hds defines: the paper's four and the three that learn from executions."""
 
 
 def cost_term_names() -> list[str]:
@@ -176,6 +229,6 @@ def unknown_term_message(name: str) -> str:
 
 def unregister_cost_term(name: str) -> None:
     """Remove a user term (the paper's four stay); for tests and interactive sessions."""
-    if name in ("count", "time", "reliability", "length", "executed"):
+    if name in BUILT_IN:
         raise ValueError(f"the built-in cost term {name!r} cannot be removed")
     _REGISTRY.pop(name, None)

@@ -8,7 +8,10 @@ For every transition τ_ij demonstrated at least once:
 - ``L_ij = 1``.
 
 The columns are NumPy arrays aligned with :attr:`DemonstrationDatabase.transitions`, so cost
-terms and the planner work on all transitions at once; :meth:`record` gives one row.
+terms and the planner work on all transitions at once; :meth:`record` gives one row. With the
+robot's executions (:meth:`DemonstrationDatabase.with_executions`) it also holds, per
+transition, the robot's completions ``s_ij``, failures ``f_ij``, the summed duration of its
+completions, and the unexpected states its failures landed in (the observed i → k).
 """
 
 from __future__ import annotations
@@ -16,13 +19,16 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 from hds.automaton import Automaton, AutomatonDeclaration, StateId, Transition
 from hds.errors import UnknownNameError
+
+if TYPE_CHECKING:
+    from hds.executions import TransitionOutcomes
 
 
 class DemonstrationDeclaration(Protocol):
@@ -95,10 +101,13 @@ class DemonstrationDatabase:
         source_out_degree: NDArray[np.int64],
         executed_successes: NDArray[np.int64] | None = None,
         executed_failures: NDArray[np.int64] | None = None,
+        executed_time_s: NDArray[np.float64] | None = None,
+        landed: Mapping[Transition, Mapping[StateId, int]] | None = None,
     ) -> None:
         """The columns of the paper's measures, and (optional, zeros by default) how often the
-        robot completed and failed each transition when it attempted it (its execution
-        record, :mod:`hds.executions`). ``transitions`` as pairs of ids or as index arrays."""
+        robot completed and failed each transition when it attempted it, how long its
+        completions took in all (s), and where its failures landed (its execution record,
+        :mod:`hds.executions`). ``transitions`` as pairs of ids or as index arrays."""
         indexed = (
             transitions
             if isinstance(transitions, IndexedTransitions)
@@ -119,6 +128,13 @@ class DemonstrationDatabase:
         self.executed_failures = np.asarray(
             zeros if executed_failures is None else executed_failures, dtype=np.int64
         )
+        self.executed_time_s = np.asarray(
+            zeros if executed_time_s is None else executed_time_s, dtype=np.float64
+        )
+        self.landed: dict[Transition, dict[StateId, int]] = {
+            transition: dict(states) for transition, states in (landed or {}).items()
+        }
+        """The unexpected states k each transition's failed attempts reached, counted."""
         columns = (
             self.count,
             self.mean_duration_s,
@@ -126,6 +142,7 @@ class DemonstrationDatabase:
             self.source_out_degree,
             self.executed_successes,
             self.executed_failures,
+            self.executed_time_s,
         )
         if any(len(column) != len(self.source_index) for column in columns):
             raise ValueError("every database column needs one entry per transition")
@@ -207,18 +224,23 @@ class DemonstrationDatabase:
         return cls.from_demonstrations(automaton, demonstrated)
 
     def with_executions(
-        self, outcomes: Mapping[Transition, tuple[int, int]]
+        self, outcomes: Mapping[Transition, TransitionOutcomes]
     ) -> DemonstrationDatabase:
-        """This database with the robot's ``(completed, failed)`` attempts of each transition
-        (attempts of transitions never demonstrated are not planned with, and left out)."""
+        """This database with the robot's outcomes of each transition it attempted (attempts of
+        transitions never demonstrated are not planned with, and left out)."""
         rows = self.edge_index
         successes = np.zeros(len(self.transitions), dtype=np.int64)
         failures = np.zeros(len(self.transitions), dtype=np.int64)
-        for transition, (completed, failed) in outcomes.items():
+        times = np.zeros(len(self.transitions), dtype=np.float64)
+        landed: dict[Transition, Mapping[StateId, int]] = {}
+        for transition, outcome in outcomes.items():
             row = rows.get(transition)
             if row is not None:
-                successes[row] += completed
-                failures[row] += failed
+                successes[row] += outcome.completed
+                failures[row] += outcome.failed
+                times[row] += outcome.completed_time_s
+                if outcome.landed:
+                    landed[transition] = outcome.landed
         return DemonstrationDatabase(
             IndexedTransitions(self.states, self.source_index, self.target_index),
             self.count,
@@ -227,6 +249,8 @@ class DemonstrationDatabase:
             self.source_out_degree,
             successes,
             failures,
+            times,
+            landed,
         )
 
     def __len__(self) -> int:

@@ -27,6 +27,7 @@ from hds.planning.planner import EventPath, EventPathPlanner, PlannedTransition
 from hds.planning.weights import Weights
 
 if TYPE_CHECKING:
+    from hds.executions import TransitionOutcomes
     from hds.spec.models import TaskSpec
 
 _NO_PREDECESSOR = -9999
@@ -82,10 +83,11 @@ class LeastCostPlanner(EventPathPlanner):
         cls,
         spec: TaskSpec,
         weights: Weights,
-        executions: Mapping[Transition, tuple[int, int]] | None = None,
+        executions: Mapping[Transition, TransitionOutcomes] | None = None,
     ) -> LeastCostPlanner:
-        """The planner for a validated task file; with ``executions`` (the robot's
-        ``(completed, failed)`` attempts per transition) its database holds them too."""
+        """The planner for a validated task file; with ``executions`` (the robot's outcomes
+        per attempted transition, :func:`hds.executions.attempt_outcomes`) its database holds
+        them too."""
         with paused_collection():  # 10^5 states: no use scanning them while they are built
             automaton = Automaton.from_spec(spec)
         database = DemonstrationDatabase.from_spec(spec, automaton)

@@ -17,7 +17,7 @@ import numpy as np
 
 from hds.automaton import Automaton, Transition
 from hds.control import PolicyTable
-from hds.executions import ExecutionRecord, attempt_counts
+from hds.executions import ExecutionRecord, attempt_outcomes
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.monitor import ProcessMonitor
 from hds.planning import LeastCostPlanner, resolve_weights
@@ -40,7 +40,7 @@ def _planner(job_text: str) -> LeastCostPlanner:
     spec = read_task(job["task_file"])
     automaton = Automaton.from_spec(spec)
     record = job.get("executions")
-    counts = attempt_counts(ExecutionRecord(record).read(automaton)) if record else None
+    counts = attempt_outcomes(ExecutionRecord(record).read(automaton)) if record else None
     weights = resolve_weights(spec.dispositions, job["disposition"], job["weights"])
     return LeastCostPlanner.for_spec(spec, weights, counts)
 

@@ -55,7 +55,7 @@ CASES = [
         "unknown_cost_term.yaml",
         15,
         "dispositions.fast.tme",
-        "unknown cost term 'tme' (known: count, time, reliability, length, executed); "
+        "unknown cost term 'tme' (known: count, time, reliability, length, executed, executed_time, executed_reliability); "
         "did you mean 'time'?",
     ),
     ("negative_weight.yaml", 15, "dispositions.fast.time", "greater than or equal to 0, got -10"),

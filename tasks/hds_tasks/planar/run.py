@@ -22,7 +22,7 @@ import numpy as np
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.errors import UsageError
-from hds.executions import ExecutionRecord, attempt_counts
+from hds.executions import ExecutionRecord, TransitionOutcomes, attempt_outcomes
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import RunRequest, resolve_logs
@@ -108,7 +108,7 @@ def planner_for(spec: PlanarSpec, automaton: Automaton, job: Mapping[str, Any]) 
 
 def execution_counts(
     job: Mapping[str, Any], automaton: Automaton
-) -> dict[Transition, tuple[int, int]] | None:
+) -> dict[Transition, TransitionOutcomes] | None:
     """The robot's attempts per transition from the execution record a job names (None: it
     names none), checked by digest to be the record the sweep started with."""
     if not job.get("executions"):
@@ -119,7 +119,7 @@ def execution_counts(
             f"{record.path}: this worker's execution record differs from the one the sweep "
             "was started with"
         )
-    return attempt_counts(record.read(automaton))
+    return attempt_outcomes(record.read(automaton))
 
 
 def executions_job(request: RunRequest) -> dict[str, Any]:

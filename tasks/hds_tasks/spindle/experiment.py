@@ -32,6 +32,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.errors import UnknownNameError
+from hds.executions import TransitionOutcomes
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
 from hds.plugins import CommaSeparated, RunRequest, resolve_logs
@@ -132,7 +133,7 @@ class Table:
     skills: Skills
     weights: dict[str, float] = field(default_factory=dict)
     """Weights over every disposition's (``-w executed=10``)."""
-    executions: dict[Transition, tuple[int, int]] | None = None
+    executions: dict[Transition, TransitionOutcomes] | None = None
     """The robot's ``(completed, failed)`` attempts per transition, planned with."""
     _planners: dict[str, LeastCostPlanner] = field(default_factory=dict)
 
@@ -142,7 +143,7 @@ class Table:
         spec: PlanarSpec,
         logs: dict[str, PlanarLog],
         weights: dict[str, float] | None = None,
-        executions: dict[Transition, tuple[int, int]] | None = None,
+        executions: dict[Transition, TransitionOutcomes] | None = None,
     ) -> Table:
         automaton = Automaton.from_spec(spec)
         skills = Skills.of(spec, logs, automaton)
