@@ -55,8 +55,8 @@ CASES = [
         "unknown_cost_term.yaml",
         15,
         "dispositions.fast.tme",
-        "unknown cost term 'tme' (known: count, time, reliability, length, executed, executed_time, executed_reliability); "
-        "did you mean 'time'?",
+        "unknown cost term 'tme' (known: count, time, reliability, length, executed, "
+        "executed_time, executed_reliability); did you mean 'time'?",
     ),
     ("negative_weight.yaml", 15, "dispositions.fast.time", "greater than or equal to 0, got -10"),
     ("yaml11_boolean_id.yaml", 4, "states[0].id", "quote it as 'on'"),
