@@ -1233,8 +1233,8 @@ def run(
         bool,
         typer.Option(
             "--learn",
-            help="Plan with the task's execution record (TASK.executions.jsonl) and add this "
-            "run's attempts to it.",
+            help="Plan with the task's execution record (TASK.executions.jsonl; the 'executed' "
+            "term weighed 30 unless -w names it) and add this run's attempts to it.",
         ),
     ] = False,
 ) -> None:
@@ -1254,6 +1254,11 @@ def run(
     _load(file, warn=False)  # its logs must segment before any trial runs
     runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
     executions = _execution_record(plugin, task_file) if learn else None
+    weights = parse_weight_options(weight or [])
+    if learn:
+        from hds.refine_rounds import EXECUTED_WEIGHT
+
+        weights = {"executed": EXECUTED_WEIGHT, **weights}
     request = RunRequest(
         file,
         disposition,
@@ -1262,10 +1267,10 @@ def run(
         seed,
         replan,
         gui,
-        parse_weight_options(weight or []),
+        weights,
         None if executions is None else executions.path,
     )
-    result = dict(_offered(plugin.run)(request, runner))
+    result = {**_offered(plugin.run)(request, runner), "weights": weights}
     if executions is not None:
         from hds.refine_rounds import entries_of
 
@@ -1350,7 +1355,7 @@ def refine(
     quiet: QuietOption = False,
 ) -> None:
     """Refinement, PbD's fourth step: plan, execute, record every attempted transition, replan
-    with what the robot did (the 'executed' cost term; weight 10 unless -w names it). A plugin
+    with what the robot did (the 'executed' cost term; weight 30 unless -w names it). A plugin
     that refines a learned skill (peg_in_hole: its DMP from the force DEC's insertions) does
     that when named, with its settings as --NAME VALUE ('hds refine NAME --settings')."""
     from hds.errors import UsageError

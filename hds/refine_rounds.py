@@ -22,8 +22,13 @@ from hds.experiments import Runner
 from hds.planning.costs import completion_posterior, executed_cost
 from hds.plugins import Run, RunRequest
 
-EXECUTED_WEIGHT = 10.0
-"""The weight of the ``executed`` term when the request names none."""
+EXECUTED_WEIGHT = 30.0
+"""The weight of the ``executed`` term when the request names none. The term is a log ratio
+of completion probabilities (``ln 2 = 0.69`` for a transition the robot completes half as
+often as its demonstrations promised), while one more transition on a path costs about 10–40
+in the paper's terms under the shipped dispositions: at 30, halving a transition's success
+outweighs a detour of one transition. Measured on block-in-corner with a poor demonstration
+(35 % success): weight 10 kept it for three rounds, 30 left it after one."""
 
 
 def round_seed(seed: int, round_: int) -> int:

@@ -269,3 +269,27 @@ def test_hds_db_shows_what_the_robot_did(tmp_path: Path) -> None:
     assert table.exit_code == 0 and "bottom×1" in table.stdout, table.output
     missing = CliRunner().invoke(app, ["db", str(TASK), "--executions", str(tmp_path / "no")])
     assert missing.exit_code == 2 and "no such execution record" in missing.output
+
+
+POOR_CORNER = Path(__file__).resolve().parent / "data" / "refine" / "poor_corner.yaml"
+
+
+def test_refinement_leaves_a_poor_demonstration_on_block_in_corner(tmp_path: Path) -> None:
+    """Block-in-corner with a deliberately poor demonstration, ``twist-slam`` (turned 35° on
+    the way and slammed into the corner): the quickest route, planned first, and the least
+    repeatable (the feature DEC completes it 7 times in 20 on seed 0's cells). Refinement
+    leaves it after one round for a route the robot completes every time, and no round is worse
+    than round 0."""
+    import shutil
+
+    task = tmp_path / "poor_corner.yaml"
+    shutil.copy(POOR_CORNER, task)
+    recorded = CliRunner().invoke(app, ["demonstrate", str(task), "--all"])
+    assert recorded.exit_code == 0, recorded.output
+    words = ["refine", str(task), "--rounds", "3", "--trials", "20", "--workers", "2", "--json"]
+    result = CliRunner().invoke(app, words)
+    assert result.exit_code == 0, result.output
+    rounds = json.loads(result.stdout)["rounds"]
+    assert rounds[0]["path"] == [1, 3] and rounds[0]["successes"] <= 10  # twist-slam's 1 → 3
+    assert all(r["path"] != [1, 3] and r["successes"] >= 19 for r in rounds[1:])
+    assert min(r["successes"] for r in rounds) == rounds[0]["successes"]

@@ -429,6 +429,7 @@ def test_run_learn_plans_with_and_adds_to_the_execution_record(discovered: Path)
             attempts = sum(len(t["attempts"]) for t in data["trial_attempts"])
             assert attempts >= 1
             assert data["attempts_recorded"] == {"file": str(record), "added": attempts}
+            assert data["weights"] == {"executed": 30.0}  # the record weighs in the plan
             recorded += attempts
             assert len(record.read_text().splitlines()) == recorded  # appended, never rewritten
     finally:
