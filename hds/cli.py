@@ -1465,6 +1465,13 @@ def refine(
                 f"{change['failed']} failed, executed cost {change['executed_cost']}",
                 markup=False,
             )
+        for stranded in report["stranded"]:
+            out.print(
+                f"  demonstrate from {stranded['state']}: failures of "
+                f"{', '.join(stranded['from'])} landed there {stranded['landed']} time(s), and "
+                "no demonstration leads from it to the goal",
+                markup=False,
+            )
         for ask in report["ask_to_demonstrate"]:
             out.print(
                 f"  demonstrate {ask['transition']} again: the robot completed "

@@ -13,6 +13,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+import networkx as nx
 import numpy as np
 
 from hds.automaton import Automaton, Transition
@@ -103,10 +104,37 @@ def refine(
                 "attempts_added": added,
                 "changed": changed,
                 "ask_to_demonstrate": demonstrations_to_ask(path, after, demonstrated),
+                "stranded": stranded_landings(path, after, demonstrated),
                 "demonstrations_added": 0,
             }
         )
     return reports
+
+
+def stranded_landings(
+    path: Sequence[Any],
+    outcomes: Mapping[Transition, TransitionOutcomes],
+    demonstrated: Mapping[Transition, int],
+) -> list[dict[str, Any]]:
+    """The states the robot's failures on ``path`` landed in (the observed i → k) from which no
+    demonstrated transitions lead to the path's goal: replanning from there has nothing to plan
+    with, so a demonstration from that state is what would let it go on. Most landings first."""
+    if not path:
+        return []
+    graph = nx.DiGraph(list(demonstrated))
+    goal = path[-1]
+    landed: dict[Any, tuple[int, list[str]]] = {}
+    for i, j in _path_transitions(path):
+        for state, count in outcomes.get((i, j), TransitionOutcomes()).landed.items():
+            total, sources = landed.get(state, (0, []))
+            landed[state] = (total + count, [*sources, f"{i}->{j}"])
+    stranded = [
+        {"state": state, "landed": total, "from": sources}
+        for state, (total, sources) in landed.items()
+        if state != goal
+        and not (state in graph and goal in graph and nx.has_path(graph, state, goal))
+    ]
+    return sorted(stranded, key=lambda item: -int(item["landed"]))
 
 
 def demonstrations_to_ask(

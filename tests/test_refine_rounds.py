@@ -26,7 +26,7 @@ from hds.planning.costs import (
     executed_cost,
 )
 from hds.plugins import RunRequest
-from hds.refine_rounds import demonstrations_to_ask, refine
+from hds.refine_rounds import demonstrations_to_ask, refine, stranded_landings
 from hds.runtime import TIMEOUT
 from hds.testing import corner_refinement
 
@@ -293,3 +293,15 @@ def test_refinement_leaves_a_poor_demonstration_on_block_in_corner(tmp_path: Pat
     assert rounds[0]["path"] == [1, 3] and rounds[0]["successes"] <= 10  # twist-slam's 1 → 3
     assert all(r["path"] != [1, 3] and r["successes"] >= 19 for r in rounds[1:])
     assert min(r["successes"] for r in rounds) == rounds[0]["successes"]
+
+
+def test_landings_no_demonstration_leaves_are_named_for_a_demonstration() -> None:
+    outcomes = {
+        ("free", "left"): TransitionOutcomes(0, 3, 0.0, {"top": 2, "bottom": 1}),
+        ("left", "corner"): TransitionOutcomes(1, 1, 2.0, {"top": 1}),
+    }
+    demonstrated = {("free", "left"): 2, ("left", "corner"): 2, ("bottom", "corner"): 1}
+    stranded = stranded_landings(["free", "left", "corner"], outcomes, demonstrated)
+    # bottom → corner was demonstrated, so a landing there can be replanned from; top cannot
+    assert stranded == [{"state": "top", "landed": 3, "from": ["free->left", "left->corner"]}]
+    assert stranded_landings([], outcomes, demonstrated) == []
