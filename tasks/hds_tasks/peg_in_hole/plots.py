@@ -13,6 +13,17 @@ from typing import Any
 from hds.io import write_atomic
 
 
+def _save(figure: Any, path: Path, dpi: int) -> None:
+    """Lay out, write ``figure`` as a PNG atomically, and close it."""
+    import matplotlib.pyplot as plt
+
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi)
+    plt.close(figure)
+    write_atomic(path, buffer.getvalue())
+
+
 def plot(result: Mapping[str, Any], path: Path) -> None:
     """Draw the three panels for a ``peg-generalization`` result."""
     import matplotlib
@@ -49,11 +60,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     rate.set_title(f"Success vs distance ({result['variant']}, noise {result['hole_noise_mm']} mm)")
     rate.grid(alpha=0.3)
     figure.suptitle(f"peg-generalization, seed {result['seed']}")
-    figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    _save(figure, path, dpi=110)
 
 
 def report(result: Mapping[str, Any]) -> str:
@@ -110,11 +117,7 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     space.set_xlabel("x (m)")
     space.set_ylabel("y (m)")
     space.set_zlabel("z (m)")
-    figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=100)
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    _save(figure, path, dpi=100)
 
 
 RADII = ("30", "60", "90", "120")
@@ -223,11 +226,7 @@ def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
     panels[0][0].set_ylabel("pure-DMP success (%)")
     panels[0][0].legend(fontsize=7, loc="lower right")
     figure.suptitle("peg-in-hole: the DMP refined from its executions", fontsize=10)
-    figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    _save(figure, path, dpi=110)
 
 
 def refinement_report(result: Mapping[str, Any]) -> str:

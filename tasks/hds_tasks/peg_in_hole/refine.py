@@ -127,13 +127,7 @@ def refine(settings: PegRefineSettings, runner: Runner) -> dict[str, Any]:
         ]
         report: dict[str, Any] = {
             "round": k,
-            "success_rate": result["success_rate"],
-            "original": result["original"]["success"],
-            "failed_holes": [
-                [row["radius_mm"], row["angle_deg"]]
-                for row in [result["original"], *result["holes"]]
-                if not row["success"]
-            ],
+            **_outcomes(result),
             "executions_learned": learned,
             "demonstrations": result["settings"]["demonstrations"] + learned,
             "demonstrations_added": rounds[-1]["inserted"] if rounds else 0,
@@ -162,11 +156,9 @@ def refine(settings: PegRefineSettings, runner: Runner) -> dict[str, Any]:
     }
 
 
-def _evaluation(result: dict[str, Any], angle_offset_deg: float) -> dict[str, Any]:
+def _outcomes(result: dict[str, Any]) -> dict[str, Any]:
+    """An experiment result's success per radius, original hole and failed holes."""
     return {
-        "seed": result["seed"],
-        "hole_noise_mm": result["hole_noise_mm"],
-        "angle_offset_deg": angle_offset_deg,
         "success_rate": result["success_rate"],
         "original": result["original"]["success"],
         "failed_holes": [
@@ -174,6 +166,15 @@ def _evaluation(result: dict[str, Any], angle_offset_deg: float) -> dict[str, An
             for row in [result["original"], *result["holes"]]
             if not row["success"]
         ],
+    }
+
+
+def _evaluation(result: dict[str, Any], angle_offset_deg: float) -> dict[str, Any]:
+    return {
+        "seed": result["seed"],
+        "hole_noise_mm": result["hole_noise_mm"],
+        "angle_offset_deg": angle_offset_deg,
+        **_outcomes(result),
     }
 
 
