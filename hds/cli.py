@@ -36,6 +36,7 @@ from hds.spec import TaskDocument, json_schema, read_task_document
 if TYPE_CHECKING:
     from pydantic import BaseModel
 
+    from hds.demonstrations_on_demand import PluginDemonstrator
     from hds.executions import ExecutionRecord, TransitionOutcomes
     from hds.experiments import Runner
     from hds.planning.diagnose import BandSuggestion
@@ -1348,6 +1349,15 @@ def refine(
     plot: Annotated[
         Path | None, typer.Option("--plot", help="Draw success per round to a PNG.")
     ] = None,
+    demonstrate: Annotated[
+        str,
+        typer.Option(
+            "--demonstrate",
+            help="none, or auto: after each round the plugin's demonstrator records the "
+            "transitions to demonstrate again (beside the record, TASK.demonstrations/), "
+            "learned from the next round on.",
+        ),
+    ] = "none",
     as_json: JsonOption = False,
     workers: WorkersOption = None,
     executor: ExecutorOption = "local",
@@ -1365,6 +1375,8 @@ def refine(
     from hds.refine_rounds import EXECUTED_WEIGHT, plot_rounds
     from hds.refine_rounds import refine as refine_plan
 
+    if demonstrate not in ("none", "auto"):
+        raise UsageError(f"--demonstrate {demonstrate!r}: use none or auto")
     skill = None if _is_file(task) else load_task(task).refine_skill
     if skill is not None:
         plan_only = {
@@ -1373,6 +1385,7 @@ def refine(
             "--dec": dec,
             "--replan": replan or None,
             "--executions": executions,
+            "--demonstrate": None if demonstrate == "none" else demonstrate,
         }
         given = [name for name, value in plan_only.items() if value]
         if given:
@@ -1425,7 +1438,10 @@ def refine(
         executions=record.path,
     )
     demonstrated = dict(zip(database.transitions, database.count.tolist(), strict=True))
-    reports = refine_plan(_offered(plugin.run), request, runner, automaton, demonstrated, rounds)
+    demonstrator = _demonstrator(demonstrate, plugin, document, automaton, record, seed)
+    reports = refine_plan(
+        _offered(plugin.run), request, runner, automaton, demonstrated, rounds, demonstrator
+    )
     weights = {"executed": EXECUTED_WEIGHT, **request.weights}
     result = {
         "task": document.spec.name,
@@ -1472,6 +1488,12 @@ def refine(
                 "no demonstration leads from it to the goal",
                 markup=False,
             )
+        for added in report["demonstrated"]:
+            out.print(
+                f"  demonstrated {added['transition']}: {added['strategy']} (seed "
+                f"{added['seed']}) → {added['log']}",
+                markup=False,
+            )
         for ask in report["ask_to_demonstrate"]:
             out.print(
                 f"  demonstrate {ask['transition']} again: the robot completed "
@@ -1481,6 +1503,39 @@ def refine(
             )
     if plot is not None:
         out.print(f"wrote {plot}", markup=False)
+
+
+def _demonstrator(
+    mode: str,
+    plugin: TaskPlugin,
+    document: TaskDocument,
+    automaton: Automaton,
+    record: ExecutionRecord,
+    seed: int,
+) -> PluginDemonstrator | None:
+    """``--demonstrate``: None, or the plugin's demonstrator writing beside the record."""
+    from hds.errors import UsageError
+
+    if mode == "none":
+        return None
+    if plugin.demonstrate is None or plugin.segment is None or not plugin.strategies:
+        raise UsageError(
+            f"--demonstrate auto: task {plugin.name!r} has no demonstrator (a plugin offers "
+            "demonstrate, its strategies and segment); record the transitions asked for "
+            "yourself and add them to the task file"
+        )
+    from hds.demonstrations_on_demand import PluginDemonstrator
+
+    stem = record.path.name.removesuffix(".executions.jsonl").removesuffix(".jsonl")
+    return PluginDemonstrator(
+        plugin.demonstrate,
+        plugin.segment,
+        plugin.strategies,
+        document.spec,
+        automaton,
+        record.path.with_name(f"{stem}.demonstrations"),
+        seed,
+    )
 
 
 def _execution_record(plugin: TaskPlugin, task_file: Path | None) -> ExecutionRecord:

@@ -126,6 +126,9 @@ class RunRequest:
     executions: Path | None = None
     """An execution record (:class:`hds.executions.ExecutionRecord`) the planner learns from
     (the ``executed`` cost term), read as it is when the request is made."""
+    demonstrations: tuple[Path, ...] = ()
+    """Demonstration logs beyond the task file's (recorded on demand during refinement), learned
+    with them: segmented into the database and replayed by the DEC."""
 
 
 class Run(Protocol):
@@ -218,6 +221,26 @@ def attach_logs(spec: Any, task: str, logs: Sequence[Path], folder: Path) -> Any
         {"name": log.stem, "log": os.path.relpath(log, folder)} for log in logs
     ]
     data["dispositions"] = data.get("dispositions") or PAPER_DISPOSITIONS
+    return TaskSpec.model_validate(data)
+
+
+def with_demonstration_logs(spec: Any, logs: Sequence[Path]) -> Any:
+    """The task with ``logs`` added to its demonstrations (each named after its file, read from
+    its absolute path), the task file's own kept first."""
+    if not logs:
+        return spec
+    from hds.spec.models import TaskSpec
+
+    data = spec.model_dump(mode="json", exclude_unset=True)
+    taken = {demo.name for demo in spec.demonstrations}
+    added = []
+    for log in logs:
+        name = f"added-{log.parent.name}-{log.stem}"
+        if name in taken:
+            raise ValueError(f"{log}: a demonstration named {name!r} is already in the task")
+        taken.add(name)
+        added.append({"name": name, "log": str(Path(log).resolve())})
+    data["demonstrations"] = [*data.get("demonstrations", []), *added]
     return TaskSpec.model_validate(data)
 
 

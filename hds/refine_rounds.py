@@ -2,7 +2,8 @@
 own executions improve the plan. Each round plans with the demonstrations *and* the execution
 record (the ``executed`` cost term of ξ), runs the plan through a plugin's ``run`` hook,
 appends every attempted transition to the record, and reports what changed; the transitions
-of the plan the robot fails most and knows least of are the ones to demonstrate again.
+of the plan the robot fails most and knows least of are the ones to demonstrate again, and a
+plugin's demonstrator (:mod:`hds.demonstrations_on_demand`) can record them for the next round.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import numpy as np
 
 from hds.automaton import Automaton, Transition
 from hds.context import Attempt
+from hds.demonstrations_on_demand import Demonstrator
 from hds.executions import Entry, ExecutionRecord, TransitionOutcomes, attempt_outcomes
 from hds.experiments import Runner
 from hds.planning.costs import completion_posterior, executed_cost
@@ -57,14 +59,18 @@ def refine(
     automaton: Automaton,
     demonstrated: Mapping[Transition, int],
     rounds: int,
+    demonstrator: Demonstrator | None = None,
 ) -> list[dict[str, Any]]:
     """``rounds`` rounds of plan → execute ``request.trials`` trials → record → replan, with the
     execution record ``request.executions`` (created beside the task file when None); one
     report per round: the path, successes, mean time, the attempts added, the transitions of
-    the path whose record changed, and the transitions to demonstrate again."""
+    the path whose record changed, and the transitions to demonstrate again. With a
+    ``demonstrator`` those are demonstrated after the round and learned from the next round
+    on (``demonstrations_added``, ``demonstrated``)."""
     record = ExecutionRecord(request.executions or ExecutionRecord.beside(request.task_file).path)
     entries = record.read(automaton)  # one of another automaton: a located error before any trial
     weights = {"executed": EXECUTED_WEIGHT, **request.weights}
+    demonstrated = dict(demonstrated)
     reports = []
     for round_ in range(rounds):
         before = attempt_outcomes(entries)
@@ -72,7 +78,7 @@ def refine(
         planned = replace(request, seed=seed, weights=weights, executions=record.path)
         result = run(planned, runner)
         new = entries_of(result, str(result.get("dec", request.dec)), round_)
-        added = record.append(new)
+        appended = record.append(new)
         entries += new
         after = attempt_outcomes(entries)
         path = list(result["path"])
@@ -91,21 +97,42 @@ def refine(
                         "landed": {str(k): n for k, n in outcome.landed.items()},
                     }
                 )
+        asks = demonstrations_to_ask(path, after, demonstrated)
+        added = []
+        if demonstrator is not None and asks and round_ < rounds - 1:
+            added = demonstrator([(a["source"], a["target"]) for a in asks], round_)
+            for demo in added:
+                for step in _path_transitions(demo.path):
+                    demonstrated[step] = demonstrated.get(step, 0) + 1
+            request = replace(
+                request, demonstrations=(*request.demonstrations, *(d.log for d in added))
+            )
         reports.append(
             {
                 "round": round_,
                 "dec": result.get("dec", request.dec),
                 "seed": seed,
                 "path": path,
+                "demonstrations": result.get("demonstrations"),
                 "successes": int(result["successes"]),
                 "trials": int(result["trials"]),
                 "mean_time_s": result.get("mean_time_s"),
                 "failures": result.get("failures", {}),
-                "attempts_added": added,
+                "attempts_added": appended,
                 "changed": changed,
-                "ask_to_demonstrate": demonstrations_to_ask(path, after, demonstrated),
+                "ask_to_demonstrate": asks,
                 "stranded": stranded_landings(path, after, demonstrated),
-                "demonstrations_added": 0,
+                "demonstrations_added": len(added),
+                "demonstrated": [
+                    {
+                        "transition": f"{d.asked[0]}->{d.asked[1]}",
+                        "strategy": d.strategy,
+                        "seed": d.seed,
+                        "log": str(d.log),
+                        "path": list(d.path),
+                    }
+                    for d in added
+                ],
             }
         )
     return reports
@@ -146,24 +173,27 @@ def demonstrations_to_ask(
     """The transitions of ``path`` the robot fails: the lowest posterior success first, the
     thinnest evidence (demonstrations + attempts) breaking ties; ``limit`` at most, and only
     those it failed at least once."""
-    scored = []
+    scored: list[tuple[float, int, str, Transition, int, int, int]] = []
     for i, j in _path_transitions(path):
         completed, failed = counts.get((i, j), TransitionOutcomes()).counts
         if not failed:
             continue
         demos = demonstrated.get((i, j), 0)
         success = float(completion_posterior(demos, completed, failed))
-        scored.append((success, demos + completed + failed, f"{i}->{j}", completed, failed, demos))
-    scored.sort()
+        evidence = demos + completed + failed
+        scored.append((success, evidence, f"{i}->{j}", (i, j), completed, failed, demos))
+    scored.sort(key=lambda row: row[:3])
     return [
         {
             "transition": name,
+            "source": transition[0],
+            "target": transition[1],
             "robot_completed": completed,
             "robot_failed": failed,
             "demonstrations": demos,
             "posterior_success": round(success, 3),
         }
-        for success, _, name, completed, failed, demos in scored[:limit]
+        for success, _, name, transition, completed, failed, demos in scored[:limit]
     ]
 
 

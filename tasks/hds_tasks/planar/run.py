@@ -13,7 +13,7 @@ import functools
 import json
 import time
 from collections import Counter
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -25,7 +25,7 @@ from hds.errors import UsageError
 from hds.executions import ExecutionRecord, TransitionOutcomes, attempt_outcomes
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.planning import LeastCostPlanner, resolve_weights
-from hds.plugins import RunRequest, resolve_logs
+from hds.plugins import RunRequest, resolve_logs, with_demonstration_logs
 from hds.spec.loader import read_task_document
 from hds_tasks.planar.execution import Skills, Trial, dec_name, run_trial
 from hds_tasks.planar.logs import PlanarLog
@@ -42,10 +42,11 @@ def cell_seed(seed: int, trial: int) -> int:
     return int(np.random.SeedSequence([seed, trial]).generate_state(1)[0])
 
 
-def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
-    """The task (its logs segmented) and its demonstration logs by name."""
+def load(task_file: Path, added: Sequence[Path] = ()) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
+    """The task (its logs segmented) and its demonstration logs by name, with the ``added``
+    demonstration logs (recorded on demand) after the file's own."""
     document = read_task_document(task_file)
-    raw = planar_spec(document.spec, task_file)
+    raw = planar_spec(with_demonstration_logs(document.spec, added), task_file)
     resolved = planar_spec(resolve_logs(raw, task_file.parent, document.source), task_file)
     logs = {
         demo.name: PlanarLog.load(task_file.parent / recording)
@@ -69,13 +70,13 @@ def inputs_digest(task_file: Path, logs: Mapping[str, PlanarLog]) -> str:
 
 def load_for(
     job: Mapping[str, Any],
-    loader: Callable[[Path], tuple[PlanarSpec, dict[str, PlanarLog]]] = load,
+    loader: Callable[[Path, Sequence[Path]], tuple[PlanarSpec, dict[str, PlanarLog]]] = load,
 ) -> tuple[Path, PlanarSpec, dict[str, PlanarLog]]:
-    """The task of a job as a worker reads it (with ``loader``), checked to be the one the
-    sweep started with (a worker on another machine must see the same files at the same
-    path)."""
+    """The task of a job as a worker reads it (with ``loader``; with the job's added
+    demonstrations), checked to be the one the sweep started with (a worker on another machine
+    must see the same files at the same path)."""
     task_file = Path(job["task_file"])
-    spec, logs = loader(task_file)
+    spec, logs = loader(task_file, tuple(Path(p) for p in job.get("demonstrations", ())))
     if inputs_digest(task_file, logs) != job["inputs"]:
         raise UsageError(
             f"{task_file}: this worker's task file or logs differ from those the sweep was "
@@ -123,8 +124,11 @@ def execution_counts(
 
 
 def executions_job(request: RunRequest) -> dict[str, Any]:
-    """The part of a job that names the weights and the execution record planned with."""
+    """The part of a job that names the weights, the execution record planned with and the
+    demonstrations added to the task file's."""
     job: dict[str, Any] = {"weights": dict(request.weights)}
+    if request.demonstrations:
+        job["demonstrations"] = [str(Path(p).resolve()) for p in request.demonstrations]
     if request.executions is not None and request.executions.exists():
         job["executions"] = str(request.executions.resolve())
         job["executions_sha256"] = digest([request.executions])
@@ -190,7 +194,7 @@ def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
     """The trials of ``hds run`` as a sweep (the task and its logs checked here, first)."""
     name = dec_name(request.dec or "feature")
     task_file = Path(request.task_file).resolve()
-    spec, logs = load(task_file)
+    spec, logs = load(task_file, request.demonstrations)
     job = {
         "task_file": str(task_file),
         "inputs": inputs_digest(task_file, logs),
@@ -239,6 +243,7 @@ def summary(
             "cell_seeds": [cell_seed(request.seed, k) for k in range(request.trials)],
         },
         "path": path,
+        "demonstrations": len(spec.demonstrations),
         "successes": len(times),
         "trials": request.trials,
         "mean_time_s": round(float(np.mean(times)), 3) if times else None,

@@ -22,7 +22,7 @@ import itertools
 import json
 import time
 from collections import Counter
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Annotated, Any, Literal
@@ -35,7 +35,7 @@ from hds.errors import UnknownNameError
 from hds.executions import TransitionOutcomes
 from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
-from hds.plugins import CommaSeparated, RunRequest, resolve_logs
+from hds.plugins import CommaSeparated, RunRequest, resolve_logs, with_demonstration_logs
 from hds.spec.loader import read_task_document
 from hds_tasks.planar.execution import (
     FORCE_FILTER_S,
@@ -328,10 +328,11 @@ def sweep(
     )
 
 
-def load(task_file: Path) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
-    """The task (its logs segmented) and its demonstration logs by name."""
+def load(task_file: Path, added: Sequence[Path] = ()) -> tuple[PlanarSpec, dict[str, PlanarLog]]:
+    """The task (its logs segmented) and its demonstration logs by name, with the ``added``
+    demonstration logs (recorded on demand) after the file's own."""
     document = read_task_document(task_file)
-    raw = document.spec
+    raw = with_demonstration_logs(document.spec, added)
     if not any(demo.log is not None for demo in raw.demonstrations):
         raise UnknownNameError(f"{task_file}: no demonstration logs ('log:') to replay")
     resolved = resolve_logs(raw, task_file.parent, document.source)  # located log errors
@@ -406,7 +407,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     """``hds run``: the EPP path of the request's disposition executed ``trials`` times
     (randomised cells)."""
     task_file = Path(request.task_file).resolve()
-    spec, logs = load(task_file)
+    spec, logs = load(task_file, request.demonstrations)
     settings = SpindleTableSettings(
         seed=request.seed,
         trials=request.trials,
@@ -424,6 +425,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
         "task": spec.name,
         "file": str(task_file),
         "seed": request.seed,
+        "demonstrations": len(spec.demonstrations),
         **summarise(row, outcomes),
         "trial_attempts": [
             {"trial": o["trial"], "cell_seed": o["cell_seed"], "attempts": o["attempts"]}

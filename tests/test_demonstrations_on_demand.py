@@ -1,0 +1,96 @@
+"""Demonstrations on demand: a plugin's demonstrator records exactly the transitions a
+refinement round asks for, keeps the logs that make them, and the next round learns them."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+import hds
+from hds.cli import app
+from hds.demonstrations_on_demand import PluginDemonstrator
+
+TASK = Path(__file__).resolve().parent.parent / "examples" / "point_in_corner.yaml"
+POOR_CORNER = Path(__file__).resolve().parent / "data" / "refine" / "poor_corner.yaml"
+ROUTES = {"along-left": ["free", "left", "corner"], "along-bottom": ["free", "bottom", "corner"]}
+
+
+def _fake_hooks(tmp_path: Path) -> tuple[list[str], object, object]:
+    recorded: list[str] = []
+
+    def demonstrate(strategy: str, out_dir: Path | None, seed: int) -> Path:
+        assert out_dir is not None and out_dir.is_relative_to(tmp_path)
+        out_dir.mkdir(parents=True)
+        log = out_dir / f"{strategy}.npz"
+        log.write_bytes(b"log")
+        log.with_suffix(".json").write_text("{}")
+        recorded.append(strategy)
+        return log
+
+    def segment(log: Path, spec: object) -> tuple[list[str], list[float], dict[str, object]]:
+        # "wander" makes free → top, then top → corner, which the automaton does not declare
+        route = ROUTES.get(log.stem, ["free", "top", "corner"])
+        return route, [1.0] * (len(route) - 1), {}
+
+    return recorded, demonstrate, segment
+
+
+def test_the_demonstrator_keeps_the_logs_that_make_the_transition_asked(tmp_path: Path) -> None:
+    spec = hds.read_task(TASK)
+    automaton = hds.Automaton.from_spec(spec)
+    recorded, demonstrate, segment = _fake_hooks(tmp_path)
+    demonstrator = PluginDemonstrator(
+        demonstrate,  # type: ignore[arg-type]
+        segment,  # type: ignore[arg-type]
+        ("wander", "along-left", "along-bottom"),
+        spec,
+        automaton,
+        tmp_path / "corner.demonstrations",
+    )
+    [added] = demonstrator([("bottom", "corner")], 0)
+    assert added.strategy == "along-bottom" and added.path == ("free", "bottom", "corner")
+    assert added.log.exists() and added.log.is_relative_to(tmp_path / "corner.demonstrations")
+    # the file's own demonstration of bottom → corner is tried first: nothing else recorded
+    assert recorded == ["along-bottom"]
+    assert demonstrator([("free", "top")], 1) == []  # no log makes only declared ones
+    assert not list((tmp_path / "corner.demonstrations" / "round-1").rglob("*.npz"))
+
+
+def test_hds_refine_demonstrate_auto_records_and_learns_the_asked_transition(
+    tmp_path: Path,
+) -> None:
+    task = tmp_path / "poor_corner.yaml"
+    shutil.copy(POOR_CORNER, task)
+    assert CliRunner().invoke(app, ["demonstrate", str(task), "--all"]).exit_code == 0
+    words = ["refine", str(task), "--rounds", "2", "--trials", "6", "--demonstrate", "auto"]
+    result = CliRunner().invoke(app, [*words, "--workers", "2", "--json"])
+    assert result.exit_code == 0, result.output
+    first, second = json.loads(result.stdout)["rounds"]
+    assert first["path"] == [1, 3] and first["demonstrations_added"] == 1
+    [added] = first["demonstrated"]
+    assert added["transition"] == "1->3" and added["strategy"] == "twist-slam"
+    assert Path(added["log"]).is_relative_to(tmp_path / "poor_corner.demonstrations")
+    segmented = CliRunner().invoke(app, ["segment", str(task), added["log"], "--json"])
+    assert segmented.exit_code == 0 and json.loads(segmented.stdout)["path"] == [1, 3]
+    assert second["demonstrations_added"] == 0  # the last round asks, nothing is run after it
+    assert second["demonstrations"] == first["demonstrations"] + 1  # round 1 learned it
+    from hds_tasks.planar.run import load
+
+    spec, logs = load(task, (Path(added["log"]),))
+    assert len(logs) == 5 and spec.demonstrations[-1].path == [1, 3]  # learned with the file's
+
+
+@pytest.mark.parametrize(
+    ("words", "message"),
+    [
+        (["refine", "peg_in_hole", "--demonstrate", "auto"], "--demonstrate: for refining a plan"),
+        (["refine", str(POOR_CORNER), "--demonstrate", "always"], "use none or auto"),
+    ],
+)
+def test_bad_demonstrate_options_are_named(words: list[str], message: str) -> None:
+    result = CliRunner().invoke(app, words)
+    assert result.exit_code == 2 and message in result.output, result.output
