@@ -1467,42 +1467,44 @@ def refine(
         markup=False,
     )
     for report in reports:
-        mean = report["mean_time_s"]
-        out.print(
-            f"round {report['round']}: {report['successes']}/{report['trials']}"
-            + (f", mean time {mean:.2f} s" if mean is not None else "")
-            + f", {report['attempts_added']} attempts recorded; path "
-            + " → ".join(str(s) for s in report["path"]),
-            markup=False,
-        )
-        for change in report["changed"]:
-            out.print(
-                f"  {change['transition']}: robot {change['completed']} completed, "
-                f"{change['failed']} failed, executed cost {change['executed_cost']}",
-                markup=False,
-            )
-        for stranded in report["stranded"]:
-            out.print(
-                f"  demonstrate from {stranded['state']}: failures of "
-                f"{', '.join(stranded['from'])} landed there {stranded['landed']} time(s), and "
-                "no demonstration leads from it to the goal",
-                markup=False,
-            )
-        for added in report["demonstrated"]:
-            out.print(
-                f"  demonstrated {added['transition']}: {added['strategy']} (seed "
-                f"{added['seed']}) → {added['log']}",
-                markup=False,
-            )
-        for ask in report["ask_to_demonstrate"]:
-            out.print(
-                f"  demonstrate {ask['transition']} again: the robot completed "
-                f"{ask['robot_completed']} of {ask['robot_completed'] + ask['robot_failed']} "
-                f"attempts, {ask['demonstrations']} demonstration(s)",
-                markup=False,
-            )
+        for line in _round_lines(report):
+            out.print(line, markup=False)
     if plot is not None:
         out.print(f"wrote {plot}", markup=False)
+
+
+def _round_lines(report: dict[str, Any]) -> list[str]:
+    """A plan refinement round as text: its result, what changed, what to demonstrate."""
+    mean = report["mean_time_s"]
+    lines = [
+        f"round {report['round']}: {report['successes']}/{report['trials']}"
+        + (f", mean time {mean:.2f} s" if mean is not None else "")
+        + f", {report['attempts_added']} attempts recorded; path "
+        + " → ".join(str(s) for s in report["path"])
+    ]
+    lines += [
+        f"  {change['transition']}: robot {change['completed']} completed, "
+        f"{change['failed']} failed, executed cost {change['executed_cost']}"
+        for change in report["changed"]
+    ]
+    lines += [
+        f"  demonstrate from {stranded['state']}: failures of {', '.join(stranded['from'])} "
+        f"landed there {stranded['landed']} time(s), and no demonstration leads from it to "
+        "the goal"
+        for stranded in report["stranded"]
+    ]
+    lines += [
+        f"  demonstrated {added['transition']}: {added['strategy']} (seed {added['seed']}) → "
+        f"{added['log']}"
+        for added in report["demonstrated"]
+    ]
+    lines += [
+        f"  demonstrate {ask['transition']} again: the robot completed {ask['robot_completed']} "
+        f"of {ask['robot_completed'] + ask['robot_failed']} attempts, "
+        f"{ask['demonstrations']} demonstration(s)"
+        for ask in report["ask_to_demonstrate"]
+    ]
+    return lines
 
 
 def _demonstrator(
