@@ -52,8 +52,9 @@ PHASE_AT_END = 0.01
 DEGENERATE_FRACTION = 0.05
 """A DoF whose |g − y0| is below this fraction of its excursion barely moves start to goal."""
 RELEVANT_SHARE = 0.01
-"""In a weighted fit, the demonstrations whose excursion counts for that test: those weighing at
-least this fraction of the heaviest (all of them with equal weights)."""
+"""In a weighted fit, the demonstrations that shape the model: those weighing at least this
+fraction of the heaviest (all of them with equal weights). Only they set the common time grid
+(its sample count, or the DTW reference) and the excursions of the degenerate-DoF test."""
 
 
 KERNEL_CUTOFF = -36.0
@@ -423,6 +424,8 @@ def fit(
     if not demonstrations:
         raise DmpFitError("fit() needs at least one demonstration")
     share = _shares(weights, len(demonstrations))
+    shaping = share >= RELEVANT_SHARE * share.max()  # the demonstrations that shape the model
+    shapers = [d for d, k in zip(demonstrations, shaping, strict=True) if k]
     dof = demonstrations[0].values.shape[1]
     if any(demo.values.shape[1] != dof for demo in demonstrations):
         raise DmpFitError("all demonstrations must have the same number of DoFs")
@@ -433,15 +436,15 @@ def fit(
     rule = goal_scaling(scaling)
     targets = [forcing_target(d, d.values[-1], alpha_z, beta_z) for d in demonstrations]
     if alignment == "stretch":  # onto one even grid of normalised time (the phase's)
-        samples = int(np.median([len(d.values) for d in demonstrations]))
+        samples = int(np.median([len(d.values) for d in shapers]))
         aligned = [
             stretch(f, samples, _uneven(d)) for d, f in zip(demonstrations, targets, strict=True)
         ]
         positions = [stretch(d.values, samples, _uneven(d)) for d in demonstrations]
         time_norm = np.linspace(0.0, 1.0, samples)
     elif alignment == "dtw":  # onto the reference's own samples, at their times
-        order = np.argsort([d.duration_s for d in demonstrations])
-        reference = demonstrations[int(order[len(order) // 2])]
+        order = np.argsort([d.duration_s for d in shapers])
+        reference = shapers[int(order[len(order) // 2])]
         samples = len(reference.values)
         time_norm = (reference.time_s - reference.time_s[0]) / reference.duration_s
         aligned = [
@@ -455,7 +458,6 @@ def fit(
     y0 = share @ np.array([d.values[0] for d in demonstrations])
     goal = share @ np.array([d.values[-1] for d in demonstrations])
     tau = float(share @ np.array([d.duration_s for d in demonstrations]))
-    shaping = share >= RELEVANT_SHARE * share.max()  # the demonstrations that shape the model
     excursion = np.max(
         [np.ptp(p, axis=0) for p, k in zip(positions, shaping, strict=True) if k], axis=0
     )

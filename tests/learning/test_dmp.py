@@ -219,3 +219,12 @@ def test_a_demonstration_that_weighs_nothing_does_not_decide_which_dofs_are_scal
     assert fit([reach, wild], degenerate="unscaled").unscaled == (0,)  # equal weights: it counts
     alone = fit([reach, wild], weights=[1.0, 0.0], degenerate="unscaled")
     assert alone.unscaled == fit([reach]).unscaled == ()
+
+
+def test_a_demonstration_that_weighs_nothing_does_not_set_the_time_grid() -> None:
+    short, long_ = _demo(samples=300), _demo(samples=3000, wiggle=0.3)
+    alone = fit([short])
+    for alignment in ("stretch", "dtw"):
+        weighted = fit([long_, long_, short], weights=[0.0, 0.0, 1.0], alignment=alignment)
+        assert weighted.dt_s == pytest.approx(alone.dt_s)
+        assert np.allclose(weighted.weights, fit([short], alignment=alignment).weights)
