@@ -1271,7 +1271,7 @@ def run(
         weights,
         None if executions is None else executions.path,
     )
-    result = {**_offered(plugin.run)(request, runner), "weights": weights}
+    result = dict(_offered(plugin.run)(request, runner))
     if executions is not None:
         from hds.refine_rounds import entries_of
 

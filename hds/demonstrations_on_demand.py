@@ -14,6 +14,7 @@ is never rewritten.
 from __future__ import annotations
 
 import itertools
+import zlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -79,12 +80,9 @@ class PluginDemonstrator:
     def _find(self, asked: Transition, round_: int) -> AddedDemonstration | None:
         tried = itertools.islice(itertools.cycle(self._strategies(asked)), self.attempts)
         for attempt, strategy in enumerate(tried):
-            seed = int(
-                np.random.SeedSequence(
-                    [self.seed, round_, attempt, *map(_code, asked)]
-                ).generate_state(1)[0]
-                % 2**31
-            )
+            codes = [zlib.crc32(str(state).encode()) for state in asked]
+            entropy = [self.seed, round_, attempt, *codes]
+            seed = int(np.random.SeedSequence(entropy).generate_state(1)[0] % 2**31)
             out = self.folder / f"round-{round_}" / f"{strategy}-{seed}"
             log = Path(self.demonstrate(strategy, out, seed))
             try:
@@ -101,8 +99,3 @@ class PluginDemonstrator:
 
 def _steps(path: Sequence[StateId]) -> list[Transition]:
     return list(itertools.pairwise(path))
-
-
-def _code(state: StateId) -> int:
-    """A state id as a number for seeding (stable across runs)."""
-    return int(sum(ord(c) * 31**i for i, c in enumerate(str(state))) % 2**31)

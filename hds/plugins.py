@@ -122,7 +122,7 @@ class RunRequest:
     gui: bool = False
     """Show the one trial in the simulator's window (the caller has checked for a display)."""
     weights: Mapping[str, float] = field(default_factory=dict)
-    """Weights over the disposition's (``-w executed=10``)."""
+    """Weights over the disposition's (``-w executed=30``)."""
     executions: Path | None = None
     """An execution record (:class:`hds.executions.ExecutionRecord`) the planner learns from
     (the ``executed`` cost term), read as it is when the request is made."""
@@ -237,7 +237,9 @@ def with_demonstration_logs(spec: Any, logs: Sequence[Path]) -> Any:
     for log in logs:
         name = f"added-{log.parent.name}-{log.stem}"
         if name in taken:
-            raise ValueError(f"{log}: a demonstration named {name!r} is already in the task")
+            from hds.errors import UsageError
+
+            raise UsageError(f"{log}: a demonstration named {name!r} is already in the task")
         taken.add(name)
         added.append({"name": name, "log": str(Path(log).resolve())})
     data["demonstrations"] = [*data.get("demonstrations", []), *added]

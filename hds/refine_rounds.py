@@ -155,11 +155,11 @@ def stranded_landings(
         for state, count in outcomes.get((i, j), TransitionOutcomes()).landed.items():
             total, sources = landed.get(state, (0, []))
             landed[state] = (total + count, [*sources, f"{i}->{j}"])
+    reaches = nx.ancestors(graph, goal) if goal in graph else set()
     stranded = [
         {"state": state, "landed": total, "from": sources}
         for state, (total, sources) in landed.items()
-        if state != goal
-        and not (state in graph and goal in graph and nx.has_path(graph, state, goal))
+        if state != goal and state not in reaches
     ]
     return sorted(stranded, key=lambda item: -int(item["landed"]))
 

@@ -94,3 +94,19 @@ def test_hds_refine_demonstrate_auto_records_and_learns_the_asked_transition(
 def test_bad_demonstrate_options_are_named(words: list[str], message: str) -> None:
     result = CliRunner().invoke(app, words)
     assert result.exit_code == 2 and message in result.output, result.output
+
+
+def test_a_plugin_without_a_demonstrator_is_refused_with_what_it_lacks(tmp_path: Path) -> None:
+    from hds.cli import _demonstrator
+    from hds.errors import UsageError
+    from hds.executions import ExecutionRecord
+    from hds.plugins import TaskPlugin
+    from hds.spec import read_task_document
+
+    document = read_task_document(TASK)
+    record = ExecutionRecord(tmp_path / "corner.executions.jsonl")
+    automaton = hds.Automaton.from_spec(document.spec)
+    bare = TaskPlugin(name="bare", summary="no demonstrator")
+    assert _demonstrator("none", bare, document, automaton, record, 0) is None
+    with pytest.raises(UsageError, match="task 'bare' has no demonstrator"):
+        _demonstrator("auto", bare, document, automaton, record, 0)

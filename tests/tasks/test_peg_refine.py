@@ -134,6 +134,12 @@ def test_hds_refine_peg_in_hole_learns_the_force_dec_s_insertion(tmp_path: Path)
     assert again.exit_code == 2 and "round-1 exists" in again.output, again.output
 
 
+def test_hds_refine_lists_a_skill_s_settings() -> None:
+    result = CliRunner().invoke(app, ["refine", "peg_in_hole", "--settings"])
+    assert result.exit_code == 0 and result.stdout.startswith("peg-refinement:")
+    assert "--evaluate-seed" in result.stdout and "--library-bandwidth-mm" in result.stdout
+
+
 def test_refinement_settings_are_the_experiment_s_and_its_own() -> None:
     settings = PegRefineSettings.model_validate({"rounds": "2", "evaluate_noise_mm": "0, 2"})
     assert (settings.rounds, settings.evaluate_noise_mm, settings.dec) == (2, (0.0, 2.0), "dmp")

@@ -104,13 +104,13 @@ def planner_for(spec: PlanarSpec, automaton: Automaton, job: Mapping[str, Any]) 
     weights = resolve_weights(
         spec.dispositions, None if implicit else disposition, job.get("weights") or {}
     )
-    return LeastCostPlanner.for_spec(spec, weights, execution_counts(job, automaton))
+    return LeastCostPlanner.for_spec(spec, weights, execution_outcomes(job, automaton))
 
 
-def execution_counts(
+def execution_outcomes(
     job: Mapping[str, Any], automaton: Automaton
 ) -> dict[Transition, TransitionOutcomes] | None:
-    """The robot's attempts per transition from the execution record a job names (None: it
+    """The robot's outcomes per transition from the execution record a job names (None: it
     names none), checked by digest to be the record the sweep started with."""
     if not job.get("executions"):
         return None
@@ -243,6 +243,7 @@ def summary(
             "cell_seeds": [cell_seed(request.seed, k) for k in range(request.trials)],
         },
         "path": path,
+        "weights": dict(request.weights),
         "demonstrations": len(spec.demonstrations),
         "successes": len(times),
         "trials": request.trials,

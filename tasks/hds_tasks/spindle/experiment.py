@@ -49,7 +49,7 @@ from hds_tasks.planar.execution import (
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
 from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
-from hds_tasks.planar.run import execution_counts, executions_job, inputs_digest, load_for
+from hds_tasks.planar.run import execution_outcomes, executions_job, inputs_digest, load_for
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.planar.trial_record import outcome, recording_of
 from hds_tasks.spindle.cell import TASK_FILE
@@ -132,9 +132,9 @@ class Table:
     automaton: Automaton
     skills: Skills
     weights: dict[str, float] = field(default_factory=dict)
-    """Weights over every disposition's (``-w executed=10``)."""
+    """Weights over every disposition's (``-w executed=30``)."""
     executions: dict[Transition, TransitionOutcomes] | None = None
-    """The robot's ``(completed, failed)`` attempts per transition, planned with."""
+    """The robot's outcomes per attempted transition, planned with."""
     _planners: dict[str, LeastCostPlanner] = field(default_factory=dict)
 
     @classmethod
@@ -254,7 +254,7 @@ def _prepare(job_text: str) -> Table:
     job = json.loads(job_text)
     _, spec, logs = load_for(job, load)
     automaton = Automaton.from_spec(spec)
-    return Table.of(spec, logs, job.get("weights"), execution_counts(job, automaton))
+    return Table.of(spec, logs, job.get("weights"), execution_outcomes(job, automaton))
 
 
 def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
@@ -417,7 +417,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     )
     planning = executions_job(request)
     automaton = Automaton.from_spec(spec)
-    table = Table.of(spec, logs, planning["weights"], execution_counts(planning, automaton))
+    table = Table.of(spec, logs, planning["weights"], execution_outcomes(planning, automaton))
     dec = dec_name(request.dec or "feature")
     row = table.row("epp", request.disposition or "balanced", dec, request.replan)
     outcomes = runner.run(sweep(task_file, logs, [row], settings, "run", planning))
@@ -425,6 +425,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
         "task": spec.name,
         "file": str(task_file),
         "seed": request.seed,
+        "weights": dict(request.weights),
         "demonstrations": len(spec.demonstrations),
         **summarise(row, outcomes),
         "trial_attempts": [
