@@ -13,15 +13,18 @@ Prints, measured in one run on this machine, for each example task:
 - with ``--shapes``, the same pipeline on the six new shapes of issue 15's acceptance
   (``tests/data/shapes/``: an L slid 100 mm into a notch, a wedge between slanted posts, a T-peg
   in a T-slot, a hexagon in a V of inclined stops, a bar pivoted into a slot, a plate slid under
-  an overhang), with the reliable plan and the force DEC, replanning off, 120 s of discovery.
+  an overhang), with the reliable plan and the force DEC, replanning off, 120 s of discovery,
+  on the cells of each seed of ``--seeds`` (default 0).
 
     python benchmarks/planar_speed.py [--budget-s 60] [--execute [--trials 6]] [--shapes]
+        [--seeds 0 1 2 3 4]
 """
 
 from __future__ import annotations
 
 import argparse
 import datetime
+import itertools
 import os
 import platform
 import statistics
@@ -94,9 +97,11 @@ def execute(
     decs: tuple[str, ...] | None = None,
     replanning: tuple[bool, ...] = (False, True),
     disposition: str | None = None,
+    seeds: tuple[int, ...] = (0,),
 ) -> None:
     """Discover, demonstrate and run one task file of ``files`` in a temporary folder; print
-    the successes of every DEC of ``decs`` (default: all), with and without replanning."""
+    the successes of every DEC of ``decs`` (default: all), with and without replanning, on the
+    randomised cells of every seed of ``seeds``."""
     import shutil
     import tempfile
 
@@ -118,15 +123,14 @@ def execute(
         spec = read_task(task)
         for demo in spec.demonstrations:
             record(spec, demo).save((task.parent / str(demo.recording(spec.name))).with_suffix(""))
-        for dec in decs or DECS:
-            for replan in replanning:
-                request = RunRequest(task, disposition, dec, trials, 0, replan)
-                result = run_plan(request, Runner(RunnerOptions(progress=False)))
-                print(
-                    f"{spec.name}: {dec} DEC, replanning {'on' if replan else 'off'}: "
-                    f"{result['successes']}/{result['trials']} (path "
-                    f"{'-'.join(map(str, result['path']))}; failures {result['failures']})"
-                )
+        for dec, replan, seed in itertools.product(decs or DECS, replanning, seeds):
+            request = RunRequest(task, disposition, dec, trials, seed, replan)
+            result = run_plan(request, Runner(RunnerOptions(progress=False)))
+            print(
+                f"{spec.name}: {dec} DEC, replanning {'on' if replan else 'off'}, seed {seed}: "
+                f"{result['successes']}/{result['trials']} (path "
+                f"{'-'.join(map(str, result['path']))}; failures {result['failures']})"
+            )
 
 
 def main() -> None:
@@ -135,6 +139,7 @@ def main() -> None:
     parser.add_argument("--execute", action="store_true", help="also run the whole pipeline")
     parser.add_argument("--trials", type=int, default=6)
     parser.add_argument("--shapes", action="store_true", help="issue 15's six new shapes")
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0], help="cells of --shapes")
     args = parser.parse_args()
     print(
         f"date: {datetime.date.today()}  machine: {platform.machine()}, {os.cpu_count()} "
@@ -155,6 +160,7 @@ def main() -> None:
             decs=("force",),
             replanning=(False,),
             disposition="reliable",
+            seeds=tuple(args.seeds),
         )
 
 

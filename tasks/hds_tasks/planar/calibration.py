@@ -179,6 +179,10 @@ class CellModel:
         if changed:
             self.cell = self._cell()
 
+    def sigmas_m(self) -> dict[str, float]:
+        """Every part's standard deviation of position in the belief (its larger axis, m)."""
+        return {name: self._sigma(name) for name in self.estimate}
+
     def _sigma(self, name: str) -> float:
         """The belief's standard deviation of part ``name``'s position (its larger axis)."""
         return math.sqrt(float(np.max(np.linalg.eigvalsh(self.covariance[name]))))

@@ -243,13 +243,20 @@ class PlanarCell:
         return found
 
     def gaps(
-        self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
+        self,
+        sample: PlanarSample,
+        pairs: Iterable[frozenset[str]],
+        inset_m: Mapping[str, float] | None = None,
     ) -> list[tuple[float, Array, str]]:
         """For each vertex–edge pair (pairs naming no edge are left out): how far the vertex is
         from the edge segment at the sensed pose (m), and the unit direction in the plane in
         which the moving part must move to close that gap (towards the segment's nearest point;
         for a pair in contact or past the edge, 0 and the press direction of
-        :meth:`press_directions`), and the fixed part the pair is on."""
+        :meth:`press_directions`), and the fixed part the pair is on.
+
+        ``inset_m`` (per fixed part): for a pair not in contact, the point aimed at on the edge
+        is kept this far inside the edge's ends (at most a quarter of its length), so that an
+        approach does not aim at a corner it cannot locate better than that."""
         edges = self._edges(sample)
         moving = set(self.scene.moving_names())
         found = []
@@ -264,7 +271,9 @@ class PlanarCell:
             i, j = part.polygon.edges[index]
             corners = part.world_vertices()
             along = corners[j] - corners[i]
-            t = float(np.clip((point - corners[i]) @ along / (along @ along), 0.0, 1.0))
+            length = float(np.linalg.norm(along))
+            projected = float((point - corners[i]) @ along) / length**2
+            t = float(np.clip(projected, 0.0, 1.0))
             towards = corners[i] + t * along - point
             if vertex_part.name not in moving:
                 towards = -towards  # the moving edge goes to the fixed vertex
@@ -274,8 +283,13 @@ class PlanarCell:
             inside = 0.0 < t < 1.0  # the vertex faces the edge, not one of its ends
             if gap < 1e-6 or (inside and float(towards @ press) < 0):  # touching, or past it
                 found.append((0.0, press, fixed))
-            else:
-                found.append((gap, towards / gap, fixed))
+                continue
+            margin = min((inset_m or {}).get(fixed, 0.0) / length, 0.25)
+            if margin > 0.0 and not margin <= projected <= 1.0 - margin:
+                aimed = corners[i] + float(np.clip(projected, margin, 1.0 - margin)) * along
+                towards = aimed - point if vertex_part.name in moving else point - aimed
+                gap = float(np.linalg.norm(towards))
+            found.append((gap, towards / gap, fixed))
         return found
 
     def flush_turn(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> float | None:

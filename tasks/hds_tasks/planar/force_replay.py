@@ -24,8 +24,11 @@ In every state the stage replays the demonstrator's relative motion (:mod:`repla
   ``GUARDED_SPEED_M_S``, slowing as the load on the nearest one's part rises above what it was
   when the guarded approach began (what the contacts held there press already). The approach
   goes along the step that closes every expected gap at once while keeping the contacts made
-  (least squares over their directions): into the seat between two flanks, not onto the nearer
-  flank and then along it;
+  (least squares over their directions, refined by Gauss–Newton at the pose it leads to): into
+  the seat between two flanks, not onto the nearer flank or the corner at its top. It aims
+  ``SEAT_SIGMAS`` standard deviations of the robot's belief of a part inside the ends of the
+  part's edges, and in free motion it is the whole translation, straight to that seat: a bar
+  dropped into a slot with a millimetre to spare lands clear of the walls, not on their corners;
 - **leaving**: in a state none of whose contacts the next state keeps, the whole force is
   capped at the segment's demonstrated peak (``FORCE_MARGIN`` × it + ``FORCE_MARGIN_N``), so
   the replay slides off the contact it leaves (a chamfer into a slot) instead of jamming on it
@@ -41,16 +44,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from hds.contacts import ContactFormation
 from hds.context import RunContext
 from hds.control.force import ForceController, ForceLimits, ForceReference
+from hds.planar import Pose2
 from hds.runtime import TIMEOUT
 from hds_tasks.planar.calibration import CellModel
-from hds_tasks.planar.cell import FORCE_THRESHOLD_N, Array, PlanarSample
+from hds_tasks.planar.cell import FORCE_THRESHOLD_N, Array, PlanarCell, PlanarSample
 from hds_tasks.planar.replay import TAIL_S, ReplayController, ReplaySegment
 
 PUSH_FORCE_N = 0.3
@@ -67,6 +71,14 @@ LINES_RCOND = 0.05
 """Directions of expected contacts closer than this (relative singular value: within about 6°)
 are one constraint in the approach step (the two ends of a flush face), not a near-singular
 pair."""
+SEAT_SIGMAS = 2.0
+"""The approach aims this many standard deviations of the belief of a part's position inside
+the ends of the part's edges it expects to touch (a bar dropped into a slot with a millimetre to
+spare lands clear of the slot's walls, not on their corners)."""
+SEAT_ITERATIONS = 5
+SEAT_TOLERANCE_M = 1e-5
+"""The Gauss–Newton refinement of the approach's seat stops after this many iterations, or once a
+correction is smaller than this."""
 PROGRESS_M = 2e-4
 """The expected contact counts as getting closer when its gap shrinks by this much."""
 FORCE_MARGIN = 1.5
@@ -159,6 +171,40 @@ def _pressing(series: Array, time_s: Array, elapsed_s: float) -> float:
         return now
     strong = np.flatnonzero(series >= PUSH_FORCE_N)
     return float(series[strong[np.argmin(np.abs(time_s[strong] - elapsed_s))]])
+
+
+def seat_step(
+    cell: PlanarCell,
+    observation: PlanarSample,
+    pairs: Sequence[frozenset[str]],
+    made: Sequence[bool],
+    held: Sequence[Array],
+    step: Array,
+    inset_m: dict[str, float],
+) -> Array:
+    """The translation to the seat of the expected ``pairs`` (sorted, as :meth:`PlanarCell.gaps`
+    returns them; ``made`` says which are closed already): ``step`` (the least-squares step that
+    closes the open gaps and keeps the ``held`` directions, linearised at the sensed pose)
+    refined by Gauss–Newton on the gaps at the pose it leads to, until a correction is smaller
+    than ``SEAT_TOLERANCE_M``. Linearised where a vertex is still beyond the end of its edge,
+    the step aims at the edge's end (the corner of a post, not its flank); the refined one aims
+    at where the vertex will touch."""
+    pose = observation.pose
+    for _ in range(SEAT_ITERATIONS):
+        moved = replace(
+            observation,
+            pose=Pose2(pose.x_m + float(step[0]), pose.y_m + float(step[1]), pose.theta_rad),
+        )
+        gaps = cell.gaps(moved, pairs, inset_m)
+        lines = [*held, *(direction for _, direction, _ in gaps)]
+        wanted = [0.0] * len(held) + [
+            0.0 if done else gap for (gap, _, _), done in zip(gaps, made, strict=True)
+        ]
+        correction = np.linalg.lstsq(np.array(lines), np.array(wanted), rcond=LINES_RCOND)[0]
+        step = step + correction
+        if float(np.linalg.norm(correction)) < SEAT_TOLERANCE_M:
+            break
+    return step
 
 
 class ForceReplayController(ReplayController):
@@ -281,7 +327,13 @@ class ForceReplayController(ReplayController):
     ) -> Array:
         """The motion that closes the expected contacts not yet made, the ones made already added
         to ``rows`` to be pressed; records the approach's progress for the patience."""
-        gaps = self.cell.cell.gaps(observation, expected)
+        replaying = elapsed < segment.duration_s - TAIL_S
+        onwards = context.formation.is_free and not replaying  # past the replay, in free motion
+        inset = {  # aimed clear of the ends of the edges it expects to touch
+            part: SEAT_SIGMAS * sigma if onwards else 0.0
+            for part, sigma in self.cell.sigmas_m().items()
+        }
+        gaps = self.cell.cell.gaps(observation, expected, inset)
         if not gaps:
             return motion
         demonstrated = segment.load_n
@@ -307,6 +359,8 @@ class ForceReplayController(ReplayController):
             0.0 if done else max(gap, TOUCH_M) for (gap, _, _), done in zip(gaps, made, strict=True)
         ]
         step = np.linalg.lstsq(np.array(lines), np.array(wanted), rcond=LINES_RCOND)[0]
+        pairs = sorted(expected, key=sorted)
+        step = seat_step(self.cell.cell, observation, pairs, made, rows.rows, step, inset)
         gap = float(np.linalg.norm(step))
         self._progress(context, gap)
         free = None if gap < 1e-6 else _orthogonal(step / gap, rows.rows)
@@ -315,7 +369,6 @@ class ForceReplayController(ReplayController):
         direction = free  # along the contacts made: the force loop holds them
         part = min(opened, key=lambda found: found[0])[2]
         along = float(direction @ motion[:2])
-        replaying = elapsed < segment.duration_s - TAIL_S
         if gap > NEAR_M and replaying:
             return motion
         peak = float(np.max(demonstrated @ direction, initial=0.0))
@@ -328,7 +381,10 @@ class ForceReplayController(ReplayController):
             load = float((sensed - baseline) @ direction)
             speed = GUARDED_SPEED_M_S * float(np.clip(1.0 - load / target, 0.0, 1.0))
         adjusted = motion.copy()
-        adjusted[:2] += direction * (speed - along)
+        if onwards:  # the approach is the whole translation: straight to the seat
+            adjusted[:2] = direction * speed
+        else:  # along the contacts the replay goes on as demonstrated
+            adjusted[:2] += direction * (speed - along)
         return adjusted
 
     def _progress(self, context: RunContext, gap: float) -> None:
