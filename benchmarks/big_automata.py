@@ -74,7 +74,7 @@ def scene_file(parts: int) -> str:
     lines += [
         "  moving: {vertices: [[-0.01, 0], [0.01, 0], [0.01, 0.02], [-0.01, 0.02]]}",
         "  start: {pose: {x_m: 0.0, y_m: 0.05}}",
-        "  goal: {pose: {x_m: 0.0, y_m: 0.0}}",
+        "  goal: {pose: {x_m: 0.02, y_m: -0.01}}",  # resting on the first part
     ]
     return "\n".join(lines) + "\n"
 

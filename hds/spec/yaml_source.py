@@ -13,6 +13,13 @@ as the file is read, never after the whole of it is in memory:
   fails in milliseconds), and an alias inside the value it names is reported;
 - :data:`MAX_DEPTH` levels of nesting.
 
+A long run of block-sequence items that are flow pairs of plain integers, one a line (the
+``transitions:`` of a big automaton, ``- [3, 7]``), is read directly from the text instead
+(:func:`_pair_runs`): the parser sees one placeholder item for the run, the same lines and columns
+everywhere else, and the pairs and their positions are spliced in where the placeholder stands,
+the limits applied as for any value. Should a placeholder not arrive as such an item (the run was
+inside a quoted or block string), the text is read again without it.
+
 Positions are kept compactly: one line, column and subtree size per value in document order
 (12 bytes a value), from which :meth:`YamlDocument.mark_for` finds a location when a message
 needs it. Locations are tuples of mapping keys and sequence indices (the shape of pydantic's
@@ -27,8 +34,10 @@ from array import array
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
 import yaml
 from yaml.constructor import SafeConstructor
+from yaml.error import Mark as YamlMark
 from yaml.events import (
     AliasEvent,
     DocumentStartEvent,
@@ -69,10 +78,95 @@ _NOT_PRINTABLE = re.compile(
 _STR, _INT, _FLOAT = f"{_YAML}str", f"{_YAML}int", f"{_YAML}float"
 _DECIMAL = re.compile(r"-?(?:0|[1-9][0-9]*)(?:\.[0-9]+)?")
 """Numbers read the same by YAML 1.1 and 1.2 and by ``int``/``float``."""
+_INTEGER = rb"(?:0|[1-9][0-9]{0,17})"
+_PAIR_RUN = re.compile(
+    rb"^( *)- \["
+    + _INTEGER
+    + rb", "
+    + _INTEGER
+    + rb"\]\n(?:\1- \["
+    + _INTEGER
+    + rb", "
+    + _INTEGER
+    + rb"\]\n)+",
+    re.MULTILINE,
+)
+"""Consecutive block-sequence items at one indentation, each a flow pair of plain decimal
+integers written as hds writes them (``- [3, 7]``), alone on its line."""
+_NOT_DIGIT = bytes(b if 48 <= b <= 57 else 32 for b in range(256))
+PAIR_RUN_LINES = 1_000
+"""Runs of at least this many such lines are read directly from the text (smaller files are
+read by the parser alone)."""
+_PLACEHOLDER = "\ue000hds-pairs-"
+"""Starts the plain scalar that stands for a run of pairs (a private-use character: no task file
+means it, and the run's line tells a placeholder from such text)."""
 _LOADER: type[yaml.SafeLoader] = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 _CONSTRUCTOR = SafeConstructor()
 _RESOLVED_FIRST = frozenset(key for key in _LOADER.yaml_implicit_resolvers if key is not None)
 """First characters of the plain scalars the resolver may read as something other than text."""
+
+
+@dataclass(frozen=True)
+class _PairRun:
+    """Pairs read from consecutive lines of the text, with the position and subtree size of
+    every value they make, in document order (each pair's sequence, then its two integers)."""
+
+    placeholder: str
+    values: list[list[int]]
+    lines: array[int]
+    columns: array[int]
+    sizes: array[int]
+
+
+def _uints(values: np.ndarray) -> array[int]:
+    found = array("I")
+    found.frombytes(np.ascontiguousarray(values, dtype=np.uintc).tobytes())
+    return found
+
+
+def _pair_runs(text: str) -> tuple[str, dict[int, _PairRun]]:
+    """The text with every run of at least :data:`PAIR_RUN_LINES` integer pairs (see
+    :data:`_PAIR_RUN`) replaced by one placeholder item and as many empty lines, and each run by
+    the (0-based) line of its placeholder."""
+    if len(text) < 8 * PAIR_RUN_LINES or not text.isascii():
+        return text, {}
+    data = text.encode("ascii")
+    pieces: list[str] = []
+    runs: dict[int, _PairRun] = {}
+    done = line = 0
+    for found in _PAIR_RUN.finditer(data):
+        chunk = found.group()
+        count = chunk.count(b"\n")
+        if count < PAIR_RUN_LINES:
+            continue
+        line += data.count(b"\n", done, found.start())
+        tokens = np.array(chunk.translate(_NOT_DIGIT).split())
+        pairs = tokens.astype(np.int64).reshape(-1, 2)
+        indent = len(found.group(1))
+        first = np.char.str_len(tokens[0::2])
+        columns = np.stack(
+            [np.full(count, indent + 2), np.full(count, indent + 3), indent + 5 + first], axis=1
+        )
+        placeholder = f"{_PLACEHOLDER}{len(runs)}"
+        runs[line] = _PairRun(
+            placeholder,
+            pairs.tolist(),
+            _uints(np.repeat(np.arange(line, line + count), 3)),
+            _uints(columns.ravel()),
+            _uints(np.tile([3, 1, 1], count)),
+        )
+        pieces += [text[done : found.start()], " " * indent, "- ", placeholder, "\n" * count]
+        done = found.end()
+        line += count
+    if not runs:
+        return text, {}
+    pieces.append(text[done:])
+    return "".join(pieces), runs
+
+
+class _Reread(Exception):
+    """The text must be read again without its runs of pairs (a placeholder did not arrive as a
+    sequence item, or the parser stopped at an error the original text may tell otherwise)."""
 
 
 @dataclass(frozen=True)
@@ -193,9 +287,13 @@ class _Frame:
 class _Builder:
     """Builds plain data from parser events, recording positions, enforcing the limits."""
 
-    def __init__(self, file: str, loader: yaml.SafeLoader) -> None:
+    def __init__(
+        self, file: str, loader: yaml.SafeLoader, pair_runs: dict[int, _PairRun] | None = None
+    ) -> None:
         self.file = file
         self.loader = loader
+        self.pair_runs = pair_runs or {}
+        self.spliced = 0
         self.problems: list[Diagnostic] = []
         self.positions = _Positions()
         self.yaml11_booleans: dict[Loc, str] = {}
@@ -248,7 +346,38 @@ class _Builder:
         )
         return False
 
+    def splice(self, event: Any) -> bool:
+        """Put the run of pairs a placeholder stands for where it stands; False when ``event``
+        is no placeholder standing as a plain item of a sequence."""
+        run = self.pair_runs.get(event.start_mark.line)
+        if (
+            run is None
+            or event.value != run.placeholder
+            or event.style
+            or event.tag is not None
+            or event.anchor is not None
+            or not self.stack
+            or self.stack[-1].keys is not None
+        ):
+            return False
+        positions = self.positions
+        room = MAX_VALUES - len(positions.sizes)
+        if len(run.sizes) > room:  # at the first value that does not fit
+            raise _Limit(
+                YamlMark(self.file, 0, run.lines[room], run.columns[room], None, 0),
+                f"the document holds more than {MAX_VALUES:,} values, the most a task file may "
+                "hold; split the task",
+            )
+        self.stack[-1].value.extend(run.values)  # type: ignore[union-attr]
+        positions.lines.extend(run.lines)
+        positions.columns.extend(run.columns)
+        positions.sizes.extend(run.sizes)
+        self.spliced += 1
+        return True
+
     def scalar(self, event: Any) -> None:
+        if event.value.startswith(_PLACEHOLDER) and self.splice(event):
+            return
         node = self.start(event)
         text: str = event.value
         tag = event.tag
@@ -400,11 +529,15 @@ def _not_printable(text: str, file: str) -> Diagnostic | None:
 
 def _read_events(loader: yaml.SafeLoader, builder: _Builder) -> bool:
     """Feed every parser event to ``builder``; whether the stream held a document. A plain
-    decimal integer inside a container (most of a big automaton) is handled inline."""
+    scalar inside a container that is a decimal integer, a decimal fraction or a word no
+    implicit type starts with (most of a big automaton: ids, keys, labels, durations) is handled
+    inline, as :meth:`_Builder.scalar` would."""
     get_event = loader.get_event
     scalar, open_, close, alias = builder.scalar, builder.open, builder.close, builder.alias
     stack, positions = builder.stack, builder.positions
     lines, columns, sizes = positions.lines, positions.columns, positions.sizes
+    decimal = _DECIMAL.fullmatch
+    words_start = _RESOLVED_FIRST | {_PLACEHOLDER[0]}
     documents = 0
     while True:
         event = get_event()  # type: ignore[no-untyped-call]
@@ -412,31 +545,39 @@ def _read_events(loader: yaml.SafeLoader, builder: _Builder) -> bool:
         if kind is ScalarEvent:
             text = event.value
             if (
-                stack
-                and event.tag is None
-                and event.anchor is None
-                and not event.style
-                and text.isdigit()
-                and text.isascii()
-                and text[0] != "0"
-                and len(sizes) < MAX_VALUES
+                not stack
+                or event.tag is not None
+                or event.anchor is not None
+                or event.style
+                or not text
+                or len(sizes) >= MAX_VALUES
             ):
-                frame = stack[-1]
-                if frame.keys is None:
-                    frame.value.append(int(text))  # type: ignore[union-attr]
-                elif not frame.expect_key:
-                    if frame.key is not _SKIP:
-                        frame.value[frame.key] = int(text)  # type: ignore[call-overload]
-                    frame.expect_key = True
-                else:
-                    scalar(event)
-                    continue
-                mark = event.start_mark
-                lines.append(mark.line)
-                columns.append(mark.column)
-                sizes.append(1)
+                scalar(event)
                 continue
-            scalar(event)
+            value: object
+            if text.isdigit() and text.isascii() and text[0] != "0":
+                value = int(text)
+            elif text[0] not in words_start:
+                value = text
+            elif "." in text and decimal(text):
+                value = float(text)
+            else:
+                scalar(event)
+                continue
+            frame = stack[-1]
+            node = len(sizes)
+            mark = event.start_mark
+            lines.append(mark.line)
+            columns.append(mark.column)
+            sizes.append(1)
+            if frame.keys is None:
+                frame.value.append(value)  # type: ignore[union-attr]
+            elif not frame.expect_key:
+                if frame.key is not _SKIP:
+                    frame.value[frame.key] = value  # type: ignore[call-overload]
+                frame.expect_key = True
+            else:
+                builder.key(frame, value, node, is_key=True)
         elif kind is SequenceStartEvent:
             if event.tag is None and event.anchor is None and len(stack) < MAX_DEPTH:
                 node = len(sizes)
@@ -480,12 +621,28 @@ def read_yaml(text: str, file: str) -> YamlDocument:
     unprintable = _not_printable(text, file)
     if unprintable is not None:
         raise TaskSpecError([unprintable])
+    with paused_collection():
+        shortened, runs = _pair_runs(text)
+    if runs:
+        try:
+            return _read(shortened, file, runs)
+        except _Reread:
+            pass
+    return _read(text, file, {})
+
+
+def _read(text: str, file: str, runs: dict[int, _PairRun]) -> YamlDocument:
+    """Read ``text`` with its ``runs`` of pairs spliced in where their placeholders stand."""
     loader = _LOADER(text)
-    builder = _Builder(file, loader)
+    builder = _Builder(file, loader, runs)
     try:
         with paused_collection():
             found = _read_events(loader, builder)
+        if builder.spliced != len(runs):
+            raise _Reread
     except yaml.MarkedYAMLError as error:
+        if runs:
+            raise _Reread from None
         problem = error.problem_mark or error.context_mark
         line, column = (problem.line + 1, problem.column + 1) if problem else (1, 1)
         message = " ".join(str(part) for part in (error.context, error.problem) if part)

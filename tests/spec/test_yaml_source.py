@@ -114,3 +114,58 @@ def test_reader_problems_are_located(text: str, message: str) -> None:
         read_yaml(text, "f.yaml")
     assert str(caught.value).startswith(message)
     assert "position" not in str(caught.value) and "<unicode string>" not in str(caught.value)
+
+
+def _pairs_file(count: int, indent: str = "  ") -> str:
+    pairs = "".join(f"{indent}- [{i}, {(7 * i) % 1001}]\n" for i in range(count))
+    return f"hds: 1\nname: runs\ntransitions:\n{pairs}start: 0  # after the run\nfoo: [1, 2]\n"
+
+
+def _same_reading(text: str) -> None:
+    fast, slow = read_yaml(text, "f.yaml"), yaml_source._read(text, "f.yaml", {})
+    assert fast.data == slow.data == yaml.safe_load(text)
+    for name in ("lines", "columns", "sizes", "keys"):
+        assert getattr(fast.positions, name) == getattr(slow.positions, name), name
+
+
+def test_a_long_run_of_pairs_is_read_from_the_text_exactly_as_the_parser_reads_it() -> None:
+    text = _pairs_file(yaml_source.PAIR_RUN_LINES + 5)
+    shortened, runs = yaml_source._pair_runs(text)
+    assert list(runs) == [3] and shortened.count("\n") == text.count("\n")
+    assert len(shortened) < len(text) / 10
+    _same_reading(text)
+    document = read_yaml(text, "f.yaml")
+    assert document.mark_for(("transitions", 1000, 1)) == Mark(1004, 12)
+    assert document.mark_for(("start",)) == Mark(1009, 8)
+
+
+@pytest.mark.parametrize(
+    ("text", "runs"),
+    [
+        # the same lines in a block string: text, never pairs (read again without the runs)
+        ("a: |\n" + "".join(f"  - [{i}, 2]\n" for i in range(1200)) + "b: 1\n", 1),
+        # at the top level of the document, and two runs at two indentations
+        (_pairs_file(1100, indent="")[27:], 1),
+        (_pairs_file(1100) + "c:\n" + "".join(f"    - [{i}, 3]\n" for i in range(1100)), 2),
+        # a run broken by a comment, a leading zero and a number too long for a run
+        (
+            _pairs_file(3500)
+            .replace("- [1100, ", "# x\n  - [1100, ")
+            .replace("[2300, ", "[02300, ")
+            .replace("[2350, ", "[1234567890123456789012, "),
+            3,
+        ),
+    ],
+    ids=["block string", "top level", "two runs", "broken runs"],
+)
+def test_text_that_only_looks_like_a_run_reads_as_the_parser_reads_it(text: str, runs: int) -> None:
+    assert len(yaml_source._pair_runs(text)[1]) == runs
+    _same_reading(text)
+
+
+def test_the_value_limit_inside_a_run_names_the_pair_where_it_is_reached(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    monkeypatch.setattr(yaml_source, "MAX_VALUES", 1500)
+    with pytest.raises(TaskSpecError, match=r"f\.yaml:501:11: the document holds more than 1,500"):
+        read_yaml(_pairs_file(2000), "f.yaml")
