@@ -1,8 +1,9 @@
 """Issue 15's acceptance: six planar tasks of new shapes, written for these tests (not the
 examples), each taken through discover → demonstrate → plan → ``run --dec force --trials 6``
-with nothing set beyond the scene, must succeed in at least 5 of 6 randomised cells. Slow
-(about 25 s a shape): ``python -m pytest -m slow tests/tasks/test_planar_shapes.py``;
-``benchmarks/planar_speed.py --shapes`` prints the same figures."""
+with nothing set beyond the scene, must succeed in at least 5 of 6 randomised cells, on two
+seeds' cells. Slow (about 35 s a shape):
+``python -m pytest -m slow tests/tasks/test_planar_shapes.py``;
+``benchmarks/planar_speed.py --shapes --seeds 0 5`` prints the same figures."""
 
 from __future__ import annotations
 
@@ -14,6 +15,8 @@ from typer.testing import CliRunner
 
 from hds.cli import app
 
+SEEDS = (0, 5)
+"""The cells of seed 0, and of seed 5, which no change to the planar plugin was tuned on."""
 SHAPES = sorted((Path(__file__).resolve().parents[1] / "data" / "shapes").glob("*.yaml"))
 
 
@@ -32,9 +35,9 @@ def test_a_new_shape_succeeds_with_the_force_dec(shape: Path, tmp_path: Path) ->
     for step in steps:
         result = runner.invoke(app, step)
         assert result.exit_code == 0, result.output
-    ran = runner.invoke(
-        app, ["run", str(task), "-d", "reliable", "--dec", "force", "--trials", "6", "--json"]
-    )
-    assert ran.exit_code == 0, ran.output
-    data = json.loads(ran.stdout)
-    assert data["successes"] >= 5, data
+    for seed in SEEDS:
+        run = ["run", str(task), "-d", "reliable", "--dec", "force", "--trials", "6"]
+        ran = runner.invoke(app, [*run, "--seed", str(seed), "--json"])
+        assert ran.exit_code == 0, ran.output
+        data = json.loads(ran.stdout)
+        assert data["successes"] >= 5, data
