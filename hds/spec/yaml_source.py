@@ -534,6 +534,7 @@ def _read_events(loader: yaml.SafeLoader, builder: _Builder) -> bool:
     inline, as :meth:`_Builder.scalar` would."""
     get_event = loader.get_event
     scalar, open_, close, alias = builder.scalar, builder.open, builder.close, builder.alias
+    deliver = builder.deliver
     stack, positions = builder.stack, builder.positions
     lines, columns, sizes = positions.lines, positions.columns, positions.sizes
     decimal = _DECIMAL.fullmatch
@@ -564,20 +565,12 @@ def _read_events(loader: yaml.SafeLoader, builder: _Builder) -> bool:
             else:
                 scalar(event)
                 continue
-            frame = stack[-1]
             node = len(sizes)
             mark = event.start_mark
             lines.append(mark.line)
             columns.append(mark.column)
             sizes.append(1)
-            if frame.keys is None:
-                frame.value.append(value)  # type: ignore[union-attr]
-            elif not frame.expect_key:
-                if frame.key is not _SKIP:
-                    frame.value[frame.key] = value  # type: ignore[call-overload]
-                frame.expect_key = True
-            else:
-                builder.key(frame, value, node, is_key=True)
+            deliver(value, node, is_key=True)
         elif kind is SequenceStartEvent:
             if event.tag is None and event.anchor is None and len(stack) < MAX_DEPTH:
                 node = len(sizes)
