@@ -1,8 +1,8 @@
 """Pictures of a declared planar cell seen from above, drawn with matplotlib from the scene's
 geometry (the same polygons PyBullet collides): the scene with every feature labelled (fixed
 parts grey with their vertices and edges named, the moving part and its compliant part at the
-start pose, the start region and the goal pose dashed), and a feature-frame segment placed in
-several cells."""
+start pose, the start region and the goal pose dashed), a feature-frame segment placed in
+several cells, and where an approach in a cell aims the moving part."""
 
 from __future__ import annotations
 
@@ -196,6 +196,59 @@ def render_segment(
         f"'{segment.frame.position}' (event pose outlined)"
     )
     figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    plt.close(figure)
+    return write_atomic(path, buffer.getvalue())
+
+
+APPROACH_STYLES = (("#d62728", "--"), (GOAL_COLOUR, "-"), ("#9467bd", ":"))
+
+
+def render_approach(
+    cell: PlanarCell,
+    pose: Pose2,
+    aims: dict[str, Pose2],
+    path: str | os.PathLike[str],
+    title: str = "",
+) -> Path:
+    """The cell's fixed parts, the moving part at ``pose`` (filled) and, outlined, where each of
+    ``aims`` (by label) would put it: the seat an approach steers to, and what it would be
+    without a refinement of it. Written atomically as a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon as Patch
+
+    moving = cell.moving_parts(pose)
+    points = np.vstack([part.world_vertices() for part in moving])
+    size = float(np.ptp(points, axis=0).max())
+    figure, axes = plt.subplots(figsize=(7, 5))
+    for part in cell.fixed:
+        _draw_part(axes, part, FIXED_COLOUR, "#333333", size)
+    for part in moving:
+        _draw_part(axes, part, MOVING_COLOUR, "#0b2f66", size)
+    for (label, aim), (colour, style) in zip(aims.items(), APPROACH_STYLES, strict=False):
+        for part in cell.moving_parts(aim):
+            axes.add_patch(
+                Patch(part.world_vertices(), closed=True, fill=False, ec=colour, ls=style, lw=1.5)
+            )
+        axes.plot([], [], color=colour, ls=style, label=label)
+    low, high = points.min(axis=0) - 0.3 * size, points.max(axis=0) + 0.3 * size
+    for aim in aims.values():
+        for part in cell.moving_parts(aim):
+            low = np.minimum(low, part.world_vertices().min(axis=0) - 0.1 * size)
+            high = np.maximum(high, part.world_vertices().max(axis=0) + 0.1 * size)
+    axes.set_xlim(low[0], high[0])
+    axes.set_ylim(low[1], high[1])
+    for text in axes.texts:  # the labels of features outside the view
+        text.set_clip_on(True)
+    axes.set_aspect("equal")
+    axes.set_xlabel("x (m)")
+    axes.set_ylabel("y (m)")
+    axes.set_title(title or "approach")
+    axes.legend(loc="upper right", fontsize=8)
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
     plt.close(figure)
