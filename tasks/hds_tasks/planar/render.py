@@ -23,6 +23,7 @@ from hds_tasks.planar.world import start_poses
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 FIXED_COLOUR = "#b8bcc4"
 MOVING_COLOUR = "#4a7fc1"
@@ -66,6 +67,24 @@ def _draw_part(axes: Axes, part: Part, colour: str, text_colour: str, size_m: fl
             "italic",
             "normal",
         )
+
+
+def _save_png(figure: Figure, path: str | os.PathLike[str], dpi: int) -> Path:
+    """Write ``figure`` as a PNG atomically and close it."""
+    import matplotlib.pyplot as plt
+
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
+    plt.close(figure)
+    return write_atomic(path, buffer.getvalue())
+
+
+def _label_plane(axes: Axes, title: str) -> None:
+    """Equal scales, the axes named in metres, the title."""
+    axes.set_aspect("equal")
+    axes.set_xlabel("x (m)")
+    axes.set_ylabel("y (m)")
+    axes.set_title(title)
 
 
 def render_scene(scene: SceneSpec, path: str | os.PathLike[str], title: str = "") -> Path:
@@ -118,17 +137,11 @@ def render_scene(scene: SceneSpec, path: str | os.PathLike[str], title: str = ""
         pairs = ", ".join("–".join(pair) for pair in scene.goal.pairs())
         axes.plot([], [], ls="", label=f"goal formation: {pairs}")
     axes.plot([], [], ls="", marker="s", color=MOVING_COLOUR, label="moving part at the start")
-    axes.set_aspect("equal")
+    _label_plane(axes, title or "scene")
     axes.autoscale_view()
     axes.margins(0.08)
-    axes.set_xlabel("x (m)")
-    axes.set_ylabel("y (m)")
-    axes.set_title(title or "scene")
     axes.legend(loc="best", fontsize=8)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
-    plt.close(figure)
-    return write_atomic(path, buffer.getvalue())
+    return _save_png(figure, path, 120)
 
 
 def render_segment(
@@ -196,10 +209,7 @@ def render_segment(
         f"'{segment.frame.position}' (event pose outlined)"
     )
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-    plt.close(figure)
-    return write_atomic(path, buffer.getvalue())
+    return _save_png(figure, path, 110)
 
 
 APPROACH_STYLES = (("#d62728", "--"), (GOAL_COLOUR, "-"), ("#9467bd", ":"))
@@ -244,12 +254,6 @@ def render_approach(
     axes.set_ylim(low[1], high[1])
     for text in axes.texts:  # the labels of features outside the view
         text.set_clip_on(True)
-    axes.set_aspect("equal")
-    axes.set_xlabel("x (m)")
-    axes.set_ylabel("y (m)")
-    axes.set_title(title or "approach")
+    _label_plane(axes, title or "approach")
     axes.legend(loc="upper right", fontsize=8)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-    plt.close(figure)
-    return write_atomic(path, buffer.getvalue())
+    return _save_png(figure, path, 110)
