@@ -43,6 +43,8 @@ def test_the_inset_is_the_beliefs_uncertainty() -> None:
     sigma = spec.scene.variation.calibration_error_m  # type: ignore[union-attr]
     assert belief.sigmas_m() == {"plate": pytest.approx(sigma)}
     assert SEAT_SIGMAS * sigma == pytest.approx(4e-4)
+    belief.covariance["plate"] = np.diag([1e-10, 9e-10])  # localised: 10 µm and 30 µm
+    assert belief.sigmas_m() == {"plate": pytest.approx(3e-5)}
 
 
 def test_the_seat_between_two_flanks_is_where_both_faces_touch() -> None:

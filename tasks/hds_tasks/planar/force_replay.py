@@ -43,7 +43,7 @@ This is the force control paper 1's robot lacked.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -180,7 +180,7 @@ def seat_step(
     made: Sequence[bool],
     held: Sequence[Array],
     step: Array,
-    inset_m: dict[str, float],
+    inset_m: Mapping[str, float] | None,
 ) -> Array:
     """The translation to the seat of the expected ``pairs`` (sorted, as :meth:`PlanarCell.gaps`
     returns them; ``made`` says which are closed already): ``step`` (the least-squares step that
@@ -329,10 +329,11 @@ class ForceReplayController(ReplayController):
         to ``rows`` to be pressed; records the approach's progress for the patience."""
         replaying = elapsed < segment.duration_s - TAIL_S
         onwards = context.formation.is_free and not replaying  # past the replay, in free motion
-        inset = {  # aimed clear of the ends of the edges it expects to touch
-            part: SEAT_SIGMAS * sigma if onwards else 0.0
-            for part, sigma in self.cell.sigmas_m().items()
-        }
+        inset = (  # aimed clear of the ends of the edges it expects to touch
+            {part: SEAT_SIGMAS * sigma for part, sigma in self.cell.sigmas_m().items()}
+            if onwards
+            else None
+        )
         gaps = self.cell.cell.gaps(observation, expected, inset)
         if not gaps:
             return motion
@@ -359,8 +360,9 @@ class ForceReplayController(ReplayController):
             0.0 if done else max(gap, TOUCH_M) for (gap, _, _), done in zip(gaps, made, strict=True)
         ]
         step = np.linalg.lstsq(np.array(lines), np.array(wanted), rcond=LINES_RCOND)[0]
-        pairs = sorted(expected, key=sorted)
-        step = seat_step(self.cell.cell, observation, pairs, made, rows.rows, step, inset)
+        if not replaying or float(np.linalg.norm(step)) <= NEAR_M:  # the approach steers by it
+            pairs = sorted(expected, key=sorted)
+            step = seat_step(self.cell.cell, observation, pairs, made, rows.rows, step, inset)
         gap = float(np.linalg.norm(step))
         self._progress(context, gap)
         free = None if gap < 1e-6 else _orthogonal(step / gap, rows.rows)
