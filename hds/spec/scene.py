@@ -384,6 +384,14 @@ class SceneSpec(_Strict):
     graze_dwell_s: Positive = Field(
         0.5, description="How long a graze must last to count as an event (s)."
     )
+    free_clearance_m: Positive | None = Field(
+        0.001,
+        description="In free motion, where the demonstrated course keeps at least this far "
+        "from every fixed part as the robot knows them (m), the feature-frame DEC follows the "
+        "course at up to the stage's top speed instead of the demonstrator's pace (its waits "
+        "and slow settling); closer in, and in contact, the demonstrated pace. Null: the "
+        "demonstrated pace everywhere.",
+    )
 
     @model_validator(mode="after")
     def _check_scene(self) -> SceneSpec:

@@ -307,3 +307,72 @@ def test_the_push_on_a_contact_slid_along_is_force_held(table) -> None:
                 slid_along = abs(normal @ demonstrated) <= HOLD_SPEED_M_S
                 held += slid_along and abs(normal @ command[:2]) > 2.5 * HOLD_SPEED_M_S
     assert held >= 10, held
+
+
+def test_clear_until_ends_each_run_of_clear_samples_at_its_last() -> None:
+    from hds_tasks.planar.feature_frame import clear_until
+
+    times = np.arange(7, dtype=float)
+    clear = np.array([True, True, False, True, True, True, False])
+    assert clear_until(times, clear).tolist() == [1, 1, 1, 5, 5, 5, 5]
+    assert clear_until(times, np.ones(7, dtype=bool)).tolist() == [6] * 7
+
+
+def _followed(table, segment, scene, seconds: float):  # type: ignore[no-untyped-def]
+    """A stage that moves exactly as commanded, driven by the feature DEC along ``segment``
+    from its first sample in its source state for ``seconds``: the segment time after each
+    control step, how far the moving part was from the fixed parts then, and where the clear
+    course from the first sample ends (None: no clear course)."""
+    from hds.planning.planner import EventPath
+
+    _, _, automaton, _, _ = table
+    limits = np.array([0.08, 0.08, 0.8])
+    model = CellModel.known(PlanarCell(scene))
+    controller = FeatureFrameController(
+        [segment],
+        model=model,
+        controller=planar_force_controller(limits, scene.physics_dt_s, 150.0, 1e5),
+        max_velocity=limits,
+    )
+    context = RunContext.starting(automaton, segment.source, segment.target)
+    context.plan = EventPath((segment.source, segment.target))
+    observation = _at_entry(controller, segment)
+    context.state_entry_observation = observation
+    pose = observation.pose_vector()
+    dt = scene.physics_dt_s
+    times, clearances = [], []
+    for step in range(int(seconds / dt)):
+        context.time_s = step * dt
+        observation = PlanarSample(context.time_s, Pose2(*pose), 0.0, observation.forces_n)
+        pose = pose + controller.command(context, observation) * dt
+        times.append(controller.elapsed(context))
+        clearances.append(model.cell.clearances_m(pose[None, :], np.zeros(1))[0])
+    until = controller._entry.clear_until_s  # type: ignore[union-attr]
+    return np.array(times), np.array(clearances), None if until is None else float(until[0])
+
+
+def test_free_motion_passes_a_clear_course_at_the_stages_speed(table) -> None:
+    """``wasteful-loop`` waits 0.4 s at the start, descends, then settles 0.5 s on a waypoint
+    1.5 mm above the left support before it drives into contact (2.75 s): in free motion the
+    DEC passes the course at up to the stage's speed wherever it keeps ``free_clearance_m`` from
+    the parts (the robot never closer to them than that), the drive into contact at the
+    demonstrated pace; with no clearance declared, the demonstrator's pace throughout."""
+    spec, _, automaton, skills, _ = table
+    segment = next(
+        s
+        for s in skills.feature["wasteful-loop-seed0"]
+        if automaton.state(s.source).formation.is_free
+    )
+    assert segment.event_s > 2.8
+    scene = spec.scene
+    dt = scene.physics_dt_s
+    times, clearances, clear_end = _followed(table, segment, scene, 1.6)
+    assert clear_end == pytest.approx(2.75, abs=0.03)
+    assert times[-1] > clear_end  # the demonstrated 2.75 s passed in 1.6 s
+    assert np.all(clearances[times <= clear_end] >= 0.9 * scene.free_clearance_m)
+    steps = np.diff(times)
+    crossing = (times[:-1] <= clear_end) & (times[1:] > clear_end)
+    assert crossing.any() and np.all(steps[crossing] <= dt * 1.001)  # not paced into contact
+    paced = scene.model_copy(update={"free_clearance_m": None})
+    times, _, clear_end = _followed(table, segment, paced, 1.6)
+    assert clear_end is None and times[-1] == pytest.approx(1.6, abs=0.01)

@@ -500,3 +500,17 @@ def test_validate_flags_recordings_made_from_other_waypoints(tmp_path: Path) -> 
         "'wall-first'" in output
     )
     assert "down-then-slide" not in output  # its waypoints did not change
+
+
+def test_a_recording_does_not_depend_on_the_scenes_execution_settings() -> None:
+    from hds_tasks.planar.waypoints import EXECUTION_SETTINGS, digest
+
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    scene, demonstration = spec.scene, spec.demonstrations[0]
+    recorded = digest(scene, demonstration)
+    tuned = scene.model_copy(
+        update={"graze_tube_m": 0.005, "free_clearance_m": None, "localise_from_contacts": False}
+    )
+    assert digest(tuned, demonstration) == recorded  # re-tuning execution keeps recordings
+    assert {"graze_tube_m", "free_clearance_m", "variation"} <= EXECUTION_SETTINGS
+    assert digest(scene.model_copy(update={"friction": 0.4}), demonstration) != recorded

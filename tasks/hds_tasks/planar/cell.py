@@ -15,6 +15,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
+import shapely
 from numpy.typing import NDArray
 
 from hds.contacts import ContactFormation
@@ -121,6 +122,7 @@ class PlanarCell:
         self.fixed_names = [part.name for part in self.fixed]
         self._frames: dict[tuple[str, str], Pose2] = {}
         self._goal: ContactFormation | None = None
+        self._fixed_shape: shapely.Geometry | None = None
         moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
         if moving.compliant is not None:
             moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
@@ -177,6 +179,20 @@ class PlanarCell:
             placed = Pose2(pose.x_m + shift[0], pose.y_m + shift[1], pose.theta_rad)
             parts.append(Part(self.compliant_name, self.compliant, placed))
         return parts
+
+    def clearances_m(self, poses: Array, compressions_m: Array) -> Array:
+        """For each pose (rows ``x, y, θ``, world) and compression of the moving part: how far
+        the moving parts are from the nearest fixed part (m; 0 where they touch or overlap)."""
+        if self._fixed_shape is None:
+            self._fixed_shape = shapely.union_all(
+                [shapely.Polygon(part.world_vertices()) for part in self.fixed]
+            )
+        nearest = np.full(len(poses), np.inf)
+        for k, (x, y, theta) in enumerate(poses):
+            for part in self.moving_parts(Pose2(x, y, theta), float(compressions_m[k])):
+                outline = shapely.Polygon(part.world_vertices())
+                nearest[k] = min(nearest[k], shapely.distance(outline, self._fixed_shape))
+        return nearest
 
     def contacts(self, sample: PlanarSample, *, gated: bool = True) -> list[PlanarContact]:
         """Every vertex–edge contact of the moving parts with the loaded fixed parts."""

@@ -12,8 +12,10 @@ truth, so a demonstration recorded on one cell reproduces its contacts on anothe
 :class:`FeatureFrameController` enters each segment at its sample nearest the robot's state
 (the pose in the segment's frame and the compliant joint's compression), not at its start (of
 segments entered alike, the one that reaches its event soonest), and tracks the demonstrated
-poses from there with their rate as feed-forward, except along the normal of a contact the
-demonstrator slid along while pressing on it: there the force/impedance controller
+poses from there with their rate as feed-forward (in free motion, where the course keeps the
+scene's ``free_clearance_m`` from the parts, at up to the stage's speed rather than the
+demonstrator's pace), except along the normal of a contact the demonstrator slid along while
+pressing on it: there the force/impedance controller
 (:mod:`hds.control.force`) holds the demonstrated push. Once the demonstrated event time has
 passed without the event, the **closing press** takes over: along the normals of the contacts
 the target formation adds (from the robot's model of the cell) it holds the push the
@@ -31,6 +33,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.contacts import ContactFormation
@@ -70,6 +73,13 @@ MONITOR_PERIOD_S = 1 / 48
 """How often the held contacts' normals are read from the geometry (the monitor's rate)."""
 PRESS_SPEED_M_S = 0.01
 """Speed cap along the press normals: the approach to a contact not yet made is guarded."""
+PACE_MAX = 20.0
+"""In free motion, where the course keeps the scene's ``free_clearance_m`` from every fixed
+part, the DEC follows it at most this many times the demonstrator's pace (a wait passes at this
+rate) ..."""
+PACE_SPEED_FRACTION = 0.9
+"""... and with the course's speed at most this fraction of the stage's top speed on each axis
+(the tracking's correction keeps the rest)."""
 WORLD = ""
 """The frame name of a free-to-free transition's segment: the world."""
 
@@ -103,6 +113,10 @@ class FeatureSegment:
     def duration_s(self) -> float:
         """The demonstrated time, tail included."""
         return float(self.time_s[-1])
+
+    def index_at(self, time_s: float) -> int:
+        """The last sample at or before ``time_s`` into the segment (the first before it)."""
+        return max(int(np.searchsorted(self.time_s, time_s, side="right")) - 1, 0)
 
     def pose_at(self, time_s: float) -> tuple[Array, Array]:
         """The pose in the frame ``time_s`` into the segment, and its rate (held after the end)."""
@@ -297,6 +311,20 @@ class _Entry:
     segment: FeatureSegment
     start_s: float
     """The segment time the robot entered at (its nearest sample)."""
+    clear_until_s: Array | None = None
+    """In a free state (with the scene's ``free_clearance_m``), per sample up to the event: the
+    time of the last sample before the course first comes closer than the clearance to a fixed
+    part (at most the sample's own time where it is that close); None elsewhere."""
+
+
+def clear_until(time_s: Array, clear: NDArray[np.bool_]) -> Array:
+    """Per sample: the time of the last sample of the run of ``clear`` samples it starts (the
+    sample's own time, or its predecessor's, where it is not clear)."""
+    count = len(time_s)
+    blocked = np.append(np.flatnonzero(~clear), count)  # the end as the last block
+    end = blocked[np.searchsorted(blocked, np.arange(count))]  # the first block from each
+    until: Array = time_s[np.clip(end - 1, 0, count - 1)]
+    return until
 
 
 class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
@@ -328,6 +356,8 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
         self.gain_per_s = gain_per_s
         self._entry: _Entry | None = None
+        self._clock = (0.0, 0.0)
+        """The control time of the last step and the segment time reached then."""
         self._held: tuple[float, Array] | None = None
         self.pressing = False
         self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
@@ -375,13 +405,71 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             if within
             else min(scored, key=lambda item: item[0])
         )
-        self._entry = _Entry(key, segment, float(segment.time_s[index]))
+        start_s = float(segment.time_s[index])
+        self._entry = _Entry(key, segment, start_s, self.free_course(context, segment))
+        self._clock = (context.state_entry_time_s, start_s)
         self.pressing = False
         return self._entry
 
-    def elapsed(self, context: RunContext, entry: _Entry) -> float:
-        """The segment time now."""
-        return entry.start_s + context.time_s - context.state_entry_time_s
+    def free_course(self, context: RunContext, segment: FeatureSegment) -> Array | None:
+        """In a free state, for the scene's ``free_clearance_m``: where the segment's course up
+        to its event stays that far from the fixed parts as the robot knows them
+        (:attr:`_Entry.clear_until_s`); None in contact or without a clearance."""
+        clearance = self.model.scene.free_clearance_m
+        if clearance is None or not context.formation.is_free:
+            return None
+        placed = segment.frame.pose(self.model.cell)
+        course = segment.pose[: segment.event_index + 1]
+        world = [placed.compose(Pose2(*pose)) for pose in course]
+        poses = np.array([[pose.x_m, pose.y_m, pose.theta_rad] for pose in world])
+        compressions = segment.channels[: segment.event_index + 1, 0]
+        clear = self.model.cell.clearances_m(poses, compressions) >= clearance
+        return clear_until(segment.time_s[: segment.event_index + 1], clear)
+
+    def pace(self, entry: _Entry, segment_s: float, observation: PlanarSample) -> float:
+        """How many times the demonstrator's pace the segment is followed at ``segment_s``:
+        above 1 only in free motion before the event where the course ahead is clear
+        (:meth:`free_course`) and the robot is on it (pose and channels within the clearance
+        of the segment's): there at most ``PACE_MAX`` times, the course's speed at most
+        ``PACE_SPEED_FRACTION`` of the stage's top speed on each axis."""
+        until = entry.clear_until_s
+        segment = entry.segment
+        clearance = self.model.scene.free_clearance_m
+        if until is None or clearance is None or segment_s >= segment.event_s:
+            return 1.0
+        index = segment.index_at(segment_s)
+        if until[index] <= segment_s:
+            return 1.0
+        pose, rate = segment.pose_at(segment_s)
+        placed = segment.frame.pose(self.model.cell)
+        on_course = np.hstack([pose, segment.channels[index]])
+        if _distances(on_course[None, :], self.state_vector(observation, segment.frame))[0] > (
+            clearance
+        ):
+            return 1.0
+        world_rate = np.array([*(placed.rotation() @ rate[:2]), rate[2]])
+        fraction = float(np.max(np.abs(world_rate) / self.max_velocity))
+        return min(PACE_MAX, max(1.0, PACE_SPEED_FRACTION / max(fraction, 1e-12)))
+
+    def advance(
+        self, context: RunContext, entry: _Entry, observation: PlanarSample
+    ) -> tuple[float, float]:
+        """The segment time now and the pace it was reached at (:meth:`pace`; never past the
+        clear course's end at a pace above 1)."""
+        last_s, segment_s = self._clock
+        step = max(context.time_s - last_s, 0.0)
+        pace = self.pace(entry, segment_s, observation)
+        ahead = segment_s + step * pace
+        if pace > 1.0 and entry.clear_until_s is not None:
+            until = float(entry.clear_until_s[entry.segment.index_at(segment_s)])
+            ahead = min(ahead, max(segment_s + step, until))
+        self._clock = (context.time_s, ahead)
+        return ahead, pace
+
+    def elapsed(self, context: RunContext) -> float:
+        """The segment time now (at the demonstrator's pace since the last step)."""
+        last_s, segment_s = self._clock
+        return segment_s + max(context.time_s - last_s, 0.0)
 
     def _tracking_parts(
         self, entry: _Entry, sampled: tuple[Array, Array], observation: PlanarSample
@@ -540,13 +628,14 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         context.course_error_m = entry.segment.distance_from(
             self.state_vector(observation, entry.segment.frame)
         )
-        time_s = self.elapsed(context, entry)
+        time_s, pace = self.advance(context, entry, observation)
         if time_s >= entry.segment.event_s:
             pressed = self.press(context, observation, entry)
             if pressed is not None:
                 self.pressing = True
                 return pressed
-        sampled = entry.segment.pose_at(time_s)  # once per step: hold and tracking share it
+        pose, rate = entry.segment.pose_at(time_s)  # once per step: hold and tracking share it
+        sampled = (pose, rate * pace)
         held = self.hold(context, observation, entry, time_s, sampled)
         if held is not None:
             return held
@@ -565,4 +654,4 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             return None  # entered now: the next command chooses the segment
         segment = entry.segment
         limit = segment.event_s + PRESS_S if self.pressing else segment.duration_s + HOLD_S
-        return TIMEOUT if self.elapsed(context, entry) > limit else None
+        return TIMEOUT if self.elapsed(context) > limit else None
