@@ -2,13 +2,15 @@
 geometry (the same polygons PyBullet collides): the scene with every feature labelled (fixed
 parts grey with their vertices and edges named, the moving part and its compliant part at the
 start pose, the start region and the goal pose dashed), a feature-frame segment placed in
-several cells, and where an approach in a cell aims the moving part."""
+several cells, where an approach in a cell aims the moving part, and how close trials came to
+the parts on their way to the first contact."""
 
 from __future__ import annotations
 
 import io
 import math
 import os
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -17,7 +19,7 @@ import numpy as np
 from hds.io import write_atomic
 from hds.planar import Part, Pose2
 from hds.spec.scene import SceneSpec
-from hds_tasks.planar.cell import PlanarCell
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.feature_frame import FeatureSegment
 from hds_tasks.planar.world import start_poses
 
@@ -255,5 +257,41 @@ def render_approach(
     for text in axes.texts:  # the labels of features outside the view
         text.set_clip_on(True)
     _label_plane(axes, title or "approach")
+    axes.legend(loc="upper right", fontsize=8)
+    return _save_png(figure, path, 110)
+
+
+def render_clearance(
+    cell: PlanarCell,
+    runs: Mapping[str, Sequence[PlanarSample]],
+    clearance_m: float,
+    path: str | os.PathLike[str],
+    title: str = "",
+) -> Path:
+    """How far the moving part was from the nearest fixed part of ``cell`` over time, for each
+    of ``runs`` (by label: the observations of a trial, until its first contact), against the
+    ``clearance_m`` within which the feature DEC keeps the demonstrated pace. Written
+    atomically as a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(7, 3.6))
+    for label, samples in runs.items():
+        poses = np.array([sample.pose_vector() for sample in samples])
+        compressions = np.array([sample.compression_m for sample in samples])
+        distances = cell.clearances_m(poses, compressions)
+        touched = np.flatnonzero(distances <= 0.0)
+        end = int(touched[0]) + 1 if len(touched) else len(samples)
+        times = [sample.time_s for sample in samples[:end]]
+        reached = f"{label}: first contact at {times[-1]:.2f} s"
+        axes.plot(times, 1e3 * distances[:end], label=reached)
+    axes.axhline(1e3 * clearance_m, color="#888888", ls="--", lw=1, label="free_clearance_m")
+    axes.set_yscale("symlog", linthresh=1.0)
+    axes.set_ylim(bottom=0.0)
+    axes.set_xlabel("time (s)")
+    axes.set_ylabel("clearance to the parts (mm)")
+    axes.set_title(title or "free motion to the first contact")
     axes.legend(loc="upper right", fontsize=8)
     return _save_png(figure, path, 110)
