@@ -376,3 +376,57 @@ def test_free_motion_passes_a_clear_course_at_the_stages_speed(table) -> None:
     paced = scene.model_copy(update={"free_clearance_m": None})
     times, _, clear_end = _followed(table, segment, paced, 1.6)
     assert clear_end is None and times[-1] == pytest.approx(1.6, abs=0.01)
+
+
+def test_the_closing_press_gives_way_to_the_tail_once_the_kept_contacts_are_lost(table) -> None:
+    """``tilt-in``'s 2 → 3 adds the lip's contact ``d-p4`` while ``4-S`` stays: past the event
+    time the DEC presses for it while ``4-S`` holds; with ``4-S`` lost no press on ``d-p4``
+    brings it back, and the DEC follows the demonstrated motion on past the event instead."""
+    from hds.planning.planner import EventPath
+
+    spec, _, automaton, skills, _ = table
+    template = _controller(table)
+    segment = next(
+        s
+        for s in skills.feature[DEMO]
+        if automaton.state(s.target).formation.pairs - automaton.state(s.source).formation.pairs
+        and automaton.state(s.source).formation.pairs & automaton.state(s.target).formation.pairs
+    )
+    placed = segment.frame.pose(template.model.cell)
+    loaded = {"left": (0.0, -5.0), "right": (0.0, -5.0)}
+
+    controller = FeatureFrameController(
+        [segment],
+        model=template.model,
+        controller=template.controller,
+        max_velocity=template.max_velocity,
+    )
+    pressed = []
+    press = controller.press
+    controller.press = lambda *args: pressed.append(args[0].time_s) or press(*args)  # type: ignore[method-assign]
+    world = placed.compose(Pose2(*segment.pose[segment.event_index]))
+    compression = float(segment.channels[segment.event_index][0])
+    context = RunContext.starting(automaton, segment.source, spec.goal)
+    context.plan = EventPath((segment.source, segment.target))
+
+    def step(time_s: float, aside_m: float) -> None:
+        context.time_s = time_s
+        pose = Pose2(world.x_m + aside_m, world.y_m, world.theta_rad)
+        observation = PlanarSample(time_s, pose, compression, loaded)
+        context.state_entry_observation = context.state_entry_observation or observation
+        controller.command(context, observation)
+
+    step(0.0, 0.0)  # entered at the event sample: past its time, 4-S held
+    assert pressed == [0.0] and controller.press_can_close(context, context.state_entry_observation)
+    step(0.1, 0.005)  # 5 mm aside: 4-S lost, no press on d-p4 brings it back
+    assert pressed == [0.0]
+    step(0.2, 0.0)  # back on it
+    assert pressed == [0.0, 0.2]
+
+    kept = automaton.state(segment.source).formation.pairs
+    event_pose = placed.compose(Pose2(*segment.pose[segment.event_index]))
+    compression = float(segment.channels[segment.event_index][0])
+    at_event = template.model.cell.contact_formation(
+        PlanarSample(0.0, event_pose, compression, loaded)
+    )
+    assert kept & at_event.pairs  # the kept contact holds at the demonstrated event pose

@@ -20,7 +20,10 @@ pressing on it: there the force/impedance controller
 passed without the event, the **closing press** takes over: along the normals of the contacts
 the target formation adds (from the robot's model of the cell) it holds the push the
 demonstrator applied there, the other directions holding the event pose, until ψ confirms the
-event or ``PRESS_S`` has passed. It reports how far the robot is from the demonstrated course
+event or ``PRESS_S`` has passed — unless the robot has lost every contact the target keeps
+from the state, which no press on the added contacts brings back: then it follows the
+demonstrated motion on past the event (the segment's tail), as the demonstrator went on from
+a formation it held only for a moment. It reports how far the robot is from the demonstrated course
 (``RunContext.course_error_m``, for ψ's graze rule) and admits a skip-ahead into a state only
 inside the spread of the demonstrated entries into it (:meth:`FeatureFrameController.admits`).
 """
@@ -359,6 +362,7 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         self._clock = (0.0, 0.0)
         """The control time of the last step and the segment time reached then."""
         self._held: tuple[float, Array] | None = None
+        self._kept: tuple[float, bool] | None = None
         self.pressing = False
         self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
 
@@ -556,6 +560,25 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             return np.zeros((0, 2))
         return np.array(self.model.cell.press_directions(observation, closing))
 
+    def press_can_close(self, context: RunContext, observation: PlanarSample) -> bool:
+        """Whether the closing press can make the desired event: not when the target formation
+        keeps contacts of the state and the robot's model of the cell sees none of them at the
+        sensed pose any more (read at the monitor's rate, ``MONITOR_PERIOD_S``)."""
+        cached = self._kept
+        if cached is not None and context.time_s - cached[0] < MONITOR_PERIOD_S:
+            return cached[1]
+        desired = context.desired_event
+        automaton = context.automaton
+        kept = (
+            frozenset()
+            if desired is None
+            else automaton.state(desired[0]).formation.pairs
+            & automaton.state(desired[1]).formation.pairs
+        )
+        holds = not kept or bool(kept & self.model.cell.contact_formation(observation).pairs)
+        self._kept = (context.time_s, holds)
+        return holds
+
     def press(self, context: RunContext, observation: PlanarSample, entry: _Entry) -> Array | None:
         """The closing press's command, or None when the event adds no contact: along the
         normals of the contacts to close, the demonstrated push (at least ``PRESS_MIN_N``);
@@ -629,7 +652,7 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             self.state_vector(observation, entry.segment.frame)
         )
         time_s, pace = self.advance(context, entry, observation)
-        if time_s >= entry.segment.event_s:
+        if time_s >= entry.segment.event_s and self.press_can_close(context, observation):
             pressed = self.press(context, observation, entry)
             if pressed is not None:
                 self.pressing = True
