@@ -374,3 +374,5 @@ def test_the_summary_reads_the_claims_off_the_rows() -> None:
     assert line == (
         "| run | feature | off | 18–20/20 | 95 % | 25 % | 18/20 vs 10/20 (a) | EPP fast (5.50 s) |"
     )
+    result["rows"].append(row("epp-short", "epp", "short", 20, 5.5))  # the same path as fast
+    assert summary_table({"run": result}).splitlines()[2].endswith("| EPP fast/short (5.50 s) |")

@@ -137,13 +137,7 @@ def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
                     else f"{reliable['successes']}/{reliable['trials']} vs "
                     f"{best['successes']}/{best['trials']} ({best['name']})"
                 )
-                timed = [r for r in own if r["mean_time_s"] is not None]
-                fastest = min(timed, key=lambda r: r["mean_time_s"], default=None)
-                quickest = (
-                    "—"
-                    if fastest is None
-                    else f"{_label(fastest)} ({fastest['mean_time_s']:.2f} s)"
-                )
+                quickest = _fastest([r for r in own if r["mean_time_s"] is not None])
                 epp_range = (
                     f"{min(r['successes'] for r in epp)}–{max(r['successes'] for r in epp)}"
                     f"/{epp[0]['trials']}"
@@ -155,6 +149,21 @@ def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
                     f"{_percent(rate)} | {_percent(demonstrated)} | {versus} | {quickest} |"
                 )
     return "\n".join(lines) + "\n"
+
+
+def _fastest(timed: list[Mapping[str, Any]]) -> str:
+    """The row with the lowest mean time (rows tied with it named too: the EPP rows of
+    dispositions that plan one path), and that time."""
+    if not timed:
+        return "—"
+    best = min(r["mean_time_s"] for r in timed)
+    tied = [r for r in timed if r["mean_time_s"] == best]
+    if len(tied) > 1 and all(r["kind"] == "epp" and r["dec"] == tied[0]["dec"] for r in tied):
+        names = "/".join(str(r["disposition"]) for r in tied)
+        label = _label({**tied[0], "disposition": names})
+    else:
+        label = ", ".join(_label(r) for r in tied)
+    return f"{label} ({best:.2f} s)"
 
 
 def _percent(rates: list[float]) -> str:
