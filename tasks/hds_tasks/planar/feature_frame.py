@@ -412,6 +412,7 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         start_s = float(segment.time_s[index])
         self._entry = _Entry(key, segment, start_s, self.free_course(context, segment))
         self._clock = (context.state_entry_time_s, start_s)
+        self._kept = None  # the kept contacts are the new desired event's
         self.pressing = False
         return self._entry
 
