@@ -39,7 +39,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hds.automaton import Automaton, StateId, Transition
-from hds.contacts import ContactFormation
+from hds.contacts import ContactFormation, ContactPair
 from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.control.force import ForceController, ForceReference
@@ -431,43 +431,38 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         clear = self.model.cell.clearances_m(poses, compressions) >= clearance
         return clear_until(segment.time_s[: segment.event_index + 1], clear)
 
-    def pace(self, entry: _Entry, segment_s: float, observation: PlanarSample) -> float:
-        """How many times the demonstrator's pace the segment is followed at ``segment_s``:
-        above 1 only in free motion before the event where the course ahead is clear
-        (:meth:`free_course`) and the robot is on it (pose and channels within the clearance
-        of the segment's): there at most ``PACE_MAX`` times, the course's speed at most
+    def pace(self, entry: _Entry, segment_s: float, state: Array) -> tuple[float, float]:
+        """How many times the demonstrator's pace the segment is followed at ``segment_s``, and
+        the segment time that pace may reach (the end of the clear course). Above 1 only in
+        free motion before the event where the course ahead is clear (:meth:`free_course`) and
+        the robot (``state``: its pose in the segment's frame, its channels) is on it, within
+        the clearance: there at most ``PACE_MAX`` times, the course's speed at most
         ``PACE_SPEED_FRACTION`` of the stage's top speed on each axis."""
         until = entry.clear_until_s
         segment = entry.segment
         clearance = self.model.scene.free_clearance_m
         if until is None or clearance is None or segment_s >= segment.event_s:
-            return 1.0
+            return 1.0, math.inf
         index = segment.index_at(segment_s)
-        if until[index] <= segment_s:
-            return 1.0
+        end = float(until[index])
+        if end <= segment_s:
+            return 1.0, math.inf
         pose, rate = segment.pose_at(segment_s)
-        placed = segment.frame.pose(self.model.cell)
         on_course = np.hstack([pose, segment.channels[index]])
-        if _distances(on_course[None, :], self.state_vector(observation, segment.frame))[0] > (
-            clearance
-        ):
-            return 1.0
-        world_rate = np.array([*(placed.rotation() @ rate[:2]), rate[2]])
+        if _distances(on_course[None, :], state)[0] > clearance:
+            return 1.0, math.inf
+        turn = segment.frame.pose(self.model.cell).rotation()
+        world_rate = np.array([*(turn @ rate[:2]), rate[2]])
         fraction = float(np.max(np.abs(world_rate) / self.max_velocity))
-        return min(PACE_MAX, max(1.0, PACE_SPEED_FRACTION / max(fraction, 1e-12)))
+        return min(PACE_MAX, max(1.0, PACE_SPEED_FRACTION / max(fraction, 1e-12))), end
 
-    def advance(
-        self, context: RunContext, entry: _Entry, observation: PlanarSample
-    ) -> tuple[float, float]:
-        """The segment time now and the pace it was reached at (:meth:`pace`; never past the
-        clear course's end at a pace above 1)."""
+    def advance(self, context: RunContext, entry: _Entry, state: Array) -> tuple[float, float]:
+        """The segment time now and the pace it was reached at (:meth:`pace`; at a pace above
+        1 never past the clear course's end)."""
         last_s, segment_s = self._clock
         step = max(context.time_s - last_s, 0.0)
-        pace = self.pace(entry, segment_s, observation)
-        ahead = segment_s + step * pace
-        if pace > 1.0 and entry.clear_until_s is not None:
-            until = float(entry.clear_until_s[entry.segment.index_at(segment_s)])
-            ahead = min(ahead, max(segment_s + step, until))
+        pace, end = self.pace(entry, segment_s, state)
+        ahead = min(segment_s + step * pace, max(segment_s + step, end))
         self._clock = (context.time_s, ahead)
         return ahead, pace
 
@@ -547,16 +542,21 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
             context, observation, entry, time_s, sampled, constrained, targets
         )
 
+    @staticmethod
+    def desired_pairs(context: RunContext) -> tuple[frozenset[ContactPair], frozenset[ContactPair]]:
+        """The contacts of the desired event's source and target formations (none without a
+        desired event)."""
+        desired = context.desired_event
+        if desired is None:
+            return frozenset(), frozenset()
+        state = context.automaton.state
+        return state(desired[0]).formation.pairs, state(desired[1]).formation.pairs
+
     def closing_normals(self, context: RunContext, observation: PlanarSample) -> Array:
         """The unit directions (world, in the plane) the moving part presses along to close
         the contacts the desired event adds (from the robot's model of the cell)."""
-        desired = context.desired_event
-        if desired is None:
-            return np.zeros((0, 2))
-        automaton = context.automaton
-        source = automaton.state(desired[0]).formation
-        target = automaton.state(desired[1]).formation
-        closing = target.pairs - source.pairs
+        source, target = self.desired_pairs(context)
+        closing = target - source
         if not closing:
             return np.zeros((0, 2))
         return np.array(self.model.cell.press_directions(observation, closing))
@@ -568,14 +568,8 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         cached = self._kept
         if cached is not None and context.time_s - cached[0] < MONITOR_PERIOD_S:
             return cached[1]
-        desired = context.desired_event
-        automaton = context.automaton
-        kept = (
-            frozenset()
-            if desired is None
-            else automaton.state(desired[0]).formation.pairs
-            & automaton.state(desired[1]).formation.pairs
-        )
+        source, target = self.desired_pairs(context)
+        kept = source & target
         holds = not kept or bool(kept & self.model.cell.contact_formation(observation).pairs)
         self._kept = (context.time_s, holds)
         return holds
@@ -649,10 +643,9 @@ class FeatureFrameController(DiscreteEventController[PlanarSample, Array]):
         if entry is None:
             context.course_error_m = None
             return np.zeros(3)
-        context.course_error_m = entry.segment.distance_from(
-            self.state_vector(observation, entry.segment.frame)
-        )
-        time_s, pace = self.advance(context, entry, observation)
+        state = self.state_vector(observation, entry.segment.frame)
+        context.course_error_m = entry.segment.distance_from(state)
+        time_s, pace = self.advance(context, entry, state)
         if time_s >= entry.segment.event_s and self.press_can_close(context, observation):
             pressed = self.press(context, observation, entry)
             if pressed is not None:
