@@ -22,7 +22,7 @@ from __future__ import annotations
 import difflib
 import math
 from collections.abc import Iterable
-from typing import Annotated
+from typing import Annotated, ClassVar
 
 import numpy as np
 import shapely
@@ -337,6 +337,13 @@ _Part = FixedPartSpec | MovingPartSpec | CompliantSpec
 
 class SceneSpec(_Strict):
     """A planar cell: fixed parts, the moving part, the stage, the start and the goal."""
+
+    EXECUTION_SETTINGS: ClassVar[frozenset[str]] = frozenset(
+        {"variation", "localise_from_contacts", "graze_tube_m", "graze_dwell_s", "free_clearance_m"}
+    )
+    """The settings only executions read (the randomised cells, the robot's belief of them,
+    ψ's graze rule, the DEC's pace in free motion): a demonstration recorded on the nominal
+    cell does not depend on them."""
 
     fixed: list[FixedPartSpec] = Field(min_length=1, description="The fixed parts.")
     moving: MovingPartSpec = Field(description="The part the robot moves.")

@@ -92,3 +92,12 @@ def test_a_goal_pose_within_its_tolerance_of_the_contact_validates(
 ) -> None:
     code, output, _ = _validate(tmp_path, GOAL, near)
     assert code == 0, output
+
+
+def test_free_clearance_is_a_validated_scene_setting_that_may_be_null(tmp_path: Path) -> None:
+    code, output, _ = _validate(tmp_path, "scene:\n", "scene:\n  free_clearance_m: null\n")
+    assert code == 0, output
+    code, output, line = _validate(tmp_path, "scene:\n", "scene:\n  free_clearance_m: -0.001\n")
+    assert code == 2
+    assert f"task.yaml:{line + 1}:" in output and "scene.free_clearance_m" in output, output
+    assert "greater than 0" in output

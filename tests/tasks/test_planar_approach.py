@@ -68,3 +68,50 @@ def test_the_seat_between_two_flanks_is_where_both_faces_touch() -> None:
 
     assert min(left_after(linear)) > 5e-4
     assert max(left_after(seat)) < 1e-5
+
+
+def test_the_inset_and_the_straight_approach_act_only_in_free_motion_past_the_replay(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """The force DEC aims inside the edges' ends (and goes straight to the seat) only in free
+    motion once the replayed motion has run out: in contact, or while the replay runs, the
+    replay's own course is kept (applied in contact they broke the peg in the chamfered slot,
+    7/20 against 13/20 on seed 11)."""
+    from hds_tasks.planar.force_replay import ForceReplayController, _Rows, planar_force_controller
+    from hds_tasks.planar.logs import PlanarLog
+    from hds_tasks.planar.replay import TAIL_S
+    from hds_tasks.spindle.experiment import TASK_FILE, SpindleTableSettings, build_rows
+
+    from hds.plugins import resolve_logs
+    from hds.runtime import RunContext
+
+    raw = read_task(TASK_FILE)
+    spec = resolve_logs(raw, TASK_FILE.parent)
+    logs = {d.name: PlanarLog.load(TASK_FILE.parent / d.log) for d in raw.demonstrations}
+    settings = SpindleTableSettings(trials=1, dispositions=("reliable",))
+    automaton, skills, _ = build_rows(spec, logs, settings)
+    segments = [segment for own in skills.replay.values() for segment in own]
+    limits = np.array([0.08, 0.08, 0.8])
+    model = CellModel(spec.scene, {})  # type: ignore[arg-type]
+    dec = ForceReplayController(
+        segments,
+        max_velocity=limits,
+        controller=planar_force_controller(limits, spec.scene.physics_dt_s, 150.0, 1e5),
+        cell=model,
+    )
+    insets: list[object] = []
+    monkeypatch.setattr(
+        model.cell, "gaps", lambda sample, pairs, inset=None: insets.append(inset) or []
+    )
+    segment = segments[0]
+    past, replaying = segment.duration_s, segment.duration_s - TAIL_S - 0.1
+    free = next(s.id for s in automaton if s.formation.is_free)
+    contact = next(s.id for s in automaton if not s.formation.is_free)
+    sample = PlanarSample(0.0, Pose2(0.03, 0.1, 0.3), 0.0)
+    expected = frozenset({frozenset({"4", "S"})})
+    for state, elapsed in ((free, past), (free, replaying), (contact, past)):
+        context = RunContext.starting(automaton, state, spec.goal)
+        dec._approach_step(context, sample, segment, elapsed, expected, _Rows(), np.zeros(3))
+    onwards, while_replaying, in_contact = insets
+    assert onwards == {"left": pytest.approx(SEAT_SIGMAS * 2e-4), "right": pytest.approx(4e-4)}
+    assert while_replaying is None and in_contact is None

@@ -503,7 +503,9 @@ def test_validate_flags_recordings_made_from_other_waypoints(tmp_path: Path) -> 
 
 
 def test_a_recording_does_not_depend_on_the_scenes_execution_settings() -> None:
-    from hds_tasks.planar.waypoints import EXECUTION_SETTINGS, digest
+    from hds_tasks.planar.waypoints import digest
+
+    from hds.spec.scene import SceneSpec
 
     spec = read_task(EXAMPLES / "block_in_corner.yaml")
     scene, demonstration = spec.scene, spec.demonstrations[0]
@@ -512,5 +514,6 @@ def test_a_recording_does_not_depend_on_the_scenes_execution_settings() -> None:
         update={"graze_tube_m": 0.005, "free_clearance_m": None, "localise_from_contacts": False}
     )
     assert digest(tuned, demonstration) == recorded  # re-tuning execution keeps recordings
-    assert {"graze_tube_m", "free_clearance_m", "variation"} <= EXECUTION_SETTINGS
+    assert {"graze_tube_m", "free_clearance_m", "variation"} <= SceneSpec.EXECUTION_SETTINGS
+    assert SceneSpec.EXECUTION_SETTINGS.issubset(SceneSpec.model_fields)  # no misspelt name
     assert digest(scene.model_copy(update={"friction": 0.4}), demonstration) != recorded

@@ -122,18 +122,11 @@ def follow(
     return sample
 
 
-EXECUTION_SETTINGS = frozenset(
-    {"variation", "localise_from_contacts", "graze_tube_m", "graze_dwell_s", "free_clearance_m"}
-)
-"""Scene settings that only executions read (the randomised cells, the robot's belief of them,
-ψ's graze rule, the DEC's pace in free motion): a recording does not depend on them."""
-
-
 def digest(scene: SceneSpec, demonstration: DemonstrationSpec) -> str:
-    """What a recording depends on: the scene (but its ``EXECUTION_SETTINGS``) and the
-    waypoints."""
+    """What a recording depends on: the scene (but its
+    :attr:`~hds.spec.scene.SceneSpec.EXECUTION_SETTINGS`) and the waypoints."""
     data = {
-        "scene": scene.model_dump(mode="json", exclude=set(EXECUTION_SETTINGS)),
+        "scene": scene.model_dump(mode="json", exclude=set(scene.EXECUTION_SETTINGS)),
         "waypoints": [w.model_dump(mode="json") for w in demonstration.waypoints or []],
     }
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
