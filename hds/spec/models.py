@@ -183,13 +183,19 @@ class WaypointSpec(PoseSpec):
     """A pose of a scripted demonstration and how the stage gets there from the previous one."""
 
     speed_m_s: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
-        None, description="Speed limit of this segment (default: the stage's)."
+        None,
+        description="The speed of this segment (default: the stage's): the stage moves along "
+        "the straight line from the previous waypoint to this one at this speed, its heading "
+        "turning in proportion (at most the stage's rate).",
     )
     force_n: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
         None,
-        description="The most the stage pushes with along this segment's direction of travel "
-        "(the x and y drive limits are that force's components; default: the stage's limit): "
-        "put the pose beyond a contact to press into it.",
+        description="The most the stage pushes with while the segment's motion is held back by "
+        "a contact, in the direction it is held back (default: the stage's limit on each "
+        "axis): put the pose beyond a contact to press into it — ahead along the travel to push "
+        "into it, or across the travel (the line held a few mm beyond a surface) to press on the "
+        "surface with this force while sliding along it; sliding, the push and the friction it "
+        "overcomes share this force (the push along the surface's normal is force_n/√(1 + μ²)).",
     )
     duration_s: Duration | None = Field(
         None,

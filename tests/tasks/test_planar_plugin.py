@@ -11,13 +11,14 @@ import numpy as np
 import pytest
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog
-from hds_tasks.planar.waypoints import axis_force_limits, record
+from hds_tasks.planar.waypoints import push_limits, record
 from hds_tasks.planar.world import PlanarWorld
 from typer.testing import CliRunner
 
 from hds.cli import app
 from hds.planar import Pose2
 from hds.spec import TaskSpec, parse_task, read_task
+from hds.spec.models import WaypointSpec
 from hds.spec.writer import write_task
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -179,6 +180,20 @@ def test_an_unreachable_goal_is_a_clear_message_and_exit_1(tmp_path: Path) -> No
     assert not (tmp_path / "out.yaml").exists()
 
 
+def test_an_unreached_goal_pose_names_the_nearest_pose_reached(tmp_path: Path) -> None:
+    text = (EXAMPLES / "block_in_corner.yaml").read_text()
+    source = tmp_path / "corner.yaml"  # a goal pose under the fixture: the way is around it
+    source.write_text(
+        text[: text.index("demonstrations:")].replace(
+            "pose: {x_m: 0.02, y_m: 0.015,", "pose: {x_m: 0.0, y_m: -0.035,"
+        )
+    )
+    code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "5")
+    assert code == 1, output
+    assert "did not reach the goal pose (tolerance 2 mm, 3°; closest reached in contact:" in output
+    assert "formation {5-A, 5-B})" in output  # stuck on the floor above it
+
+
 def test_generated_labels_continue_across_parts_in_the_papers_style() -> None:
     document = parse_task(
         """
@@ -230,11 +245,39 @@ def test_the_cell_measures_contacts_where_the_polygons_are() -> None:
         world.close()
 
 
-def test_pushing_force_is_split_along_the_direction_of_travel() -> None:
-    limits = axis_force_limits(3.0, np.array([0.0, -0.02]))
-    assert limits is not None
-    assert limits[1] == pytest.approx(3.0) and limits[0] == pytest.approx(0.2)
-    assert axis_force_limits(None, np.array([1.0, 0.0])) is None
+def test_a_diagonal_waypoint_segment_is_a_straight_line_at_its_speed() -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    demo = spec.demonstrations[0].model_copy(
+        update={
+            "waypoints": [
+                WaypointSpec(x_m=-0.1, y_m=0.08),
+                WaypointSpec(x_m=-0.04, y_m=0.045, speed_m_s=0.02),  # 30° below horizontal
+            ]
+        }
+    )
+    log = record(spec, demo)
+    start, end = np.array([-0.1, 0.08]), np.array([-0.04, 0.045])
+    along = (end - start) / np.linalg.norm(end - start)
+    offsets = log.pose[:, :2] - start
+    across = np.abs(offsets @ np.array([-along[1], along[0]]))
+    assert across.max() < 2e-4  # on the line, not 45° first and then straight on
+    moving = np.flatnonzero((offsets @ along > 0.005) & (offsets @ along < 0.055))
+    speed = np.linalg.norm(np.diff(log.pose[moving, :2], axis=0), axis=1) / np.diff(
+        log.time_s[moving]
+    )
+    assert np.median(speed) == pytest.approx(0.02, rel=0.02)
+
+
+def test_a_slide_presses_on_the_surface_with_the_declared_force() -> None:
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")  # down-then-slide: y held 3 mm below
+    log = record(spec, spec.demonstrations[0])
+    sliding = (log.pose[:, 0] > -0.05) & (log.pose[:, 0] < 0.0)
+    normal = -log.forces_n[sliding, 0, 1]  # the floor's load, pressed down
+    friction = spec.scene.friction
+    assert np.median(normal) == pytest.approx(4.0 / np.hypot(1.0, friction), rel=0.05)
+    limits = push_limits(4.0, np.array([0.0, -0.015]))  # held back across the travel only
+    assert limits == pytest.approx([0.0, 4.0])
+    assert push_limits(4.0, np.array([3e-4, -4e-4])) == pytest.approx([1.2, 1.6])
 
 
 def test_logs_round_trip_and_samples_carry_every_force_channel(tmp_path: Path) -> None:

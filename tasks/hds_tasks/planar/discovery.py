@@ -18,6 +18,7 @@ contact held, or in contact within a pose goal's tolerance).
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -31,6 +32,7 @@ from hds.planar import Pose2
 from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
+from hds.spec.scene import pose_text
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, free_dwell
@@ -63,6 +65,23 @@ class Discovery:
     simulated_s: float = 0.0
     wall_s: float = 0.0
     in_contact_fraction: float = 0.0
+    closest: tuple[float, Pose2, ContactFormation] | None = None
+    """For a pose goal: the in-contact pose that came nearest it (in units of the goal's
+    tolerances: the larger of the position and heading errors over their tolerances), with its
+    formation."""
+
+    def note_pose(self, cell: PlanarCell, pose: Pose2, formation: ContactFormation) -> None:
+        """Keep ``pose`` if it is the in-contact pose nearest a pose goal so far."""
+        goal = cell.scene.goal
+        if goal.pose is None or formation.is_free:
+            return
+        x, y, theta = goal.pose.as_tuple()
+        heading = abs(math.degrees(math.remainder(pose.theta_rad - theta, math.tau)))
+        off = max(
+            math.hypot(pose.x_m - x, pose.y_m - y) / goal.tolerance_m, heading / goal.tolerance_deg
+        )
+        if self.closest is None or off < self.closest[0]:
+            self.closest = (off, pose, formation)
 
     def coverage(self, at_s: float) -> int:
         """How many formations had been found after ``at_s`` simulated seconds."""
@@ -118,6 +137,7 @@ class _Recorder:
         formation = cell.formation(sample, self.refiner)
         self.samples += 1
         self.in_contact += not formation.is_free
+        self.found.note_pose(cell, sample.pose, formation)
         debouncer = self.debouncer
         previous = debouncer.current
         visit = debouncer.update(formation, sample.time_s, self.samples)
@@ -405,8 +425,19 @@ def _dof(cell: PlanarCell, formation: ContactFormation, sample: PlanarSample) ->
 def _goal_text(cell: PlanarCell, found: Discovery) -> str:
     """The goal exploration missed, with the reached formations that came closest to a goal
     given as contacts (those holding the most of its contacts)."""
-    if cell.scene.goal.contacts is None:
-        return "the goal pose"
+    goal = cell.scene.goal
+    if goal.pose is not None:
+        if found.closest is None:
+            return "the goal pose (no contact was made)"
+        _, pose, formation = found.closest
+        x, y, theta = goal.pose.as_tuple()
+        heading = abs(math.degrees(math.remainder(pose.theta_rad - theta, math.tau)))
+        return (
+            f"the goal pose (tolerance {goal.tolerance_m * 1e3:g} mm, {goal.tolerance_deg:g}°; "
+            f"closest reached in contact: {math.hypot(pose.x_m - x, pose.y_m - y) * 1e3:.1f} mm "
+            f"and {heading:.1f}° from it, at {pose_text((pose.x_m, pose.y_m, pose.theta_rad))}, "
+            f"formation {formation})"
+        )
     wanted = cell.goal_formation()
     held = {f.unrefined: len(f.pairs & wanted.pairs) for f in found.formations}
     most = max(held.values(), default=0)

@@ -1,13 +1,23 @@
 """Scripted demonstrations from waypoint lists in the task file.
 
-The stage starts at rest at the first waypoint and servos to each next one with a saturated
-proportional velocity command, within the segment's speed limit and pushing with at most the
-segment's force along its direction of travel (the x and y drives limited to that force's
-components, so a push down a wall presses on it only lightly). A segment lasts its
-``duration_s`` if given; otherwise it ends when the pose is reached (``REACHED_M``,
-``REACHED_RAD``) or when the motion has stalled against a contact for ``STALL_S`` — a waypoint
-beyond a contact makes the stage press into it — and at most its travel time at the speed
-limit times 1.5 plus ``SETTLE_S``. The recording is a :class:`~hds_tasks.planar.logs.PlanarLog`.
+The stage starts at rest at the first waypoint and moves along each **straight line** to the
+next one at the segment's ``speed_m_s`` (its heading turning in proportion): a reference point
+runs along the line at that speed, and the stage servos to it (its velocity feed-forward plus
+``GAIN_PER_S`` times the error, the linear velocity at most the segment's speed, the rotation
+at most the stage's rate). Where the line runs into a contact, the stage presses: with
+``force_n`` it pushes with at most that force **in the direction its motion is held back**
+(the x and y drive limits are that force's components along the unmet velocity), so a
+waypoint held beyond a surface across the travel presses on it with ``force_n`` while the
+segment slides along it, and one ahead of it pushes into it with ``force_n``; without
+``force_n``, with the stage's limit on each axis. A segment lasts its ``duration_s`` if given;
+otherwise it ends once the reference has reached its waypoint and the pose is reached
+(``REACHED_M``, ``REACHED_RAD``) or the motion has stalled against a contact for ``STALL_S``,
+and at most its travel time at its speed times 1.5 plus ``SETTLE_S``. The recording is a
+:class:`~hds_tasks.planar.logs.PlanarLog`.
+
+A plugin's own programs (the spindle's demonstrator) may give segments without a line
+(:attr:`Segment.start` None): the stage then servos straight at the target pose, each axis
+within the speed limit, for the segment's time.
 """
 
 from __future__ import annotations
@@ -35,56 +45,90 @@ STALL_S = 0.3
 STALL_SPEED_M_S = 5e-4
 SETTLE_S = 1.0
 """Added to a segment's travel time at its speed limit to give its timeout."""
-
-
-MIN_AXIS_FORCE_N = 0.2
-"""Across a pushing segment's direction of travel an axis still pushes with this much."""
+HELD_BACK_M_S = 1e-3
+"""An unmet velocity (commanded minus achieved) of this much or more says the motion is held
+back in its direction: the push ``force_n`` is split along it; below it, in proportion (no
+direction to push in)."""
 
 
 @dataclass(frozen=True)
 class Segment:
     """Servo to ``target`` for ``duration_s`` (or until reached or stalled, within
-    ``timeout_s``), within ``speed_m_s``, each linear axis pushing with at most
-    ``force_limits_n`` (None: the stage's limit)."""
+    ``timeout_s``), within ``speed_m_s``: along the straight line from ``start`` (a waypoint
+    segment), or straight at the target (``start`` None, a plugin's program). ``force_n``
+    caps the push where the motion is held back (None: the stage's limit on each axis)."""
 
     target: Array
     speed_m_s: float
-    force_limits_n: Array | None
+    force_n: float | None
     duration_s: float | None
     timeout_s: float
     gain_per_s: float = GAIN_PER_S
+    start: Array | None = None
+    travel_s: float = 0.0
+    """The time the line takes at the segment's speed (and the stage's rate)."""
+
+    def reference(self, elapsed_s: float) -> tuple[Array, Array]:
+        """The point on the line ``elapsed_s`` into the segment and its rate (the target, at
+        rest, without a line or once it is reached)."""
+        if self.start is None or elapsed_s >= self.travel_s:
+            return self.target, np.zeros(3)
+        rate = (self.target - self.start) / self.travel_s
+        return self.start + rate * elapsed_s, rate
 
 
-def axis_force_limits(force_n: float | None, travel: Array) -> Array | None:
-    """The x and y drive limits that push with ``force_n`` along the direction of ``travel``
-    (the components of that force, each at least ``MIN_AXIS_FORCE_N``)."""
-    if force_n is None:
-        return None
-    norm = float(np.linalg.norm(travel))
-    share = np.abs(travel) / norm if norm > 0 else np.ones(2)
-    return np.maximum(force_n * share, min(force_n, MIN_AXIS_FORCE_N))
+def push_limits(force_n: float, unmet: Array) -> Array:
+    """The x and y drive limits that push with at most ``force_n`` along the unmet linear
+    velocity ``unmet`` (commanded minus achieved, m/s): that force's components, in proportion
+    to the unmet velocity below ``HELD_BACK_M_S``."""
+    size = float(np.linalg.norm(unmet))
+    limits: Array = force_n * np.abs(unmet) / max(size, HELD_BACK_M_S)
+    return limits
 
 
 def segments(scene: SceneSpec, waypoints: Sequence[WaypointSpec]) -> list[Segment]:
-    """The servo segments between consecutive waypoints."""
+    """The straight-line servo segments between consecutive waypoints."""
     found = []
     robot = scene.robot
     for before, after in itertools.pairwise(waypoints):
-        speed = after.speed_m_s or robot.max_speed_m_s
+        speed = min(after.speed_m_s or robot.max_speed_m_s, robot.max_speed_m_s)
         distance = math.dist(before.as_tuple()[:2], after.as_tuple()[:2])
-        turn = abs(after.theta - before.theta) / robot.max_rate_rad_s
-        travel_s = max(distance / min(speed, robot.max_speed_m_s), turn)
-        travel = np.subtract(after.as_tuple()[:2], before.as_tuple()[:2])
+        turn = abs(math.remainder(after.theta - before.theta, math.tau)) / robot.max_rate_rad_s
+        travel_s = max(distance / speed, turn)
+        start = np.array(before.as_tuple())
+        target = np.array(after.as_tuple())
+        target[2] = start[2] + math.remainder(target[2] - start[2], math.tau)
         found.append(
             Segment(
-                np.array(after.as_tuple()),
-                min(speed, robot.max_speed_m_s),
-                axis_force_limits(after.force_n, travel),
+                target,
+                speed,
+                after.force_n,
                 after.duration_s,
                 travel_s * 1.5 + SETTLE_S,
+                start=start,
+                travel_s=travel_s,
             )
         )
     return found
+
+
+def _velocity(
+    segment: Segment, elapsed_s: float, pose: Array, speed_limit_m_s: float, rate_limit: float
+) -> Array:
+    """The servo's velocity command: the reference's rate plus the gain times the error (the
+    linear part within the segment's speed per axis without a line; on a line within
+    ``speed_limit_m_s``, so that a stage held back by friction catches up with the reference),
+    the turn at most ``rate_limit``."""
+    reference, rate = segment.reference(elapsed_s)
+    error = reference - pose
+    error[2] = math.remainder(error[2], math.tau)
+    velocity = rate + segment.gain_per_s * error
+    if segment.start is None:
+        linear = np.clip(velocity[:2], -segment.speed_m_s, segment.speed_m_s)
+    else:
+        size = float(np.linalg.norm(velocity[:2]))
+        linear = velocity[:2] * min(1.0, speed_limit_m_s / max(size, 1e-12))
+    return np.array([*linear, float(np.clip(velocity[2], -rate_limit, rate_limit))])
 
 
 def follow(
@@ -95,28 +139,34 @@ def follow(
     """Servo the stage through ``plan``; call ``on_sample`` after every physics step."""
     sample = world.sense()
     dt = world.sim.dt_s
-    limit = world.max_velocity
+    speed_limit, rate_limit = float(world.max_velocity[0]), float(world.max_velocity[2])
+    achieved = np.zeros(2)
     for segment in plan:
-        speed_limit = np.array([segment.speed_m_s, segment.speed_m_s, limit[2]])
         elapsed = stalled = 0.0
         end = segment.duration_s if segment.duration_s is not None else segment.timeout_s
         while elapsed < end:
-            error = segment.target - sample.pose_vector()
-            error[2] = math.remainder(error[2], math.tau)
-            if segment.duration_s is None:
+            pose = sample.pose_vector()
+            if segment.duration_s is None and elapsed >= segment.travel_s:
+                error = segment.target - pose
+                error[2] = math.remainder(error[2], math.tau)
                 if np.linalg.norm(error[:2]) <= REACHED_M and abs(error[2]) <= REACHED_RAD:
                     break
                 if stalled >= STALL_S:
                     break
-            velocity = np.clip(segment.gain_per_s * error, -speed_limit, speed_limit)
-            world.command(velocity, segment.force_limits_n)
-            before = sample.pose_vector()
+            velocity = _velocity(segment, elapsed, pose, speed_limit, rate_limit)
+            limits = (
+                None
+                if segment.force_n is None
+                else push_limits(segment.force_n, velocity[:2] - achieved)
+            )
+            world.command(velocity, limits)
             world.step()
             sample = world.sense()
             if on_sample is not None:
                 on_sample(sample)
             elapsed += dt
-            moved = np.linalg.norm(sample.pose_vector()[:2] - before[:2]) / dt
+            achieved = (sample.pose_vector()[:2] - pose[:2]) / dt
+            moved = float(np.linalg.norm(achieved))
             stalled = stalled + dt if moved < STALL_SPEED_M_S else 0.0
     world.command(np.zeros(3))
     return sample
