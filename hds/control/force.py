@@ -19,7 +19,8 @@ and the controller solves::
     f̂ = f + k_e dt v + c_e (v − v_prev)
 
 ``k_e`` and ``c_e`` are estimates of the contact's stiffness and damping (the force read now
-already holds ``c_e v_prev``). For a stable force loop keep ``k_e·dt·K_a`` and ``c_e·K_a`` well
+already holds ``c_e v_prev``); a reference may give ``k_e`` per normal (a contact through a
+spring). For a stable force loop keep ``k_e·dt·K_a`` and ``c_e·K_a`` well
 under 1: a command that reacts to force within one step, against a contact whose force is mostly
 damping, oscillates at half the control rate. ``f_max`` caps the force along the reference's
 normals; the optional ``f_mag`` (:attr:`ForceLimits.magnitude_n`) caps the whole applied force,
@@ -71,6 +72,9 @@ class ForceReference:
     magnitude_limit_n: float | None = None
     """This step's cap of the whole applied force's magnitude (with the controller's
     :attr:`ForceLimits.magnitude_n`, the lower of the two); None: the controller's."""
+    stiffness_n_m: Array = field(default_factory=lambda: np.zeros(0))
+    """(m,) the stiffness ``k_e`` met along each normal (a contact through a spring is softer
+    than a rigid one); empty: the controller's ``stiffness_n_m`` along every normal."""
 
 
 @dataclass(frozen=True)
@@ -201,10 +205,13 @@ class ForceController:
         if len(reference.force_limit_n):
             f_max[:m] = np.minimum(reference.force_limit_n, self.limits.force_n)
         k, c = self.stiffness_n_m * dt, self.damping_n_s_m
+        k_rows = np.full(n, k)
+        if len(reference.stiffness_n_m):
+            k_rows[:m] = np.asarray(reference.stiffness_n_m, dtype=np.float64) * dt
         held = along - _damping_share(c * (C @ self.previous), along)  # f̂ at v = 0
         used = np.arange(n) < m
         u, bound = self._magnitude_row(reference, force_n, lower, upper, k + c)
-        constraint = np.vstack([C, (k + c) * C, (k + c) * u[None]])
+        constraint = np.vstack([C, (k_rows + c)[:, None] * C, (k + c) * u[None]])
         row_lower = np.concatenate([-speed, np.where(used, -f_max - held, -1.0), [-np.inf]])
         row_upper = np.concatenate([speed, np.where(used, f_max - held, 1.0), [bound]])
         return _QP(hessian, gradient, constraint, lower, upper, row_lower, row_upper, self.previous)

@@ -141,7 +141,9 @@ class CellModel:
             part.name: np.array([*offsets_m.get(part.name, (0.0, 0.0)), 0.0][:3], dtype=float)
             for part in scene.fixed
         }
-        variance = max(scene.variation.calibration_error_m, FLOOR_SIGMA_M) ** 2
+        self.calibration_sigma_m = max(scene.variation.calibration_error_m, FLOOR_SIGMA_M)
+        """The calibration's σ of each part's position (the belief before any contact)."""
+        variance = self.calibration_sigma_m**2
         self.covariance = {name: np.eye(2) * variance for name in self.estimate}
         """Of each part's position error (dx, dy); its orientation stays as calibrated."""
         self.friction = max(scene.friction, *scene.variation.friction)
@@ -168,14 +170,17 @@ class CellModel:
         """The current belief of every part's placement error ``[dx, dy, dθ]``."""
         return {name: [float(v) for v in value] for name, value in self.estimate.items()}
 
-    def observe(self, sample: PlanarSample) -> None:
-        """Refine the belief from one sample (a no-op without localisation)."""
+    def observe(self, sample: PlanarSample, held: frozenset[frozenset[str]] = frozenset()) -> None:
+        """Refine the belief from one sample (a no-op without localisation). ``held`` are the
+        contacts of the state ψ is in: ψ confirmed them, so while their part is loaded they stay
+        candidates within the calibration's own uncertainty, not only the refined belief's (a
+        belief grown too certain must not lose a contact the robot still presses on)."""
         if not self.localise:
             return
         changed = False
         for name, force in sample.support_forces_n.items():
             if force > LOADED_N:
-                changed |= self._update(name, sample)
+                changed |= self._update(name, sample, held)
         if changed:
             self.cell = self._cell()
 
@@ -192,12 +197,17 @@ class CellModel:
         nominal = next(part for part in self.cell.fixed if part.name == name)
         return nominal.at(placement(spec.vertices, [float(v) for v in offset]))
 
-    def _pairs(self, name: str, sample: PlanarSample) -> list[Pair]:
+    def _pairs(
+        self, name: str, sample: PlanarSample, held: frozenset[frozenset[str]]
+    ) -> list[Pair]:
         """The vertex–edge pairs between the moving parts and part ``name`` that carry the
-        measured load: of the pairs within the gate of the belief, those whose contact normals
-        a non-negative combination of explains the sensed force (the nearest pair always)."""
+        measured load: of the pairs within the gate of the belief (for the ``held`` ones, of the
+        calibration), those whose contact normals a non-negative combination of explains the
+        sensed force (the nearest pair always)."""
         fixed = self._part(name, self.estimate[name])
-        gate = GATE_SIGMAS * self._sigma(name) + self.cell.contact_tolerance_m(name)
+        tolerance = self.cell.contact_tolerance_m(name)
+        gate = GATE_SIGMAS * self._sigma(name) + tolerance
+        calibrated = GATE_SIGMAS * self.calibration_sigma_m + tolerance
         candidates: list[tuple[float, Pair, Array]] = []
         for moving in self.cell.moving_parts(sample.pose, sample.compression_m):
             # the moving vertices push the part inwards, against its edges' normals; the moving
@@ -207,7 +217,13 @@ class CellModel:
                 (fixed, moving, False),
             ):
                 distances, normals = _distances(vertex_part, edge_part)
-                for v, e in zip(*np.nonzero(np.abs(distances) <= gate), strict=True):
+                near = np.abs(distances) <= gate
+                if held:
+                    vertices = vertex_part.polygon.vertex_labels
+                    edges = edge_part.polygon.edge_labels
+                    for v, e in zip(*np.nonzero(np.abs(distances) <= calibrated), strict=True):
+                        near[v, e] |= frozenset({vertices[v], edges[e]}) in held
+                for v, e in zip(*np.nonzero(near), strict=True):
                     pair = (
                         (moving, int(v), True, int(e))
                         if moving_vertex
@@ -251,8 +267,10 @@ class CellModel:
             values.append(0.0 if distance is None else distance)
         return np.array(values)
 
-    def _update(self, name: str, sample: PlanarSample) -> bool:
-        pairs = self._pairs(name, sample)
+    def _update(
+        self, name: str, sample: PlanarSample, held: frozenset[frozenset[str]] = frozenset()
+    ) -> bool:
+        pairs = self._pairs(name, sample, held)
         if not pairs:
             return False
         estimate, covariance = self.estimate[name], self.covariance[name]

@@ -10,6 +10,7 @@ for the vertex–edge rule and how near-flush faces are named.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -123,6 +124,7 @@ class PlanarCell:
         self._frames: dict[tuple[str, str], Pose2] = {}
         self._goal: ContactFormation | None = None
         self._fixed_shape: shapely.Geometry | None = None
+        self._ends: dict[str, tuple[str, str]] | None = None
         moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
         if moving.compliant is not None:
             moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
@@ -137,6 +139,45 @@ class PlanarCell:
             for name, mesh in moving_meshes.items()
             for part in scene.fixed
         }
+
+    def corner_pairs(self, pairs: Iterable[frozenset[str]]) -> frozenset[frozenset[str]]:
+        """The pairs of ``pairs`` that name a vertex–vertex contact: a vertex on two adjacent
+        edges of another part (at the corner they share), and that corner on the vertex's two
+        edges. Such a contact is one point whose normal is no edge's: any direction between the
+        two parts' faces there (a bar pivoting about its corner on a slot's edge)."""
+        ends = self._edge_ends()
+        touched: dict[str, set[str]] = {}
+        for pair in pairs:
+            edge = next((label for label in pair if label in ends), None)
+            if edge is not None and len(pair) == 2:
+                (vertex,) = pair - {edge}
+                touched.setdefault(vertex, set()).add(edge)
+        corners: set[frozenset[str]] = set()
+        for vertex, edges in touched.items():
+            for first, second in itertools.combinations(sorted(edges), 2):
+                for shared in set(ends[first]) & set(ends[second]):
+                    corners |= {frozenset({vertex, first}), frozenset({vertex, second})}
+                    corners |= {
+                        frozenset({shared, edge})
+                        for edge in touched.get(shared, ())
+                        if vertex in ends[edge]
+                    }
+        return frozenset(corners & {frozenset(pair) for pair in pairs})
+
+    def _edge_ends(self) -> dict[str, tuple[str, str]]:
+        """Every edge label of the scene with its two end vertices' labels."""
+        if self._ends is None:
+            polygons = [part.polygon for part in self.fixed] + [self.body]
+            polygons += [] if self.compliant is None else [self.compliant]
+            self._ends = {
+                polygon.edge_labels[k]: (
+                    polygon.vertex_labels[i],
+                    polygon.vertex_labels[j],
+                )
+                for polygon in polygons
+                for k, (i, j) in enumerate(polygon.edges)
+            }
+        return self._ends
 
     def contact_tolerance_m(self, fixed: str, moving: str | None = None) -> float:
         """ψ's tolerance between fixed part ``fixed`` and moving part ``moving`` (the largest
@@ -256,6 +297,57 @@ class PlanarCell:
             edge = next((label for label in pair if label in edges), None)
             if edge is not None:
                 found.append(self._press(*edges[edge]))
+        return found
+
+    def facing(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> list[bool]:
+        """For each vertex–edge pair (sorted as :meth:`press_directions` returns them): whether
+        the vertex faces the edge, its projection inside the edge by more than ψ's tolerance
+        from either end (at the sensed pose). A vertex at an end is at the corner there (a
+        vertex–vertex contact, whose normal is no edge's), one past it has slid off the edge."""
+        edges = self._edges(sample)
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        vertices = {
+            label: part.world_vertices()[index]
+            for part in parts
+            for index, label in enumerate(part.polygon.vertex_labels)
+        }
+        found = []
+        for pair in sorted(pairs, key=sorted):
+            edge = next((label for label in pair if label in edges), None)
+            if edge is None:
+                continue
+            (vertex,) = pair - {edge}
+            part, index = edges[edge]
+            i, j = part.polygon.edges[index]
+            corners = part.world_vertices()
+            along = corners[j] - corners[i]
+            length = float(np.linalg.norm(along))
+            position = float((vertices[vertex] - corners[i]) @ along) / length
+            fixed = next(
+                p.name
+                for p in self.fixed
+                if p.polygon is part.polygon or vertex in p.polygon.vertex_labels
+            )
+            margin = self.contact_tolerance_m(fixed)
+            found.append(margin < position < length - margin)
+        return found
+
+    def pair_points(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> list[Array]:
+        """For each vertex–edge pair (sorted as :meth:`press_directions` returns them): where
+        the contact is, the vertex's position (world, the moving parts at the sensed pose)."""
+        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
+        vertices = {
+            label: part.world_vertices()[index]
+            for part in parts
+            for index, label in enumerate(part.polygon.vertex_labels)
+        }
+        edges = self._edges(sample)
+        found = []
+        for pair in sorted(pairs, key=sorted):
+            edge = next((label for label in pair if label in edges), None)
+            if edge is not None:
+                (vertex,) = pair - {edge}
+                found.append(np.asarray(vertices[vertex], dtype=np.float64))
         return found
 
     def gaps(

@@ -26,6 +26,7 @@ from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import CellModel, calibrate
 from hds_tasks.planar.cell import Array, PlanarSample
+from hds_tasks.planar.contact_driven import ContactDrivenController
 from hds_tasks.planar.feature_frame import (
     FeatureFrameController,
     FeatureSegment,
@@ -89,9 +90,9 @@ class PlanarPlant(Plant[PlanarSample, Array]):
         return FORCE_LIMIT if self._forces.mean() > self.limit_n else None
 
 
-DecName = Literal["feature", "replay", "force"]
-"""The DECs: the feature-frame DEC (default), paper 1's entry-relative replay, and the replay
-with the push force-controlled."""
+DecName = Literal["contact", "feature", "replay", "force"]
+"""The DECs: the contact-driven DEC (default), the feature-frame DEC it grew from, paper 1's
+entry-relative replay, and the replay with the push force-controlled."""
 DECS: tuple[DecName, ...] = get_args(DecName)
 
 
@@ -116,7 +117,7 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
-    dec: DecName = "feature"
+    dec: DecName = "contact"
     randomise: bool = True
     """On a randomised cell (the scene's variation), or the nominal one."""
     placement_m: tuple[tuple[str, float, float], ...] | None = None
@@ -218,9 +219,10 @@ def run_trial(
         monitor = ProcessMonitor(PlanarDetector(automaton, model, task_refiner(spec), every))
         limit_n = FORCE_LIMIT_FACTOR * scene.robot.max_force_n
         dec: DiscreteEventController[PlanarSample, Array]
-        if trial.dec == "feature":
+        if trial.dec in ("contact", "feature"):
             segments, schedule = every_and_own(skills.feature, demonstration)
-            dec = FeatureFrameController(
+            kind = ContactDrivenController if trial.dec == "contact" else FeatureFrameController
+            dec = kind(
                 segments,
                 schedule,
                 model=model,

@@ -103,6 +103,12 @@ class FeatureSegment:
     push_n: Array  # T × 2: the demonstrator's load on the frame part, in the frame
     event_index: int
     """The sample at which the monitor confirmed the event into ``target``."""
+    loads_n: Array  # T × P × 2: the demonstrator's load on every fixed part (world, N)
+    part_names: tuple[str, ...]
+    """The fixed parts of :attr:`loads_n`, in its order."""
+    held: tuple[frozenset[ContactPair], ...] = ()
+    """Per sample: the contacts the demonstrator held (ψ's contact formation on the recording
+    cell, as it is: a state's formation may name fewer, a goal its declared contacts only)."""
 
     @property
     def transition(self) -> Transition:
@@ -271,6 +277,9 @@ def feature_segments_of(
                 np.array([channel_vector(s) for s in samples[first:last]]),
                 push,
                 event - first,
+                log.forces_n[first:last],
+                tuple(parts),
+                tuple(cell.contact_formation(s).pairs for s in samples[first:last]),
             )
         )
     return found

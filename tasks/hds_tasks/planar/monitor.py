@@ -85,13 +85,19 @@ class PlanarDetector(EventDetector[PlanarSample]):
         if self.debouncer.current is None:  # the run starts in the context's state
             self.debouncer.current = context.formation
             self.watch(context)
-        visit = self.debouncer.update(self.known_formation(observation), observation.time_s, index)
+        held = context.formation.unrefined.pairs
+        visit = self.debouncer.update(
+            self.known_formation(observation, held), observation.time_s, index
+        )
         return None if visit is None else visit.item
 
-    def known_formation(self, observation: PlanarSample) -> ContactFormation | None:
+    def known_formation(
+        self, observation: PlanarSample, held: frozenset[frozenset[str]] = frozenset()
+    ) -> ContactFormation | None:
         """The (refined) formation in one observation, or None when it is no state of the
-        automaton."""
-        self.model.observe(observation)
+        automaton; the belief refined first, ``held`` the contacts of the state the run is in
+        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`)."""
+        self.model.observe(observation, held)
         formation = self.model.cell.formation(observation, self.refiner)
         return formation if self.automaton.by_formation(formation) is not None else None
 

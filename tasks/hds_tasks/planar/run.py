@@ -192,7 +192,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
 
 def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
     """The trials of ``hds run`` as a sweep (the task and its logs checked here, first)."""
-    name = dec_name(request.dec or "feature")
+    name = dec_name(request.dec or "contact")
     task_file = Path(request.task_file).resolve()
     spec, logs = load(task_file, request.demonstrations)
     job = {
@@ -233,7 +233,7 @@ def summary(
         "task": spec.name,
         "file": str(request.task_file),
         "disposition": request.disposition or "balanced",
-        "dec": request.dec or "feature",
+        "dec": request.dec or "contact",
         "replanning": request.replan,
         "seed": request.seed,
         "settings": {

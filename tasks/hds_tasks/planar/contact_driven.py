@@ -1,0 +1,768 @@
+"""φ from the contact formations themselves: the contact-driven DEC, the default for planar tasks.
+
+For the desired event i → j the contacts split three ways (:class:`ContactSplit`): **kept**
+(in both formations), **made** (added by j) and **broken** (dropped by j). What each kind says
+is what the controller does, whatever the shape:
+
+- **kept** contacts are held by force along their normals (the span of the normals, read from
+  the part each contact touches as the robot believes it, whatever the event touches): the
+  demonstration's force on the parts they touch at this moment of the segment, at least
+  ``HOLD_FLOOR_N``, capped at its peak with a margin (``FORCE_MARGIN``, ``FORCE_MARGIN_N``).
+  Along those normals the motion is the demonstrated rate alone (feed-forward: a compliant
+  joint is compressed as demonstrated), its position never tracked; a kept contact whose
+  parts' sensors no longer feel it is approached again at the guarded speed;
+- the motion in the kept contacts' **tangent space** tracks the demonstrated course
+  (:class:`~hds_tasks.planar.feature_frame.FeatureSegment`: in the frame of the part of the
+  contact being made, placed where the robot believes that part is), at the demonstrated pace,
+  or in free motion where the course keeps the scene's ``free_clearance_m`` from the parts at up
+  to ``PACE_SPEED_FRACTION`` of the stage's speed (its waits skipped);
+- a **made** contact is approached along the course until it is within the belief's uncertainty
+  of its part (``GATE_SIGMAS`` σ plus ψ's tolerance); from there it is approached along its own
+  direction at the *guarded* speed, a force row whose cap bounds how fast the QP lets the part
+  move into it (the force predicted one step ahead at the contact's stiffness stays under the
+  cap, :mod:`hds.control.force`, so the guarded speed is ``cap / (stiffness · dt)``), aimed the
+  belief's uncertainty inside the ends of the edge it closes on; once the robot's belief puts it
+  in touch, it is pressed with the push the demonstrator applied from the event on (at least
+  ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
+- a **broken** contact is left along its normal: the motion never presses into it.
+
+The pairs that name a vertex–vertex contact (:meth:`~hds_tasks.planar.cell.PlanarCell.
+corner_pairs`) have no normal to hold or press along: the course carries them. The heading
+follows the course. Along a direction through a contact on the compliant part, the stiffness met
+is the joint's spring in series with the contact's.
+
+A state is followed with the segment of the desired transition whose sample is nearest the
+robot's pose and channels (of segments entered within the belief's uncertainty of the nearest,
+the one that reaches its event soonest). An event that comes before the demonstrated moment is
+carried through: the robot goes on along the course it was following up to where the
+demonstrator met the event, then takes the next segment where it then is. The DEC gives up
+(``timeout``) once the course has run out and for ``PATIENCE_S`` no made contact has come closer
+by ψ's tolerance.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+import scipy.optimize
+
+from hds.automaton import StateId, Transition
+from hds.contacts import ContactPair
+from hds.context import RunContext
+from hds.control import DiscreteEventController
+from hds.control.force import ForceController, ForceReference
+from hds.planar import Pose2, classify
+from hds.runtime import TIMEOUT
+from hds_tasks.planar.calibration import GATE_SIGMAS, CellModel
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
+from hds_tasks.planar.feature_frame import (
+    FeatureSegment,
+    Frame,
+    _distances,
+    _span,
+    channel_vector,
+    clear_until,
+    entry_regions,
+    fixed_part_of_features,
+    in_frame,
+)
+from hds_tasks.planar.replay import TRACKING_GAIN_PER_S
+
+HOLD_FLOOR_N = 1.0
+"""A contact held or pressed is pushed with at least this much along its normal: ψ counts a
+contact only while its part's sensor reads over ``FORCE_THRESHOLD_N`` (0.05 N), and a contact
+the demonstrator barely touched must still be kept under 2 % actuation noise and the friction
+of a slide."""
+FORCE_MARGIN = 1.5
+FORCE_MARGIN_N = 1.0
+"""The force along a contact is capped at ``FORCE_MARGIN`` × the demonstrated peak along it
+(or the force held, the larger) + ``FORCE_MARGIN_N``."""
+PATIENCE_S = 2.0
+"""Past the end of the course, the DEC waits this long for a made contact to come closer (by
+ψ's tolerance) before it gives up: a press against friction or a spring settling takes up to
+about a second on the bundled tasks."""
+BILATERAL_COS = 0.1
+"""A direction of the kept contacts' span with normals on both of its sides (components beyond
+±this) is held by both: the part is squeezed between them and only the net force along it, the
+demonstrated one, is controlled (no floor)."""
+ALIGNED = 0.3
+"""A direction at least this aligned with a contact's normal (within about 73°) is one the
+contact constrains; directions closer than that to what other rows hold (within about 17°) add
+no row of their own."""
+SAME = math.sqrt(1.0 - ALIGNED**2)
+"""... so a contact normal this aligned with a row (within about 17°) is one of the row's own."""
+PACE_SPEED_FRACTION = 0.9
+"""In free motion on a clear course, the course is followed at this fraction of the stage's
+speed (the tracking's correction keeps the rest)."""
+
+
+@dataclass(frozen=True)
+class ContactSplit:
+    """The contacts of a desired event i → j: kept in both, made by j, broken by j."""
+
+    kept: frozenset[ContactPair]
+    made: frozenset[ContactPair]
+    broken: frozenset[ContactPair]
+
+    @classmethod
+    def of(
+        cls,
+        context: RunContext,
+        cell: PlanarCell,
+        segment: FeatureSegment | None = None,
+        time_s: float = 0.0,
+    ) -> ContactSplit:
+        """The split of the desired event: of the state's formation i (unrefined), against j's.
+        A contact of i that the demonstrator of the event's ``segment`` still held at the event
+        is kept (a state names fewer contacts than there were: a goal named by its declared
+        contacts keeps the wall slid down to reach it); made ones are j's alone (ψ's tolerance
+        names pairs near the event that no force closed). Pairs of
+        vertex–vertex contacts (:meth:`PlanarCell.corner_pairs`) are left out: no normal to
+        hold or press along, the course carries them — but a pair i names at a corner that the
+        demonstrator held as a plain contact ``time_s`` into the segment is plain (a vertex
+        sliding down a wall from its top corner to its bottom one)."""
+        desired = context.desired_event
+        if desired is None:
+            return cls(frozenset(), frozenset(), frozenset())
+        state = context.automaton.state
+        source = state(desired[0]).formation.unrefined.pairs
+        target = state(desired[1]).formation.unrefined.pairs
+        now: frozenset[ContactPair] = frozenset()
+        held = target
+        if segment is not None and segment.held:
+            now = segment.held[min(segment.index_at(time_s), segment.event_index)]
+            held = target | segment.held[segment.event_index]
+        plain_now = now - cell.corner_pairs(now)
+        plain_source = source - (cell.corner_pairs(source) - plain_now)
+        plain_target = target - cell.corner_pairs(target)
+        return cls(plain_source & held, plain_target - source, plain_source - held)
+
+
+@dataclass
+class _Rows:
+    """The force-controlled directions of one step and their data: orthonormal rows in the
+    command's ``(x, y, θ)``, each a contact's generalised direction (its normal, and the rate at
+    which a turn moves the contact point along it)."""
+
+    rows: list[Array] = field(default_factory=list)
+    targets: list[float] = field(default_factory=list)
+    nominal: list[float] = field(default_factory=list)
+    """The velocity along each row besides the force loop's correction."""
+    caps: list[float] = field(default_factory=list)
+    stiffness: list[float] = field(default_factory=list)
+    measured: list[float] = field(default_factory=list)
+    """The force read along each row, on the parts of its contacts."""
+
+    def add(
+        self,
+        row: Array,
+        target: float,
+        nominal: float,
+        cap: float,
+        stiffness: float,
+        measured: float,
+    ) -> None:
+        self.rows.append(row)
+        self.targets.append(target)
+        self.nominal.append(nominal)
+        self.caps.append(max(cap, measured))  # never a cap the force is already over
+        self.stiffness.append(stiffness)
+        self.measured.append(measured)
+
+    def free(self, direction: Array) -> Array | None:
+        """``direction`` without its components along the rows, made unit; None when little
+        of it is left (within about 17° of what the rows constrain)."""
+        for row in self.rows:
+            direction = direction - row * float(row @ direction)
+        norm = float(np.linalg.norm(direction))
+        return None if norm < ALIGNED else direction / norm
+
+    def tangent(self, velocity: Array) -> Array:
+        """``velocity`` ``(vx, vy, ω)`` without its components along the rows."""
+        for row in self.rows:
+            velocity = velocity - row * float(row @ velocity)
+        return velocity
+
+    def sensed(self, total: Array) -> Array:
+        """The force to hand the QP: along each row the force read on its contacts' parts,
+        elsewhere the total (the rows are orthonormal, so ``C f`` is what each row read)."""
+        force = total.copy()
+        for row, measured in zip(self.rows, self.measured, strict=True):
+            force = force + row * (measured - float(row @ total))
+        return force
+
+    def reference(self, nominal: Array) -> ForceReference:
+        """The QP's reference: ``nominal`` (x, y, θ), the rows force-controlled."""
+        if not self.rows:
+            return ForceReference(nominal)
+        count = len(self.rows)
+        return ForceReference(
+            nominal,
+            np.array(self.rows),
+            np.array(self.targets),
+            np.full(count, np.inf),
+            np.array(self.caps),
+            stiffness_n_m=np.array(self.stiffness),
+        )
+
+
+@dataclass
+class _Course:
+    """The segment followed in the current state and its clock."""
+
+    segment: FeatureSegment
+    time_s: float
+    """The segment time reached at the last control step."""
+    at_s: float
+    """The control time of that step."""
+    entered_s: float = 0.0
+    """The segment time the robot entered the course at."""
+    clear_until_s: Array | None = None
+    """In free motion: per sample up to the event, where the clear run it starts ends
+    (:func:`~hds_tasks.planar.feature_frame.clear_until`); None elsewhere."""
+    carried: bool = False
+    """The previous transition's course, carried on to where the demonstrator met the event."""
+    pressing_from_s: float | None = None
+    """The control time the press of the made contacts began (the course held at its event)."""
+    shift_m: Array = field(default_factory=lambda: np.zeros(2))
+    """In free motion: how the course is shifted to pass the parts with room for the belief's
+    uncertainty (:meth:`ContactDrivenController._passage`)."""
+    shifted_by_s: float = 0.0
+    """The course time by which the shift is in place (it grows in from the entry)."""
+
+
+@dataclass
+class _Progress:
+    """How the made contacts' gap has gone since the state was entered."""
+
+    entry_s: float
+    gap_m: float = math.inf
+    at_s: float = 0.0
+
+
+class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
+    """φ: kept contacts force-held, made ones approached, guarded and pressed, broken ones left,
+    the tangent motion the demonstrated course (see the module docstring)."""
+
+    command_type = np.ndarray
+
+    def __init__(
+        self,
+        segments: Sequence[FeatureSegment],
+        schedule: Sequence[FeatureSegment] = (),
+        *,
+        model: CellModel,
+        controller: ForceController,
+        max_velocity: Array,
+        gain_per_s: float = TRACKING_GAIN_PER_S,
+    ) -> None:
+        """``segments`` are every demonstrated transition's candidates; ``schedule`` (a
+        demonstrated path's own segments) is followed until the first replanning; ``model`` is
+        the robot's belief of the cell (the one ψ reads); ``controller`` is the force/impedance
+        QP every command goes through; ``max_velocity`` the stage's limits."""
+        self.candidates: dict[Transition, list[FeatureSegment]] = {}
+        for segment in segments:
+            self.candidates.setdefault(segment.transition, []).append(segment)
+        self.schedule = list(schedule)
+        self.model = model
+        self.controller = controller
+        self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
+        self.gain_per_s = gain_per_s
+        self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
+        self.part_of = fixed_part_of_features(model.scene)
+        self._key: tuple[float, Transition | None] | None = None
+        self._course: _Course | None = None
+        self._progress = _Progress(-1.0)
+        self._effort: dict[int, Array] = {}
+
+    # the course ------------------------------------------------------------------------------
+
+    def options(self, context: RunContext) -> list[FeatureSegment]:
+        """The segments that may drive the desired event: a demonstrated path's own (until the
+        first replanning), else every demonstration's."""
+        desired = context.desired_event
+        if desired is None or context.plan is None:
+            return []
+        step = len(self.schedule) - len(context.plan.events)
+        if context.replans == 0 and 0 <= step < len(self.schedule):
+            return [self.schedule[step]]
+        return self.candidates.get(desired, [])
+
+    def state_vector(self, observation: PlanarSample, frame: Frame) -> Array:
+        """The robot's pose in ``frame`` (as it knows the frame) and its channels."""
+        pose = in_frame(observation.pose, frame.pose(self.model.cell))
+        return np.array([pose.x_m, pose.y_m, pose.theta_rad, *channel_vector(observation)])
+
+    def uncertainty_m(self, part: str) -> float:
+        """How far the belief may place part ``part``'s edges from where they are:
+        ``GATE_SIGMAS`` of its position's σ plus ψ's tolerance."""
+        cell = self.model.cell
+        return GATE_SIGMAS * self.model.sigmas_m()[part] + cell.contact_tolerance_m(part)
+
+    def course(self, context: RunContext, observation: PlanarSample) -> _Course | None:
+        """The course of the current state: on a new state or desired event, the previous
+        course carried on to its event when the event came early, else the nearest segment."""
+        key = (context.state_entry_time_s, context.desired_event)
+        if key != self._key:
+            previous = self._course
+            self._key = key
+            self._course = None
+            if (
+                previous is not None
+                and not previous.carried
+                and previous.segment.target == context.state
+                and previous.time_s < previous.segment.event_s
+            ):
+                self._course = replace(previous, clear_until_s=None, carried=True)
+        current = self._course
+        if current is not None and current.carried and current.time_s >= current.segment.event_s:
+            self._course = current = None  # where the demonstrator met the event: on from here
+        if current is None:
+            current = self._course = self._enter(context, observation)
+        return current
+
+    def _enter(self, context: RunContext, observation: PlanarSample) -> _Course | None:
+        """The segment whose sample up to the event is nearest the robot's state now; of those
+        within the belief's uncertainty of the nearest, the one that reaches its event soonest."""
+        options = self.options(context)
+        if not options:
+            return None
+        scored = []
+        for segment in options:
+            index, distance = segment.nearest_sample(self.state_vector(observation, segment.frame))
+            scored.append(
+                (distance, segment.event_s - float(segment.time_s[index]), segment, index)
+            )
+        slack = max(self.uncertainty_m(name) for name in self.model.cell.fixed_names)
+        nearest = min(item[0] for item in scored)
+        alike = [item for item in scored if item[0] <= nearest + slack]
+        _, _, segment, index = min(alike, key=lambda item: item[1])
+        clear = self._clear_run(context, segment)
+        start_s = float(segment.time_s[index])
+        course = _Course(segment, start_s, context.time_s, start_s, clear)
+        if context.formation.is_free:
+            course.shift_m, course.shifted_by_s = self._passage(context, segment, index)
+        return course
+
+    def _passage(
+        self, context: RunContext, segment: FeatureSegment, start: int
+    ) -> tuple[Array, float]:
+        """In free motion: the shift of the course (world, m) that keeps it the belief's
+        uncertainty of a part away from every feature of the part it passes closer than that
+        (the demonstrator touching none of them there; the contacts the event makes aside),
+        as far as the passage leaves room on its other side (a stem lowered into a slot 0.2 mm
+        off a wall the robot knows to 0.6 mm passes it in the middle); and the course time by
+        which the shift is in place (the first such sample)."""
+        cell = self.model.cell
+        placed = segment.frame.pose(cell)
+        made = context.automaton.state(segment.target).formation.unrefined.pairs
+        reach = max(self.uncertainty_m(name) for name in cell.fixed_names)
+        closest: dict[ContactPair, tuple[float, Array, float]] = {}
+        first_s = math.inf
+        for k in range(start, segment.event_index + 1):
+            if segment.held and segment.held[k]:
+                continue  # the demonstrator touched the parts here: no passage
+            sample = PlanarSample(
+                0.0, placed.compose(Pose2(*segment.pose[k])), float(segment.channels[k, 0])
+            )
+            for moving in cell.moving_parts(sample.pose, sample.compression_m):
+                for contact in classify(moving, cell.fixed, reach):
+                    pair = frozenset(contact.pair)
+                    part = (
+                        contact.edge_part
+                        if contact.edge_part in cell.fixed_names
+                        else contact.vertex_part
+                    )
+                    margin = self.uncertainty_m(part)
+                    if pair in made or contact.distance_m >= margin:
+                        continue
+                    first_s = min(first_s, float(segment.time_s[k]))
+                    if pair not in closest or contact.distance_m < closest[pair][0]:
+                        ((_, towards, _),) = cell.gaps(sample, [pair])  # to its nearest point
+                        closest[pair] = (contact.distance_m, towards, margin)
+        if not closest:
+            return np.zeros(2), 0.0
+        return _clearing_shift(list(closest.values()), reach), first_s
+
+    def _clear_run(self, context: RunContext, segment: FeatureSegment) -> Array | None:
+        """In a free state, for the scene's ``free_clearance_m``: where the course up to its
+        event keeps that far from the fixed parts as the robot knows them."""
+        clearance = self.model.scene.free_clearance_m
+        if clearance is None or not context.formation.is_free:
+            return None
+        placed = segment.frame.pose(self.model.cell)
+        course = segment.pose[: segment.event_index + 1]
+        world = [placed.compose(Pose2(*pose)) for pose in course]
+        poses = np.array([[pose.x_m, pose.y_m, pose.theta_rad] for pose in world])
+        compressions = segment.channels[: segment.event_index + 1, 0]
+        clear = self.model.cell.clearances_m(poses, compressions) >= clearance
+        return clear_until(segment.time_s[: segment.event_index + 1], clear)
+
+    def _efforts(self, segment: FeatureSegment) -> Array:
+        """Per sample: the stage time the course takes to there at the stage's top speed on
+        its busiest axis (translation and turn; frame coordinates)."""
+        key = id(segment)
+        if key not in self._effort:
+            steps = np.abs(np.diff(segment.pose, axis=0))
+            linear = np.linalg.norm(steps[:, :2], axis=1) / self.max_velocity[0]
+            turning = steps[:, 2] / self.max_velocity[2]
+            self._effort[key] = np.concatenate([[0.0], np.cumsum(np.maximum(linear, turning))])
+        return self._effort[key]
+
+    def advance(self, context: RunContext, course: _Course, state: Array) -> tuple[float, float]:
+        """The segment time now and the pace it was reached at: the demonstrated pace, or in
+        free motion on a clear course with the robot on it (within the clearance), as fast as
+        ``PACE_SPEED_FRACTION`` of the stage's speed allows, never past the clear run's end."""
+        step = max(context.time_s - course.at_s, 0.0)
+        segment = course.segment
+        now = course.time_s
+        ahead = now + step
+        clearance = self.model.scene.free_clearance_m
+        if course.clear_until_s is not None and clearance is not None and now < segment.event_s:
+            index = segment.index_at(now)
+            end = float(course.clear_until_s[index])
+            pose, _ = segment.pose_at(now)
+            on_course = np.hstack([pose, segment.channels[index]])
+            if end > now and _distances(on_course[None, :], state)[0] <= clearance:
+                effort = self._efforts(segment)
+                reached = np.interp(now, segment.time_s, effort) + PACE_SPEED_FRACTION * step
+                fast = float(np.interp(reached, effort, segment.time_s))
+                ahead = max(ahead, min(fast, end))
+        course.time_s, course.at_s = ahead, context.time_s
+        return ahead, (ahead - now) / step if step > 0 else 1.0
+
+    def elapsed(self, context: RunContext, course: _Course) -> float:
+        """The segment time now (at the demonstrated pace since the last step)."""
+        return course.time_s + max(context.time_s - course.at_s, 0.0)
+
+    # the contacts ----------------------------------------------------------------------------
+
+    @staticmethod
+    def _target_pairs(context: RunContext) -> frozenset[ContactPair]:
+        desired = context.desired_event
+        if desired is None:
+            return frozenset()
+        return context.automaton.state(desired[1]).formation.unrefined.pairs
+
+    def split(self, context: RunContext, segment: FeatureSegment, time_s: float) -> ContactSplit:
+        """The desired event's split, with the demonstrator's contacts ``time_s`` into
+        ``segment`` when it is that event's (not a course carried on from the last one)."""
+        own = segment if segment.transition == context.desired_event else None
+        return ContactSplit.of(context, self.model.cell, own, time_s)
+
+    def pair_stiffness(self, pair: ContactPair, normal: Array, observation: PlanarSample) -> float:
+        """The stiffness met pressing along contact ``pair``'s ``normal``: the contact's, in
+        series with the compliant joint's spring where the pair is on the compliant part (the
+        part slides along its axis, so a normal along the axis meets the spring)."""
+        contact = self.controller.stiffness_n_m
+        scene = self.model.scene
+        spring = scene.moving.compliant
+        if spring is None:
+            return contact
+        vertices, edges = scene.part_labels()[spring.name]
+        if not pair & {*vertices, *edges}:
+            return contact
+        axis = observation.pose.rotation() @ np.asarray(spring.axis, dtype=np.float64)
+        along = float(normal @ axis)
+        return 1.0 / (1.0 / contact + along**2 / spring.stiffness_n_m)
+
+    def guard_speed(self, cap_n: float, stiffness_n_m: float) -> float:
+        """The speed into a contact at which one control step raises its force by at most
+        ``cap_n`` (what the QP's force row allows from rest), at most the stage's speed."""
+        return min(cap_n / (stiffness_n_m * self.controller.dt_s), float(self.max_velocity[0]))
+
+    def _touched(self, pairs: Sequence[ContactPair]) -> set[str]:
+        part_of = self.part_of
+        return {part_of[label] for pair in pairs for label in pair if label in part_of}
+
+    def _load_on(self, observation: PlanarSample, parts: set[str]) -> Array:
+        """The load the sensors read on fixed parts ``parts`` (world, N)."""
+        forces = [observation.forces_n[name] for name in sorted(parts)]
+        return np.asarray(np.sum(forces, axis=0) if forces else np.zeros(2), dtype=np.float64)
+
+    def _demonstrated_load(self, segment: FeatureSegment, parts: set[str]) -> Array:
+        """T × 2: the demonstrator's load over the segment on fixed parts ``parts`` (N)."""
+        columns = [k for k, name in enumerate(segment.part_names) if name in parts]
+        load: Array = segment.loads_n[:, columns].sum(axis=1)
+        return load
+
+    def generalised(
+        self, observation: PlanarSample, pairs: Sequence[ContactPair], directions: Array
+    ) -> Array:
+        """Per pair, its direction in the plane ``d`` as a unit row of the command ``(vx, vy,
+        ω)``: ``(d, (r × d)_z)`` normalised, with ``r`` from the moving part's origin to the
+        contact point, so that the row times the command is how fast the moving part's point
+        there moves along ``d`` (a turn sweeps a contact too)."""
+        origin = np.array([observation.pose.x_m, observation.pose.y_m])
+        arms = np.array(self.model.cell.pair_points(observation, pairs)) - origin
+        moment = arms[:, 0] * directions[:, 1] - arms[:, 1] * directions[:, 0]
+        rows = np.column_stack([directions, moment])
+        unit: Array = rows / np.linalg.norm(rows, axis=1)[:, None]
+        return unit
+
+    def kept_rows(
+        self,
+        rows: _Rows,
+        kept: frozenset[ContactPair],
+        observation: PlanarSample,
+        segment: FeatureSegment,
+        time_s: float,
+        feedforward: Array,
+        seen: frozenset[ContactPair],
+    ) -> None:
+        """Hold the kept contacts: the directions their normals span (the stiffest contacts'
+        first), each force-controlled, moving along it as the demonstration's contact point did
+        (``feedforward``: the course's rate) — but a direction as soft as the compliant joint,
+        where the belief's uncertainty changes the force by less than ``HOLD_FLOOR_N``, which
+        the course tracks (a plunger compressed as demonstrated). A direction none of whose
+        contacts ψ reads (``seen``) is approached again at the guarded speed."""
+        cell = self.model.cell
+        facing = cell.facing(observation, sorted(kept, key=sorted))
+        pairs = [pair for pair, on in zip(sorted(kept, key=sorted), facing, strict=True) if on]
+        normals = cell.press_directions(observation, pairs)  # slid off its edge: the course's
+        if not normals:
+            return
+        planar = np.array(normals)
+        stacked = self.generalised(observation, pairs, planar)
+        parts = self._touched(pairs)
+        demonstrated = np.hstack(
+            [self._demonstrated_load(segment, parts), np.zeros((len(segment.time_s), 1))]
+        )
+        now = np.array([np.interp(time_s, segment.time_s, column) for column in demonstrated.T])
+        load = np.array([*self._load_on(observation, parts), 0.0])
+        stiffness = np.array(
+            [
+                self.pair_stiffness(pair, normal, observation)
+                for pair, normal in zip(pairs, planar, strict=True)
+            ]
+        )
+        uncertainty = max(self.uncertainty_m(part) for part in parts)
+        inwards = stacked.mean(axis=0)
+        basis: list[Array] = []
+        for index in np.argsort(-stiffness, kind="stable"):
+            row = _Rows(basis).free(stacked[index])
+            if row is not None:
+                basis.append(row if row @ inwards >= 0 else -row)
+        for row in basis:
+            sides = stacked @ row
+            k_row = float(np.max(stiffness * sides**2))
+            if k_row * uncertainty < HOLD_FLOOR_N:
+                continue  # as soft as the compliant joint: the course tracks it
+            bilateral = bool(np.any(sides > BILATERAL_COS) and np.any(sides < -BILATERAL_COS))
+            series = demonstrated @ row
+            held = float(now @ row) if bilateral else max(float(now @ row), HOLD_FLOOR_N)
+            peak = float(np.max(np.abs(series))) if bilateral else float(series.max())
+            cap = FORCE_MARGIN * max(peak, held) + FORCE_MARGIN_N
+            along = float(row @ feedforward)
+            on_row = np.abs(sides) >= SAME  # the contacts this direction is theirs
+            touching = any(pair in seen for pair, on in zip(pairs, on_row, strict=True) if on)
+            nominal = along if bilateral or touching else along + self.guard_speed(cap, k_row)
+            rows.add(row, held, nominal, cap, k_row, float(row @ load))
+
+    def made_rows(
+        self,
+        rows: _Rows,
+        made: frozenset[ContactPair],
+        observation: PlanarSample,
+        segment: FeatureSegment,
+        pressing: bool,
+        context: RunContext,
+        seen: frozenset[ContactPair],
+    ) -> None:
+        """Approach the made contacts within the belief's uncertainty of their parts (every one
+        once ``pressing``) along their own directions at the guarded speed until ψ reads them
+        (``seen``), then press them. What a part's sensor reads along a made contact's direction
+        may be the friction of the kept contacts on that part (the made direction lies in their
+        tangent space): a made contact is pressed with the demonstrated push on top of what that
+        friction can take (the belief's friction coefficient times the kept contacts' normal
+        load on the part)."""
+        cell = self.model.cell
+        uncertainty = {name: self.uncertainty_m(name) for name in cell.fixed_names}
+        pairs = sorted(made, key=sorted)
+        gaps = cell.gaps(observation, pairs, uncertainty)
+        normals = self.generalised(
+            observation, pairs, np.array(cell.press_directions(observation, pairs))
+        )
+        approach = self.generalised(observation, pairs, np.array([d for _, d, _ in gaps]))
+        kept = np.array(rows.rows) if rows.rows else np.zeros((0, 3))
+        push = np.array([*segment.loads_n[segment.event_index].sum(axis=0), 0.0])  # at the event
+        candidates = []
+        for (gap, _, part), direction, normal, pair in zip(
+            gaps, approach, normals, pairs, strict=True
+        ):
+            if not pressing and gap > uncertainty[part]:
+                continue  # far: the course brings it closer
+            load = np.array([*self._load_on(observation, {part}), 0.0])
+            friction = self.model.friction * float(np.linalg.norm(kept @ load))
+            felt = pair in seen
+            # approached towards the point aimed at, pressed along the normal once felt
+            aim = normal if felt else direction
+            candidates.append((not felt, gap, aim, normal, pair, load, friction))
+        opened = [gap for approaching, gap, *_ in candidates if approaching]
+        self._note_progress(context, min(opened, default=0.0))
+        for approaching, _, direction, normal, pair, load, friction in sorted(
+            candidates, key=lambda c: c[:2]
+        ):
+            row = rows.free(direction)
+            if row is None:
+                continue  # what the kept contacts (or one felt) hold already
+            pressed = max(float(push @ row), HOLD_FLOOR_N) + friction
+            cap = FORCE_MARGIN * pressed + FORCE_MARGIN_N
+            met = direction if approaching else normal  # how it will meet, or meets, the part
+            k_row = self.pair_stiffness(pair, met[:2], observation) * float(met @ row) ** 2
+            if k_row * uncertainty[part] < HOLD_FLOOR_N:
+                continue  # as soft as the compliant joint: the course brings it
+            nominal = self.guard_speed(cap, k_row) if approaching else 0.0
+            rows.add(row, pressed, nominal, cap, k_row, float(row @ load))
+
+    def _note_progress(self, context: RunContext, gap_m: float) -> None:
+        progress = self._progress
+        if progress.entry_s != context.state_entry_time_s:
+            progress = self._progress = _Progress(context.state_entry_time_s, at_s=context.time_s)
+        cell = self.model.cell
+        resolution = min(cell.contact_tolerance_m(name) for name in cell.fixed_names)
+        if gap_m <= progress.gap_m - resolution or progress.gap_m == math.inf:
+            progress.gap_m, progress.at_s = gap_m, context.time_s
+
+    def leave_broken(
+        self, broken: frozenset[ContactPair], observation: PlanarSample, velocity: Array
+    ) -> Array:
+        """``velocity`` ``(vx, vy, ω)`` with no component pressing into a broken contact."""
+        pairs = sorted(broken, key=sorted)
+        directions = self.model.cell.press_directions(observation, pairs)
+        if not directions:
+            return velocity
+        stacked = self.generalised(observation, pairs, np.array(directions))
+        for row in _span(stacked, stacked.mean(axis=0)):
+            velocity = velocity - row * max(float(row @ velocity), 0.0)
+        return velocity
+
+    # φ ---------------------------------------------------------------------------------------
+
+    def command(self, context: RunContext, observation: PlanarSample) -> Array:
+        course = self.course(context, observation)
+        if course is None:
+            context.course_error_m = None
+            self.controller.previous = np.zeros(3)
+            return np.zeros(3)
+        segment = course.segment
+        state = self.state_vector(observation, segment.frame)
+        context.course_error_m = segment.distance_from(state)
+        time_s, pace = self.advance(context, course, state)
+        split = self.split(context, segment, time_s)
+        pressing = bool(split.made) and not course.carried and time_s >= segment.event_s
+        if pressing:  # the made contacts are closed from the event pose, held
+            time_s = course.time_s = segment.event_s
+            pace = 0.0
+            if course.pressing_from_s is None:
+                course.pressing_from_s = context.time_s
+        feedforward, correction = self._tracking(course, time_s, pace, observation)
+        if pressing:
+            flush = self.model.cell.flush_turn(observation, self._target_pairs(context))
+            if flush is not None:  # a face the event makes: laid flush as the robot believes
+                correction[2] = self.gain_per_s * flush
+        tracking = feedforward + correction
+        rows = _Rows()
+        seen = self.model.cell.contact_formation(observation).pairs  # as ψ reads them
+        if not context.formation.is_free:
+            self.kept_rows(rows, split.kept, observation, segment, time_s, feedforward, seen)
+        if split.made:
+            self.made_rows(rows, split.made, observation, segment, pressing, context, seen)
+        velocity = rows.tangent(tracking)
+        if split.broken:
+            velocity = self.leave_broken(split.broken, observation, velocity)
+        for row, along in zip(rows.rows, rows.nominal, strict=True):
+            velocity = velocity + row * along
+        nominal = velocity
+        total = np.array([*self._load_on(observation, set(observation.forces_n)), 0.0])
+        applied = rows.sensed(total)
+        return self.controller(rows.reference(nominal), applied, context.time_s)
+
+    def _tracking(
+        self, course: _Course, time_s: float, pace: float, observation: PlanarSample
+    ) -> tuple[Array, Array]:
+        """The course's rate at ``time_s`` (times ``pace``) and the correction ``gain ×
+        (course − pose)``, both in the world frame (the course shifted to pass the parts)."""
+        segment = course.segment
+        placed = segment.frame.pose(self.model.cell)
+        pose, rate = segment.pose_at(time_s)
+        target = placed.compose(Pose2(*pose))
+        turn = placed.rotation()
+        feedforward = np.array([*(turn @ rate[:2]), rate[2]]) * pace
+        span = course.shifted_by_s - course.entered_s
+        grown = 1.0 if span <= 0.0 else float(np.clip((time_s - course.entered_s) / span, 0, 1))
+        shift = course.shift_m * grown
+        error = np.array(
+            [
+                target.x_m + shift[0] - observation.pose.x_m,
+                target.y_m + shift[1] - observation.pose.y_m,
+                math.remainder(target.theta_rad - observation.pose.theta_rad, math.tau),
+            ]
+        )
+        return feedforward, self.gain_per_s * error
+
+    def admits(self, state: StateId, observation: PlanarSample, context: RunContext) -> bool:
+        """Skip-ahead into ``state`` only inside its demonstrated entries: the robot's pose and
+        channels within the spread of the entries of the segments that leave it (in each
+        segment's frame), widened by the scene's ``graze_tube_m``."""
+        for frame, low, high in self.entry_regions.get(state, ()):
+            vector = self.state_vector(observation, frame)
+            if np.all((vector >= low) & (vector <= high)):
+                return True
+        return False
+
+    def failure(self, context: RunContext) -> str | None:
+        if context.desired_event is None:
+            return None
+        if not self.options(context):
+            return "no-demonstration"
+        course = self._course
+        if course is None or self._key != (context.state_entry_time_s, context.desired_event):
+            return None  # entered now: the next command chooses the course
+        if course.carried:
+            return None  # the previous course still runs
+        if course.pressing_from_s is not None:
+            ran_out_s = context.time_s - course.pressing_from_s
+        else:
+            ran_out_s = self.elapsed(context, course) - course.segment.duration_s
+        if ran_out_s <= 0.0:
+            return None  # the course still runs
+        progress = self._progress
+        last = progress.at_s if progress.entry_s == context.state_entry_time_s else -math.inf
+        return TIMEOUT if min(context.time_s - last, ran_out_s) > PATIENCE_S else None
+
+
+def _clearing_shift(near: Sequence[tuple[float, Array, float]], limit_m: float) -> Array:
+    """The smallest shift ``δ`` (m, world) that moves each feature pair ``(distance d,
+    direction n into the contact, room wanted u)`` to at least ``u`` away — ``d − n·δ ≥ u`` —
+    within ``±limit_m``; where the pairs leave less room than that on both sides, the shift
+    that leaves the most to the nearest (a linear programme)."""
+    normals = np.array([normal for _, normal, _ in near])
+    slack = np.array([distance - room for distance, _, room in near])
+    bounds = [(-limit_m, limit_m)] * 2
+    # the largest margin t reachable (at most 0: every pair with its room)
+    widest = scipy.optimize.linprog(
+        [0.0, 0.0, -1.0],
+        A_ub=np.hstack([normals, np.ones((len(near), 1))]),
+        b_ub=slack,
+        bounds=[*bounds, (None, 0.0)],
+        method="highs",
+    )
+    if not widest.success:
+        return np.zeros(2)
+    margin = float(widest.x[2])
+    # of the shifts that reach it, the shortest (|δx| + |δy| through δ = p − q, p, q ≥ 0)
+    shortest = scipy.optimize.linprog(
+        np.ones(4),
+        A_ub=np.hstack([normals, -normals]),
+        b_ub=slack - margin + 1e-9,
+        bounds=[(0.0, limit_m)] * 4,
+        method="highs",
+    )
+    if not shortest.success:
+        return np.asarray(widest.x[:2], dtype=np.float64)
+    shift: Array = shortest.x[:2] - shortest.x[2:]
+    return shift
