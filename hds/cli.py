@@ -894,7 +894,7 @@ def _runner(
 def _failure_text(failure: dict[str, Any]) -> str:
     """A failed trial's location in one line: reason, state, desired transition, time, pose,
     formation met (whichever the plugin reports), then any other field."""
-    known = ("trial", "reason", "state", "desired", "time_s", "pose", "formation")
+    known = ("trial", "reason", "state", "desired", "time_s", "pose", "formation", "explanation")
     words = [f"{failure.get('reason', 'failed')}"]
     if "state" in failure:
         words.append(f"in state {failure['state']}")
@@ -1299,6 +1299,11 @@ def run(
         out.print(f"trial {index}: {' → '.join(str(s) for s in path)}", markup=False)
     for failure in result.get("failed_trials", []):
         out.print(f"trial {failure.get('trial')} failed: {_failure_text(failure)}", markup=False)
+        explanation = failure.get("explanation")
+        if isinstance(explanation, dict):
+            out.print(f"  what happened: {explanation.get('what')}", markup=False)
+            if explanation.get("change"):
+                out.print(f"  what to change: {explanation.get('change')}", markup=False)
     if record is not None:
         out.print(f"recordings: {record}/ (draw one: hds render FILE --trace NPZ -o trial.gif)")
 

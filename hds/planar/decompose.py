@@ -175,3 +175,23 @@ def inset(piece: Array, distance_m: float) -> Array:
     if signed_area(shrunk) <= 0 or _reflex(shrunk) is not None:
         raise ValueError(f"a convex piece is too thin to inset by {distance_m * 1000:g} mm")
     return shrunk
+
+
+def inset_at_most(piece: Array, distance_m: float, steps: int = 20) -> tuple[Array, float]:
+    """The piece inset by ``distance_m``, or where it is too thin for that (a sliver of a
+    polygon cut at a shallow angle), by the most it takes (bisected in ``steps``): the piece
+    and the inset used. Such a sliver collides up to the margin less that inset fatter than
+    the polygon."""
+    try:
+        return inset(piece, distance_m), distance_m
+    except ValueError:
+        pass
+    low, high = 0.0, distance_m
+    for _ in range(steps):
+        middle = (low + high) / 2
+        try:
+            inset(piece, middle)
+            low = middle
+        except ValueError:
+            high = middle
+    return (inset(piece, low) if low > 0 else np.asarray(piece, dtype=np.float64)), low

@@ -163,4 +163,10 @@ class Part:
         return Part(self.name, self.polygon, pose)
 
     def world_vertices(self) -> Array:
-        return self.pose.apply(self.polygon.vertices)
+        """The vertices at the part's pose (world frame; computed once, read-only)."""
+        placed: Array | None = self.__dict__.get("_world_vertices")
+        if placed is None:
+            placed = self.pose.apply(self.polygon.vertices)
+            placed.setflags(write=False)
+            object.__setattr__(self, "_world_vertices", placed)  # a cache of a frozen part
+        return placed

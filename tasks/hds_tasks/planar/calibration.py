@@ -249,11 +249,18 @@ class CellModel:
         ]
         weights, _ = scipy.optimize.nnls(np.array(generators).T, force)
         normal = weights.reshape(-1, 2).sum(axis=1)
+        # the contacts ψ confirmed: carrying by the split over their normals alone (the
+        # friction cones, at the most friction the scene allows, would let the nearest pair
+        # explain a wedge's load by itself)
+        pushes = np.array([push for _, _, push in candidates])
+        frictionless, _ = scipy.optimize.nnls(pushes.T, force)
         carrying = max(LOADED_N, CARRYING_FRACTION * float(np.linalg.norm(force)))
         return [
             pair
             for index, (_, pair, _) in enumerate(candidates)
-            if index == 0 or normal[index] >= carrying
+            if index == 0
+            or normal[index] >= carrying
+            or (_labels(pair, fixed) in held and frictionless[index] >= carrying)
         ]
 
     def _residuals(self, name: str, offset: Array, pairs: list[Pair]) -> Array:
@@ -287,6 +294,18 @@ class CellModel:
         self.covariance[name] = _floored(updated)
         self.updates += 1
         return True
+
+
+def _labels(pair: Pair, fixed: Part) -> frozenset[str]:
+    """A pair's feature labels (its vertex and its edge) with fixed part ``fixed``."""
+    moving, moving_index, moving_vertex, fixed_index = pair
+    if moving_vertex:
+        return frozenset(
+            {moving.polygon.vertex_labels[moving_index], fixed.polygon.edge_labels[fixed_index]}
+        )
+    return frozenset(
+        {fixed.polygon.vertex_labels[fixed_index], moving.polygon.edge_labels[moving_index]}
+    )
 
 
 def _floored(covariance: Array) -> Array:

@@ -125,6 +125,7 @@ class PlanarCell:
         self._goal: ContactFormation | None = None
         self._fixed_shape: shapely.Geometry | None = None
         self._ends: dict[str, tuple[str, str]] | None = None
+        self._moving: tuple[tuple[float, float, float, float], list[Part]] | None = None
         moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
         if moving.compliant is not None:
             moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
@@ -213,7 +214,16 @@ class PlanarCell:
         return self._frames[key]
 
     def moving_parts(self, pose: Pose2, compression_m: float = 0.0) -> list[Part]:
-        """The moving part (and its compliant part, ``compression_m`` along the axis)."""
+        """The moving part (and its compliant part, ``compression_m`` along the axis); the
+        last pose's, kept (one control step asks for them many times)."""
+        key = (pose.x_m, pose.y_m, pose.theta_rad, compression_m)
+        if self._moving is not None and self._moving[0] == key:
+            return list(self._moving[1])
+        parts = self._place_moving(pose, compression_m)
+        self._moving = (key, parts)
+        return list(parts)
+
+    def _place_moving(self, pose: Pose2, compression_m: float) -> list[Part]:
         parts = [Part(self.scene.moving.name, self.body, pose)]
         if self.compliant is not None:
             shift = pose.rotation() @ (self.axis * compression_m)

@@ -69,6 +69,7 @@ from hds_tasks.planar.feature_frame import (
     fixed_part_of_features,
     in_frame,
 )
+from hds_tasks.planar.logs import LOG_RATE_HZ
 from hds_tasks.planar.replay import TRACKING_GAIN_PER_S
 
 HOLD_FLOOR_N = 1.0
@@ -155,6 +156,10 @@ class _Rows:
     stiffness: list[float] = field(default_factory=list)
     measured: list[float] = field(default_factory=list)
     """The force read along each row, on the parts of its contacts."""
+    pairs: list[tuple[ContactPair, ...]] = field(default_factory=list)
+    """The contacts each row holds or makes."""
+    kinds: list[str] = field(default_factory=list)
+    """``kept`` or ``made``, per row."""
 
     def add(
         self,
@@ -164,6 +169,8 @@ class _Rows:
         cap: float,
         stiffness: float,
         measured: float,
+        pairs: tuple[ContactPair, ...] = (),
+        kind: str = "kept",
     ) -> None:
         self.rows.append(row)
         self.targets.append(target)
@@ -171,6 +178,8 @@ class _Rows:
         self.caps.append(max(cap, measured))  # never a cap the force is already over
         self.stiffness.append(stiffness)
         self.measured.append(measured)
+        self.pairs.append(pairs)
+        self.kinds.append(kind)
 
     def free(self, direction: Array) -> Array | None:
         """``direction`` without its components along the rows, made unit; None when little
@@ -207,6 +216,43 @@ class _Rows:
             np.array(self.caps),
             stiffness_n_m=np.array(self.stiffness),
         )
+
+
+@dataclass(frozen=True)
+class StepNote:
+    """What the DEC did at its last control step (for an explanation of a failure)."""
+
+    time_s: float
+    desired: Transition | None
+    demonstration: str
+    """The demonstration whose course it followed ..."""
+    log_time_s: float
+    """... and the moment of that demonstration's log it was at."""
+    split: ContactSplit
+    pressing: bool
+    """Whether it was pressing the made contacts (the course held at its event)."""
+
+
+@dataclass(frozen=True)
+class ContactNote:
+    """What the DEC last did with one contact it held (``kept``) or made (``made``)."""
+
+    kind: str
+    time_s: float
+    seen: bool
+    """Whether ψ read the contact then."""
+    demonstrated_n: float
+    """The force the DEC pressed for along the contact's normal (the demonstration's, at least
+    the floor) ..."""
+    robot_n: float
+    """... and the force the sensors read along it."""
+    speed_m_s: float
+    """The stage's commanded speed in the plane then ..."""
+    demonstrated_speed_m_s: float
+    """... and the demonstrated course's."""
+    demonstration: str
+    log_time_s: float
+    """The moment of the demonstration's log the course was at."""
 
 
 @dataclass
@@ -277,6 +323,11 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         self._course: _Course | None = None
         self._progress = _Progress(-1.0)
         self._effort: dict[int, Array] = {}
+        self._seen_at: tuple[float, frozenset[ContactPair]] | None = None
+        self.last: StepNote | None = None
+        """The last control step (what an explanation of a failure reads)."""
+        self.notes: dict[ContactPair, ContactNote] = {}
+        """Per contact the DEC held or made: the last step it did so."""
 
     # the course ------------------------------------------------------------------------------
 
@@ -352,10 +403,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
     ) -> tuple[Array, float]:
         """In free motion: the shift of the course (world, m) that keeps it the belief's
         uncertainty of a part away from every feature of the part it passes closer than that
-        (the demonstrator touching none of them there; the contacts the event makes aside),
-        as far as the passage leaves room on its other side (a stem lowered into a slot 0.2 mm
-        off a wall the robot knows to 0.6 mm passes it in the middle); and the course time by
-        which the shift is in place (the first such sample)."""
+        (one the demonstrator did not touch there; the contacts the event makes aside), as far
+        as the passage leaves room on its other side (a stem lowered into a slot 0.2 mm off a
+        wall the robot knows to 0.6 mm passes it in the middle); and the course time by which
+        the shift is in place (the first such sample). In contact the kept contacts guide the
+        part, and a shift would take it off the course they hold it to (measured on a bar
+        pivoted down into a slot: 5 of 6 trials without, 1 of 6 with)."""
         cell = self.model.cell
         placed = segment.frame.pose(cell)
         made = context.automaton.state(segment.target).formation.unrefined.pairs
@@ -363,8 +416,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         closest: dict[ContactPair, tuple[float, Array, float]] = {}
         first_s = math.inf
         for k in range(start, segment.event_index + 1):
-            if segment.held and segment.held[k]:
-                continue  # the demonstrator touched the parts here: no passage
+            touched = segment.held[k] if segment.held else frozenset()
             sample = PlanarSample(
                 0.0, placed.compose(Pose2(*segment.pose[k])), float(segment.channels[k, 0])
             )
@@ -377,8 +429,8 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                         else contact.vertex_part
                     )
                     margin = self.uncertainty_m(part)
-                    if pair in made or contact.distance_m >= margin:
-                        continue
+                    if pair in made or pair in touched or contact.distance_m >= margin:
+                        continue  # intended, or clear enough
                     first_s = min(first_s, float(segment.time_s[k]))
                     if pair not in closest or contact.distance_m < closest[pair][0]:
                         ((_, towards, _),) = cell.gaps(sample, [pair])  # to its nearest point
@@ -439,6 +491,16 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         return course.time_s + max(context.time_s - course.at_s, 0.0)
 
     # the contacts ----------------------------------------------------------------------------
+
+    def _seen(self, observation: PlanarSample) -> frozenset[ContactPair]:
+        """The contacts as ψ reads them, read as often as ψ does (``LOG_RATE_HZ``)."""
+        cached = self._seen_at
+        if cached is None or observation.time_s - cached[0] >= 1.0 / LOG_RATE_HZ - 1e-9:
+            self._seen_at = cached = (
+                observation.time_s,
+                self.model.cell.contact_formation(observation).pairs,
+            )
+        return cached[1]
 
     @staticmethod
     def _target_pairs(context: RunContext) -> frozenset[ContactPair]:
@@ -560,7 +622,8 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             on_row = np.abs(sides) >= SAME  # the contacts this direction is theirs
             touching = any(pair in seen for pair, on in zip(pairs, on_row, strict=True) if on)
             nominal = along if bilateral or touching else along + self.guard_speed(cap, k_row)
-            rows.add(row, held, nominal, cap, k_row, float(row @ load))
+            theirs = tuple(pair for pair, on in zip(pairs, on_row, strict=True) if on)
+            rows.add(row, held, nominal, cap, k_row, float(row @ load), theirs, "kept")
 
     def made_rows(
         self,
@@ -571,14 +634,16 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         pressing: bool,
         context: RunContext,
         seen: frozenset[ContactPair],
+        tracking: Array,
     ) -> None:
-        """Approach the made contacts within the belief's uncertainty of their parts (every one
-        once ``pressing``) along their own directions at the guarded speed until ψ reads them
-        (``seen``), then press them. What a part's sensor reads along a made contact's direction
-        may be the friction of the kept contacts on that part (the made direction lies in their
-        tangent space): a made contact is pressed with the demonstrated push on top of what that
-        friction can take (the belief's friction coefficient times the kept contacts' normal
-        load on the part)."""
+        """Guard the made contacts within the belief's uncertainty of their parts: along each,
+        the course's motion (``tracking``), its speed bounded by the force row's cap. Once
+        ``pressing``, close every one: along its own direction at the guarded speed until ψ
+        reads it (``seen``), then by the push alone. What a part's sensor reads along a made
+        contact's direction may be the friction of the kept contacts on that part (the made
+        direction lies in their tangent space): a made contact is pressed with the demonstrated
+        push on top of what that friction can take (the belief's friction coefficient times the
+        kept contacts' normal load on the part)."""
         cell = self.model.cell
         uncertainty = {name: self.uncertainty_m(name) for name in cell.fixed_names}
         pairs = sorted(made, key=sorted)
@@ -615,8 +680,13 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             k_row = self.pair_stiffness(pair, met[:2], observation) * float(met @ row) ** 2
             if k_row * uncertainty[part] < HOLD_FLOOR_N:
                 continue  # as soft as the compliant joint: the course brings it
-            nominal = self.guard_speed(cap, k_row) if approaching else 0.0
-            rows.add(row, pressed, nominal, cap, k_row, float(row @ load))
+            if not approaching:
+                nominal = 0.0  # ψ reads it: held by the push alone
+            elif pressing:
+                nominal = self.guard_speed(cap, k_row)
+            else:
+                nominal = float(row @ tracking)  # the course, guarded by the force row's cap
+            rows.add(row, pressed, nominal, cap, k_row, float(row @ load), (pair,), "made")
 
     def _note_progress(self, context: RunContext, gap_m: float) -> None:
         progress = self._progress
@@ -653,7 +723,11 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         context.course_error_m = segment.distance_from(state)
         time_s, pace = self.advance(context, course, state)
         split = self.split(context, segment, time_s)
-        pressing = bool(split.made) and not course.carried and time_s >= segment.event_s
+        seen = self._seen(observation)
+        made_one = bool(split.made & seen)  # the event has begun: close the rest
+        pressing = (
+            bool(split.made) and not course.carried and (time_s >= segment.event_s or made_one)
+        )
         if pressing:  # the made contacts are closed from the event pose, held
             time_s = course.time_s = segment.event_s
             pace = 0.0
@@ -666,11 +740,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 correction[2] = self.gain_per_s * flush
         tracking = feedforward + correction
         rows = _Rows()
-        seen = self.model.cell.contact_formation(observation).pairs  # as ψ reads them
         if not context.formation.is_free:
             self.kept_rows(rows, split.kept, observation, segment, time_s, feedforward, seen)
         if split.made:
-            self.made_rows(rows, split.made, observation, segment, pressing, context, seen)
+            self.made_rows(
+                rows, split.made, observation, segment, pressing, context, seen, tracking
+            )
         velocity = rows.tangent(tracking)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)
@@ -679,7 +754,52 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         nominal = velocity
         total = np.array([*self._load_on(observation, set(observation.forces_n)), 0.0])
         applied = rows.sensed(total)
-        return self.controller(rows.reference(nominal), applied, context.time_s)
+        command = self.controller(rows.reference(nominal), applied, context.time_s)
+        self._remember(context, course, time_s, split, rows, seen, command)
+        return command
+
+    def _remember(
+        self,
+        context: RunContext,
+        course: _Course,
+        time_s: float,
+        split: ContactSplit,
+        rows: _Rows,
+        seen: frozenset[ContactPair],
+        command: Array,
+    ) -> None:
+        """Keep what this step did, for an explanation of a failure (:attr:`last`; per
+        contact in :attr:`notes`, the last step ψ read it, or the latest)."""
+        segment = course.segment
+        _, rate = segment.pose_at(time_s)
+        log_time_s = segment.log_start_s + time_s
+        self.last = StepNote(
+            context.time_s,
+            context.desired_event,
+            segment.demonstration,
+            log_time_s,
+            split,
+            course.pressing_from_s is not None,
+        )
+        speed = float(np.linalg.norm(command[:2]))
+        demonstrated = float(np.linalg.norm(rate[:2]))
+        for pairs, kind, target, measured in zip(
+            rows.pairs, rows.kinds, rows.targets, rows.measured, strict=True
+        ):
+            for pair in pairs:
+                if pair not in seen and pair in self.notes and self.notes[pair].seen:
+                    continue  # keep the last step ψ read it: where it was lost
+                self.notes[pair] = ContactNote(
+                    kind,
+                    context.time_s,
+                    pair in seen,
+                    target,
+                    measured,
+                    speed,
+                    demonstrated,
+                    segment.demonstration,
+                    log_time_s,
+                )
 
     def _tracking(
         self, course: _Course, time_s: float, pace: float, observation: PlanarSample
@@ -751,7 +871,7 @@ def _clearing_shift(near: Sequence[tuple[float, Array, float]], limit_m: float) 
         bounds=[*bounds, (None, 0.0)],
         method="highs",
     )
-    if not widest.success:
+    if not widest.success or widest.x is None:
         return np.zeros(2)
     margin = float(widest.x[2])
     # of the shifts that reach it, the shortest (|δx| + |δy| through δ = p − q, p, q ≥ 0)
@@ -762,7 +882,8 @@ def _clearing_shift(near: Sequence[tuple[float, Array, float]], limit_m: float) 
         bounds=[(0.0, limit_m)] * 4,
         method="highs",
     )
-    if not shortest.success:
+    if not shortest.success or shortest.x is None:
         return np.asarray(widest.x[:2], dtype=np.float64)
-    shift: Array = shortest.x[:2] - shortest.x[2:]
+    found = np.asarray(shortest.x, dtype=np.float64)
+    shift: Array = found[:2] - found[2:]
     return shift

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Literal, TypeVar, get_args
 
 import numpy as np
@@ -27,6 +27,7 @@ from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import CellModel, calibrate
 from hds_tasks.planar.cell import Array, PlanarSample
 from hds_tasks.planar.contact_driven import ContactDrivenController
+from hds_tasks.planar.explain import Explanation, Failure, explain
 from hds_tasks.planar.feature_frame import (
     FeatureFrameController,
     FeatureSegment,
@@ -134,13 +135,22 @@ class Skills:
 
     replay: Mapping[str, Sequence[ReplaySegment]]
     feature: Mapping[str, Sequence[FeatureSegment]]
+    waypoint_starts_s: Mapping[str, Sequence[float]] = field(default_factory=dict)
+    """Per waypoint demonstration: when its recording set off towards each waypoint after the
+    first (what an explanation of a failure points at)."""
 
     @classmethod
     def of(cls, spec: TaskSpec, logs: Mapping[str, PlanarLog], automaton: Automaton) -> Skills:
         """Every demonstration log's segments, both kinds."""
+        starts = {
+            name: [float(v) for v in times]
+            for name, log in logs.items()
+            if isinstance(times := log.metadata.get("waypoint_starts_s"), list)
+        }
         return cls(
             {name: segments_of(log, name, automaton, spec) for name, log in logs.items()},
             {name: feature_segments_of(log, name, automaton, spec) for name, log in logs.items()},
+            starts,
         )
 
 
@@ -164,6 +174,8 @@ class Execution:
     """The fixed parts' true placement errors ``(dx, dy[, dθ])`` in this trial's cell."""
     friction: float
     samples: tuple[PlanarSample, ...] = ()
+    explanation: Explanation | None = None
+    """Why it failed and what to change, in words (None on success)."""
 
 
 def execute(
@@ -261,6 +273,19 @@ def run_trial(
             and not world.cell.at_goal_pose(plant.last.pose)
         ):
             result = replace(result, success=False, reason=GOAL_POSE)
+        explanation = None
+        if not result.success:
+            contact = dec if isinstance(dec, ContactDrivenController) else None
+            failure = Failure(
+                result,
+                plant.last,
+                model,
+                None if contact is None else contact.last,
+                None if contact is None else contact.notes,
+                plant.peak_force_n,
+                plant.limit_n,
+            )
+            explanation = explain(failure, spec, skills.waypoint_starts_s)
         return Execution(
             result,
             plant.peak_force_n,
@@ -268,6 +293,7 @@ def run_trial(
             world.offsets_m(),
             world.friction,
             tuple(plant.samples or ()),
+            explanation,
         )
     finally:
         world.close()

@@ -109,6 +109,8 @@ class FeatureSegment:
     held: tuple[frozenset[ContactPair], ...] = ()
     """Per sample: the contacts the demonstrator held (ψ's contact formation on the recording
     cell, as it is: a state's formation may name fewer, a goal its declared contacts only)."""
+    log_start_s: float = 0.0
+    """The log time of the segment's first sample."""
 
     @property
     def transition(self) -> Transition:
@@ -280,6 +282,7 @@ def feature_segments_of(
                 log.forces_n[first:last],
                 tuple(parts),
                 tuple(cell.contact_formation(s).pairs for s in samples[first:last]),
+                float(log.time_s[first]),
             )
         )
     return found

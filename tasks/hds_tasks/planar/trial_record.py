@@ -44,6 +44,7 @@ def failure_location(done: Execution) -> dict[str, Any] | None:
         if pose is None
         else [round(pose.x_m, 5), round(pose.y_m, 5), round(math.degrees(pose.theta_rad), 3)],
         "formation": str(context.formation),
+        **({} if done.explanation is None else {"explanation": done.explanation.as_dict()}),
     }
 
 

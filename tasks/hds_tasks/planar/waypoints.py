@@ -135,13 +135,17 @@ def follow(
     world: PlanarWorld,
     plan: Sequence[Segment],
     on_sample: Callable[[PlanarSample], None] | None = None,
+    starts_s: list[float] | None = None,
 ) -> PlanarSample:
-    """Servo the stage through ``plan``; call ``on_sample`` after every physics step."""
+    """Servo the stage through ``plan``; call ``on_sample`` after every physics step, and
+    append the simulated time each segment starts at to ``starts_s``."""
     sample = world.sense()
     dt = world.sim.dt_s
     speed_limit, rate_limit = float(world.max_velocity[0]), float(world.max_velocity[2])
     achieved = np.zeros(2)
     for segment in plan:
+        if starts_s is not None:
+            starts_s.append(round(world.sim.time_s, 6))
         elapsed = stalled = 0.0
         end = segment.duration_s if segment.duration_s is not None else segment.timeout_s
         while elapsed < end:
@@ -197,15 +201,18 @@ def stale_message(
 
 
 def record(spec: TaskSpec, demonstration: DemonstrationSpec, seed: int = 0) -> PlanarLog:
-    """Execute one waypoint demonstration on the nominal cell and record it at the log rate."""
+    """Execute one waypoint demonstration on the nominal cell and record it at the log rate;
+    its metadata's ``waypoint_starts_s`` says when the stage set off towards each waypoint
+    after the first (log time, s: what an explanation of a failure points at)."""
     scene, waypoints = spec.scene, demonstration.waypoints
     if scene is None or waypoints is None:
         raise PlanarLogError(f"demonstration {demonstration.name!r} has no waypoints on a scene")
     world = PlanarWorld(scene, seed=seed)
-    return record_on(
+    starts: list[float] = []
+    log = record_on(
         world,
         Pose2(*waypoints[0].as_tuple()),
-        lambda keep: follow(world, segments(scene, waypoints), keep),
+        lambda keep: follow(world, segments(scene, waypoints), keep, starts),
         {
             "task": spec.name,
             "demonstration": demonstration.name,
@@ -213,3 +220,5 @@ def record(spec: TaskSpec, demonstration: DemonstrationSpec, seed: int = 0) -> P
             "digest": digest(scene, demonstration),
         },
     )
+    log.metadata["waypoint_starts_s"] = starts
+    return log

@@ -28,7 +28,7 @@ from hds.contacts import ContactFormation
 from hds.io import write_atomic
 from hds.planar import Part, Pose2
 from hds.planar.contacts import vertex_edge_distances
-from hds.planar.decompose import as_rectangle, convex_pieces, inset
+from hds.planar.decompose import as_rectangle, convex_pieces, inset_at_most
 from hds.sim import ForceTorqueSensor, JointStateSensor, LinkPoseSensor, Simulation
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
@@ -100,7 +100,8 @@ def _collisions(vertices: Array, thickness_m: float, files: _Files, stem: str) -
             origin = f'<origin xyz="{cx:.9g} {cy:.9g} 0" rpy="0 0 {angle:.9g}"/>'
             geometry = f'<box size="{2 * hx:.9g} {2 * hy:.9g} {thickness_m:.9g}"/>'
         else:
-            path = files.write(f"{stem}-{index}.obj", _obj(inset(piece, MESH_INSET_M), thickness_m))
+            shrunk, _ = inset_at_most(piece, MESH_INSET_M)  # a sliver: as much as it takes
+            path = files.write(f"{stem}-{index}.obj", _obj(shrunk, thickness_m))
             origin, geometry = "", f'<mesh filename="{path}"/>'
         elements.append(f"<collision>{origin}<geometry>{geometry}</geometry></collision>")
         elements.append(f"<visual>{origin}<geometry>{geometry}</geometry></visual>")

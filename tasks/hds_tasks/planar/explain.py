@@ -1,0 +1,312 @@
+"""Why a planar trial failed, in words, and what would likely fix it.
+
+From what the trial left — how it ended (:class:`~hds.runtime.RunResult`), the last
+observation, the robot's belief of the cell and, with the contact-driven DEC, what it last did
+with every contact it held or made (:class:`~hds_tasks.planar.contact_driven.ContactNote`) —
+and from the task file (its scene, its waypoint demonstrations and when each recording set off
+towards each waypoint), :func:`explain` says which contact was lost, met instead or never made,
+where and when, the force and speed the demonstration and the robot had there, and one concrete
+change to the task file: ``force_n`` on a waypoint, a slower waypoint, a chamfer or clearance
+larger than the simulator's collision rounding, a goal pose where the part rests, ψ's
+``contact_tolerance_m``, a longer exploration.
+"""
+
+from __future__ import annotations
+
+import bisect
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+from hds.automaton import StateId
+from hds.contacts import ContactPair
+from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
+from hds.spec.models import TaskSpec
+from hds_tasks.planar.calibration import CellModel
+from hds_tasks.planar.cell import PlanarSample, has_mesh_pieces
+from hds_tasks.planar.contact_driven import HOLD_FLOOR_N, ContactNote, ContactSplit, StepNote
+
+MESH_ROUNDING_M = 0.001
+"""How much the simulator rounds the corners of a part built with convex mesh pieces (its
+collision margin, :data:`hds_tasks.planar.world.MESH_INSET_M`): a chamfer or a clearance below
+this guides nothing."""
+
+
+@dataclass(frozen=True)
+class Explanation:
+    """A failed trial in words: what happened, and what to change (``kind`` names the case:
+    ``contact-lost``, ``contact-met``, ``contact-not-made``, ``goal-pose-off-seat``,
+    ``tolerance``, ``force-limit``, ``unknown-formation``, ``no-path``, ``no-demonstration``,
+    ``other``)."""
+
+    kind: str
+    what: str
+    change: str
+
+    def as_dict(self) -> dict[str, str]:
+        return {"kind": self.kind, "what": self.what, "change": self.change}
+
+
+@dataclass(frozen=True)
+class Failure:
+    """What a failed trial left, as :func:`explain` reads it."""
+
+    result: RunResult
+    last: PlanarSample | None
+    model: CellModel
+    step: StepNote | None = None
+    notes: Mapping[ContactPair, ContactNote] | None = None
+    peak_force_n: float = 0.0
+    limit_n: float = math.inf
+
+
+def _pair_text(pair: ContactPair) -> str:
+    return "–".join(sorted(pair))
+
+
+def _mm(metres: float) -> str:
+    return f"{metres * 1e3:.2f} mm"
+
+
+def waypoint_at(
+    spec: TaskSpec, demonstration: str, log_time_s: float, starts: Mapping[str, Sequence[float]]
+) -> str:
+    """``waypoint k of 'name'`` (1-based, as written) the demonstration was heading for at
+    ``log_time_s`` of its recording, or ``the demonstration 'name' at t = … s`` without the
+    recording's timing."""
+    times = starts.get(demonstration)
+    demo = next((d for d in spec.demonstrations if d.name == demonstration), None)
+    if not times or demo is None or demo.waypoints is None:
+        return f"the demonstration {demonstration!r} at t = {log_time_s:.2f} s of its recording"
+    segment = max(bisect.bisect_right(list(times), log_time_s) - 1, 0)
+    number = min(segment + 2, len(demo.waypoints))
+    return f"waypoint {number} of {demonstration!r}"
+
+
+def _parts_of(model: CellModel, pair: ContactPair) -> str:
+    names = model.scene.part_labels()
+    owners = [name for name, (vertices, edges) in names.items() if pair & {*vertices, *edges}]
+    fixed = [name for name in owners if name not in model.scene.moving_names()]
+    return fixed[0] if fixed else owners[0]
+
+
+def _lost(
+    failure: Failure,
+    lost: Sequence[ContactPair],
+    spec: TaskSpec,
+    starts: Mapping[str, Sequence[float]],
+) -> Explanation:
+    notes = failure.notes or {}
+    pair = next((p for p in lost if p in notes), lost[0])
+    where = _where(failure)
+    part = _parts_of(failure.model, pair)
+    note = notes.get(pair)
+    if note is None:
+        return Explanation(
+            "contact-lost",
+            f"the contact {_pair_text(pair)} with {part!r} was lost {where}",
+            "demonstrate that step pressing on the contact: give its waypoint force_n and put "
+            "the waypoint 2–3 mm beyond the surface",
+        )
+    waypoint = waypoint_at(spec, note.demonstration, note.log_time_s, starts)
+    what = (
+        f"the contact {_pair_text(pair)} with {part!r} was lost {where}: last held at "
+        f"t = {note.time_s:.2f} s, pressed with {note.robot_n:.1f} N for {note.demonstrated_n:.1f}"
+        f" N wanted, sliding at {note.speed_m_s * 1e3:.0f} mm/s (demonstrated "
+        f"{note.demonstrated_speed_m_s * 1e3:.0f} mm/s)"
+    )
+    if note.demonstrated_n <= 2 * HOLD_FLOOR_N:
+        change = (
+            f"the demonstration barely pressed on it there: give {waypoint} force_n (3–5 N) and "
+            "put its line 2–3 mm beyond the surface, so that the demonstration presses on the "
+            "contact while it slides along it"
+        )
+    else:
+        slower = max(note.demonstrated_speed_m_s / 2, 0.002)
+        change = f"slow {waypoint}: speed_m_s: {slower:.3f} (it slid at "
+        change += f"{note.demonstrated_speed_m_s * 1e3:.0f} mm/s there)"
+    return Explanation("contact-lost", what, change)
+
+
+def _met(
+    failure: Failure,
+    met: Sequence[ContactPair],
+    made: frozenset[ContactPair],
+    spec: TaskSpec,
+    starts: Mapping[str, Sequence[float]],
+) -> Explanation:
+    pair = met[0]
+    part = _parts_of(failure.model, pair)
+    model = failure.model
+    moving = model.scene.moving
+    fixed = next(p for p in model.scene.fixed if p.name == part) if part != moving.name else None
+    wanted = ", ".join(sorted(_pair_text(p) for p in made)) or "the next contacts"
+    what = f"met {_pair_text(pair)} on {part!r} {_where(failure)} instead of making {wanted}"
+    step = failure.step
+    waypoint = (
+        "the step's waypoint"
+        if step is None
+        else waypoint_at(spec, step.demonstration, step.log_time_s, starts)
+    )
+    rounded = has_mesh_pieces(moving.vertices) or (
+        fixed is not None and has_mesh_pieces(fixed.vertices)
+    )
+    sigma = max(model.sigmas_m().values(), default=0.0)
+    if rounded:
+        change = (
+            f"the simulator rounds the corners of {part!r} or of the moving part by about "
+            f"{_mm(MESH_ROUNDING_M)} (a part with a non-rectangular convex piece): a chamfer or "
+            "a clearance smaller than that does not guide the part; make the chamfer or the "
+            f"clearance larger than {_mm(MESH_ROUNDING_M)}, or pass farther from {part!r} in "
+            f"{waypoint}"
+        )
+    else:
+        change = (
+            f"the robot knows where {part!r} is to about ±{_mm(3 * sigma)}: give the passage "
+            f"more clearance than that, or demonstrate {waypoint} farther from {part!r} (or "
+            "more slowly)"
+        )
+    return Explanation("contact-met", what, change)
+
+
+def _where(failure: Failure) -> str:
+    pose = None if failure.last is None else failure.last.pose
+    at = f"at t = {failure.result.time_s:.2f} s"
+    if pose is None:
+        return at
+    return f"{at}, pose ({pose.x_m:.4f} m, {pose.y_m:.4f} m, {math.degrees(pose.theta_rad):.1f}°)"
+
+
+def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
+    """The goal's contacts reached away from a pose goal."""
+    goal = None if spec.scene is None else spec.scene.goal.pose
+    last = failure.last
+    if goal is None or last is None:
+        return Explanation(
+            "goal-pose-off-seat", f"ended away from the goal pose {_where(failure)}", ""
+        )
+    x, y, _ = goal.as_tuple()
+    off = math.hypot(last.pose.x_m - x, last.pose.y_m - y)
+    return Explanation(
+        "goal-pose-off-seat",
+        f"reached the goal's contacts {_mm(off)} from the goal pose {_where(failure)}",
+        "if the part rests in the seat there, the goal pose is off it: move the goal pose to "
+        f"x_m: {last.pose.x_m:.4f}, y_m: {last.pose.y_m:.4f}, theta_deg: "
+        f"{math.degrees(last.pose.theta_rad):.1f}, or give tolerance_m: "
+        f"{math.ceil(off * 1e4 + 1) / 1e4:g}",
+    )
+
+
+def _not_made(
+    failure: Failure,
+    split: ContactSplit | None,
+    goal: StateId,
+    target: StateId | None,
+    spec: TaskSpec,
+    starts: Mapping[str, Sequence[float]],
+) -> Explanation:
+    model = failure.model
+    scene = model.scene
+    last = failure.last
+    made = sorted(split.made, key=sorted) if split is not None else []
+    if last is None or not made:
+        return Explanation(
+            "other",
+            f"the demonstrated motion ran out {_where(failure)} without the event",
+            "demonstrate that step again, going on a little past the event",
+        )
+    gaps = model.cell.gaps(last, made)
+    gap, _, part = min(gaps, key=lambda found: found[0])
+    pair = made[gaps.index(min(gaps, key=lambda found: found[0]))]
+    what = (
+        f"pressed on without making {_pair_text(pair)} with {part!r} {_where(failure)}: the "
+        f"robot believes it {_mm(gap)} away"
+    )
+    tolerance = model.cell.contact_tolerance_m(part)
+    if target == goal and scene.goal.pose is not None and not model.cell.at_goal_pose(last.pose):
+        off_seat = _off_seat(failure, spec)
+        return Explanation(off_seat.kind, what, off_seat.change)
+    if gap <= 3 * tolerance:
+        change = (
+            f"the part presses on {part!r} {_mm(gap)} from where ψ counts it as touching "
+            f"(contact_tolerance_m {_mm(tolerance)}): give the scene contact_tolerance_m: "
+            f"{math.ceil(gap * 1e4 + 1) / 1e4:g}"
+        )
+        return Explanation("tolerance", what, change)
+    step = failure.step
+    waypoint = (
+        "the step's waypoint"
+        if step is None
+        else waypoint_at(spec, step.demonstration, step.log_time_s, starts)
+    )
+    change = (
+        f"{waypoint} may end short of the contact: put it 2–3 mm beyond the contact with "
+        "force_n, so that the demonstration presses it closed"
+    )
+    return Explanation("contact-not-made", what, change)
+
+
+def explain(failure: Failure, spec: TaskSpec, starts: Mapping[str, Sequence[float]]) -> Explanation:
+    """The failed trial ``failure`` in words, and what in the task file ``spec`` to change
+    (``starts``: per demonstration, when its recording set off towards each waypoint)."""
+    result = failure.result
+    context = result.context
+    automaton = context.automaton
+    desired = context.desired_event
+    reason = result.reason
+    step = failure.step
+    split = step.split if step is not None and step.desired == desired else None
+    if reason == "force-limit":
+        what = (
+            f"a fixed part's load reached {failure.peak_force_n:.0f} N (limit "
+            f"{failure.limit_n:.0f} N) {_where(failure)}"
+        )
+        waypoint = (
+            "the waypoint there"
+            if step is None
+            else waypoint_at(spec, step.demonstration, step.log_time_s, starts)
+        )
+        change = f"lower force_n on {waypoint}, or slow it (speed_m_s)"
+        return Explanation("force-limit", what, change)
+    if reason == UNKNOWN_FORMATION:
+        return Explanation(
+            "unknown-formation",
+            f"met the formation {context.formation} {_where(failure)}, which exploration never saw",
+            "explore longer (hds discover FILE --budget-s with more seconds), or give a "
+            "demonstration that goes through it",
+        )
+    if reason == NO_PATH:
+        return Explanation(
+            "no-path",
+            f"no demonstrated way on from state {context.state} {_where(failure)}",
+            f"give a demonstration that goes on from state {context.state} "
+            f"({context.formation}) to the goal",
+        )
+    if reason == "no-demonstration":
+        return Explanation(
+            "no-demonstration",
+            f"no demonstration of the planned step {desired}",
+            "record the demonstrations again (hds demonstrate FILE --all)",
+        )
+    if reason == "goal-pose":
+        return _off_seat(failure, spec)
+    if desired is None:
+        return Explanation("other", f"the trial ended: {reason}", "")
+    source = automaton.state(desired[0]).formation.unrefined.pairs
+    target = automaton.state(desired[1]).formation.unrefined.pairs
+    if reason == UNEXPECTED_EVENT:
+        reached = context.formation.unrefined.pairs
+        kept = split.kept if split is not None else source & target
+        lost = sorted(kept - reached, key=sorted)
+        met = sorted(reached - source - target, key=sorted)
+        if met:
+            made = split.made if split is not None else target - source
+            return _met(failure, met, made, spec, starts)
+        if lost:
+            return _lost(failure, lost, spec, starts)
+        gone = sorted(source - reached, key=sorted)
+        if gone:
+            return _lost(failure, gone, spec, starts)
+    if reason in (TIMEOUT, UNEXPECTED_EVENT):
+        return _not_made(failure, split, context.goal, desired[1], spec, starts)
+    return Explanation("other", f"the trial ended: {reason} {_where(failure)}", "")
