@@ -78,7 +78,7 @@ def test_plan_and_run_with_every_controller(discovered: Path) -> None:
     code, output = _hds("plan", discovered, "--disposition", "reliable", "--json")
     assert code == 0, output
     plan = json.loads(output[output.index("{") :])
-    for dec in ("feature", "replay", "force"):
+    for dec in ("contact", "feature", "replay", "force"):
         code, output = _hds(
             "run", discovered, "--disposition", "reliable", "--dec", dec, "--trials", "2", "--json"
         )
@@ -488,7 +488,11 @@ def test_a_failed_trial_says_where_it_failed(discovered: Path) -> None:
     output = trial({**plan.job, "max_time_s": 0.2}, plan.trials[0], True)
     failure = output.result["failure"]
     assert output.result["success"] is False and failure["reason"] == "timeout"
-    assert set(failure) == {"reason", "state", "desired", "time_s", "pose", "formation"}
+    assert set(failure) == {
+        *("reason", "state", "desired", "time_s", "pose", "formation", "explanation")
+    }
+    assert failure["explanation"]["kind"] == "time-limit"  # the trial's, not the DEC's
+    assert set(failure["explanation"]) == {"kind", "what", "change"}
     assert failure["desired"].count("->") == 1 and len(failure["pose"]) == 3
     assert 0.2 <= failure["time_s"] < 0.3
     assert output.recording is not None

@@ -42,7 +42,7 @@ GOAL = read_task(TASK_FILE).goal
 
 
 def _own_cell(row, replan: bool, max_time_s: float = 40.0, **fields) -> execution.Trial:
-    """Trial on the cell the row's demonstration was recorded on (feature-frame DEC)."""
+    """Trial on the cell the row's demonstration was recorded on (the contact-driven DEC)."""
     return execution.Trial(
         row.recorded_seed,
         row.start_pose,
@@ -50,7 +50,7 @@ def _own_cell(row, replan: bool, max_time_s: float = 40.0, **fields) -> executio
         GOAL,
         max_time_s,
         replan,
-        **{"dec": "feature", **fields},
+        **{"dec": "contact", **fields},
     )
 
 
@@ -282,10 +282,10 @@ def test_hds_run_executes_the_planned_path() -> None:
     assert data["path"] == plan["path"] and data["kind"] == "epp" and data["trials"] == 1
     assert data["successes"] + sum(data["failures"].values()) == 1
     assert len(data["executed_paths"]) == 1 and data["executed_paths"][0][0] == plan["start"]
-    assert data["dec"] == "feature"  # the default DEC
+    assert data["dec"] == "contact"  # the default DEC
     for args, message in [
         (["run", "peg_in_hole", "--dec", "feature"], "unknown DEC 'feature' for peg_in_hole"),
-        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use feature, replay, force"),
+        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use contact, feature, replay, force"),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
         (["run", "spindle", "--gui"], "--gui needs a display and this session has none"),
@@ -308,6 +308,7 @@ def test_a_failed_run_says_where_in_its_text_output() -> None:
         result.output
     )
     assert ", pose [" in result.output and ", formation {" in result.output
+    assert "\n  what happened: " in result.output and "\n  what to change: " in result.output
 
 
 def test_run_and_table_options_take_effect() -> None:
@@ -355,7 +356,7 @@ def test_the_summary_reads_the_claims_off_the_rows() -> None:
             "name": name,
             "kind": kind,
             "disposition": disposition,
-            "dec": "feature",
+            "dec": "contact",
             "replanning": False,
             "successes": successes,
             "trials": 20,
@@ -372,7 +373,7 @@ def test_the_summary_reads_the_claims_off_the_rows() -> None:
     }
     line = summary_table({"run": result}).splitlines()[2]
     assert line == (
-        "| run | feature | off | 18–20/20 | 95 % | 25 % | 18/20 vs 10/20 (a) | EPP fast (5.50 s) |"
+        "| run | contact | off | 18–20/20 | 95 % | 25 % | 18/20 vs 10/20 (a) | EPP fast (5.50 s) |"
     )
     result["rows"].append(row("epp-short", "epp", "short", 20, 5.5))  # the same path as fast
     assert summary_table({"run": result}).splitlines()[2].endswith("| EPP fast/short (5.50 s) |")

@@ -14,8 +14,10 @@ fixed part's force sensor is loaded, the moving part touches it, and the vertex�
 nearest each other (within a gate of the belief's uncertainty) must be at zero distance. Each
 such sample is a measurement of the part's position error ``(dx, dy)`` with a Kalman update
 (prior: the calibration's covariance), so a part touched along two directions is known to a few
-hundredths of a millimetre. The candidate pairs that carry the sensed force are told apart by
-their contact normals (a non-negative split of the force over the friction cones); pairs that
+hundredths of a millimetre. The nearest pair is taken as touching, and the contacts ψ
+confirmed while they carry load; another candidate only where the force is more than those can
+carry within their friction cones (the fewest contacts that explain the load: the friction of a
+slide is not a second contact). Pairs that
 push the same way cannot be told apart, so only the nearest is taken, and a part's orientation
 stays as calibrated (which corner of an almost flush face touches is exactly what a force
 cannot tell).
@@ -50,11 +52,17 @@ GATE_SIGMAS = 3.0
 tolerance, are not taken as the contact."""
 FLOOR_SIGMA_M = 2e-5
 """The belief never becomes more certain than this (the measurements are not independent)."""
+SPLIT_RIDGE = 1e-2
+"""The weight of the contact forces' squares in a split of a load over candidate contacts: forces
+of the load's size cost a hundredth of its square, a squeeze of the part between two walls at ten
+times the load costs as much as leaving the whole load unexplained."""
 STEP_M = 1e-5
 """Finite-difference step of the measurement Jacobian."""
 CARRYING_FRACTION = 0.2
-"""A candidate pair is taken as a contact when its share of the sensed force (a non-negative
-least-squares split over the candidates' normals) is at least this fraction of it."""
+"""A force this fraction of the sensed one (at least ``LOADED_N``) is what a contact must carry:
+a confirmed contact is taken when its share of a split over the candidates' normals is at least
+this, another candidate only when the taken ones leave at least this much unexplained and it
+explains that much more."""
 PARALLEL_COS = math.cos(math.radians(10.0))
 """Candidate pairs whose contact normals are within 10° of each other push the part the same
 way: the sensed force cannot tell which of them touches, so only the nearest is taken (two
@@ -201,9 +209,10 @@ class CellModel:
         self, name: str, sample: PlanarSample, held: frozenset[frozenset[str]]
     ) -> list[Pair]:
         """The vertex–edge pairs between the moving parts and part ``name`` that carry the
-        measured load: of the pairs within the gate of the belief (for the ``held`` ones, of the
-        calibration), those whose contact normals a non-negative combination of explains the
-        sensed force (the nearest pair always)."""
+        measured load, of the pairs within the gate of the belief (for the ``held`` ones, of the
+        calibration): the nearest pair, the ``held`` ones a split over the normals says carry
+        load, and any other only while the force is more than those carry within their friction
+        cones (added one at a time, first the one whose normal carries most of the load)."""
         fixed = self._part(name, self.estimate[name])
         tolerance = self.cell.contact_tolerance_m(name)
         gate = GATE_SIGMAS * self._sigma(name) + tolerance
@@ -240,28 +249,36 @@ class CellModel:
                 distinct.append(candidate)
         candidates = distinct
         force = np.asarray(sample.forces_n[name], dtype=float)
-        # each contact transmits a force within its friction cone: two generators per pair
-        mu = self.friction
-        generators = [
-            push + side * mu * np.array([-push[1], push[0]])
-            for _, _, push in candidates
-            for side in (-1.0, 1.0)
-        ]
-        weights, _ = scipy.optimize.nnls(np.array(generators).T, force)
-        normal = weights.reshape(-1, 2).sum(axis=1)
+        carrying = max(LOADED_N, CARRYING_FRACTION * float(np.linalg.norm(force)))
         # the contacts ψ confirmed: carrying by the split over their normals alone (the
         # friction cones, at the most friction the scene allows, would let the nearest pair
         # explain a wedge's load by itself)
-        pushes = np.array([push for _, _, push in candidates])
-        frictionless, _ = scipy.optimize.nnls(pushes.T, force)
-        carrying = max(LOADED_N, CARRYING_FRACTION * float(np.linalg.norm(force)))
-        return [
-            pair
+        frictionless, _ = _split(force, np.array([push for _, _, push in candidates]).T)
+        taken = [
+            index
             for index, (_, pair, _) in enumerate(candidates)
-            if index == 0
-            or normal[index] >= carrying
-            or (_labels(pair, fixed) in held and frictionless[index] >= carrying)
+            if index == 0 or (_labels(pair, fixed) in held and frictionless[index] >= carrying)
         ]
+        # any other pair only where those cannot carry the force within their friction cones
+        # (at the most friction the scene allows): of several ways to explain a load, the one
+        # with the fewest contacts (a slide's friction is not a second contact), each added the
+        # one whose normal carries most of what is left (a load straight down is a face's under
+        # it, not two walls' friction)
+        pushes = [push for _, _, push in candidates]
+        while True:
+            residual = _unexplained(force, [pushes[k] for k in taken], self.friction)
+            rest = [k for k in range(len(candidates)) if k not in taken]
+            if residual < carrying or not rest:
+                break
+            best = min(
+                rest, key=lambda k: _unexplained(force, [pushes[j] for j in [*taken, k]], 0.0)
+            )
+            if _unexplained(force, [pushes[j] for j in [*taken, best]], self.friction) > (
+                residual - carrying
+            ):
+                break
+            taken.append(best)
+        return [candidates[k][1] for k in sorted(taken)]
 
     def _residuals(self, name: str, offset: Array, pairs: list[Pair]) -> Array:
         fixed = self._part(name, offset)
@@ -294,6 +311,28 @@ class CellModel:
         self.covariance[name] = _floored(updated)
         self.updates += 1
         return True
+
+
+def _split(force: Array, generators: Array) -> tuple[Array, float]:
+    """A non-negative combination of the columns of ``generators`` (2 × G) that makes
+    ``force``, and what of the force it leaves (N). Ridge-regularised (``SPLIT_RIDGE``): two
+    almost opposite contacts could make any force by squeezing the part with forces far beyond
+    it, which explains nothing."""
+    count = generators.shape[1]
+    stacked = np.vstack([generators, math.sqrt(SPLIT_RIDGE) * np.eye(count)])
+    weights, _ = scipy.optimize.nnls(stacked, np.concatenate([force, np.zeros(count)]))
+    return weights, float(np.linalg.norm(generators @ weights - force))
+
+
+def _unexplained(force: Array, pushes: Sequence[Array], friction: float) -> float:
+    """How much of ``force`` no non-negative combination of contacts pushing along ``pushes``
+    within their friction cones (coefficient ``friction``) carries (N)."""
+    generators = [
+        push + side * friction * np.array([-push[1], push[0]])
+        for push in pushes
+        for side in (-1.0, 1.0)
+    ]
+    return _split(force, np.array(generators).T)[1]
 
 
 def _labels(pair: Pair, fixed: Part) -> frozenset[str]:

@@ -47,16 +47,16 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-import scipy.optimize
+import scipy.linalg
 
 from hds.automaton import StateId, Transition
 from hds.contacts import ContactPair
 from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.control.force import ForceController, ForceReference
-from hds.planar import Pose2, classify
+from hds.planar import Pose2
 from hds.runtime import TIMEOUT
-from hds_tasks.planar.calibration import GATE_SIGMAS, CellModel
+from hds_tasks.planar.calibration import GATE_SIGMAS, LOADED_N, CellModel
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.feature_frame import (
     FeatureSegment,
@@ -70,6 +70,7 @@ from hds_tasks.planar.feature_frame import (
     in_frame,
 )
 from hds_tasks.planar.logs import LOG_RATE_HZ
+from hds_tasks.planar.passage import crowded, near_samples, shift
 from hds_tasks.planar.replay import TRACKING_GAIN_PER_S
 
 HOLD_FLOOR_N = 1.0
@@ -159,7 +160,7 @@ class _Rows:
     pairs: list[tuple[ContactPair, ...]] = field(default_factory=list)
     """The contacts each row holds or makes."""
     kinds: list[str] = field(default_factory=list)
-    """``kept`` or ``made``, per row."""
+    """``kept``, ``made`` or ``felt`` (a load no contact of the belief explains), per row."""
 
     def add(
         self,
@@ -402,42 +403,43 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         self, context: RunContext, segment: FeatureSegment, start: int
     ) -> tuple[Array, float]:
         """In free motion: the shift of the course (world, m) that keeps it the belief's
-        uncertainty of a part away from every feature of the part it passes closer than that
-        (one the demonstrator did not touch there; the contacts the event makes aside), as far
-        as the passage leaves room on its other side (a stem lowered into a slot 0.2 mm off a
-        wall the robot knows to 0.6 mm passes it in the middle); and the course time by which
-        the shift is in place (the first such sample). In contact the kept contacts guide the
-        part, and a shift would take it off the course they hold it to (measured on a bar
-        pivoted down into a slot: 5 of 6 trials without, 1 of 6 with)."""
+        uncertainty of a part away from every feature the demonstrator did not touch there (the
+        contacts the event makes aside), as far as the passage leaves room on its other side
+        (:func:`~hds_tasks.planar.passage.shift`: a peg lowered between two blocks the belief
+        puts closer together than the demonstrator had them goes down the middle), along the
+        surfaces of those contacts (the null space of their normals at the event); and the
+        course time by which the shift is in place (the first sample nearer a part than that).
+        In contact the kept contacts guide the part, and a shift would take it off the course
+        they hold it to (measured on a bar pivoted down into a slot: 5 of 6 trials without, 1
+        of 6 with)."""
         cell = self.model.cell
         placed = segment.frame.pose(cell)
         made = context.automaton.state(segment.target).formation.unrefined.pairs
-        reach = max(self.uncertainty_m(name) for name in cell.fixed_names)
-        closest: dict[ContactPair, tuple[float, Array, float]] = {}
-        first_s = math.inf
-        for k in range(start, segment.event_index + 1):
-            touched = segment.held[k] if segment.held else frozenset()
-            sample = PlanarSample(
-                0.0, placed.compose(Pose2(*segment.pose[k])), float(segment.channels[k, 0])
+        room = {name: self.uncertainty_m(name) for name in cell.fixed_names}
+        # as far as the belief puts any part from where the demonstrator had it, relative to the
+        # frame's part, and the uncertainty beyond that
+        offsets = {name: np.array(value[:2]) for name, value in self.model.offsets_m().items()}
+        anchor = offsets.get(segment.frame.position, np.zeros(2))
+        moved = max(float(np.linalg.norm(value - anchor)) for value in offsets.values())
+        limit = moved + max(room.values())
+        samples = range(start, segment.event_index + 1)
+        course = [
+            cell.moving_parts(
+                placed.compose(Pose2(*segment.pose[k])), float(segment.channels[k, 0])
             )
-            for moving in cell.moving_parts(sample.pose, sample.compression_m):
-                for contact in classify(moving, cell.fixed, reach):
-                    pair = frozenset(contact.pair)
-                    part = (
-                        contact.edge_part
-                        if contact.edge_part in cell.fixed_names
-                        else contact.vertex_part
-                    )
-                    margin = self.uncertainty_m(part)
-                    if pair in made or pair in touched or contact.distance_m >= margin:
-                        continue  # intended, or clear enough
-                    first_s = min(first_s, float(segment.time_s[k]))
-                    if pair not in closest or contact.distance_m < closest[pair][0]:
-                        ((_, towards, _),) = cell.gaps(sample, [pair])  # to its nearest point
-                        closest[pair] = (contact.distance_m, towards, margin)
-        if not closest:
+            for k in samples
+        ]
+        meant = [made | (segment.held[k] if segment.held else frozenset()) for k in samples]
+        nears = near_samples(course, cell.fixed, meant, room, limit)
+        first = min((k for k, near in nears if crowded(near)), default=None)
+        if first is None:
             return np.zeros(2), 0.0
-        return _clearing_shift(list(closest.values()), reach), first_s
+        at_event = PlanarSample(0.0, course[-1][0].pose, float(segment.channels[samples[-1], 0]))
+        normals = cell.press_directions(at_event, made)
+        # normals within ALIGNED of each other are one direction (two block tops a few mrad apart)
+        along = scipy.linalg.null_space(np.array(normals), rcond=ALIGNED) if normals else np.eye(2)
+        nearby = [near for _, near in nears]
+        return shift(nearby, limit, along), float(segment.time_s[start + first])
 
     def _clear_run(self, context: RunContext, segment: FeatureSegment) -> Array | None:
         """In a free state, for the scene's ``free_clearance_m``: where the course up to its
@@ -688,6 +690,26 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 nominal = float(row @ tracking)  # the course, guarded by the force row's cap
             rows.add(row, pressed, nominal, cap, k_row, float(row @ load), (pair,), "made")
 
+    def felt_rows(self, rows: _Rows, observation: PlanarSample) -> None:
+        """Yield to a load the belief does not explain: a fixed part whose sensor reads more
+        than ``LOADED_N`` with none of the step's rows on it is touched where the robot does
+        not believe it is (a cap's leg landing on a post's chamfer the calibration puts 0.35 mm
+        away): along the load the part is held with ``HOLD_FLOOR_N``, the course going on in
+        the other directions, so that it slides along what it met (down the chamfer) instead of
+        jamming into it."""
+        covered = self._touched([pair for pairs in rows.pairs for pair in pairs])
+        for name, force in sorted(observation.forces_n.items()):
+            load = np.array([*force, 0.0])
+            size = float(np.linalg.norm(load))
+            if name in covered or size <= LOADED_N:
+                continue
+            row = rows.free(load / size)
+            if row is None:
+                continue
+            cap = FORCE_MARGIN * HOLD_FLOOR_N + FORCE_MARGIN_N
+            stiffness = self.controller.stiffness_n_m
+            rows.add(row, HOLD_FLOOR_N, 0.0, cap, stiffness, float(row @ load), (), "felt")
+
     def _note_progress(self, context: RunContext, gap_m: float) -> None:
         progress = self._progress
         if progress.entry_s != context.state_entry_time_s:
@@ -746,6 +768,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             self.made_rows(
                 rows, split.made, observation, segment, pressing, context, seen, tracking
             )
+        self.felt_rows(rows, observation)
         velocity = rows.tangent(tracking)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)
@@ -853,37 +876,3 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         progress = self._progress
         last = progress.at_s if progress.entry_s == context.state_entry_time_s else -math.inf
         return TIMEOUT if min(context.time_s - last, ran_out_s) > PATIENCE_S else None
-
-
-def _clearing_shift(near: Sequence[tuple[float, Array, float]], limit_m: float) -> Array:
-    """The smallest shift ``δ`` (m, world) that moves each feature pair ``(distance d,
-    direction n into the contact, room wanted u)`` to at least ``u`` away — ``d − n·δ ≥ u`` —
-    within ``±limit_m``; where the pairs leave less room than that on both sides, the shift
-    that leaves the most to the nearest (a linear programme)."""
-    normals = np.array([normal for _, normal, _ in near])
-    slack = np.array([distance - room for distance, _, room in near])
-    bounds = [(-limit_m, limit_m)] * 2
-    # the largest margin t reachable (at most 0: every pair with its room)
-    widest = scipy.optimize.linprog(
-        [0.0, 0.0, -1.0],
-        A_ub=np.hstack([normals, np.ones((len(near), 1))]),
-        b_ub=slack,
-        bounds=[*bounds, (None, 0.0)],
-        method="highs",
-    )
-    if not widest.success or widest.x is None:
-        return np.zeros(2)
-    margin = float(widest.x[2])
-    # of the shifts that reach it, the shortest (|δx| + |δy| through δ = p − q, p, q ≥ 0)
-    shortest = scipy.optimize.linprog(
-        np.ones(4),
-        A_ub=np.hstack([normals, -normals]),
-        b_ub=slack - margin + 1e-9,
-        bounds=[(0.0, limit_m)] * 4,
-        method="highs",
-    )
-    if not shortest.success or shortest.x is None:
-        return np.asarray(widest.x[:2], dtype=np.float64)
-    found = np.asarray(shortest.x, dtype=np.float64)
-    shift: Array = found[:2] - found[2:]
-    return shift

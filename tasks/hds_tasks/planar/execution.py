@@ -284,6 +284,7 @@ def run_trial(
                 None if contact is None else contact.notes,
                 plant.peak_force_n,
                 plant.limit_n,
+                trial.max_time_s,
             )
             explanation = explain(failure, spec, skills.waypoint_starts_s)
         return Execution(

@@ -22,7 +22,7 @@ from hds.automaton import StateId
 from hds.contacts import ContactPair
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
 from hds.spec.models import TaskSpec
-from hds_tasks.planar.calibration import CellModel
+from hds_tasks.planar.calibration import LOADED_N, CellModel
 from hds_tasks.planar.cell import PlanarSample, has_mesh_pieces
 from hds_tasks.planar.contact_driven import HOLD_FLOOR_N, ContactNote, ContactSplit, StepNote
 
@@ -36,8 +36,8 @@ this guides nothing."""
 class Explanation:
     """A failed trial in words: what happened, and what to change (``kind`` names the case:
     ``contact-lost``, ``contact-met``, ``contact-not-made``, ``goal-pose-off-seat``,
-    ``tolerance``, ``force-limit``, ``unknown-formation``, ``no-path``, ``no-demonstration``,
-    ``other``)."""
+    ``tolerance``, ``force-limit``, ``time-limit``, ``unknown-formation``, ``no-path``,
+    ``no-demonstration``, ``other``)."""
 
     kind: str
     what: str
@@ -58,10 +58,12 @@ class Failure:
     notes: Mapping[ContactPair, ContactNote] | None = None
     peak_force_n: float = 0.0
     limit_n: float = math.inf
+    max_time_s: float = math.inf
+    """The trial's time limit."""
 
 
 def _pair_text(pair: ContactPair) -> str:
-    return "–".join(sorted(pair))
+    return "-".join(sorted(pair))  # as a formation prints it
 
 
 def _mm(metres: float) -> str:
@@ -226,11 +228,14 @@ def _not_made(
     if target == goal and scene.goal.pose is not None and not model.cell.at_goal_pose(last.pose):
         off_seat = _off_seat(failure, spec)
         return Explanation(off_seat.kind, what, off_seat.change)
-    if gap <= 3 * tolerance:
+    kept_parts = {_parts_of(model, pair) for pair in split.kept} if split is not None else set()
+    load = last.support_forces_n.get(part, 0.0)
+    felt = load > LOADED_N and part not in kept_parts  # touched, but not where ψ counts it
+    if gap <= 3 * tolerance or felt:
         change = (
-            f"the part presses on {part!r} {_mm(gap)} from where ψ counts it as touching "
-            f"(contact_tolerance_m {_mm(tolerance)}): give the scene contact_tolerance_m: "
-            f"{math.ceil(gap * 1e4 + 1) / 1e4:g}"
+            f"the part presses on {part!r} ({load:.1f} N) {_mm(gap)} from where ψ counts it as "
+            f"touching (contact_tolerance_m {_mm(tolerance)}): give the scene "
+            f"contact_tolerance_m: {math.ceil(gap * 1e4 + 1) / 1e4:g}"
         )
         return Explanation("tolerance", what, change)
     step = failure.step
@@ -268,6 +273,16 @@ def explain(failure: Failure, spec: TaskSpec, starts: Mapping[str, Sequence[floa
         )
         change = f"lower force_n on {waypoint}, or slow it (speed_m_s)"
         return Explanation("force-limit", what, change)
+    if reason == TIMEOUT and result.time_s >= failure.max_time_s:
+        what = f"the trial's time limit of {failure.max_time_s:g} s ran out {_where(failure)}"
+        if desired is not None:
+            what += f", on the step {desired[0]} → {desired[1]}"
+        return Explanation(
+            "time-limit",
+            what,
+            "the demonstrated path takes about that long: demonstrate its slow waypoints faster "
+            "(a higher speed_m_s), or plan a faster path (hds run FILE --disposition fast)",
+        )
     if reason == UNKNOWN_FORMATION:
         return Explanation(
             "unknown-formation",

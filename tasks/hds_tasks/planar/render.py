@@ -295,3 +295,91 @@ def render_clearance(
     axes.set_title(title or "free motion to the first contact")
     axes.legend(loc="upper right", fontsize=8)
     return _save_png(figure, path, 110)
+
+
+SPLIT_COLOURS = {"kept": "#2ca02c", "made": "#e8913a", "broken": "#d62728"}
+SPLIT_TEXT = {
+    "kept": "kept: force-held along its normal",
+    "made": "made: approached, guarded, pressed",
+    "broken": "broken: left along its normal",
+}
+
+
+def render_split(
+    cell: PlanarCell,
+    sample: PlanarSample,
+    split: Mapping[str, Sequence[frozenset[str]]],
+    tangent: np.ndarray,
+    path: str | os.PathLike[str],
+    title: str = "",
+) -> Path:
+    """What the contact-driven DEC controls at ``sample`` for an event whose contacts split as
+    ``split`` (``kept``, ``made``, ``broken``: lists of pairs): each contact drawn at its
+    point with an arrow — kept ones along the normal the force is held on, made ones along the
+    way the part closes them, broken ones along the way it leaves them — and ``tangent`` (the
+    direction in the plane the course is tracked along, position-controlled) at the part's
+    centre. Written atomically as a PNG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    moving = cell.moving_parts(sample.pose, sample.compression_m)
+    points = np.vstack([part.world_vertices() for part in moving])
+    size = float(np.ptp(points, axis=0).max())
+    figure, axes = plt.subplots(figsize=(9, 4.5))
+    for part in cell.fixed:
+        _draw_part(axes, part, FIXED_COLOUR, "#333333", size)
+    for part in moving:
+        _draw_part(axes, part, "#c9d9ef", "#0b2f66", size)
+    arrow = 0.15 * size
+    tips = [points]
+    for kind, pairs in split.items():
+        ordered = sorted(pairs, key=sorted)
+        if not ordered:
+            continue
+        where = cell.pair_points(sample, ordered)
+        directions = (
+            [d for _, d, _ in cell.gaps(sample, ordered)]
+            if kind == "made"
+            else cell.press_directions(sample, ordered)
+        )
+        for pair, point, direction in zip(ordered, where, directions, strict=True):
+            heading = -direction if kind == "broken" else direction
+            colour = SPLIT_COLOURS[kind]
+            axes.annotate(
+                "",
+                xy=point + heading * arrow,
+                xytext=point,
+                arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 2},
+            )
+            tips.append(np.array([point + heading * arrow * 1.3]))
+            axes.plot(*point, "o", color=colour, ms=7)
+            axes.text(
+                *(point + heading * arrow * 1.15),
+                "-".join(sorted(pair)),
+                color=colour,
+                fontsize=10,
+                weight="bold",
+                ha="center",
+                va="center",
+            )
+        axes.plot([], [], color=SPLIT_COLOURS[kind], lw=2, label=SPLIT_TEXT[kind])
+    centre = points.mean(axis=0)
+    unit = tangent / max(float(np.linalg.norm(tangent)), 1e-12)
+    axes.annotate(
+        "",
+        xy=centre + unit * arrow,
+        xytext=centre,
+        arrowprops={"arrowstyle": "-|>", "color": MOVING_COLOUR, "lw": 2, "ls": "--"},
+    )
+    axes.plot([], [], color=MOVING_COLOUR, lw=2, ls="--", label="tangent: the course, tracked")
+    shown = np.vstack(tips)
+    low, high = shown.min(axis=0) - 0.05 * size, shown.max(axis=0) + 0.05 * size
+    axes.set_xlim(low[0], high[0])
+    axes.set_ylim(low[1], high[1])
+    for text in axes.texts:
+        text.set_clip_on(True)
+    _label_plane(axes, title or "kept, made and broken contacts")
+    axes.legend(loc="upper left", fontsize=8)
+    return _save_png(figure, path, 110)

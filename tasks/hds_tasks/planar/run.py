@@ -2,7 +2,8 @@
 
 Trial ``k`` runs on the randomised cell of seed ``cell_seed(seed, k)`` (the scene's
 ``variation``), starting at rest at the start pose (or a pose drawn from the start region),
-with the feature-frame DEC (the default), paper 1's replay DEC or the force DEC; the segments come
+with the contact-driven DEC (the default), the feature-frame DEC, paper 1's replay DEC or the
+force DEC; the segments come
 from the task file's recorded demonstrations (``hds demonstrate FILE --all``). The trials are a
 :class:`~hds.experiments.Sweep` run by the caller's :class:`~hds.experiments.Runner`.
 """

@@ -91,8 +91,8 @@ plugin = TaskPlugin(
     experiments=(
         Experiment(
             "spindle-table",
-            "Demonstrated and EPP paths executed by the robot (Table 1): the feature-frame DEC, "
-            "the paper's replay and the force DEC as baselines",
+            "Demonstrated and EPP paths executed by the robot (Table 1): the contact-driven DEC, "
+            "the feature-frame DEC, the paper's replay and the force DEC as baselines",
             _settings(),
             _run,
             _plot,

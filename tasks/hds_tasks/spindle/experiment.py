@@ -1,6 +1,7 @@
 """``spindle-table``: paper 1's Table 1 in simulation — demonstrated and planned paths executed
-by the robot, each ``trials`` times, with the DECs of ``dec`` side by side: the feature-frame
-DEC (the default), the paper's entry-relative replay and the force DEC (the baselines).
+by the robot, each ``trials`` times, with the DECs of ``dec`` side by side: the contact-driven
+DEC (the default), the feature-frame DEC it replaced, the paper's entry-relative replay and the
+force DEC (the baselines).
 
 Rows: every demonstration's own state path (kind ``demonstrated``: the plan is the demonstrated
 path, each state copied from that demonstration), and the EPP path of every disposition (kind
@@ -65,11 +66,12 @@ class SpindleTableSettings(BaseModel):
     )
     trials: int = Field(20, ge=1, description="Executions per row.")
     dec: Annotated[tuple[DecName, ...], CommaSeparated] = Field(
-        ("feature",),
+        ("contact",),
         min_length=1,
-        description="Controllers, comma-separated, side by side: feature (the feature-frame "
-        "DEC, the default), replay (paper 1's entry-relative replay, the baseline), force "
-        "(the replay with the push force-controlled).",
+        description="Controllers, comma-separated, side by side: contact (the contact-driven "
+        "DEC, the default), feature (the feature-frame DEC it replaced), replay (paper 1's "
+        "entry-relative replay, the baseline), force (the replay with the push "
+        "force-controlled).",
     )
     replanning: Literal["off", "on", "both"] = Field(
         "both", description="Rows without replanning (the paper), with it, or both."
@@ -104,7 +106,7 @@ class Row:
     start_pose: tuple[float, float, float]
     recorded_seed: int
     """The seed of the cell the (first) replayed demonstration was recorded on."""
-    dec: DecName = "feature"
+    dec: DecName = "contact"
 
     @property
     def identity(self) -> dict[str, Any]:
@@ -411,14 +413,14 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     settings = SpindleTableSettings(
         seed=request.seed,
         trials=request.trials,
-        dec=(dec_name(request.dec or "feature"),),
+        dec=(dec_name(request.dec or "contact"),),
         replanning="on" if request.replan else "off",
         dispositions=(request.disposition or "balanced",),
     )
     planning = executions_job(request)
     automaton = Automaton.from_spec(spec)
     table = Table.of(spec, logs, planning["weights"], execution_outcomes(planning, automaton))
-    dec = dec_name(request.dec or "feature")
+    dec = dec_name(request.dec or "contact")
     row = table.row("epp", request.disposition or "balanced", dec, request.replan)
     outcomes = runner.run(sweep(task_file, logs, [row], settings, "run", planning))
     return {

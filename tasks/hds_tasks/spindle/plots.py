@@ -10,7 +10,7 @@ from typing import Any
 
 from hds.io import write_atomic
 
-DEFAULT_DEC = "feature"
+DEFAULT_DEC = "contact"
 
 
 def _label(row: Mapping[str, Any]) -> str:

@@ -1,0 +1,236 @@
+"""The contact-driven DEC's rules, each on a small case: the split of an event's contacts, the
+generalised rows, the guarded speed, the stiffness met through a compliant joint, the passage
+shift of a free course, and the belief's reading of which contacts carry a load."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
+import pytest
+from hds_tasks.planar.calibration import CellModel, _labels
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.contact_driven import (
+    HOLD_FLOOR_N,
+    ContactDrivenController,
+    ContactSplit,
+    _Rows,
+)
+from hds_tasks.planar.force_replay import planar_force_controller
+from hds_tasks.planar.passage import Near, crowded, near_samples, shift
+
+from hds.automaton import Automaton
+from hds.contacts import ContactPair
+from hds.planar import Part, Polygon, Pose2
+from hds.spec import TaskSpec, parse_task, read_task
+
+TASKS = Path(__file__).resolve().parents[2] / "tasks" / "hds_tasks"
+
+BAR_IN_SLOT = """
+hds: 1
+name: bar-in-slot
+scene:
+  fixed:
+  - name: plate
+    vertices: [[-0.05335, -0.0204], [0.05335, -0.0204], [0.05335, 0.0], [0.03515, 0.0],
+               [0.03515, -0.0023], [-0.03515, -0.0023], [-0.03515, 0.0], [-0.05335, 0.0]]
+  moving:
+    name: bar
+    vertices: [[-0.0339, -0.0037], [0.0339, -0.0037], [0.0339, 0.0037], [-0.0339, 0.0037]]
+  start:
+    pose: {x_m: -0.0042, y_m: 0.04738, theta_deg: 25}
+  goal:
+    contacts: [[A, '5'], [B, '5']]
+states:
+  - {id: 1, label: free, contacts: [], dof: 3}
+  - {id: 2, contacts: [['5', A]], dof: 2}
+  - {id: 3, label: goal, contacts: [['5', A], ['5', B]], dof: 1}
+  - {id: 4, contacts: [['5', A], [g, s4]], dof: 1}
+  - {id: 5, contacts: [['5', A], ['6', A], [f, s1], [f, s4]], dof: 0}
+transitions: [[1, 2], [2, 3], [4, 3], [5, 3], [2, 5]]
+start: 1
+goal: 3
+"""
+"""A 67.8 mm bar tilted into a slot 70.3 mm long and 2.3 mm deep (plate vertices a–h, edges
+1–8; bar vertices A–D, edges s1–s4): its corner A on the slot floor 5, its end s4 near the
+slot's top corner g, and at the slot's bottom corner f (a vertex–vertex contact)."""
+
+
+def _spec() -> TaskSpec:
+    return parse_task(BAR_IN_SLOT).spec
+
+
+def _pairs(*pairs: tuple[str, str]) -> frozenset[ContactPair]:
+    return frozenset(frozenset(pair) for pair in pairs)
+
+
+def _split(spec: TaskSpec, source: int, target: int) -> ContactSplit:
+    context = SimpleNamespace(desired_event=(source, target), automaton=Automaton.from_spec(spec))
+    cell = PlanarCell(spec.scene, {})  # type: ignore[arg-type]
+    return ContactSplit.of(context, cell)  # type: ignore[arg-type]
+
+
+def test_an_event_splits_its_contacts_into_kept_made_and_broken() -> None:
+    spec = _spec()
+    pivot = _split(spec, 2, 3)  # the far end laid down on the floor: A stays where it is
+    assert pivot == ContactSplit(_pairs(("A", "5")), _pairs(("B", "5")), frozenset())
+    leave = _split(spec, 4, 3)  # the end leaves the slot's corner as the far end lands
+    assert leave.kept == _pairs(("A", "5")) and leave.made == _pairs(("B", "5"))
+    assert leave.broken == _pairs(("g", "s4"))
+
+
+def test_a_vertex_vertex_contact_has_no_normal_to_hold_and_is_left_to_the_course() -> None:
+    spec = _spec()
+    cell = PlanarCell(spec.scene, {})  # type: ignore[arg-type]
+    corner = _pairs(("A", "5"), ("A", "6"), ("f", "s1"), ("f", "s4"))
+    assert cell.corner_pairs(corner) == corner  # A in the corner f: a point on a point
+    assert cell.corner_pairs(_pairs(("A", "5"), ("g", "s4"))) == frozenset()
+    split = _split(spec, 5, 3)
+    assert split.kept == frozenset() and split.broken == frozenset()
+    assert split.made == _pairs(("B", "5"))
+
+
+def _controller(spec: TaskSpec) -> ContactDrivenController:
+    scene = spec.scene
+    assert scene is not None
+    limits = np.array([0.08, 0.08, 1.0])
+    return ContactDrivenController(
+        [],
+        model=CellModel(scene, {}),
+        controller=planar_force_controller(limits, 1 / 240, 30.0, scene.contact_stiffness_n_m),
+        max_velocity=limits,
+    )
+
+
+def test_a_contacts_row_moves_its_point_along_the_normal_a_turn_included() -> None:
+    """A contact's row times a command (vx, vy, ω) is how fast the contact point moves along
+    the normal (v + ω × r, r from the bar's origin to the point), up to the row's norm: a turn
+    about the bar's centre moves its end on the floor too."""
+    dec = _controller(_spec())
+    sample = PlanarSample(0.0, Pose2(-0.004, 0.012, math.radians(25)), 0.0)
+    pair = frozenset({"A", "5"})
+    down = np.array([0.0, -1.0])
+    (row,) = dec.generalised(sample, [pair], down[None, :])
+    (point,) = dec.model.cell.pair_points(sample, [pair])
+    arm = point - np.array([-0.004, 0.012])
+    norm = math.hypot(1.0, arm[0])  # |(d, r × d)| with d = (0, -1): r × d = -r_x
+    assert np.linalg.norm(row) == pytest.approx(1.0)
+    for command in (np.array([0.0, -0.01, 0.0]), np.array([0.003, 0.0, 0.2])):
+        moved = command[:2] + command[2] * np.array([-arm[1], arm[0]])
+        assert row @ command * norm == pytest.approx(moved @ down)
+
+
+def test_the_guarded_speed_raises_the_force_by_at_most_the_cap_in_one_step() -> None:
+    dec = _controller(_spec())
+    dt = dec.controller.dt_s
+    stiffness = 4e5
+    speed = dec.guard_speed(2.0, stiffness)
+    assert speed * dt * stiffness == pytest.approx(2.0)
+    assert dec.guard_speed(1e6, stiffness) == pytest.approx(0.08)  # never past the stage's
+
+
+def test_a_contact_on_the_compliant_part_meets_the_spring_in_series_along_its_axis() -> None:
+    """The spindle's plunger (P–S) slides on a 200 N/m spring along x: pressed along x, a
+    contact of the plunger meets the spring and the contact in series; across the axis, or on
+    the spindle itself, the contact alone."""
+    spec = read_task(TASKS / "spindle" / "spindle.yaml")
+    dec = _controller(spec)
+    sample = PlanarSample(0.0, Pose2(0.0, 0.0, 0.0), 0.0)
+    contact = dec.controller.stiffness_n_m
+    along, across = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    plunger, spindle = frozenset({"P", "9"}), frozenset({"A", "9"})
+    assert dec.pair_stiffness(plunger, along, sample) == pytest.approx(
+        1 / (1 / contact + 1 / 200.0)
+    )
+    assert dec.pair_stiffness(plunger, across, sample) == pytest.approx(contact)
+    assert dec.pair_stiffness(spindle, along, sample) == pytest.approx(contact)
+
+
+def _box(name: str, left: float, right: float, bottom: float, top: float, labels: str) -> Part:
+    corners = np.array([[left, bottom], [right, bottom], [right, top], [left, top]])
+    vertices = tuple(labels[:4])
+    return Part(name, Polygon(corners, vertices, tuple(f"{name}{k}" for k in range(4))))
+
+
+def _descent(fixed: list[Part], meant: frozenset[ContactPair] = frozenset()) -> list[Near]:
+    """A 20 mm peg lowered from 30 mm to 0.2 mm above y = 0: the nears of its course."""
+    peg = _box("peg", -0.01, 0.01, 0.0, 0.02, "ABCD")
+    course = [[peg.at(Pose2(0.0, height, 0.0))] for height in np.linspace(0.03, 0.0002, 30)]
+    room = {part.name: 6e-4 for part in fixed}
+    found = near_samples(course, fixed, [meant] * len(course), room, 1e-3)
+    return [near for _, near in found]
+
+
+def test_a_free_course_between_two_parts_is_shifted_to_the_middle_of_the_passage() -> None:
+    """Two blocks 21 mm apart with the right one believed 0.8 mm to the left: the peg's course
+    would go 0.3 mm into it; shifted sideways, it goes down the middle (0.1 mm a side, less
+    than the room wanted, the most there is)."""
+    left = _box("left", -0.03, -0.0105, 0.0, 0.015, "abcd")
+    right = _box("right", 0.0097, 0.03, 0.0, 0.015, "efgh")
+    sideways = np.array([[1.0], [0.0]])
+    found = shift(_descent([left, right]), 1e-3, sideways)
+    assert found == pytest.approx([-4e-4, 0.0], abs=2e-5)
+    assert any(crowded(near) for near in _descent([left, right]))
+
+
+def test_a_free_course_near_one_part_keeps_the_room_and_goes_no_farther() -> None:
+    wall = _box("wall", 0.0102, 0.03, 0.0, 0.015, "efgh")  # 0.2 mm from the peg's side
+    found = shift(_descent([wall]), 1e-3, np.eye(2))
+    assert found == pytest.approx([-4e-4, 0.0], abs=2e-5)  # 0.6 mm of room, not more
+    far = _box("far", 0.02, 0.03, 0.0, 0.015, "efgh")
+    assert shift(_descent([far]), 1e-3, np.eye(2)) == pytest.approx([0.0, 0.0])
+    assert shift(_descent([wall]), 1e-3, np.zeros((2, 0))) == pytest.approx([0.0, 0.0])
+
+
+def test_the_contacts_a_course_goes_to_make_want_no_room() -> None:
+    """The peg lowered to 0.2 mm over a floor: the floor is what the course
+    goes to touch, so its course is not lifted away from it."""
+    floor = _box("floor", -0.03, 0.03, -0.01, 0.0, "efgh")
+    meant = frozenset({frozenset({"A", "floor2"}), frozenset({"B", "floor2"})})
+    assert shift(_descent([floor], meant), 1e-3, np.eye(2)) == pytest.approx([0.0, 0.0])
+    assert shift(_descent([floor]), 1e-3, np.eye(2))[1] > 0  # unmeant, it would be
+
+
+def test_the_belief_takes_a_second_contact_only_where_the_first_cannot_carry_the_load() -> None:
+    """The bar's corner A slides on the slot floor while its end s4 passes 0.75 mm from the
+    slot's top corner g (inside the belief's gate): a load the slide's friction explains is
+    the floor's alone and tells nothing of where the plate is along x (a split of it over
+    both contacts had the plate moved 0.56 mm in x); one no friction cone of the floor holds is
+    the corner's too."""
+    spec = _spec()
+    assert spec.scene is not None
+    model = CellModel(spec.scene, {"plate": [0.328e-3, -1.112e-3, -5.389e-3]})
+    pose = Pose2(-3.73e-3, 14.28e-3, math.radians(24.68))
+    floor = frozenset({frozenset({"5", "A"})})
+    fixed = model._part("plate", model.estimate["plate"])
+
+    def taken(force: tuple[float, float]) -> list[list[str]]:
+        sample = PlanarSample(0.0, pose, 0.0, {"plate": force})
+        return [sorted(_labels(pair, fixed)) for pair in model._pairs("plate", sample, floor)]
+
+    assert taken((-1.53, -2.89)) == [["5", "A"]]  # within the floor's friction cone
+    assert taken((-2.9, -1.0)) == [["5", "A"], ["g", "s4"]]  # beyond it: the corner pushes
+    model.observe(PlanarSample(0.0, pose, 0.0, {"plate": (-1.53, -2.89)}), floor)
+    assert model.offsets_m()["plate"][0] == pytest.approx(0.328e-3, abs=1e-6)
+
+
+def test_a_load_the_belief_does_not_explain_is_yielded_to() -> None:
+    """A load on the plate with no contact of the step on it (the belief has the plate
+    elsewhere): held along the load at the floor force, not pushed into; a load the step's own
+    contacts are on, or one within the sensors' noise, is left to them."""
+    dec = _controller(_spec())
+    sample = PlanarSample(0.0, Pose2(0.0, 0.004, 0.0), 0.0, {"plate": (3.0, -3.0)})
+    rows = _Rows()
+    dec.felt_rows(rows, sample)
+    assert rows.kinds == ["felt"] and rows.targets == [HOLD_FLOOR_N] and rows.nominal == [0.0]
+    assert rows.rows[0] == pytest.approx([math.sqrt(0.5), -math.sqrt(0.5), 0.0])
+    held = _Rows()
+    held.add(np.array([0.0, -1.0, 0.0]), 2.0, 0.0, 4.0, 1e5, 3.0, (frozenset({"A", "5"}),))
+    dec.felt_rows(held, sample)
+    assert held.kinds == ["kept"]
+    quiet = _Rows()
+    dec.felt_rows(quiet, replace(sample, forces_n={"plate": (0.2, -0.2)}))
+    assert quiet.rows == []
