@@ -8,10 +8,11 @@ Prints, measured in one run on this machine:
   simulator ground truth's for comparison;
 - the wall time and coverage of ``hds discover spindle`` for a given budget;
 - one execution trial through ``HybridSystem`` (monitor online) per DEC: its real-time factor;
-- with ``--experiment``: the wall time of ``spindle-table`` with the default (feature-frame) DEC
-  alone; the whole table (20 trials per row, every row, the feature-frame DEC and the baselines
-  replay and force) on randomised and on recorded cells; and the default DEC on further seeds,
-  each written as JSON and PNG to ``--out`` (the docs' copy by default).
+- with ``--experiment``: the wall time of ``spindle-table`` with the default (contact-driven)
+  DEC alone; the whole table (20 trials per row, every row, the contact-driven DEC and the
+  baselines feature, replay and force) on randomised and on recorded cells; and the default
+  DEC on further seeds, randomised and recorded cells, each written as JSON and PNG to
+  ``--out`` (the docs' copy by default).
 
     python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR] [--seeds 1,2]]
 """
@@ -28,7 +29,7 @@ import time
 from pathlib import Path
 
 from hds_tasks.planar.cell import PlanarSample
-from hds_tasks.planar.execution import Trial, execute
+from hds_tasks.planar.execution import DECS, Trial, execute
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.spindle.cell import world
 from hds_tasks.spindle.discovery import discover
@@ -55,7 +56,8 @@ def main() -> None:
         "--seeds",
         type=lambda text: [int(s) for s in text.split(",") if s],
         default=[1, 2],
-        help="further seeds of the randomised cells for the default DEC (comma-separated)",
+        help="further seeds of the randomised and recorded cells for the default DEC "
+        "(comma-separated)",
     )
     args = parser.parse_args()
     print(
@@ -94,25 +96,26 @@ def main() -> None:
         f"discovery: {len(found.formations)} formations, {len(found.transitions)} transitions "
         f"in {found.simulated_s:.0f} s simulated, {found.wall_s:.1f} s wall"
     )
-    for dec in ("feature", "replay", "force"):
+    for dec in DECS:
         trial_speed(dec)
     if not args.experiment:
         return
     runner = Runner(RunnerOptions(workers=os.cpu_count() or 1, progress=False))
-    timed = run(SpindleTableSettings(trials=args.trials, dec=("feature",)), runner)
+    timed = run(SpindleTableSettings(trials=args.trials, dec=("contact",)), runner)
     print(
-        f"spindle-table, feature DEC only (randomised cells, {args.trials} trials per row, "
+        f"spindle-table, contact DEC only (randomised cells, {args.trials} trials per row, "
         f"replanning off and on): {sum(r['trials'] for r in timed['rows'])} trials in "
         f"{timed['wall_time_s']:.1f} s wall on {os.cpu_count()} workers"
     )
     for cells in ("randomised", "recorded"):
-        settings = SpindleTableSettings(
-            trials=args.trials, cells=cells, dec=("feature", "replay", "force")
-        )
+        settings = SpindleTableSettings(trials=args.trials, cells=cells, dec=DECS)
         _write(run(settings, runner), args.out / f"spindle-table-{cells}.png")
     for seed in args.seeds:  # the default DEC on other seeds: does the result depend on seed 0?
-        settings = SpindleTableSettings(trials=args.trials, seed=seed, dec=("feature",))
-        _write(run(settings, runner), args.out / f"spindle-table-randomised-seed{seed}.png")
+        for cells in ("randomised", "recorded"):
+            settings = SpindleTableSettings(
+                trials=args.trials, seed=seed, cells=cells, dec=("contact",)
+            )
+            _write(run(settings, runner), args.out / f"spindle-table-{cells}-seed{seed}.png")
 
 
 def _write(result: dict[str, object], png: Path) -> None:

@@ -1209,8 +1209,8 @@ def run(
         typer.Option(
             "--dec",
             help="The discrete event controller the plugin offers (the planar plugins: "
-            "feature, the feature-frame DEC, the default; replay, paper 1's; force; "
-            "peg_in_hole: force, the default, or dmp).",
+            "contact, the contact-driven DEC, the default; feature, the feature-frame DEC; "
+            "replay, paper 1's; force; peg_in_hole: force, the default, or dmp).",
             show_default=False,
         ),
     ] = None,

@@ -185,8 +185,9 @@ class WaypointSpec(PoseSpec):
     speed_m_s: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
         None,
         description="The speed of this segment (default: the stage's): the stage moves along "
-        "the straight line from the previous waypoint to this one at this speed, its heading "
-        "turning in proportion (at most the stage's rate).",
+        "the straight line from the previous waypoint to this one at this speed (it servos at "
+        "5/s to a reference point that runs along the line), its heading turning in proportion "
+        "(at most the stage's rate).",
     )
     force_n: Annotated[float, Field(gt=0, allow_inf_nan=False)] | None = Field(
         None,
@@ -199,8 +200,9 @@ class WaypointSpec(PoseSpec):
     )
     duration_s: Duration | None = Field(
         None,
-        description="How long to servo towards the pose (default: until it is reached or the "
-        "motion stalls against a contact).",
+        description="How long to servo towards the pose (default: until it is reached, within "
+        "0.2 mm and 0.3°, or the motion stalls against a contact, slower than 0.5 mm/s for "
+        "0.3 s; at most 1.5 times the segment's travel time at its speed plus 1 s).",
     )
 
 

@@ -394,8 +394,9 @@ class SceneSpec(_Strict):
     free_clearance_m: Positive | None = Field(
         0.001,
         description="In free motion, where the demonstrated course keeps at least this far "
-        "from every fixed part as the robot knows them (m), the feature-frame DEC follows the "
-        "course at up to the stage's top speed instead of the demonstrator's pace (its waits "
+        "from every fixed part as the robot knows them (m), the contact-driven and feature-frame "
+        "DECs follow the course at up to the stage's top speed instead of the demonstrator's "
+        "pace (its waits "
         "and slow settling); closer in, and in contact, the demonstrated pace. Null: the "
         "demonstrated pace everywhere.",
     )

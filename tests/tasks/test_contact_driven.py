@@ -234,3 +234,22 @@ def test_a_load_the_belief_does_not_explain_is_yielded_to() -> None:
     quiet = _Rows()
     dec.felt_rows(quiet, replace(sample, forces_n={"plate": (0.2, -0.2)}))
     assert quiet.rows == []
+
+
+def test_a_contact_made_opposite_the_kept_ones_is_left_to_the_course_not_pressed() -> None:
+    """The bar flat on the slot floor (A and B on 5): a contact made above it (its top edge s3
+    up to the corner g, a key slid under a lip) cannot be pressed closed without leaving the
+    floor; the far corner B made while A alone is held lays the bar's face flush on the floor."""
+    dec = _controller(_spec())
+    flat = PlanarSample(0.0, Pose2(0.0, 0.0014, 0.0), 0.0)
+    floor = frozenset({frozenset({"A", "5"}), frozenset({"B", "5"})})
+    under = ContactSplit(floor, frozenset({frozenset({"g", "s3"})}), frozenset())
+    assert not dec.pressable(under, flat, free=False)
+    tilted = PlanarSample(0.0, Pose2(0.0, 0.0014 + 0.0339 * math.sin(0.1), 0.1), 0.0)
+    pivot = ContactSplit(
+        frozenset({frozenset({"A", "5"})}), frozenset({frozenset({"B", "5"})}), frozenset()
+    )
+    source, target = frozenset({frozenset({"A", "5"})}), floor
+    assert dec.pressable(pivot, tilted, False, source, target)
+    assert not dec.pressable(pivot, tilted, False, source, source)  # no face: turned by the course
+    assert dec.pressable(under, flat, free=True)  # nothing kept in free motion

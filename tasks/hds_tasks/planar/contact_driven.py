@@ -690,6 +690,42 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 nominal = float(row @ tracking)  # the course, guarded by the force row's cap
             rows.add(row, pressed, nominal, cap, k_row, float(row @ load), (pair,), "made")
 
+    def pressable(
+        self,
+        split: ContactSplit,
+        observation: PlanarSample,
+        free: bool,
+        source: frozenset[ContactPair] = frozenset(),
+        target: frozenset[ContactPair] = frozenset(),
+    ) -> bool:
+        """Whether a press can close the made contacts: one of them along a direction the kept
+        contacts do not hold (within ``ALIGNED``, as :meth:`made_rows` adds them), or a face
+        the target formation has flush and the ``source`` formation has not (laid flush by
+        turning). A contact made opposite the kept ones (a key slid under a lip while held on
+        the floor) cannot be pressed closed without leaving them: the course makes it, and goes
+        on past the demonstrated event to where the demonstrator went."""
+        cell = self.model.cell
+        if cell.flush_turn(observation, target) is not None:
+            if cell.flush_turn(observation, source) is None:
+                return True
+        kept = [] if free else sorted(split.kept, key=sorted)
+        kept = [pair for pair, on in zip(kept, cell.facing(observation, kept), strict=True) if on]
+        held = _Rows()
+        if kept:
+            normals = np.array(cell.press_directions(observation, kept))
+            for row in self.generalised(observation, kept, normals):
+                free_row = held.free(row)
+                if free_row is not None:
+                    held.rows.append(free_row)
+        made = sorted(split.made, key=sorted)
+        directions = cell.press_directions(observation, made)
+        if not directions:
+            return False
+        return any(
+            held.free(row) is not None
+            for row in self.generalised(observation, made, np.array(directions))
+        )
+
     def felt_rows(self, rows: _Rows, observation: PlanarSample) -> None:
         """Yield to a load the belief does not explain: a fixed part whose sensor reads more
         than ``LOADED_N`` with none of the step's rows on it is touched where the robot does
@@ -748,7 +784,16 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         seen = self._seen(observation)
         made_one = bool(split.made & seen)  # the event has begun: close the rest
         pressing = (
-            bool(split.made) and not course.carried and (time_s >= segment.event_s or made_one)
+            bool(split.made)
+            and not course.carried
+            and (time_s >= segment.event_s or made_one)
+            and self.pressable(
+                split,
+                observation,
+                context.formation.is_free,
+                context.formation.unrefined.pairs,
+                self._target_pairs(context),
+            )
         )
         if pressing:  # the made contacts are closed from the event pose, held
             time_s = course.time_s = segment.event_s
