@@ -67,6 +67,9 @@ FLOOR, FAR = frozenset({"A", "5"}), frozenset({"B", "5"})
 PIVOT = ContactSplit(frozenset({FLOOR}), frozenset({FAR}), frozenset())
 
 
+TILTED = Pose2(0.0, 0.004, math.radians(10))
+
+
 def _spec(goal: str = CONTACTS, bar: str = BAR) -> TaskSpec:
     return parse_task(TASK % (bar, goal)).spec
 
@@ -78,7 +81,7 @@ def _failure(
     state: StateId = 2,
     path: tuple[StateId, ...] = (2, 3),
     formation: ContactFormation | None = None,
-    pose: Pose2 = Pose2(0.0, 0.004, math.radians(10)),
+    pose: Pose2 = TILTED,
     forces: Mapping[str, tuple[float, float]] | None = None,
     notes: Mapping[ContactPair, ContactNote] | None = None,
     **extra: float,

@@ -285,7 +285,10 @@ def test_hds_run_executes_the_planned_path() -> None:
     assert data["dec"] == "contact"  # the default DEC
     for args, message in [
         (["run", "peg_in_hole", "--dec", "feature"], "unknown DEC 'feature' for peg_in_hole"),
-        (["run", "spindle", "--dec", "bogus"], "unknown DEC 'bogus': use contact, feature, replay, force"),
+        (
+            ["run", "spindle", "--dec", "bogus"],
+            "unknown DEC 'bogus': use contact, feature, replay, force",
+        ),
         (["run", "examples/spindle_like.yaml"], "name the task plugin in 'task:'"),
         (["run", "spindle", "-d", "nope"], "unknown disposition 'nope'"),
         (["run", "spindle", "--gui"], "--gui needs a display and this session has none"),

@@ -705,9 +705,9 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         the floor) cannot be pressed closed without leaving them: the course makes it, and goes
         on past the demonstrated event to where the demonstrator went."""
         cell = self.model.cell
-        if cell.flush_turn(observation, target) is not None:
-            if cell.flush_turn(observation, source) is None:
-                return True
+        new_face = cell.flush_turn(observation, source) is None
+        if new_face and cell.flush_turn(observation, target) is not None:
+            return True
         kept = [] if free else sorted(split.kept, key=sorted)
         kept = [pair for pair, on in zip(kept, cell.facing(observation, kept), strict=True) if on]
         held = _Rows()
