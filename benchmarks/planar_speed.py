@@ -138,7 +138,13 @@ def main() -> None:
     parser.add_argument("--budget-s", type=float, default=60.0)
     parser.add_argument("--execute", action="store_true", help="also run the whole pipeline")
     parser.add_argument("--trials", type=int, default=6)
-    parser.add_argument("--shapes", action="store_true", help="issue 15's six new shapes")
+    parser.add_argument("--shapes", action="store_true", help="the six test shapes")
+    parser.add_argument(
+        "--shape-decs",
+        type=lambda text: tuple(text.split(",")),
+        default=("contact", "force"),
+        help="DECs of --shapes (comma-separated; default contact,force)",
+    )
     parser.add_argument("--seeds", type=int, nargs="+", default=[0], help="cells of --shapes")
     args = parser.parse_args()
     print(
@@ -157,7 +163,7 @@ def main() -> None:
             120.0,
             args.trials,
             files=path.parent,
-            decs=("force",),
+            decs=args.shape_decs,
             replanning=(False,),
             disposition="reliable",
             seeds=tuple(args.seeds),

@@ -87,6 +87,8 @@ SPINDLE_RUNS = {
     "recorded cells, seed 0": "recorded",
     "randomised cells, seed 1": "randomised-seed1",
     "randomised cells, seed 2": "randomised-seed2",
+    "recorded cells, seed 1": "recorded-seed1",
+    "recorded cells, seed 2": "recorded-seed2",
 }
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import pytest
@@ -69,16 +70,16 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
     for cells in ("recorded", "randomised"):
         assert f"<!-- hds:spindle-results {cells} -->" in page
         table = hooks.spindle_results(PAGES, cells)
-        # (5 demonstrations + 5 dispositions) × replanning off/on × 3 DECs
-        assert table.count("\n") == 60 + 2
-    for seed in (1, 2):
-        assert hooks.spindle_results(PAGES, f"randomised-seed{seed}").count("\n") == 20 + 2
+        # (5 demonstrations + 5 dispositions) × replanning off/on × 4 DECs
+        assert table.count("\n") == 80 + 2
+    for seed, cells in itertools.product((1, 2), ("randomised", "recorded")):
+        assert hooks.spindle_results(PAGES, f"{cells}-seed{seed}").count("\n") == 20 + 2
     assert hooks.SPINDLE_SUMMARY in page
     summary = hooks.spindle_summary(PAGES)
-    # one line per run, DEC and replanning setting: 2 runs × 3 DECs × 2 + 2 seeds × 1 × 2
-    assert summary.count("\n") == 12 + 4 + 2
+    # one line per run, DEC and replanning setting: 2 runs × 4 DECs × 2 + 4 runs × 1 × 2
+    assert summary.count("\n") == 16 + 8 + 2
     randomised = hooks.spindle_results(PAGES, "randomised")
-    assert "| EPP reliable | feature | off |" in randomised and "| EPP reliable (replay) |" in (
+    assert "| EPP reliable | contact | off |" in randomised and "| EPP reliable (replay) |" in (
         randomised
     )
 

@@ -220,19 +220,24 @@ def test_the_belief_takes_a_second_contact_only_where_the_first_cannot_carry_the
 def test_a_load_the_belief_does_not_explain_is_yielded_to() -> None:
     """A load on the plate with no contact of the step on it (the belief has the plate
     elsewhere): held along the load at the floor force, not pushed into; a load the step's own
-    contacts are on, or one within the sensors' noise, is left to them."""
+    rows are on, a kept contact psi reads (one the course tracks, as soft as the compliant
+    joint: the spindle's tip on the left chamfer), or one within the sensors' noise, is left
+    to them."""
     dec = _controller(_spec())
     sample = PlanarSample(0.0, Pose2(0.0, 0.004, 0.0), 0.0, {"plate": (3.0, -3.0)})
     rows = _Rows()
-    dec.felt_rows(rows, sample)
+    dec.felt_rows(rows, sample, frozenset())
     assert rows.kinds == ["felt"] and rows.targets == [HOLD_FLOOR_N] and rows.nominal == [0.0]
     assert rows.rows[0] == pytest.approx([math.sqrt(0.5), -math.sqrt(0.5), 0.0])
     held = _Rows()
     held.add(np.array([0.0, -1.0, 0.0]), 2.0, 0.0, 4.0, 1e5, 3.0, (frozenset({"A", "5"}),))
-    dec.felt_rows(held, sample)
+    dec.felt_rows(held, sample, frozenset())
     assert held.kinds == ["kept"]
+    tracked = _Rows()
+    dec.felt_rows(tracked, sample, frozenset({frozenset({"A", "5"})}))
+    assert tracked.rows == []
     quiet = _Rows()
-    dec.felt_rows(quiet, replace(sample, forces_n={"plate": (0.2, -0.2)}))
+    dec.felt_rows(quiet, replace(sample, forces_n={"plate": (0.2, -0.2)}), frozenset())
     assert quiet.rows == []
 
 
@@ -253,3 +258,26 @@ def test_a_contact_made_opposite_the_kept_ones_is_left_to_the_course_not_pressed
     assert dec.pressable(pivot, tilted, False, source, target)
     assert not dec.pressable(pivot, tilted, False, source, source)  # no face: turned by the course
     assert dec.pressable(under, flat, free=True)  # nothing kept in free motion
+
+
+def test_a_kept_contact_psi_misses_is_approached_again_unless_it_carries_the_load() -> None:
+    """Corner A on the slot floor, kept: where psi does not read it and the plate's sensor reads
+    nothing along its normal, the row approaches it again at the guarded speed; where the plate
+    carries the demonstrated load along it (psi reading the contact on and off), it is held at
+    the course's own speed, not driven in."""
+    dec = _controller(_spec())
+    floor = frozenset({frozenset({"A", "5"})})
+    segment = SimpleNamespace(
+        time_s=np.array([0.0, 1.0]), part_names=("plate",), loads_n=np.array([[[0.0, -3.0]]] * 2)
+    )
+    pose = Pose2(0.0339, 0.0014 + 0.0037, 0.0)
+
+    def nominal(force: tuple[float, float]) -> float:
+        rows = _Rows()
+        sample = PlanarSample(0.0, pose, 0.0, {"plate": force})
+        dec.kept_rows(rows, floor, sample, segment, 0.5, np.zeros(3), frozenset())  # type: ignore[arg-type]
+        assert rows.kinds == ["kept"]
+        return float(rows.nominal[0])
+
+    assert nominal((0.0, 0.0)) > 1e-3  # lost: approached again
+    assert nominal((0.0, -3.0)) == pytest.approx(0.0)  # loaded along it: held

@@ -26,6 +26,14 @@ is what the controller does, whatever the shape:
   ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
 - a **broken** contact is left along its normal: the motion never presses into it.
 
+A made contact no press can close — its direction among those the kept contacts hold (a key
+slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
+course, which goes on past the demonstrated event (:meth:`ContactDrivenController.pressable`).
+A load on a fixed part that no contact of the step is on is a contact the belief does not
+explain: along the load the part is held at ``HOLD_FLOOR_N``, the course going on in the other
+directions (:meth:`ContactDrivenController.felt_rows`). In free motion the course is shifted to
+pass the parts with room for the belief's uncertainty (:mod:`hds_tasks.planar.passage`).
+
 The pairs that name a vertex–vertex contact (:meth:`~hds_tasks.planar.cell.PlanarCell.
 corner_pairs`) have no normal to hold or press along: the course carries them. The heading
 follows the course. Along a direction through a contact on the compliant part, the stiffness met
@@ -582,7 +590,9 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         (``feedforward``: the course's rate) — but a direction as soft as the compliant joint,
         where the belief's uncertainty changes the force by less than ``HOLD_FLOOR_N``, which
         the course tracks (a plunger compressed as demonstrated). A direction none of whose
-        contacts ψ reads (``seen``) is approached again at the guarded speed."""
+        contacts ψ reads (``seen``) and whose parts' load along it is under ``HOLD_FLOOR_N`` is
+        approached again at the guarded speed (a contact ψ reads on and off while it carries the
+        load, the spindle's plunger on the left part's chamfer, is held, not re-approached)."""
         cell = self.model.cell
         facing = cell.facing(observation, sorted(kept, key=sorted))
         pairs = [pair for pair, on in zip(sorted(kept, key=sorted), facing, strict=True) if on]
@@ -623,7 +633,9 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             along = float(row @ feedforward)
             on_row = np.abs(sides) >= SAME  # the contacts this direction is theirs
             touching = any(pair in seen for pair, on in zip(pairs, on_row, strict=True) if on)
-            nominal = along if bilateral or touching else along + self.guard_speed(cap, k_row)
+            pushed = float(row @ load) >= HOLD_FLOOR_N  # loaded along it: not lost, held
+            guarded = not (bilateral or touching or pushed)
+            nominal = along + self.guard_speed(cap, k_row) if guarded else along
             theirs = tuple(pair for pair, on in zip(pairs, on_row, strict=True) if on)
             rows.add(row, held, nominal, cap, k_row, float(row @ load), theirs, "kept")
 
@@ -726,14 +738,17 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             for row in self.generalised(observation, made, np.array(directions))
         )
 
-    def felt_rows(self, rows: _Rows, observation: PlanarSample) -> None:
+    def felt_rows(
+        self, rows: _Rows, observation: PlanarSample, holding: frozenset[ContactPair]
+    ) -> None:
         """Yield to a load the belief does not explain: a fixed part whose sensor reads more
-        than ``LOADED_N`` with none of the step's rows on it is touched where the robot does
-        not believe it is (a cap's leg landing on a post's chamfer the calibration puts 0.35 mm
-        away): along the load the part is held with ``HOLD_FLOOR_N``, the course going on in
-        the other directions, so that it slides along what it met (down the chamfer) instead of
-        jamming into it."""
-        covered = self._touched([pair for pairs in rows.pairs for pair in pairs])
+        than ``LOADED_N`` with none of the step's rows on it and no kept contact ψ reads
+        (``holding``; one the course tracks, as soft as the compliant joint, is loaded as
+        demonstrated) is touched where the robot does not believe it is (a cap's leg landing
+        on a post's chamfer the calibration puts 0.35 mm away): along the load the part is held
+        with ``HOLD_FLOOR_N``, the course going on in the other directions, so that it slides
+        along what it met (down the chamfer) instead of jamming into it."""
+        covered = self._touched([pair for pairs in rows.pairs for pair in pairs] + [*holding])
         for name, force in sorted(observation.forces_n.items()):
             load = np.array([*force, 0.0])
             size = float(np.linalg.norm(load))
@@ -813,7 +828,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             self.made_rows(
                 rows, split.made, observation, segment, pressing, context, seen, tracking
             )
-        self.felt_rows(rows, observation)
+        self.felt_rows(rows, observation, split.kept & seen)
         velocity = rows.tangent(tracking)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)

@@ -1,0 +1,64 @@
+"""The generated planar task families of ``benchmarks/planar_families.py``: every family writes
+valid task files of the declared count, deterministically per seed; one generated task goes
+through discover → demonstrate → run with the default DEC in the fast suite, and one task of
+every family on a seed no change was tuned on in the slow one
+(``python -m pytest -m slow tests/tasks/test_planar_families.py``)."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+from types import ModuleType
+
+import pytest
+
+from hds.spec import parse_task
+
+BENCHMARK = Path(__file__).resolve().parents[2] / "benchmarks" / "planar_families.py"
+
+
+def _families() -> ModuleType:
+    """The benchmark script as a module (it imports its folder's ``bench_header``)."""
+    if str(BENCHMARK.parent) not in sys.path:
+        sys.path.insert(0, str(BENCHMARK.parent))
+    spec = importlib.util.spec_from_file_location("planar_families", BENCHMARK)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # its dataclasses resolve their module
+    spec.loader.exec_module(module)
+    return module
+
+
+families = _families()
+
+
+def test_every_family_writes_valid_task_files_the_same_for_a_seed() -> None:
+    tasks = families.generate(0)
+    assert len(families.FAMILIES) >= 8 and len(tasks) == 5 * len(families.FAMILIES) >= 60
+    for task in tasks:
+        spec = parse_task(task.text(), f"{task.name}.yaml").spec
+        assert spec.scene is not None and 2 <= len(spec.demonstrations) <= 3, task.name
+        assert all(demo.waypoints for demo in spec.demonstrations)
+    again = families.generate(0)
+    assert [task.text() for task in again] == [task.text() for task in tasks]
+    assert [task.text() for task in families.generate(1)] != [task.text() for task in tasks]
+
+
+def test_a_generated_task_works_the_first_time_with_the_default_dec() -> None:
+    """A block slid along a floor into a corner (seed 1, not developed on)."""
+    task = next(task for task in families.generate(1, 1) if task.family == "corner")
+    result = families.execute(task, 1, ("contact",), 6, 120.0)
+    assert "error" not in result, result
+    assert families.succeeded(result["runs"]["contact"]), result["runs"]["contact"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("family", sorted(families.FAMILIES))
+def test_a_task_of_every_family_works_the_first_time(family: str) -> None:
+    """The first task of each family on generator seed 2, with the default DEC (the
+    benchmark's figures, 65 tasks a seed, are on the performance page)."""
+    task = next(task for task in families.generate(2, 1) if task.family == family)
+    result = families.execute(task, 2, ("contact",), 6, 120.0)
+    assert "error" not in result, result
+    assert families.succeeded(result["runs"]["contact"]), result["runs"]["contact"]
