@@ -281,3 +281,27 @@ def test_a_kept_contact_psi_misses_is_approached_again_unless_it_carries_the_loa
 
     assert nominal((0.0, 0.0)) > 1e-3  # lost: approached again
     assert nominal((0.0, -3.0)) == pytest.approx(0.0)  # loaded along it: held
+
+
+def test_in_free_motion_the_course_waits_for_the_robot_to_come_onto_it() -> None:
+    """A free segment entered 20 mm from its samples (a seat step the demonstrator began low in
+    a passage, the robot high above it): its time stands while the robot is off it by more than
+    the clearance, and runs at the demonstrated pace once the robot is on it."""
+    from hds.contacts import ContactFormation
+
+    dec = _controller(_spec())
+    segment = SimpleNamespace(
+        event_s=1.0,
+        index_at=lambda time_s: 0,
+        pose_at=lambda time_s: (np.array([0.0, 0.05, 0.0]), None),
+        channels=np.zeros((1, 1)),
+    )
+    context = SimpleNamespace(time_s=0.1, formation=ContactFormation.free())
+
+    def advanced(y_m: float) -> float:
+        course = SimpleNamespace(segment=segment, time_s=0.2, at_s=0.0, clear_until_s=None)
+        time_s, _ = dec.advance(context, course, np.array([0.0, y_m, 0.0, 0.0]))  # type: ignore[arg-type]
+        return time_s
+
+    assert advanced(0.07) == pytest.approx(0.2)  # 20 mm above it: the course waits
+    assert advanced(0.0502) == pytest.approx(0.3)  # on it: the demonstrated pace

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from dataclasses import replace
 
 import pytest
 from hds_tasks.planar.calibration import CellModel
@@ -130,6 +131,16 @@ def test_a_contact_lost_though_pressed_as_demonstrated_asks_for_a_slower_waypoin
     explanation = _explained(lost, spec)
     assert explanation.kind == "contact-lost"
     assert explanation.change.startswith("slow waypoint 3 of 'end-in-then-pivot': speed_m_s: 0.005")
+
+
+def test_a_contact_lost_where_the_demonstration_stood_still_asks_to_press_on_it_too() -> None:
+    spec = _spec()
+    still = replace(_note(4.0), demonstrated_speed_m_s=0.0005, speed_m_s=0.0)
+    lost = _failure(spec, UNEXPECTED_EVENT, formation=ContactFormation.free(), notes={FLOOR: still})
+    explanation = _explained(lost, spec)
+    assert explanation.kind == "contact-lost"
+    assert explanation.change.startswith("it was not sliding there")
+    assert "waypoint 3 of 'end-in-then-pivot' 2–3 mm beyond this surface" in explanation.change
 
 
 def test_a_contact_met_instead_asks_for_more_clearance_than_the_beliefs_uncertainty() -> None:

@@ -31,6 +31,10 @@ MESH_ROUNDING_M = 0.001
 collision margin, :data:`hds_tasks.planar.world.MESH_INSET_M`): a chamfer or a clearance below
 this guides nothing."""
 
+STILL_M_S = 0.002
+"""A kept contact lost where the demonstration moved along it slower than this was not slid
+off (a slower waypoint would not help): the event's other contacts pushed the part off it."""
+
 
 @dataclass(frozen=True)
 class Explanation:
@@ -122,6 +126,12 @@ def _lost(
             f"the demonstration barely pressed on it there: give {waypoint} force_n (3–5 N) and "
             "put its line 2–3 mm beyond the surface, so that the demonstration presses on the "
             "contact while it slides along it"
+        )
+    elif note.demonstrated_speed_m_s < STILL_M_S:
+        change = (
+            f"it was not sliding there: the press on the event's other contacts moved the part "
+            f"off it; put the line of {waypoint} 2–3 mm beyond this surface too (force_n 3–5 N), "
+            "so that the demonstration presses on this contact while it makes the others"
         )
     else:
         slower = max(note.demonstrated_speed_m_s / 2, 0.002)
