@@ -182,7 +182,8 @@ def hole_positions(settings: PegGeneralizationSettings) -> list[tuple[float, flo
 
 def _offset(radius_mm: float, angle_deg: float) -> Array:
     angle = math.radians(angle_deg)
-    return radius_mm / 1000 * np.array([math.cos(angle), math.sin(angle)])
+    radius_m = radius_mm / 1000
+    return np.array([radius_m * math.cos(angle), radius_m * math.sin(angle)])
 
 
 def demonstrations(settings: PegGeneralizationSettings) -> list[JointStateLog]:

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
+from numpy.typing import NDArray
 
 from hds.contacts import ContactPair
 from hds.planar import Part
@@ -82,11 +83,13 @@ def _signed(points: Array, part: Part, excluded: Array) -> Array:
     count, size = points.shape[:2]
     flat = points.reshape(-1, 2)
     distances = vertex_edge_distances(flat, corners, edges).T.reshape(count, size, len(edges))
-    inside = shapely.contains_xy(shapely.Polygon(corners), flat[:, 0], flat[:, 1])
-    inside = inside.reshape(count, size)
+    inside: NDArray[np.bool_] = np.asarray(
+        shapely.contains_xy(shapely.Polygon(corners), flat[:, 0], flat[:, 1])
+    ).reshape(count, size)
     outside = np.where(excluded[None, :, :], np.inf, distances).min(axis=2)
     depth = -distances.min(axis=2)
-    pressing = excluded.any(axis=1)[None, :] & inside  # a meant contact pressed in
+    meant: NDArray[np.bool_] = np.asarray(excluded.any(axis=1), dtype=bool)
+    pressing = meant[None, :] & inside  # a meant contact pressed in
     signed: Array = np.where(inside, depth, outside)
     signed[pressing] = np.nan
     return signed

@@ -347,16 +347,19 @@ def render_split(
         for pair, point, direction in zip(ordered, where, directions, strict=True):
             heading = -direction if kind == "broken" else direction
             colour = SPLIT_COLOURS[kind]
+            tip = point + heading * arrow
+            label = point + heading * arrow * 1.15
             axes.annotate(
                 "",
-                xy=point + heading * arrow,
-                xytext=point,
+                xy=(float(tip[0]), float(tip[1])),
+                xytext=(float(point[0]), float(point[1])),
                 arrowprops={"arrowstyle": "-|>", "color": colour, "lw": 2},
             )
             tips.append(np.array([point + heading * arrow * 1.3]))
             axes.plot(*point, "o", color=colour, ms=7)
             axes.text(
-                *(point + heading * arrow * 1.15),
+                float(label[0]),
+                float(label[1]),
                 "-".join(sorted(pair)),
                 color=colour,
                 fontsize=10,
