@@ -91,7 +91,9 @@ class PoseSpec(_Strict):
 
     x_m: Coordinate = Field(0.0, description="Position along x (m).")
     y_m: Coordinate = Field(0.0, description="Position along y (m).")
-    theta_rad: Finite | None = Field(None, description="Heading (rad).")
+    theta_rad: Finite | None = Field(
+        None, description="Heading (rad); 0 when neither theta_rad nor theta_deg is given."
+    )
     theta_deg: Finite | None = Field(None, description="Heading (degrees), instead of theta_rad.")
 
     @model_validator(mode="after")
@@ -316,7 +318,10 @@ class VariationSpec(_Strict):
         (0.3, 0.7), description="Range the friction coefficient is drawn from."
     )
     placement_error_m: NonNegative = Field(
-        0.001, description="Each fixed part displaced in x and y by up to this (m)."
+        0.001,
+        description="Each fixed part displaced in x and in y by up to this (m; drawn uniformly "
+        "per axis and part, per trial): two parts placed independently may come 2 × this "
+        "closer or further apart.",
     )
     actuation_noise: NonNegative = Field(
         0.02, description="Relative Gaussian noise on every stage velocity command."
