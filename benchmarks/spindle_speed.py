@@ -8,11 +8,11 @@ Prints, measured in one run on this machine:
   simulator ground truth's for comparison;
 - the wall time and coverage of ``hds discover spindle`` for a given budget;
 - one execution trial through ``HybridSystem`` (monitor online) per DEC: its real-time factor;
-- with ``--experiment``: the wall time of ``spindle-table`` with the default (contact-driven)
-  DEC alone; the whole table (20 trials per row, every row, the contact-driven DEC and the
-  baselines feature, replay and force) on randomised and on recorded cells; and the default
-  DEC on further seeds, randomised and recorded cells, each written as JSON and PNG to
-  ``--out`` (the docs' copy by default).
+- with ``--experiment``: the EPP rows of ``spindle-table`` with the default (contact-driven)
+  DEC on seeds 0 and ``--seeds``, randomised and recorded cells (20 trials per row, replanning
+  off and on); then the whole table (every row, the contact-driven DEC and the baselines
+  feature, replay and force) on randomised and on recorded cells of seed 0; each written as
+  JSON and PNG to ``--out`` (the docs' copy by default), with its wall time.
 
     python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR] [--seeds 1,2]]
 """
@@ -101,21 +101,15 @@ def main() -> None:
     if not args.experiment:
         return
     runner = Runner(RunnerOptions(workers=os.cpu_count() or 1, progress=False))
-    timed = run(SpindleTableSettings(trials=args.trials, dec=("contact",)), runner)
-    print(
-        f"spindle-table, contact DEC only (randomised cells, {args.trials} trials per row, "
-        f"replanning off and on): {sum(r['trials'] for r in timed['rows'])} trials in "
-        f"{timed['wall_time_s']:.1f} s wall on {os.cpu_count()} workers"
-    )
+    for seed in [0, *args.seeds]:  # the default DEC's EPP rows: do they depend on the seed?
+        for cells in ("randomised", "recorded"):
+            settings = SpindleTableSettings(
+                trials=args.trials, seed=seed, cells=cells, dec=("contact",), demonstrated=False
+            )
+            _write(run(settings, runner), args.out / f"spindle-epp-{cells}-seed{seed}.png")
     for cells in ("randomised", "recorded"):
         settings = SpindleTableSettings(trials=args.trials, cells=cells, dec=DECS)
         _write(run(settings, runner), args.out / f"spindle-table-{cells}.png")
-    for seed in args.seeds:  # the default DEC on other seeds: does the result depend on seed 0?
-        for cells in ("randomised", "recorded"):
-            settings = SpindleTableSettings(
-                trials=args.trials, seed=seed, cells=cells, dec=("contact",)
-            )
-            _write(run(settings, runner), args.out / f"spindle-table-{cells}-seed{seed}.png")
 
 
 def _write(result: dict[str, object], png: Path) -> None:

@@ -34,6 +34,16 @@ def table():
     return spec, logs, automaton, skills, rows
 
 
+def test_the_epp_rows_can_run_alone(table) -> None:
+    spec, logs, *_ = table
+    settings = SpindleTableSettings(demonstrated=False, dec="contact,feature")
+    _, _, rows = build_rows(spec, logs, settings)
+    assert {row.kind for row in rows} == {"epp"}
+    assert len(rows) == len(spec.dispositions) * 2 * 2  # per DEC and replanning setting
+    every = build_rows(spec, logs, SpindleTableSettings(dec="contact"))[2]
+    assert {row.kind for row in every} == {"epp", "demonstrated"}
+
+
 def _row(rows, name: str, replanning: bool = False):
     return next(r for r in rows if r.name == name and r.replanning == replanning)
 

@@ -82,6 +82,9 @@ class SpindleTableSettings(BaseModel):
     dispositions: Annotated[tuple[str, ...], CommaSeparated] | None = Field(
         None, description="EPP rows, comma-separated (default: every disposition of the file)."
     )
+    demonstrated: bool = Field(
+        True, description="Rows of the demonstrated paths beside the EPP rows (false: EPP alone)."
+    )
     task_file: str | None = Field(None, description="Task file (default: the shipped one).")
     max_time_s: float = Field(40.0, gt=0, description="Simulated time limit of a trial.")
     cells: Literal["randomised", "recorded"] = Field(
@@ -207,13 +210,14 @@ class Table:
         )
 
     def rows(self, settings: SpindleTableSettings) -> list[Row]:
-        """The rows of ``settings``: per DEC and replanning, every demonstration, then every
-        disposition's EPP path."""
+        """The rows of ``settings``: per DEC and replanning, every demonstration (unless
+        ``settings.demonstrated`` is false), then every disposition's EPP path."""
         names = settings.dispositions or tuple(self.spec.dispositions) or ("balanced",)
         replanning = {"off": (False,), "on": (True,), "both": (False, True)}[settings.replanning]
         rows = []
         for dec, replan in itertools.product(settings.dec, replanning):
-            rows += [self.row("demonstrated", n, dec, replan) for n in self.skills.replay]
+            if settings.demonstrated:
+                rows += [self.row("demonstrated", n, dec, replan) for n in self.skills.replay]
             rows += [self.row("epp", n, dec, replan) for n in names]
         return rows
 
