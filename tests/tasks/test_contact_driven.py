@@ -286,7 +286,8 @@ def test_a_kept_contact_psi_misses_is_approached_again_unless_it_carries_the_loa
 def test_in_free_motion_the_course_waits_for_the_robot_to_come_onto_it() -> None:
     """A free segment entered 20 mm from its samples (a seat step the demonstrator began low in
     a passage, the robot high above it): its time stands while the robot is off it by more than
-    the clearance, and runs at the demonstrated pace once the robot is on it."""
+    the clearance, and runs at the demonstrated pace once the robot is on it; a course shifted
+    to pass the parts is measured as shifted (the robot on the shifted course is on it)."""
     from hds.contacts import ContactFormation
 
     dec = _controller(_spec())
@@ -295,13 +296,24 @@ def test_in_free_motion_the_course_waits_for_the_robot_to_come_onto_it() -> None
         index_at=lambda time_s: 0,
         pose_at=lambda time_s: (np.array([0.0, 0.05, 0.0]), None),
         channels=np.zeros((1, 1)),
+        frame=SimpleNamespace(pose=lambda cell: Pose2(0.0, 0.0, 0.0)),
     )
     context = SimpleNamespace(time_s=0.1, formation=ContactFormation.free())
 
-    def advanced(y_m: float) -> float:
-        course = SimpleNamespace(segment=segment, time_s=0.2, at_s=0.0, clear_until_s=None)
+    def advanced(y_m: float, shift_y_m: float = 0.0) -> float:
+        course = SimpleNamespace(
+            segment=segment,
+            time_s=0.2,
+            at_s=0.0,
+            clear_until_s=None,
+            shift_m=np.array([0.0, shift_y_m]),
+            shifted_by_s=0.0,
+            entered_s=0.0,
+        )
         time_s, _ = dec.advance(context, course, np.array([0.0, y_m, 0.0, 0.0]))  # type: ignore[arg-type]
         return time_s
 
     assert advanced(0.07) == pytest.approx(0.2)  # 20 mm above it: the course waits
     assert advanced(0.0502) == pytest.approx(0.3)  # on it: the demonstrated pace
+    assert advanced(0.0702, shift_y_m=0.02) == pytest.approx(0.3)  # on the shifted course
+    assert advanced(0.0502, shift_y_m=0.02) == pytest.approx(0.2)  # off it by the shift

@@ -488,24 +488,41 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         now = course.time_s
         ahead = now + step
         clearance = self.model.scene.free_clearance_m
+        off_course = self._off_course(course, now, state)
         if course.clear_until_s is not None and clearance is not None and now < segment.event_s:
-            index = segment.index_at(now)
-            end = float(course.clear_until_s[index])
-            pose, _ = segment.pose_at(now)
-            on_course = np.hstack([pose, segment.channels[index]])
-            if end > now and _distances(on_course[None, :], state)[0] <= clearance:
+            end = float(course.clear_until_s[segment.index_at(now)])
+            if end > now and off_course <= clearance:
                 effort = self._efforts(segment)
                 reached = np.interp(now, segment.time_s, effort) + PACE_SPEED_FRACTION * step
                 fast = float(np.interp(reached, effort, segment.time_s))
                 ahead = max(ahead, min(fast, end))
         if context.formation.is_free and now < segment.event_s:
-            pose, _ = segment.pose_at(now)
-            on_course = np.hstack([pose, segment.channels[segment.index_at(now)]])
             reach = clearance if clearance is not None else self._room()
-            if _distances(on_course[None, :], state)[0] > reach:
+            if off_course > reach:
                 ahead = now  # the course waits for the robot to come onto it
         course.time_s, course.at_s = ahead, context.time_s
         return ahead, (ahead - now) / step if step > 0 else 1.0
+
+    def _off_course(self, course: _Course, time_s: float, state: Array) -> float:
+        """How far ``state`` (frame coordinates) is from the course at ``time_s`` as the robot
+        follows it: shifted to pass the parts (a course that waited for the robot measured
+        from the unshifted one would wait for ever once the shift grew past its reach)."""
+        segment = course.segment
+        pose, _ = segment.pose_at(time_s)
+        shift = segment.frame.pose(self.model.cell).rotation().T @ self._shift(course, time_s)
+        on_course = np.hstack(
+            [pose[:2] + shift, pose[2], segment.channels[segment.index_at(time_s)]]
+        )
+        return float(_distances(on_course[None, :], state)[0])
+
+    @staticmethod
+    def _shift(course: _Course, time_s: float) -> Array:
+        """The course's shift (world, m) at segment time ``time_s``: grown in from the entry to
+        :attr:`_Course.shifted_by_s`."""
+        span = course.shifted_by_s - course.entered_s
+        grown = 1.0 if span <= 0.0 else float(np.clip((time_s - course.entered_s) / span, 0, 1))
+        shift: Array = course.shift_m * grown
+        return shift
 
     def _room(self) -> float:
         """The belief's largest uncertainty of a fixed part's placement (m)."""
@@ -910,9 +927,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         target = placed.compose(Pose2(*pose))
         turn = placed.rotation()
         feedforward = np.array([*(turn @ rate[:2]), rate[2]]) * pace
-        span = course.shifted_by_s - course.entered_s
-        grown = 1.0 if span <= 0.0 else float(np.clip((time_s - course.entered_s) / span, 0, 1))
-        shift = course.shift_m * grown
+        shift = self._shift(course, time_s)
         error = np.array(
             [
                 target.x_m + shift[0] - observation.pose.x_m,
