@@ -4,6 +4,7 @@ sample, the belief, the contact-driven DEC's notes and the recording's waypoint 
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Mapping
 from dataclasses import replace
@@ -18,7 +19,7 @@ from hds.automaton import Automaton, StateId
 from hds.contacts import ContactFormation, ContactPair
 from hds.context import RunContext
 from hds.planar import Pose2
-from hds.planning.planner import EventPath
+from hds.planning.planner import EventPath, PlannedTransition
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
 from hds.spec import TaskSpec, parse_task
 
@@ -209,6 +210,46 @@ def test_the_trials_time_limit_is_told_apart_from_the_decs_timeout() -> None:
     explanation = _explained(late, spec)
     assert explanation.kind == "time-limit" and "time limit of 2 s" in explanation.what
     assert "speed_m_s" in explanation.change
+
+
+def _timed(*states: StateId, time_s: float = 0.3) -> EventPath:
+    """A plan over ``states`` whose every step the demonstrations took ``time_s``."""
+    steps = tuple(
+        PlannedTransition(a, b, 1.0, {"time": time_s}) for a, b in itertools.pairwise(states)
+    )
+    return EventPath(states, steps)
+
+
+def test_a_time_limit_run_out_in_free_motion_on_a_short_plan_says_the_robot_stalled() -> None:
+    spec = _spec()
+    stuck = _failure(spec, TIMEOUT, state=1, formation=ContactFormation.free(), max_time_s=2.0)
+    stuck.result.context.plan = _timed(1, 2, 3)  # 0.6 s of the 2 s limit
+    explanation = _explained(stuck, spec)
+    assert explanation.kind == "stalled"
+    assert "stayed 2.4 s in state 1" in explanation.what and "took 0.3 s" in explanation.what
+    assert "demonstrate that step again starting from about there" in explanation.change
+    stuck.result.context.plan = _timed(1, 2, 3, time_s=0.6)  # the path takes about that long
+    assert _explained(stuck, spec).kind == "time-limit"
+
+
+def test_a_time_limit_run_out_in_contact_on_a_short_plan_names_the_contact_not_made() -> None:
+    spec = _spec()
+    short = _failure(spec, TIMEOUT, pose=Pose2(0.0, 0.006, math.radians(10)), max_time_s=2.0)
+    short.result.context.plan = _timed(2, 3)
+    explanation = _explained(short, spec)
+    assert explanation.kind == "contact-not-made" and "stayed 2.4 s in state 2" in explanation.what
+    assert "beyond the contact with force_n" in explanation.change
+
+
+def test_a_made_contact_within_the_tolerance_but_not_read_is_not_given_a_tolerance() -> None:
+    """The bar flat 0.05 mm above the slot floor, pressing: ψ's tolerance already counts B on
+    the floor, so a tolerance is not what is missing (the load must be explained by it)."""
+    spec = _spec()
+    flat = Pose2(0.0, 0.0014 + 0.00005, 0.0)
+    pressed = _failure(spec, TIMEOUT, pose=flat, forces={"plate": (0.0, -3.0)})
+    explanation = _explained(pressed, spec)
+    assert explanation.kind == "contact-not-read" and "5-B" in explanation.what
+    assert "contact_tolerance_m" not in explanation.change
 
 
 @pytest.mark.parametrize(

@@ -36,12 +36,18 @@ STILL_M_S = 0.002
 off (a slower waypoint would not help): the event's other contacts pushed the part off it."""
 
 
+STALLED_FRACTION = 0.5
+"""A trial whose time ran out though the rest of its plan, at the demonstrations' mean times
+from when it entered its last state, would have ended within this fraction of the limit lost
+that time in the state, not to a long path."""
+
+
 @dataclass(frozen=True)
 class Explanation:
     """A failed trial in words: what happened, and what to change (``kind`` names the case:
-    ``contact-lost``, ``contact-met``, ``contact-not-made``, ``goal-pose-off-seat``,
-    ``tolerance``, ``force-limit``, ``time-limit``, ``unknown-formation``, ``no-path``,
-    ``no-demonstration``, ``other``)."""
+    ``contact-lost``, ``contact-met``, ``contact-not-made``, ``contact-not-read``,
+    ``goal-pose-off-seat``, ``tolerance``, ``force-limit``, ``time-limit``, ``stalled``,
+    ``unknown-formation``, ``no-path``, ``no-demonstration``, ``other``)."""
 
     kind: str
     what: str
@@ -227,9 +233,11 @@ def _not_made(
             f"the demonstrated motion ran out {_where(failure)} without the event",
             "demonstrate that step again, going on a little past the event",
         )
+    reached = failure.result.context.formation.unrefined.pairs
+    made = [pair for pair in made if pair not in reached] or made
     gaps = model.cell.gaps(last, made)
-    gap, _, part = min(gaps, key=lambda found: found[0])
-    pair = made[gaps.index(min(gaps, key=lambda found: found[0]))]
+    widest = max(range(len(made)), key=lambda k: gaps[k][0])  # the pair that held it back
+    (gap, _, part), pair = gaps[widest], made[widest]
     what = (
         f"pressed on without making {_pair_text(pair)} with {part!r} {_where(failure)}: the "
         f"robot believes it {_mm(gap)} away"
@@ -241,6 +249,15 @@ def _not_made(
     kept_parts = {_parts_of(model, pair) for pair in split.kept} if split is not None else set()
     load = last.support_forces_n.get(part, 0.0)
     felt = load > LOADED_N and part not in kept_parts  # touched, but not where ψ counts it
+    if gap <= tolerance:
+        change = (
+            f"ψ reads a contact while the sensed load is explained by it; the part presses on "
+            f"{part!r} with {load:.1f} N and the robot believes {_pair_text(pair)} closed, so "
+            "another contact of that part takes the load: widen what "
+            f"guides the part onto {_pair_text(pair)} (a larger chamfer or clearance), or pass "
+            "farther from the other features of that part in the demonstration"
+        )
+        return Explanation("contact-not-read", what, change)
     if gap <= 3 * tolerance or felt:
         change = (
             f"the part presses on {part!r} ({load:.1f} N) {_mm(gap)} from where ψ counts it as "
@@ -259,6 +276,46 @@ def _not_made(
         "force_n, so that the demonstration presses it closed"
     )
     return Explanation("contact-not-made", what, change)
+
+
+def _stalled(
+    failure: Failure,
+    split: ContactSplit | None,
+    spec: TaskSpec,
+    starts: Mapping[str, Sequence[float]],
+) -> Explanation | None:
+    """A time limit run out in one state: the rest of the plan, at the demonstrations' mean
+    times (the database's T) from the state's entry, would have ended well within the limit
+    (``STALLED_FRACTION``); None when the path itself takes about that long."""
+    context = failure.result.context
+    plan = context.plan
+    if plan is None or not plan.steps or any("time" not in step.terms for step in plan.steps):
+        return None
+    planned_s = sum(step.terms["time"] for step in plan.steps)
+    if context.state_entry_time_s + planned_s > STALLED_FRACTION * failure.max_time_s:
+        return None
+    step = plan.steps[0]
+    spent_s = failure.result.time_s - context.state_entry_time_s
+    what = (
+        f"the trial's time limit of {failure.max_time_s:g} s ran out {_where(failure)}: it "
+        f"stayed {spent_s:.1f} s in state {context.state} ({context.formation}) on the step "
+        f"{step.source} → {step.target}, which the demonstrations took {step.terms['time']:.1f} s"
+    )
+    if split is not None and split.made and not context.formation.is_free:
+        made = _not_made(failure, split, context.goal, step.target, spec, starts)
+        return Explanation(made.kind, f"{what}; {made.what}", made.change)
+    waypoint = (
+        "the step"
+        if failure.step is None
+        else waypoint_at(spec, failure.step.demonstration, failure.step.log_time_s, starts)
+    )
+    return Explanation(
+        "stalled",
+        what,
+        f"the robot did not get along the course of {waypoint} from where it entered state "
+        f"{context.state}: demonstrate that step again starting from about there, and watch "
+        "the trial (hds run FILE --trials 1 --record DIR, then hds render FILE --trace NPZ)",
+    )
 
 
 def explain(failure: Failure, spec: TaskSpec, starts: Mapping[str, Sequence[float]]) -> Explanation:
@@ -284,6 +341,9 @@ def explain(failure: Failure, spec: TaskSpec, starts: Mapping[str, Sequence[floa
         change = f"lower force_n on {waypoint}, or slow it (speed_m_s)"
         return Explanation("force-limit", what, change)
     if reason == TIMEOUT and result.time_s >= failure.max_time_s:
+        stalled = _stalled(failure, split, spec, starts)
+        if stalled is not None:
+            return stalled
         what = f"the trial's time limit of {failure.max_time_s:g} s ran out {_where(failure)}"
         if desired is not None:
             what += f", on the step {desired[0]} → {desired[1]}"
