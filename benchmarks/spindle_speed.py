@@ -8,11 +8,12 @@ Prints, measured in one run on this machine:
   simulator ground truth's for comparison;
 - the wall time and coverage of ``hds discover spindle`` for a given budget;
 - one execution trial through ``HybridSystem`` (monitor online) per DEC: its real-time factor;
-- with ``--experiment``: the EPP rows of ``spindle-table`` with the default (contact-driven)
-  DEC on seeds 0 and ``--seeds``, randomised and recorded cells (20 trials per row, replanning
-  off and on); then the whole table (every row, the contact-driven DEC and the baselines
-  feature, replay and force) on randomised and on recorded cells of seed 0; each written as
-  JSON and PNG to ``--out`` (the docs' copy by default), with its wall time.
+- with ``--experiment``: the whole ``spindle-table`` (20 trials per row, every row, replanning
+  off and on, the contact-driven DEC and the baselines feature, replay and force) on
+  randomised and on recorded cells of seed 0; then on seeds ``--seeds``, randomised and
+  recorded cells, the default DEC's EPP row of the reliable disposition (every disposition of
+  the shipped file plans the same path, and trial k of every row runs on the same cell); each
+  written as JSON and PNG to ``--out`` (the docs' copy by default), with its wall time.
 
     python benchmarks/spindle_speed.py [--budget-s 300] [--experiment [--out DIR] [--seeds 1,2]]
 """
@@ -101,15 +102,20 @@ def main() -> None:
     if not args.experiment:
         return
     runner = Runner(RunnerOptions(workers=os.cpu_count() or 1, progress=False))
-    for seed in [0, *args.seeds]:  # the default DEC's EPP rows: do they depend on the seed?
-        for cells in ("randomised", "recorded"):
-            settings = SpindleTableSettings(
-                trials=args.trials, seed=seed, cells=cells, dec=("contact",), demonstrated=False
-            )
-            _write(run(settings, runner), args.out / f"spindle-epp-{cells}-seed{seed}.png")
     for cells in ("randomised", "recorded"):
         settings = SpindleTableSettings(trials=args.trials, cells=cells, dec=DECS)
         _write(run(settings, runner), args.out / f"spindle-table-{cells}.png")
+    for seed in args.seeds:  # the default DEC's EPP path: does it depend on seed 0's cells?
+        for cells in ("randomised", "recorded"):
+            settings = SpindleTableSettings(
+                trials=args.trials,
+                seed=seed,
+                cells=cells,
+                dec=("contact",),
+                demonstrated=False,
+                dispositions=("reliable",),
+            )
+            _write(run(settings, runner), args.out / f"spindle-table-{cells}-seed{seed}.png")
 
 
 def _write(result: dict[str, object], png: Path) -> None:
