@@ -73,7 +73,8 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
         # (5 demonstrations + 5 dispositions) × replanning off/on × 4 DECs
         assert table.count("\n") == 80 + 2
     for seed, cells in itertools.product((1, 2), ("randomised", "recorded")):
-        assert hooks.spindle_results(PAGES, f"{cells}-seed{seed}").count("\n") == 20 + 2
+        # the default DEC's reliable EPP row, replanning off and on
+        assert hooks.spindle_results(PAGES, f"{cells}-seed{seed}").count("\n") == 2 + 2
     assert hooks.SPINDLE_SUMMARY in page
     summary = hooks.spindle_summary(PAGES)
     # one line per run, DEC and replanning setting: 2 runs × 4 DECs × 2 + 4 runs × 1 × 2
