@@ -16,6 +16,7 @@ from hds.demonstrations_on_demand import PluginDemonstrator
 
 TASK = Path(__file__).resolve().parent.parent / "examples" / "point_in_corner.yaml"
 POOR_CORNER = Path(__file__).resolve().parent / "data" / "refine" / "poor_corner.yaml"
+POCKET = POOR_CORNER.with_name("wall_then_pocket.yaml")
 ROUTES = {"along-left": ["free", "left", "corner"], "along-bottom": ["free", "bottom", "corner"]}
 
 
@@ -63,25 +64,28 @@ def test_the_demonstrator_keeps_the_logs_that_make_the_transition_asked(tmp_path
 def test_hds_refine_demonstrate_auto_records_and_learns_the_asked_transition(
     tmp_path: Path,
 ) -> None:
-    task = tmp_path / "poor_corner.yaml"
-    shutil.copy(POOR_CORNER, task)
+    task = tmp_path / "wall_then_pocket.yaml"
+    shutil.copy(POCKET, task)
     assert CliRunner().invoke(app, ["demonstrate", str(task), "--all"]).exit_code == 0
     words = ["refine", str(task), "--rounds", "2", "--trials", "6", "--demonstrate", "auto"]
     result = CliRunner().invoke(app, [*words, "--workers", "2", "--json"])
     assert result.exit_code == 0, result.output
     first, second = json.loads(result.stdout)["rounds"]
-    assert first["path"] == [1, 3] and first["demonstrations_added"] == 1
+    slide = ["1·elsewhere", 2, 3, 5]  # along the face and over the pocket's edge: failed
+    assert first["path"] == slide and first["demonstrations_added"] == 1
     [added] = first["demonstrated"]
-    assert added["transition"] == "1->3" and added["strategy"] == "twist-slam"
-    assert Path(added["log"]).is_relative_to(tmp_path / "poor_corner.demonstrations")
-    segmented = CliRunner().invoke(app, ["segment", str(task), added["log"], "--json"])
-    assert segmented.exit_code == 0 and json.loads(segmented.stdout)["path"] == [1, 3]
+    assert added["transition"] == "3->5"
+    assert added["strategy"] in ("slide-then-drop", "one-long-push")  # the two that made it
+    log = Path(added["log"])
+    assert log.is_relative_to(tmp_path / "wall_then_pocket.demonstrations")
+    segmented = CliRunner().invoke(app, ["segment", str(task), str(log), "--json"])
+    assert segmented.exit_code == 0 and json.loads(segmented.stdout)["path"] == slide
     assert second["demonstrations_added"] == 0  # the last round asks, nothing is run after it
     assert second["demonstrations"] == first["demonstrations"] + 1  # round 1 learned it
     from hds_tasks.planar.run import load
 
-    spec, logs = load(task, (Path(added["log"]),))
-    assert len(logs) == 5 and spec.demonstrations[-1].path == [1, 3]  # learned with the file's
+    spec, logs = load(task, (log,))
+    assert len(logs) == 4 and spec.demonstrations[-1].path == slide  # learned with the file's
 
 
 @pytest.mark.parametrize(

@@ -271,27 +271,28 @@ def test_hds_db_shows_what_the_robot_did(tmp_path: Path) -> None:
     assert missing.exit_code == 2 and "no such execution record" in missing.output
 
 
-POOR_CORNER = Path(__file__).resolve().parent / "data" / "refine" / "poor_corner.yaml"
+POCKET = Path(__file__).resolve().parent / "data" / "refine" / "wall_then_pocket.yaml"
+SLIDE_OVER_THE_EDGE = ["1·elsewhere", 2, 3, 5]
 
 
-def test_refinement_leaves_a_poor_demonstration_on_block_in_corner(tmp_path: Path) -> None:
-    """Block-in-corner with a deliberately poor demonstration, ``twist-slam`` (turned 35° on
-    the way and slammed into the corner): the quickest route, planned first, and the least
-    repeatable (the feature DEC completes it 7 times in 20 on seed 0's cells). Refinement
-    leaves it after one round for a route the robot completes every time, and no round is worse
-    than round 0."""
+def test_refinement_leaves_a_route_the_robot_fails_for_one_it_completes(tmp_path: Path) -> None:
+    """A newcomer's block pushed along a plate's face until it drops into a pocket: the
+    reliable plan first follows the slide over the pocket's edge (``slide-then-drop``, whose
+    contacts are broken before the pocket's are made), which the robot fails; refinement
+    leaves it after one round for the drop from above the pocket (``straight-in``), completed
+    every time, and no round is worse than round 0."""
     import shutil
 
-    task = tmp_path / "poor_corner.yaml"
-    shutil.copy(POOR_CORNER, task)
+    task = tmp_path / "wall_then_pocket.yaml"
+    shutil.copy(POCKET, task)
     recorded = CliRunner().invoke(app, ["demonstrate", str(task), "--all"])
     assert recorded.exit_code == 0, recorded.output
     words = ["refine", str(task), "--rounds", "3", "--trials", "20", "--workers", "2", "--json"]
     result = CliRunner().invoke(app, words)
     assert result.exit_code == 0, result.output
     rounds = json.loads(result.stdout)["rounds"]
-    assert rounds[0]["path"] == [1, 3] and rounds[0]["successes"] <= 10  # twist-slam's 1 → 3
-    assert all(r["path"] != [1, 3] and r["successes"] >= 19 for r in rounds[1:])
+    assert rounds[0]["path"] == SLIDE_OVER_THE_EDGE and rounds[0]["successes"] <= 10
+    assert all(r["path"] != SLIDE_OVER_THE_EDGE and r["successes"] >= 19 for r in rounds[1:])
     assert min(r["successes"] for r in rounds) == rounds[0]["successes"]
 
 
