@@ -67,18 +67,19 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
     hooks = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(hooks)
     page = (PAGES / "results" / "spindle-table.md").read_text()
-    for cells in ("recorded", "randomised"):
+    for cells, decs in (("randomised", 4), ("recorded", 2)):
         assert f"<!-- hds:spindle-results {cells} -->" in page
         table = hooks.spindle_results(PAGES, cells)
-        # (5 demonstrations + 5 dispositions) × replanning off/on × 4 DECs
-        assert table.count("\n") == 80 + 2
+        # (5 demonstrations + 5 dispositions) × replanning off/on × the DECs run (randomised
+        # cells: contact, feature, replay, force; recorded: contact, feature)
+        assert table.count("\n") == 20 * decs + 2
     for seed, cells in itertools.product((1, 2), ("randomised", "recorded")):
         # the default DEC's reliable EPP row, replanning off and on
         assert hooks.spindle_results(PAGES, f"{cells}-seed{seed}").count("\n") == 2 + 2
     assert hooks.SPINDLE_SUMMARY in page
     summary = hooks.spindle_summary(PAGES)
-    # one line per run, DEC and replanning setting: 2 runs × 4 DECs × 2 + 4 runs × 1 × 2
-    assert summary.count("\n") == 16 + 8 + 2
+    # one line per run, DEC and replanning setting: (4 + 2 DECs) × 2 + 4 runs × 1 × 2
+    assert summary.count("\n") == 12 + 8 + 2
     randomised = hooks.spindle_results(PAGES, "randomised")
     assert "| EPP reliable | contact | off |" in randomised and "| EPP reliable (replay) |" in (
         randomised
