@@ -9,8 +9,9 @@ Prints, measured in one run on this machine:
 - the wall time and coverage of ``hds discover spindle`` for a given budget;
 - one execution trial through ``HybridSystem`` (monitor online) per DEC: its real-time factor;
 - with ``--experiment``: the whole ``spindle-table`` (20 trials per row, every row, replanning
-  off and on, the contact-driven DEC and the baselines feature, replay and force) on
-  randomised and on recorded cells of seed 0; then on seeds ``--seeds``, randomised and
+  off and on) on randomised cells of seed 0 with the contact-driven DEC and the baselines
+  feature, replay and force, and on recorded cells with the contact-driven and feature-frame
+  DECs; then on seeds ``--seeds``, randomised and
   recorded cells, the default DEC's EPP row of the reliable disposition (every disposition of
   the shipped file plans the same path, and trial k of every row runs on the same cell); each
   written as JSON and PNG to ``--out`` (the docs' copy by default), with its wall time.
@@ -102,8 +103,8 @@ def main() -> None:
     if not args.experiment:
         return
     runner = Runner(RunnerOptions(workers=os.cpu_count() or 1, progress=False))
-    for cells in ("randomised", "recorded"):
-        settings = SpindleTableSettings(trials=args.trials, cells=cells, dec=DECS)
+    for cells, decs in (("randomised", DECS), ("recorded", DECS[:2])):
+        settings = SpindleTableSettings(trials=args.trials, cells=cells, dec=decs)
         _write(run(settings, runner), args.out / f"spindle-table-{cells}.png")
     for seed in args.seeds:  # the default DEC's EPP path: does it depend on seed 0's cells?
         for cells in ("randomised", "recorded"):
