@@ -232,6 +232,27 @@ def test_a_time_limit_run_out_in_free_motion_on_a_short_plan_says_the_robot_stal
     assert _explained(stuck, spec).kind == "time-limit"
 
 
+def test_a_stall_held_by_a_load_psi_does_not_read_asks_for_a_tolerance() -> None:
+    """The bar flat 0.4 mm above the slot floor as the robot believes it, the plate's sensor
+    loaded, ψ reading free motion: the time ran out there."""
+    spec = _spec()
+    above = Pose2(0.0, 0.0014 + 0.0004, 0.0)
+    held = _failure(
+        spec,
+        TIMEOUT,
+        state=1,
+        formation=ContactFormation.free(),
+        pose=above,
+        forces={"plate": (0.0, -3.0)},
+        max_time_s=2.0,
+    )
+    held.result.context.plan = _timed(1, 2, 3)
+    explanation = _explained(held, spec)
+    assert explanation.kind == "stalled" and "held there by 'plate' (3.0 N)" in explanation.what
+    assert "0.40 mm from 'plate'" in explanation.what
+    assert "give the scene contact_tolerance_m: 0.0005" in explanation.change
+
+
 def test_a_time_limit_run_out_in_contact_on_a_short_plan_names_the_contact_not_made() -> None:
     spec = _spec()
     short = _failure(spec, TIMEOUT, pose=Pose2(0.0, 0.006, math.radians(10)), max_time_s=2.0)

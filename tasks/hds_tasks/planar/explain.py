@@ -18,6 +18,8 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+import shapely
+
 from hds.automaton import StateId
 from hds.contacts import ContactPair
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
@@ -278,6 +280,25 @@ def _not_made(
     return Explanation("contact-not-made", what, change)
 
 
+def _held_unseen(failure: Failure) -> tuple[str, float, float] | None:
+    """In free motion: the fixed part whose sensor reads a load (over ``LOADED_N``) though ψ
+    reads no contact, that load (N) and the gap the robot believes is between them (m)."""
+    last = failure.last
+    if last is None:
+        return None
+    forces = last.support_forces_n
+    part = max(forces, key=lambda name: forces[name], default=None)
+    if part is None or forces[part] <= LOADED_N:
+        return None
+    fixed = next(p for p in failure.model.cell.fixed if p.name == part)
+    outline = shapely.Polygon(fixed.world_vertices())
+    gap = min(
+        float(shapely.distance(shapely.Polygon(moving.world_vertices()), outline))
+        for moving in failure.model.cell.moving_parts(last.pose, last.compression_m)
+    )
+    return part, forces[part], gap
+
+
 def _stalled(
     failure: Failure,
     split: ContactSplit | None,
@@ -304,6 +325,28 @@ def _stalled(
     if split is not None and split.made and not context.formation.is_free:
         made = _not_made(failure, split, context.goal, step.target, spec, starts)
         return Explanation(made.kind, f"{what}; {made.what}", made.change)
+    held = _held_unseen(failure)
+    if held is not None:
+        part, load, gap = held
+        tolerance = failure.model.cell.contact_tolerance_m(part)
+        what += (
+            f"; the part was held there by {part!r} ({load:.1f} N) where ψ reads no contact: "
+            f"the robot believes it {_mm(gap)} from {part!r}"
+        )
+        if gap <= 3 * tolerance:
+            change = (
+                f"ψ counts a contact within contact_tolerance_m ({_mm(tolerance)}) of where the "
+                f"robot believes {part!r} is: give the scene contact_tolerance_m: "
+                f"{math.ceil(gap * 1e4 + 1) / 1e4:g}, or more clearance than the belief's "
+                "uncertainty where the part passes it"
+            )
+        else:
+            change = (
+                f"the part caught on {part!r} far from where the robot believes it: give the "
+                "passage more clearance (or a chamfer larger than the simulator's collision "
+                "rounding)"
+            )
+        return Explanation("stalled", what, change)
     waypoint = (
         "the step"
         if failure.step is None
