@@ -205,6 +205,23 @@ def test_experiment_settings_are_listed(runner: CliRunner) -> None:
     assert "--variant (default 'joint')" in output and "--hole-noise-mm" in output
 
 
+def test_an_experiments_boolean_setting_is_read_from_the_command_line(runner: CliRunner) -> None:
+    """``--demonstrated false`` reaches the spindle table's settings; a word that is no boolean
+    is refused before any trial runs."""
+    from hds.cli import _extra_settings, _validate_settings
+    from hds.plugins import find_experiment
+
+    table = find_experiment("spindle-table")
+    words = ["--demonstrated", "false", "--trials", "2"]
+    settings = _validate_settings(table, _extra_settings(words))
+    assert settings.demonstrated is False  # type: ignore[attr-defined]
+    assert _validate_settings(table, _extra_settings(["--demonstrated"])).demonstrated  # type: ignore[attr-defined]
+    code, output = _run(runner, "experiment", "spindle-table", "--demonstrated", "sometimes")
+    assert code == 2 and "--demonstrated: Input should be a valid boolean" in output
+    code, output = _run(runner, "experiment", "spindle-table", "--settings")
+    assert code == 0 and "--demonstrated (default True)" in output
+
+
 def test_plugin_commands_name_what_a_task_lacks(runner: CliRunner) -> None:
     code, output = _run(runner, "discover", "peg_in_hole", "-o", "x.yaml")
     assert code == 2 and "task 'peg_in_hole' cannot be explored" in output
