@@ -33,6 +33,11 @@ MESH_ROUNDING_M = 0.001
 collision margin, :data:`hds_tasks.planar.world.MESH_INSET_M`): a chamfer or a clearance below
 this guides nothing."""
 
+TOLERANCE_BAND = 3.0
+"""A load the robot believes within this many contact tolerances of the part is taken as ψ's
+tolerance being too tight (the suggestion: a larger ``contact_tolerance_m``); farther, as the
+part being elsewhere than believed (the suggestion: more clearance)."""
+
 STILL_M_S = 0.002
 """A kept contact lost where the demonstration moved along it slower than this was not slid
 off (a slower waypoint would not help): the event's other contacts pushed the part off it."""
@@ -260,7 +265,7 @@ def _not_made(
             "farther from the other features of that part in the demonstration"
         )
         return Explanation("contact-not-read", what, change)
-    if gap <= 3 * tolerance or felt:
+    if gap <= TOLERANCE_BAND * tolerance or felt:
         change = (
             f"the part presses on {part!r} ({load:.1f} N) {_mm(gap)} from where ψ counts it as "
             f"touching (contact_tolerance_m {_mm(tolerance)}): give the scene "
@@ -333,7 +338,7 @@ def _stalled(
             f"; the part was held there by {part!r} ({load:.1f} N) where ψ reads no contact: "
             f"the robot believes it {_mm(gap)} from {part!r}"
         )
-        if gap <= 3 * tolerance:
+        if gap <= TOLERANCE_BAND * tolerance:
             change = (
                 f"ψ counts a contact within contact_tolerance_m ({_mm(tolerance)}) of where the "
                 f"robot believes {part!r} is: give the scene contact_tolerance_m: "
