@@ -33,7 +33,12 @@ from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds.spec.scene import pose_text
-from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.cell import (
+    MESH_PAIR_GAP_LOSS_M,
+    PlanarCell,
+    PlanarSample,
+    has_mesh_pieces,
+)
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, free_dwell
 from hds_tasks.planar.spec import PlanarSpec
@@ -377,7 +382,7 @@ def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> Task
         raise NoPathError(
             f"exploration did not reach {_goal_text(cell, found)} within {budget_s:g} "
             "simulated seconds; give a larger --budget-s, or a waypoint demonstration that "
-            "reaches the goal"
+            f"reaches the goal{_mesh_gap_hint(spec)}"
         )
     start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]
     start = _start_formation(cell, start_pose, found, discovery_refiner(spec))
@@ -447,6 +452,25 @@ def _goal_text(cell: PlanarCell, found: Discovery) -> str:
     return (
         f"the goal formation {wanted} (closest reached, holding {most} of its "
         f"{len(wanted.pairs)} contacts: {closest})"
+    )
+
+
+def _mesh_gap_hint(spec: PlanarSpec) -> str:
+    """Where the moving part and fixed parts are built with convex mesh pieces: the gap the
+    simulator loses between them (:data:`MESH_PAIR_GAP_LOSS_M`), which a part cannot pass."""
+    scene = spec.scene
+    if not has_mesh_pieces(scene.moving.vertices):
+        return ""
+    meshes = [part.name for part in scene.fixed if has_mesh_pieces(part.vertices)]
+    if not meshes:
+        return ""
+    loss = MESH_PAIR_GAP_LOSS_M * 1e3
+    names = ", ".join(repr(name) for name in meshes)
+    return (
+        f"; {scene.moving.name!r} and {names} have non-rectangular convex pieces, between which "
+        f"the simulator loses about {loss:.1f} mm of a gap: a clearance under {loss:.1f} mm that "
+        "the part must pass there (under a lip, into a slot) jams; give it 1 mm or "
+        "more, or build the faces that form it from rectangles"
     )
 
 
