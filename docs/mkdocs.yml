@@ -26,6 +26,7 @@ nav:
       - "Refinement: let the robot's executions improve the plan": tutorials/refinement.md
   - How-to guides:
       - Run sweeps on many cores or a cluster: how-to/sweeps.md
+      - Train a policy on a declared cell with Gymnasium: how-to/gymnasium.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
       - Spindle insertion (Table 1): results/spindle-table.md

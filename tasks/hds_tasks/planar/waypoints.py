@@ -112,7 +112,7 @@ def segments(scene: SceneSpec, waypoints: Sequence[WaypointSpec]) -> list[Segmen
     return found
 
 
-def _velocity(
+def servo_velocity(
     segment: Segment, elapsed_s: float, pose: Array, speed_limit_m_s: float, rate_limit: float
 ) -> Array:
     """The servo's velocity command: the reference's rate plus the gain times the error (the
@@ -157,7 +157,7 @@ def follow(
                     break
                 if stalled >= STALL_S:
                     break
-            velocity = _velocity(segment, elapsed, pose, speed_limit, rate_limit)
+            velocity = servo_velocity(segment, elapsed, pose, speed_limit, rate_limit)
             limits = (
                 None
                 if segment.force_n is None
