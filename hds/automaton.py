@@ -13,14 +13,16 @@ import itertools
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Protocol
+from typing import TYPE_CHECKING, Protocol
 
-import networkx as nx
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from hds.contacts import ContactFormation
 from hds.errors import UnknownNameError
+
+if TYPE_CHECKING:
+    import networkx as nx
 
 StateId = int | str
 Transition = tuple[StateId, StateId]
@@ -160,7 +162,10 @@ class Automaton:
 
     @cached_property
     def graph(self) -> nx.DiGraph[StateId]:
-        """The automaton as a networkx digraph (built on first use)."""
+        """The automaton as a networkx digraph (built on first use: networkx is imported
+        only for it)."""
+        import networkx as nx
+
         graph: nx.DiGraph[StateId] = nx.DiGraph()
         graph.add_nodes_from(self.ids)
         graph.add_edges_from(self.transitions)

@@ -22,25 +22,19 @@ from rich.console import Console
 from rich.table import Table
 
 from hds import __version__
-from hds.automaton import Automaton, StateId, Transition
 from hds.errors import HdsError, TaskSpecError, UnknownNameError
-from hds.planning import (
-    EventPath,
-    LeastCostPlanner,
-    Weights,
-    parse_weight_options,
-    resolve_weights,
-)
-from hds.spec import TaskDocument, json_schema, read_task_document
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # the commands import what they use: `hds --help` loads no NumPy or SciPy
     from pydantic import BaseModel
 
+    from hds.automaton import Automaton, StateId, Transition
     from hds.demonstrations_on_demand import PluginDemonstrator
     from hds.executions import ExecutionRecord, TransitionOutcomes
     from hds.experiments import Runner
+    from hds.planning import EventPath, LeastCostPlanner, Weights
     from hds.planning.diagnose import BandSuggestion
     from hds.plugins import Experiment, TaskPlugin
+    from hds.spec import TaskDocument
 
 INTERNAL_ERROR = 3
 
@@ -233,6 +227,8 @@ def _load(file: Path, *, warn: bool = True) -> TaskDocument:
     """Read a task file, print its warnings (unless printed already), and segment any
     demonstration logs it names; the file must declare its automaton (a scene's is written by
     ``hds discover``)."""
+    from hds.spec import read_task_document
+
     return _resolved(read_task_document(file), warn=warn)
 
 
@@ -304,6 +300,8 @@ def _state_arg(automaton: Automaton, text: str | None, default: StateId | None) 
 
 
 def _weights(document: TaskDocument, disposition: str | None, weight: list[str] | None) -> Weights:
+    from hds.planning import parse_weight_options, resolve_weights
+
     return resolve_weights(
         document.spec.dispositions, disposition, parse_weight_options(weight or [])
     )
@@ -329,6 +327,9 @@ def _json_number(value: float) -> float:
 @_handled
 def validate(file: TaskFile) -> None:
     """Check a task file; print every problem as FILE:LINE:COL: field: message."""
+    from hds.automaton import Automaton
+    from hds.spec import read_task_document
+
     document = read_task_document(file)
     spec = document.spec
     _check_recordings(document)
@@ -369,6 +370,8 @@ def schema(
     output: Annotated[Path | None, typer.Option("-o", "--output", help="Write to a file.")] = None,
 ) -> None:
     """Print the JSON Schema of the task language (for editors and linters)."""
+    from hds.spec import json_schema
+
     text = json.dumps(json_schema(), indent=2) + "\n"
     if output is None:
         sys.stdout.write(text)
@@ -398,6 +401,8 @@ def db(
 ) -> None:
     """Print the demonstration database: N, T, R, L and the costs per demonstrated transition
     (with --executions, also the robot's completions s, failures f and where they landed)."""
+    from hds.planning import LeastCostPlanner
+
     document = _load(file)
     suggestions = _diagnosis(file) if diagnose else None
     weights = _weights(document, disposition, weight)
@@ -585,6 +590,8 @@ def _request(
     goal: str | None,
     executions: Path | None = None,
 ) -> _Request:
+    from hds.planning import LeastCostPlanner
+
     document = _load(file)
     weights = _weights(document, disposition, weight)
     planner = LeastCostPlanner.for_spec(document.spec, weights, _outcomes(document, executions))
@@ -599,6 +606,7 @@ def _outcomes(
     """The robot's outcomes per transition in the record ``--executions`` names (None: none)."""
     if executions is None:
         return None
+    from hds.automaton import Automaton
     from hds.executions import ExecutionRecord, attempt_outcomes
 
     if not executions.is_file():
@@ -926,6 +934,8 @@ def _plugin_offering(
 
     file = Path(task) if _is_file(task) else None
     if file is not None:
+        from hds.spec import read_task_document
+
         document = read_task_document(file, without_automaton=not automaton)
         for warning in document.warnings:
             err.print(str(warning), markup=False)
@@ -1254,6 +1264,8 @@ def run(
         workers = 1
     _load(file, warn=False)  # its logs must segment before any trial runs
     runner = _runner(workers, executor, scheduler, results, record, quiet or _piped_json(as_json))
+    from hds.planning import parse_weight_options
+
     executions = _execution_record(plugin, task_file) if learn else None
     weights = parse_weight_options(weight or [])
     if learn:
@@ -1375,7 +1387,7 @@ def refine(
     that when named, with its settings as --NAME VALUE ('hds refine NAME --settings')."""
     from hds.errors import UsageError
     from hds.executions import ExecutionRecord
-    from hds.planning import DemonstrationDatabase
+    from hds.planning import DemonstrationDatabase, parse_weight_options
     from hds.plugins import RunRequest, load_task
     from hds.refine_rounds import EXECUTED_WEIGHT, plot_rounds
     from hds.refine_rounds import refine as refine_plan
@@ -1426,6 +1438,8 @@ def refine(
         raise UsageError(f"task {task!r} ships no task file: give a task file instead")
     if plot is not None:
         _output_with_suffix(plot, (".png",), "a PNG picture")
+    from hds.automaton import Automaton
+
     document = _load(file, warn=False)
     automaton = Automaton.from_spec(document.spec)
     database = DemonstrationDatabase.from_spec(document.spec, automaton)

@@ -188,6 +188,21 @@ def test_console_script_runs_without_traceback(spindle_file: Path, tmp_path: Pat
     assert "Traceback" not in result.stderr
 
 
+def test_the_command_line_starts_without_the_numeric_libraries() -> None:
+    """``import hds`` and the CLI module load no NumPy, SciPy, networkx, matplotlib, PyBullet,
+    CasADi or shapely: each command imports what it uses, so ``hds --help`` starts fast."""
+    heavy = ("numpy", "scipy", "networkx", "matplotlib", "pybullet", "casadi", "shapely")
+    probe = f"import sys, hds, hds.cli; print(','.join(m for m in {heavy!r} if m in sys.modules))"
+    result = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == ""
+    import hds
+
+    assert hds.Automaton.__module__ == "hds.automaton" and "read_task" in dir(hds)
+    with pytest.raises(AttributeError, match="module 'hds' has no attribute 'Automata'"):
+        hds.Automata  # noqa: B018
+
+
 def test_version_and_debug(runner: CliRunner, tmp_path: Path) -> None:
     code, output = _run(runner, "--version")
     assert code == 0 and output.startswith("hds ")

@@ -13,8 +13,15 @@ from hds.spec.models import TaskSpec
 
 
 def _flow(value: object) -> str:
+    """``value`` as one line of flow YAML that reads back as ``value``: Unicode as it is, or
+    escaped where PyYAML would write a character YAML reads as a line break (U+0085)."""
+    text = _dumped(value, readable=True)
+    return text if yaml.safe_load(text) == value else _dumped(value, readable=False)
+
+
+def _dumped(value: object, *, readable: bool) -> str:
     text = yaml.safe_dump(
-        value, default_flow_style=True, width=10_000, sort_keys=False, allow_unicode=True
+        value, default_flow_style=True, width=10_000, sort_keys=False, allow_unicode=readable
     )
     return text.removesuffix("\n...\n").rstrip("\n")  # a bare scalar ends its document
 

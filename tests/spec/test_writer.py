@@ -80,3 +80,12 @@ def test_every_valid_task_with_a_scene_reads_back(
     except (TaskSpecError, ValueError):
         return  # not a valid task (for example a description the language refuses)
     assert parse_task(dump_task(spec)).spec == spec
+
+
+def test_a_character_yaml_reads_as_a_line_break_is_written_escaped() -> None:
+    """PyYAML writes U+0085 (NEXT LINE) as it is inside quotes, where YAML reads it as a line
+    break: a description holding one reads back unchanged all the same."""
+    from hds.spec.models import TaskSpec
+
+    spec = TaskSpec.model_validate(_scene_task("a\x85b", (0.0, 1.0), 0.0, 0.0625))
+    assert parse_task(dump_task(spec)).spec == spec
