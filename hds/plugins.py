@@ -248,10 +248,13 @@ def with_demonstration_logs(spec: Any, logs: Sequence[Path]) -> Any:
 
 def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> Any:
     """The task with every ``log:`` demonstration segmented into a path with durations by the
-    plugin named in ``task:``; log paths are relative to ``base`` (the task file's folder). A
+    plugin named in ``task:`` (read back from :mod:`hds.segment_cache` when the same log, task
+    and code were segmented before); log paths are relative to ``base`` (the task file's
+    folder). A
     log that cannot be read is a :class:`~hds.errors.TaskSpecError` located at the
     demonstration that names it (in ``source``, the task file's YAML, when given)."""
     from hds.errors import HdsError, TaskSpecError, UsageError
+    from hds.segment_cache import cached_segmentation
     from hds.spec.models import TaskSpec
 
     if not any(demo.recording(spec.name) for demo in spec.demonstrations):
@@ -276,7 +279,8 @@ def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> A
                 "missing); run 'hds demonstrate FILE --all'"
             )
         try:
-            path, durations, _ = plugin.segment(base / recording, spec)
+            package = plugin.segment.__module__.partition(".")[0]
+            path, durations = cached_segmentation(plugin.segment, base / recording, spec, package)
         except TaskSpecError:
             raise
         except HdsError as problem:

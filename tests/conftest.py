@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -10,6 +12,10 @@ from typer.testing import CliRunner
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples"
 DATA = Path(__file__).resolve().parent / "data"
+
+os.environ.setdefault("HDS_CACHE_DIR", tempfile.mkdtemp(prefix="hds-test-cache-"))
+"""The suite's segmentation cache (:mod:`hds.segment_cache`): its own, not the user's; the
+processes the tests start inherit it."""
 
 
 @pytest.fixture

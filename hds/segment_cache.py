@@ -1,0 +1,90 @@
+"""The segmentation of recorded demonstrations (ψ and α on a log), cached on disk by content.
+
+A log's segmentation — its state path and durations — depends on the log's bytes (and the
+metadata file beside it), on the task as declared (its automaton, scene and refinement) and on
+the code that segments. The cache names an entry by a SHA-256 over all three, so a changed log,
+task file or installed version of hds or of the plugin computes it again; a second command on
+the same files reads it back instead of running ψ over every sample.
+
+The cache lives in ``$HDS_CACHE_DIR`` (default ``$XDG_CACHE_HOME/hds``, else ``~/.cache/hds``);
+``HDS_CACHE_DIR=off`` turns it off. An entry that cannot be read is computed again, one that
+cannot be written is skipped: the cache never changes a result, only how fast it comes.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import importlib.util
+import json
+import os
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from hds.errors import OutputError
+from hds.io import write_atomic
+
+CACHE_ENV = "HDS_CACHE_DIR"
+FORMAT = "hds-segments-1"
+
+Segmented = tuple[list[Any], list[float]]
+
+
+def cache_folder() -> Path | None:
+    """Where segmentations are kept (None: caching is off)."""
+    configured = os.environ.get(CACHE_ENV)
+    if configured is not None:
+        return None if configured.strip().lower() == "off" else Path(configured) / "segments"
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "hds" / "segments"
+
+
+@functools.cache
+def code_digest(package: str) -> str:
+    """SHA-256 of the Python sources of hds and of ``package`` (the plugin's top package): an
+    edited or upgraded segmentation never reads an older entry."""
+    hasher = hashlib.sha256()
+    for name in sorted({"hds", package}):
+        found = importlib.util.find_spec(name)
+        for root in (found.submodule_search_locations or []) if found else []:
+            for source in sorted(Path(root).rglob("*.py")):
+                hasher.update(str(source.relative_to(root)).encode())
+                hasher.update(source.read_bytes())
+    return hasher.hexdigest()
+
+
+def entry_key(log: Path, task_json: str, package: str) -> str:
+    """The entry of ``log`` segmented for the task ``task_json`` by ``package``'s code."""
+    hasher = hashlib.sha256(FORMAT.encode())
+    hasher.update(code_digest(package).encode())
+    hasher.update(task_json.encode())
+    for path in (log, log.with_suffix(".json")):
+        hasher.update(b"\0")
+        if path.is_file():
+            hasher.update(path.read_bytes())
+    return hasher.hexdigest()
+
+
+def cached_segmentation(
+    segment: Callable[[Path, Any], tuple[Any, Any, Any]], log: Path, spec: Any, package: str
+) -> Segmented:
+    """``segment(log, spec)``'s path and durations, from the cache when an entry of the same
+    log, task and code is there (written there otherwise)."""
+    folder = cache_folder()
+    entry = None
+    if folder is not None:
+        entry = folder / f"{entry_key(log, spec.model_dump_json(), package)}.json"
+        try:
+            data = json.loads(entry.read_text())
+            return list(data["path"]), [float(d) for d in data["durations"]]
+        except (OSError, ValueError, KeyError, TypeError):
+            pass  # no entry yet, or a torn one: compute it
+    path, durations, _ = segment(log, spec)
+    if entry is not None:
+        try:
+            entry.parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(entry, json.dumps({"path": list(path), "durations": list(durations)}))
+        except (OSError, OutputError):
+            pass  # a read-only cache: the result is computed all the same
+    return list(path), list(durations)
