@@ -261,8 +261,8 @@ def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> A
         return spec
     if not spec.discovered:
         raise UsageError(
-            f"{base}: the task has no states yet; run 'hds discover FILE -o FILE' to explore "
-            "its scene and write them"
+            f"{source.file if source is not None else base}: the task has no states yet; run "
+            "'hds discover FILE -o FILE' to explore its scene and write them"
         )
     plugin = load_task(spec.plugin)
     if plugin.segment is None:

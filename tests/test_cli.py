@@ -199,6 +199,8 @@ def test_the_command_line_starts_without_the_numeric_libraries() -> None:
     import hds
 
     assert hds.Automaton.__module__ == "hds.automaton" and "read_task" in dir(hds)
+    assert sorted(hds.__all__) == sorted(hds._LAZY)  # every public name has its module
+    assert all(getattr(hds, name) is not None for name in hds.__all__)
     with pytest.raises(AttributeError, match="module 'hds' has no attribute 'Automata'"):
         hds.Automata  # noqa: B018
 

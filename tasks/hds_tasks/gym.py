@@ -16,9 +16,7 @@ PLANAR_ID = "hds/Planar-v0"
 def register() -> None:
     """Register the environments (again on a second call: Gymnasium keeps the newest)."""
     if PLANAR_ID not in gymnasium.registry:
-        gymnasium.register(
-            PLANAR_ID, entry_point="hds_tasks.planar.gym_env:PlanarEnv", disable_env_checker=False
-        )
+        gymnasium.register(PLANAR_ID, entry_point="hds_tasks.planar.gym_env:PlanarEnv")
 
 
 register()

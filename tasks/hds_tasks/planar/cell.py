@@ -36,12 +36,6 @@ MESH_PAIR_TOLERANCE_M = 5e-4
 0.36–0.40 mm apart (measured: a wedge between slanted posts, a hexagon in a V of inclined
 stops), each mesh's collision margin adding to the other's."""
 
-MESH_PAIR_GAP_LOSS_M = 8e-4
-"""How much of a gap a part built with convex mesh pieces loses between fixed parts built that
-way: each mesh face collides 0.2 mm outside its polygon and a part pressed on one rests 0.36–0.40
-mm above it (measured on the generated dovetails: keys 0.5–0.6 mm under a lip jam, 1.2 mm and
-more pass)."""
-
 
 def has_mesh_pieces(vertices: Sequence[Sequence[float]]) -> bool:
     """Whether a part's convex decomposition has a piece that is no rectangle: the simulator

@@ -33,17 +33,12 @@ from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds.spec.scene import pose_text
-from hds_tasks.planar.cell import (
-    MESH_PAIR_GAP_LOSS_M,
-    PlanarCell,
-    PlanarSample,
-    has_mesh_pieces,
-)
+from hds_tasks.planar.cell import PlanarCell, PlanarSample, has_mesh_pieces
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, free_dwell
 from hds_tasks.planar.spec import PlanarSpec
 from hds_tasks.planar.waypoints import Segment, follow, segments
-from hds_tasks.planar.world import PlanarWorld, start_poses
+from hds_tasks.planar.world import MESH_FACE_OFFSET_M, PlanarWorld, start_poses
 
 SAMPLE_PERIOD_S = 1 / LOG_RATE_HZ
 APPROACH_SPEED_M_S = 0.03
@@ -457,14 +452,17 @@ def _goal_text(cell: PlanarCell, found: Discovery) -> str:
 
 def _mesh_gap_hint(spec: PlanarSpec) -> str:
     """Where the moving part and fixed parts are built with convex mesh pieces: the gap the
-    simulator loses between them (:data:`MESH_PAIR_GAP_LOSS_M`), which a part cannot pass."""
+    simulator loses between them, which a part cannot pass. Four mesh faces bound a part in a
+    gap (its two sides, the gap's two), each colliding :data:`MESH_FACE_OFFSET_M` early: 0.8 mm
+    (measured on the generated dovetails: keys 0.5–0.6 mm under a lip jam, 1.2 mm and more
+    pass; a key pressed on a mesh floor rests 0.36–0.40 mm above it)."""
     scene = spec.scene
     if not has_mesh_pieces(scene.moving.vertices):
         return ""
     meshes = [part.name for part in scene.fixed if has_mesh_pieces(part.vertices)]
     if not meshes:
         return ""
-    loss = MESH_PAIR_GAP_LOSS_M * 1e3
+    loss = 4 * MESH_FACE_OFFSET_M * 1e3
     names = ", ".join(repr(name) for name in meshes)
     return (
         f"; {scene.moving.name!r} and {names} have non-rectangular convex pieces, between which "

@@ -27,11 +27,11 @@ from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import LOADED_N, CellModel
 from hds_tasks.planar.cell import PlanarSample, has_mesh_pieces
 from hds_tasks.planar.contact_driven import HOLD_FLOOR_N, ContactNote, ContactSplit, StepNote
+from hds_tasks.planar.world import COLLISION_MARGIN_M
 
-MESH_ROUNDING_M = 0.001
+MESH_ROUNDING_M = COLLISION_MARGIN_M
 """How much the simulator rounds the corners of a part built with convex mesh pieces (its
-collision margin, :data:`hds_tasks.planar.world.MESH_INSET_M`): a chamfer or a clearance below
-this guides nothing."""
+collision margin): a chamfer or a clearance below this guides nothing."""
 
 TOLERANCE_BAND = 3.0
 """A load the robot believes within this many contact tolerances of the part is taken as ψ's

@@ -39,7 +39,7 @@ from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ
 from hds_tasks.planar.run import MAX_TIME_S, load, planner_for
 from hds_tasks.planar.spec import endpoints
-from hds_tasks.planar.waypoints import REACHED_M, REACHED_RAD, Segment, segments, servo_velocity
+from hds_tasks.planar.waypoints import Segment, reached, segments, servo_velocity
 from hds_tasks.planar.world import PlanarWorld, start_poses
 
 Observation = NDArray[np.float32]
@@ -71,8 +71,8 @@ class PlanarEnv(gymnasium.Env[Observation, NDArray[np.float32]]):
         max_time_s: float = MAX_TIME_S,
     ) -> None:
         self.task_file = task_path(task)
-        self.start_state, self.goal_state = endpoints(read_task(self.task_file), self.task_file)
         self.task, _ = load(self.task_file)  # (``spec`` is Gymnasium's EnvSpec)
+        self.start_state, self.goal_state = endpoints(self.task, self.task_file)
         self.automaton = Automaton.from_spec(self.task)
         self.planner = planner_for(self.task, self.automaton, {"disposition": disposition})
         self.shaping, self.gamma, self.max_time_s = shaping, gamma, max_time_s
@@ -208,6 +208,4 @@ class WaypointPolicy:
             return True
         if segment.duration_s is not None or self.elapsed_s < segment.travel_s:
             return False
-        error = segment.target - pose
-        turn = abs(math.remainder(float(error[2]), math.tau))
-        return bool(np.linalg.norm(error[:2]) <= REACHED_M and turn <= REACHED_RAD)
+        return reached(segment, pose)

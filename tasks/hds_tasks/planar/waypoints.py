@@ -112,6 +112,13 @@ def segments(scene: SceneSpec, waypoints: Sequence[WaypointSpec]) -> list[Segmen
     return found
 
 
+def reached(segment: Segment, pose: Array) -> bool:
+    """Whether ``pose`` is at the segment's target (within ``REACHED_M`` and ``REACHED_RAD``)."""
+    error = segment.target - pose
+    turn = abs(math.remainder(float(error[2]), math.tau))
+    return bool(np.linalg.norm(error[:2]) <= REACHED_M and turn <= REACHED_RAD)
+
+
 def servo_velocity(
     segment: Segment, elapsed_s: float, pose: Array, speed_limit_m_s: float, rate_limit: float
 ) -> Array:
@@ -151,9 +158,7 @@ def follow(
         while elapsed < end:
             pose = sample.pose_vector()
             if segment.duration_s is None and elapsed >= segment.travel_s:
-                error = segment.target - pose
-                error[2] = math.remainder(error[2], math.tau)
-                if np.linalg.norm(error[:2]) <= REACHED_M and abs(error[2]) <= REACHED_RAD:
+                if reached(segment, pose):
                     break
                 if stalled >= STALL_S:
                     break

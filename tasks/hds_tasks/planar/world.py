@@ -35,11 +35,16 @@ from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 
 HEIGHT_M = 0.05
 """Height of the plane of motion above the world origin."""
+COLLISION_MARGIN_M = 0.001
+"""PyBullet's collision margin of a convex mesh loaded from URDF, measured (3.2.7, a box against
+a mesh): it collides 1.0 mm early for a face lying flush on the mesh's face, 0.62 mm for a corner
+pressed on it, at any face angle."""
 MESH_INSET_M = 0.0008
-"""How far convex mesh pieces are inset. PyBullet collides a convex mesh loaded from URDF early
-by its collision margin, measured (3.2.7, a box against a mesh): 1.0 mm for a face lying flush
-on the mesh's face, 0.62 mm for a corner pressed on it, at any face angle. Insetting by 0.8 mm
-leaves both within ±0.2 mm of the polygon, inside ψ's tolerance; rectangles are exact boxes."""
+"""How far convex mesh pieces are inset, against :data:`COLLISION_MARGIN_M`: 0.8 mm leaves both a
+flush face and a pressed corner within ±0.2 mm of the polygon, inside ψ's tolerance; rectangles
+are exact boxes."""
+MESH_FACE_OFFSET_M = COLLISION_MARGIN_M - MESH_INSET_M
+"""How far outside its polygon a mesh piece's face collides (0.2 mm)."""
 GROUND_TRUTH_DISTANCE_M = 1e-4
 MOVING_FRICTION = 1.0
 """PyBullet's contact friction is the product of the two bodies' coefficients (measured: 0.3,
