@@ -35,6 +35,7 @@ if TYPE_CHECKING:  # the commands import what they use: `hds --help` loads no Nu
     from hds.planning.diagnose import BandSuggestion
     from hds.plugins import Experiment, TaskPlugin
     from hds.spec import TaskDocument
+    from hds.spec.models import DemonstrationSpec, TaskSpec
 
 INTERNAL_ERROR = 3
 
@@ -1069,6 +1070,44 @@ def render(
 
 @app.command()
 @_handled
+def export(
+    task: TaskArgument,
+    output: Annotated[
+        Path,
+        typer.Option("-o", "--output", help="The .mcap file to write.", show_default=False),
+    ],
+    demonstrations: Annotated[
+        bool,
+        typer.Option(
+            "--demonstrations",
+            help="Export the task's recorded demonstrations (and print the "
+            "task-file entries that import the bag back).",
+        ),
+    ] = False,
+    trials: Annotated[
+        Path | None,
+        typer.Option(
+            "--trials",
+            help="Export the trials recorded in this folder (by --record DIR).",
+            exists=True,
+            file_okay=False,
+        ),
+    ] = None,
+) -> None:
+    """Write demonstrations or recorded trials as a ROS 2 bag with MCAP storage: poses,
+    wrenches, joint states, tf frames, the cell as markers, and for trials the discrete state
+    (/hds/state) and events (/hds/event); Foxglove and rviz open it."""
+    from hds.errors import UsageError
+
+    if demonstrations == (trials is not None):
+        raise UsageError("give exactly one of --demonstrations or --trials DIR")
+    plugin, _, _ = _plugin_offering(task, "export", "exports no ROS bags")
+    _output_with_suffix(output, (".mcap",), "a ROS 2 bag (MCAP)")
+    out.print(_offered(plugin.export)(trials, output), markup=False)
+
+
+@app.command()
+@_handled
 def discover(
     task: TaskArgument,
     output: Annotated[
@@ -1179,17 +1218,33 @@ def segment(
         Path | None,
         typer.Option("--automaton", help="Task file whose states to use (default: the plugin's)."),
     ] = None,
+    demonstration: Annotated[
+        str | None,
+        typer.Option(
+            "--demonstration",
+            help="For a ROS bag: the task file's demonstration whose topics map its channels "
+            "(default: the one whose log is this bag).",
+        ),
+    ] = None,
     as_json: JsonOption = False,
 ) -> None:
-    """Turn a demonstration log into a state path with durations (ψ, α)."""
+    """Turn a demonstration log (or ROS bag) into a state path with durations (ψ, α)."""
     from hds.errors import UsageError
 
     plugin, task_file, _ = _plugin_offering(task, "segment", "cannot segment logs")
     file = automaton or task_file or plugin.task_file
     if file is None:
         raise UsageError(f"task {task!r} ships no task file: give --automaton FILE")
-    spec = _load(file, warn=automaton is not None or task_file is None).spec
-    path, durations, report = _offered(plugin.segment)(log, spec)
+    from hds.spec import read_task_document
+
+    document = read_task_document(file)
+    bagged = _bag_demonstration(document.spec, file, log, demonstration)
+    spec = _resolved(document, warn=automaton is not None or task_file is None).spec
+    segment_log = _offered(plugin.segment)
+    if bagged is None:
+        path, durations, report = segment_log(log, spec)
+    else:
+        path, durations, report = segment_log(log, spec, demonstration=bagged)
     result = {"log": str(log), "path": path, "durations": durations, **report}
     if as_json:
         sys.stdout.write(json.dumps(result, indent=2) + "\n")
@@ -1201,6 +1256,41 @@ def segment(
             out.print(f"{key}: {value}", markup=False)
     for warning in report.get("warnings", []):
         err.print(f"warning: {warning}", markup=False)
+
+
+def _bag_demonstration(
+    spec: TaskSpec, file: Path, log: Path, name: str | None
+) -> DemonstrationSpec | None:
+    """The demonstration of ``spec`` (task file ``file``) that maps the topics of bag ``log``:
+    the one named ``name``, else the only one whose ``log:`` is this bag (None for a log that
+    is not a bag)."""
+    from hds.bags import is_bag
+    from hds.errors import UsageError
+
+    mapped = [demo for demo in spec.demonstrations if demo.topics is not None]
+    if name is not None:
+        found = next((demo for demo in mapped if demo.name == name), None)
+        if found is None:
+            names = ", ".join(demo.name for demo in mapped) or "none"
+            raise UsageError(
+                f"{file}: no demonstration {name!r} with topics (those with topics: {names})"
+            )
+        return found
+    if not is_bag(log):
+        return None
+    reading = [d for d in mapped if _same_file(file.parent / str(d.log), log)]
+    if len(reading) != 1:
+        names = ", ".join(d.name for d in reading) or "none"
+        raise UsageError(
+            f"{log}: a bag is read by a demonstration's topic map; "
+            + (
+                f"{file} has no demonstration with log: {log.name} and topics"
+                if not reading
+                else f"several read it ({names})"
+            )
+            + ": give --demonstration NAME"
+        )
+    return reading[0]
 
 
 @app.command()

@@ -28,7 +28,7 @@ if TYPE_CHECKING:
     from hds.errors import Diagnostic
     from hds.experiments import Runner
     from hds.planning.diagnose import Entry
-    from hds.spec.models import TaskSpec
+    from hds.spec.models import DemonstrationSpec, TaskSpec
     from hds.spec.yaml_source import YamlDocument
 
 GROUP = "hds.tasks"
@@ -100,10 +100,12 @@ class Discover(Protocol):
 
 
 class Segment(Protocol):
-    """``segment(log, spec)``: ψ and α on a recorded log, return ``(path, durations, report)``."""
+    """``segment(log, spec)``: ψ and α on a recorded log, return ``(path, durations, report)``;
+    a log that is a ROS bag comes with its ``demonstration`` (whose ``topics`` map its
+    channels; several demonstrations may share one bag)."""
 
     def __call__(
-        self, log: Path, spec: TaskSpec, /
+        self, log: Path, spec: TaskSpec, /, *, demonstration: DemonstrationSpec | None = None
     ) -> tuple[list[StateId], list[float], dict[str, Any]]: ...
 
 
@@ -157,6 +159,10 @@ class Stale(Protocol):
     ) -> Sequence[tuple[tuple[str | int, ...], str]]: ...
 
 
+class ExportBag(Protocol):
+    def __call__(self, trials: Path | None, out: Path, /) -> str: ...
+
+
 class CheckLog(Protocol):
     def __call__(self, log: Path, /) -> Sequence[str]: ...
 
@@ -201,6 +207,10 @@ class TaskPlugin:
     """The plugin's refinement of a learned skill from the robot's own executions (PbD's
     fourth step for a skill rather than a plan): ``hds refine NAME`` runs it, with ``--rounds``,
     ``--seed`` (and ``--trials``) and its settings as ``--NAME VALUE``."""
+    export: ExportBag | None = field(default=None)
+    """``export(trials, out)`` writes the task's recorded demonstrations (``trials`` None) or
+    the trial recordings in folder ``trials`` as a ROS 2 bag with MCAP storage at ``out``;
+    returns what to print (for demonstrations, the task-file entries that import the bag)."""
     bind: Bind | None = field(default=None)
     """``bind(task_file)`` → the plugin specialised to one task file (a task declared in the
     file, for example by a ``scene:`` section); its hooks then act on that file's task."""
@@ -280,13 +290,19 @@ def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> A
             )
         try:
             package = plugin.segment.__module__.partition(".")[0]
-            path, durations = cached_segmentation(plugin.segment, base / recording, spec, package)
+            path, durations = cached_segmentation(
+                plugin.segment, base / recording, spec, package, demo if demo.topics else None
+            )
         except TaskSpecError:
             raise
         except HdsError as problem:
-            field = "log" if demo.log is not None else "waypoints"
+            from hds.bags import BagError
+
+            field: tuple[str, ...] = ("log",) if demo.log is not None else ("waypoints",)
+            if isinstance(problem, BagError) and problem.where:
+                field = ("topics", *problem.where)
             raise TaskSpecError(
-                [_demonstration_problem(source, base, (index, field), str(problem))]
+                [_demonstration_problem(source, base, (index, *field), str(problem))]
             ) from None
         arcs = set(spec.transitions)
         missing = [f"{a} -> {b}" for a, b in itertools.pairwise(path) if (a, b) not in arcs]
@@ -318,10 +334,10 @@ def resolve_logs(spec: Any, base: Path, source: YamlDocument | None = None) -> A
 
 
 def _demonstration_problem(
-    source: YamlDocument | None, base: Path, where: tuple[int, str], message: str
+    source: YamlDocument | None, base: Path, where: tuple[int | str, ...], message: str
 ) -> Diagnostic:
-    """A problem of demonstration ``where = (index, field)``, at its line when ``source`` is
-    the task file's YAML."""
+    """A problem of demonstration ``where = (index, field, …)``, at its line when ``source``
+    is the task file's YAML (the nearest line the YAML has for it)."""
     from hds.errors import Diagnostic
     from hds.spec.yaml_source import format_loc
 

@@ -55,32 +55,46 @@ def code_digest(package: str) -> str:
 
 
 def entry_key(log: Path, task_json: str, package: str) -> str:
-    """The entry of ``log`` segmented for the task ``task_json`` by ``package``'s code."""
+    """The entry of ``log`` segmented for the task ``task_json`` by ``package``'s code (a log
+    that is a folder, a ROS 2 bag, by every file in it)."""
     hasher = hashlib.sha256(FORMAT.encode())
     hasher.update(code_digest(package).encode())
     hasher.update(task_json.encode())
-    for path in (log, log.with_suffix(".json")):
+    files = sorted(log.rglob("*")) if log.is_dir() else [log, log.with_suffix(".json")]
+    for path in files:
         hasher.update(b"\0")
         if path.is_file():
+            hasher.update(path.name.encode())
             hasher.update(path.read_bytes())
     return hasher.hexdigest()
 
 
 def cached_segmentation(
-    segment: Callable[[Path, Any], tuple[Any, Any, Any]], log: Path, spec: Any, package: str
+    segment: Callable[..., tuple[Any, Any, Any]],
+    log: Path,
+    spec: Any,
+    package: str,
+    demonstration: Any = None,
 ) -> Segmented:
     """``segment(log, spec)``'s path and durations, from the cache when an entry of the same
-    log, task and code is there (written there otherwise)."""
+    log, task and code is there (written there otherwise); a bag's ``demonstration`` (its topic
+    map says which of the bag's channels are its own) is passed on and keys the entry too."""
     folder = cache_folder()
     entry = None
     if folder is not None:
-        entry = folder / f"{entry_key(log, spec.model_dump_json(), package)}.json"
+        task_json = spec.model_dump_json()
+        if demonstration is not None:
+            task_json += demonstration.model_dump_json()
+        entry = folder / f"{entry_key(log, task_json, package)}.json"
         try:
             data = json.loads(entry.read_text())
             return list(data["path"]), [float(d) for d in data["durations"]]
         except (OSError, ValueError, KeyError, TypeError):
             pass  # no entry yet, or a torn one: compute it
-    path, durations, _ = segment(log, spec)
+    if demonstration is None:
+        path, durations, _ = segment(log, spec)
+    else:
+        path, durations, _ = segment(log, spec, demonstration=demonstration)
     if entry is not None:
         try:
             entry.parent.mkdir(parents=True, exist_ok=True)

@@ -206,6 +206,62 @@ class WaypointSpec(PoseSpec):
     )
 
 
+Topic = Annotated[str, Strict(), Field(pattern=r"^/\S*$", description="A ROS topic name.")]
+Frame = Annotated[str, Strict(), Field(min_length=1, pattern=r"^\S+$")]
+BAG_SUFFIXES = (".bag", ".mcap", ".db3")
+"""A ``log:`` ending in one of these is a ROS bag (ROS 1 ``.bag``; a ROS 2 bag's ``.mcap`` or
+``.db3`` file, or its folder when the demonstration has ``topics:``)."""
+
+
+class TfPairSpec(_Strict):
+    """A pose read from the bag's ``/tf`` and ``/tf_static``: ``tf: [parent, child]``, the
+    child frame in the parent frame (through any chain of frames between them)."""
+
+    tf: tuple[Frame, Frame] = Field(description="The parent frame and the child frame.")
+
+
+class JointSpec(_Strict):
+    """One joint of a ``sensor_msgs/JointState`` topic."""
+
+    topic: Topic = Field(description="The JointState topic.")
+    joint: Name = Field(description="The joint's name in the message's 'name' list.")
+
+
+class TopicMapSpec(_Strict):
+    """Which topics of a ROS bag carry a demonstration's channels. Stamps are the messages'
+    header stamps; the plugin resamples every channel to its monitor's rate."""
+
+    pose: Topic | TfPairSpec | None = Field(
+        None,
+        description="The moving part's pose: a geometry_msgs/PoseStamped topic, or a tf frame "
+        "pair {tf: [cell frame, part frame]}.",
+    )
+    wrench: Topic | dict[Name, Topic] | None = Field(
+        None,
+        description="geometry_msgs/WrenchStamped topics: one per fixed part ({part: topic}), or "
+        "one sensor's topic.",
+    )
+    compliant: Topic | JointSpec | None = Field(
+        None,
+        description="The compliant joint: a sensor_msgs/JointState topic (its only joint), or "
+        "{topic, joint}.",
+    )
+    joint_states: Topic | None = Field(
+        None, description="A sensor_msgs/JointState topic of the robot's joints."
+    )
+    placement: dict[Name, TfPairSpec] | None = Field(
+        None,
+        description="Where each fixed part truly is: a tf frame pair per part, the part's frame "
+        "being the cell frame moved with the part (identity: the part is where the scene "
+        "declares it).",
+    )
+
+
+def is_bag_log(log: str) -> bool:
+    """Whether a ``log:`` names a ROS bag file (by its suffix)."""
+    return log.lower().endswith(BAG_SUFFIXES)
+
+
 class DemonstrationSpec(_Strict):
     """One demonstration: a state path with the duration of each transition, a log file that
     the task's plugin segments into one (ψ, α on the recorded channels), or waypoints that the
@@ -232,6 +288,11 @@ class DemonstrationSpec(_Strict):
         description="A scripted demonstration on the scene: the first pose is where it starts, "
         "the stage then servos through the others.",
     )
+    topics: TopicMapSpec | None = Field(
+        None,
+        description="For a log that is a ROS 1 or ROS 2 bag: the topics of its channels (pose, "
+        "wrench, compliant joint, joint states, fixed parts' placement).",
+    )
 
     @field_validator("durations")
     @classmethod
@@ -252,6 +313,25 @@ class DemonstrationSpec(_Strict):
 
     @model_validator(mode="after")
     def _path_or_log(self) -> DemonstrationSpec:
+        if self.topics is not None and (self.log is None or self.waypoints is not None):
+            raise PydanticCustomError(
+                "task_spec",
+                "{message}",
+                {
+                    "message": "'topics' maps the channels of a recorded bag: give the bag as "
+                    "'log' (and no 'waypoints')"
+                },
+            )
+        if self.log is not None and is_bag_log(self.log) and self.topics is None:
+            raise PydanticCustomError(
+                "task_spec",
+                "{message}",
+                {
+                    "message": f"{self.log!r} is a ROS bag: give 'topics', the topic of each "
+                    "channel (for example topics: {pose: /part/pose, wrench: {left: "
+                    "/left/wrench}})"
+                },
+            )
         if self.waypoints is not None:
             if self.path is not None or self.durations is not None:
                 raise PydanticCustomError(

@@ -15,13 +15,14 @@ from hds.plugins import RunRequest, TaskPlugin
 if TYPE_CHECKING:
     from hds.automaton import StateId
     from hds.experiments import Runner
-    from hds.spec.models import TaskSpec
+    from hds.spec.models import DemonstrationSpec, TaskSpec
 
 
 def segment_log(
-    log_path: Path, task: TaskSpec
+    log_path: Path, task: TaskSpec, *, demonstration: DemonstrationSpec | None = None
 ) -> tuple[list[StateId], list[float], dict[str, Any]]:
-    """ψ and α on a recorded log: its state path, durations and agreement with the truth."""
+    """ψ and α on a recorded log: its state path, durations and agreement with the truth (a
+    ROS bag's channels read by ``demonstration``'s topic map)."""
     import difflib
 
     from hds_tasks.planar.logs import PlanarLog, PlanarLogError
@@ -30,7 +31,12 @@ def segment_log(
     from hds_tasks.planar.waypoints import stale_message
 
     spec = planar_spec(task, log_path)
-    log = PlanarLog.load(log_path)
+    if demonstration is not None and demonstration.topics is not None:
+        from hds_tasks.planar.bag_log import planar_log
+
+        log = planar_log(log_path, demonstration.topics, spec.scene, demonstration.name)
+    else:
+        log = PlanarLog.load(log_path)
     demo = next(
         (d for d in spec.demonstrations if d.name == log.metadata.get("demonstration")), None
     )
@@ -106,6 +112,56 @@ def demonstrated_entries(task_file: Path) -> list[Entry]:
                 )
             )
     return found
+
+
+def export_bag(task_file: Path, trials: Path | None, out: Path) -> str:
+    """Write the recorded demonstrations of ``task_file`` (``trials`` None) or the trial
+    recordings in folder ``trials`` to the MCAP bag ``out``; what to print."""
+    import os
+
+    from hds.errors import UsageError
+    from hds.spec.loader import read_task
+    from hds_tasks.planar.bag_export import export_logs, export_trials
+    from hds_tasks.planar.logs import PlanarLog
+    from hds_tasks.planar.spec import planar_spec
+
+    spec = planar_spec(read_task(task_file), task_file)
+    if trials is not None:
+        found = sorted(Path(trials).glob("*.npz"))
+        if not found:
+            raise UsageError(
+                f"{trials}: no trial recordings (.npz); record some with --record {trials}"
+            )
+        visited = export_trials(spec.scene, found, out)
+        lines = [
+            f"{path.stem}: {' -> '.join(states)}"
+            for path, states in zip(found, visited, strict=True)
+        ]
+        return "\n".join([f"wrote {out}: {len(found)} trial(s) on /hds", *lines])
+    folder = Path(task_file).parent
+    logs = []
+    for demo in spec.demonstrations:
+        recording = demo.recording(spec.name)
+        if recording is None:
+            continue
+        path = folder / recording
+        if demo.topics is not None:
+            from hds_tasks.planar.bag_log import planar_log
+
+            logs.append((demo.name, planar_log(path, demo.topics, spec.scene, demo.name)))
+        elif not path.exists():
+            raise UsageError(
+                f"{task_file}: demonstration {demo.name!r} has no recording ({path} is "
+                "missing); run 'hds demonstrate FILE --all'"
+            )
+        else:
+            logs.append((demo.name, PlanarLog.load(path)))
+    if not logs:
+        raise UsageError(f"{task_file}: no recorded demonstrations to export")
+    beside = os.path.relpath(out, folder)
+    named = str(Path(out).resolve()) if beside.startswith("..") else beside
+    entries = export_logs(spec.scene, logs, out, named)
+    return f"wrote {out}: {len(logs)} demonstration(s); to read them back:\n{entries}"
 
 
 def bind(task_file: Path) -> TaskPlugin:
@@ -187,6 +243,7 @@ def bind(task_file: Path) -> TaskPlugin:
         entries=demonstrated_entries,
         stale=stale_recordings,
         check_log=check_log,
+        export=lambda trials, out: export_bag(Path(task_file), trials, out),
     )
 
 

@@ -186,7 +186,13 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
         recording = recording_of(
             done,
             f"{prepared.spec.name}-trial-{k:04d}",
-            {"task_file": job["task_file"], "trial": k, "cell_seed": cell, "job": dict(job)},
+            {
+                "task_file": job["task_file"],
+                "trial": k,
+                "cell_seed": cell,
+                "job": dict(job),
+                "planned": list(prepared.path),
+            },
         )
     return TrialOutput(result, recording)
 

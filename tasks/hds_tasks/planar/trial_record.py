@@ -66,8 +66,8 @@ def outcome(done: Execution) -> dict[str, Any]:
 def recording_of(done: Execution, name: str, metadata: Mapping[str, Any]) -> TrialRecording:
     """The trial's recording: every control step of the trace (time, state, the event seen,
     the desired event, the stage command) and every observation (pose, plunger compression,
-    the load on each fixed part's sensor); ``metadata`` (seed, settings) joined by the cell as
-    it truly was and the outcome."""
+    the load on each fixed part's sensor); ``metadata`` (seed, settings, the ``planned`` state
+    path) joined by the cell as it truly was and the outcome."""
     samples = done.samples
     parts = sorted(samples[0].forces_n) if samples else []
     trace = done.result.context.trace

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Any
 from pydantic import BaseModel
 
 from hds.plugins import Experiment, RunRequest, TaskPlugin
-from hds_tasks.planar import demonstrated_entries, segment_log
+from hds_tasks.planar import demonstrated_entries, export_bag, segment_log
 
 if TYPE_CHECKING:
     from hds.experiments import Runner
@@ -108,4 +108,5 @@ plugin = TaskPlugin(
     task_file=Path(__file__).with_name("spindle.yaml"),
     run=_run_plan,
     entries=demonstrated_entries,
+    export=lambda trials, out: export_bag(Path(__file__).with_name("spindle.yaml"), trials, out),
 )

@@ -310,6 +310,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
                 "cell_seed": run.seed,
                 "job": dict(job),
                 "row": row.identity,
+                "planned": list(row.path),
             },
         )
     return TrialOutput(result, recording)
