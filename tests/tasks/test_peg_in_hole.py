@@ -174,6 +174,23 @@ def test_ros_bags_import_joint_states(demo: JointStateLog, tmp_path: Path) -> No
         read_bag(tmp_path / "missing.bag")
 
 
+def test_a_folder_of_bags_gives_the_demonstrations(demo: JointStateLog, tmp_path: Path) -> None:
+    from hds_tasks.peg_in_hole.experiment import demonstrations
+
+    _write_bags(tmp_path / "demos", demo)
+    settings = PegGeneralizationSettings(demos=str(tmp_path / "demos"))
+    logs = demonstrations(settings)
+    assert len(logs) == 2 and all(log.names == JOINT_NAMES for log in logs)
+    np.testing.assert_allclose(logs[0].position, logs[1].position)
+    elsewhere = PegGeneralizationSettings(demos=str(tmp_path / "demos"), joint_states_topic="/arm")
+    with pytest.raises(DemonstrationFileError, match="no topic '/arm'"):
+        demonstrations(elsewhere)
+    repeated = [0, 10, 20, 20, 30]
+    ros2, _ = _write_bags(tmp_path / "repeated", demo, repeated)
+    with pytest.raises(DemonstrationFileError, match=r"message 3 is stamped .* must increase"):
+        read_bag(ros2)
+
+
 def test_a_bag_whose_rate_halves_part_way_is_learned_on_its_time(
     demo: JointStateLog, tmp_path: Path
 ) -> None:

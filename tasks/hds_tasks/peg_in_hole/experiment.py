@@ -111,8 +111,13 @@ class PegGeneralizationSettings(BaseModel):
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
     demos: str | None = Field(
         None,
-        description="Folder of recorded .npz joint-state logs to "
-        "learn from instead of the scripted teacher.",
+        description="Folder of recorded joint-state logs (.npz) or ROS 1/2 bags (.bag, .mcap, "
+        ".db3, ROS 2 bag folders) to learn from instead of the scripted teacher.",
+    )
+    joint_states_topic: str = Field(
+        "/joint_states",
+        pattern=r"^/\S*$",
+        description="The sensor_msgs/JointState topic of the arm in the bags of demos.",
     )
     executions: Annotated[tuple[str, ...], CommaSeparated] = Field(
         (),
@@ -189,7 +194,7 @@ def _offset(radius_mm: float, angle_deg: float) -> Array:
 def demonstrations(settings: PegGeneralizationSettings) -> list[JointStateLog]:
     """The logs to learn from: recorded files, or the five scripted strategies."""
     if settings.demos:
-        return _logs_in(Path(settings.demos))
+        return _logs_in(Path(settings.demos), settings.joint_states_topic)
     return list(_taught(settings.seed))
 
 
@@ -205,7 +210,11 @@ def _taught(seed: int) -> tuple[JointStateLog, ...]:
 
 def executions(settings: PegGeneralizationSettings) -> list[JointStateLog]:
     """The executed insertions of ``settings.executions``; each must name its hole."""
-    logs = [log for folder in settings.executions for log in _logs_in(Path(folder))]
+    logs = [
+        log
+        for folder in settings.executions
+        for log in _logs_in(Path(folder), settings.joint_states_topic)
+    ]
     for log in logs:
         if _hole_of(log) is None:
             from hds_tasks.peg_in_hole.recording import DemonstrationFileError
@@ -217,13 +226,20 @@ def executions(settings: PegGeneralizationSettings) -> list[JointStateLog]:
     return logs
 
 
-def _logs_in(folder: Path) -> list[JointStateLog]:
-    files = sorted(folder.glob("*.npz"))
+def _logs_in(folder: Path, topic: str) -> list[JointStateLog]:
+    """The joint-state logs (``.npz``) and ROS bags (``topic`` read) in ``folder``, by name."""
+    from hds.bags import is_bag
+    from hds_tasks.peg_in_hole.recording import read_bag
+
+    files = sorted(p for p in folder.iterdir() if p.suffix == ".npz" or is_bag(p))
     if not files:
         from hds_tasks.peg_in_hole.recording import DemonstrationFileError
 
-        raise DemonstrationFileError(f"{folder}: no .npz joint-state logs")
-    return [JointStateLog.load(f).select(JOINT_NAMES) for f in files]
+        raise DemonstrationFileError(f"{folder}: no joint-state logs (.npz) or ROS bags")
+    return [
+        (read_bag(f, topic) if is_bag(f) else JointStateLog.load(f)).select(JOINT_NAMES)
+        for f in files
+    ]
 
 
 def _hole_of(log: JointStateLog) -> tuple[float, float] | None:

@@ -146,7 +146,9 @@ class _JointState(Protocol):
 
 
 def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> JointStateLog:
-    """Import ``sensor_msgs/JointState`` messages of ``topic`` from a ROS 1 or ROS 2 bag."""
+    """Import ``sensor_msgs/JointState`` messages of ``topic`` from a ROS 1 or ROS 2 bag, timed
+    by their header stamps (which must increase). Not resampled: a DMP is learned on the log's
+    own times, so an uneven or lower rate is kept as recorded."""
     from rosbags.highlevel import AnyReader
 
     bag = Path(path)
@@ -188,6 +190,14 @@ def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> Join
     if names is None:
         raise DemonstrationFileError(f"{bag}: topic {topic!r} has no messages")
     time_s = np.array(times)
+    steps = np.diff(time_s)
+    if np.any(steps <= 0):
+        index = int(np.argmax(steps <= 0)) + 1
+        raise DemonstrationFileError(
+            f"{bag}: topic {topic}: message {index} is stamped {time_s[index]:.6f} s, not after "
+            f"the one before ({time_s[index - 1]:.6f} s); the header stamps must increase "
+            "(stamp each message when it is measured, not when it is written)"
+        )
     return JointStateLog(
         names,
         time_s - time_s[0],
