@@ -27,6 +27,8 @@ nav:
   - How-to guides:
       - Run sweeps on many cores or a cluster: how-to/sweeps.md
       - Train a policy on a declared cell with Gymnasium: how-to/gymnasium.md
+      - Learn from demonstrations recorded in ROS bags: how-to/ros-bags.md
+      - Look at demonstrations and trials in Foxglove or rviz: how-to/foxglove.md
   - Results:
       - Peg-in-hole generalisation: results/peg-generalization.md
       - Spindle insertion (Table 1): results/spindle-table.md

@@ -85,8 +85,6 @@ class BagChannels:
     """T × 6 per wrench channel (force N, torque N·m); the key is the part ('' for one sensor)."""
     compliant: Array | None
     """T: the compliant joint's position."""
-    joints: tuple[list[str], Array] | None
-    """The joint names and T × J positions of ``joint_states``."""
     placement: dict[str, Array]
     """Per fixed part, its frame's pose (7 values as ``pose``) at the grid's start."""
     source: str
@@ -112,8 +110,7 @@ def _pose_row(position: Any, orientation: Any) -> list[float]:
 @dataclass(frozen=True)
 class _Request:
     """A topic wanted: its message type, where it sits in the topic map, and for a joint
-    state the joint's name (None: the message's only joint, or every joint for
-    ``joint_states``)."""
+    state the joint's name (None: the message's only joint)."""
 
     topic: str
     msgtype: str
@@ -138,8 +135,6 @@ def _requests(topics: TopicMapSpec) -> list[_Request]:
         )
     elif topics.compliant is not None:
         found.append(_Request(topics.compliant, JOINT_STATE, ("compliant",)))
-    if topics.joint_states is not None:
-        found.append(_Request(topics.joint_states, JOINT_STATE, ("joint_states",)))
     return found
 
 
@@ -322,7 +317,6 @@ def read_topic_map(
         request.where: _Series(request.topic, request.where, request.msgtype == POSE)
         for request in requests
     }
-    names: dict[tuple[str, ...], list[str]] = {}
     tree = _TfTree()
     try:
         with _open(bag) as reader:
@@ -347,7 +341,7 @@ def read_topic_map(
                     tree.add(message, static=connection.topic == "/tf_static")
                     continue
                 for request in by_name[connection.topic]:
-                    row = _row(request, message, names, source)
+                    row = _row(request, message, source)
                     series[request.where].stamps.append(_stamp(message))
                     series[request.where].rows.append(row)
     except HdsError:
@@ -379,7 +373,6 @@ def read_topic_map(
     poses = {where: _tf_pose(tree, pair, grid, where, source) for where, pair in pairs.items()}
     pose = values.get(("pose",), poses.get(("pose",)))
     compliant = values.get(("compliant",))
-    joints = values.get(("joint_states",))
     return BagChannels(
         grid - first,
         float(first),
@@ -390,7 +383,6 @@ def read_topic_map(
             if where[0] == "wrench"
         },
         None if compliant is None else compliant[:, 0],
-        None if joints is None else (names[("joint_states",)], joints),
         {where[1]: p[0] for where, p in poses.items() if where[0] == "placement"},
         source,
     )
@@ -413,9 +405,7 @@ def _check_connection(request: _Request, by_topic: Mapping[str, Any], source: st
         )
 
 
-def _row(
-    request: _Request, message: Any, names: dict[tuple[str, ...], list[str]], source: str
-) -> list[float]:
+def _row(request: _Request, message: Any, source: str) -> list[float]:
     if request.msgtype == POSE:
         return _pose_row(message.pose.position, message.pose.orientation)
     if request.msgtype == WRENCH:
@@ -429,14 +419,6 @@ def _row(
             f"{len(positions)} positions",
             request.where,
         )
-    if request.where == ("joint_states",):
-        known = names.setdefault(request.where, joint_names)
-        if known != joint_names:
-            raise BagError(
-                f"{source}: topic {request.topic}: the joint names change between messages",
-                request.where,
-            )
-        return positions
     if request.joint is None:
         if len(joint_names) != 1:
             raise BagError(

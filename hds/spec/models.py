@@ -238,16 +238,13 @@ class TopicMapSpec(_Strict):
     )
     wrench: Topic | dict[Name, Topic] | None = Field(
         None,
-        description="geometry_msgs/WrenchStamped topics: one per fixed part ({part: topic}), or "
-        "one sensor's topic.",
+        description="geometry_msgs/WrenchStamped topics, the force in the cell's frame: one per "
+        "fixed part ({part: topic}), or one topic for a cell of one fixed part.",
     )
     compliant: Topic | JointSpec | None = Field(
         None,
         description="The compliant joint: a sensor_msgs/JointState topic (its only joint), or "
         "{topic, joint}.",
-    )
-    joint_states: Topic | None = Field(
-        None, description="A sensor_msgs/JointState topic of the robot's joints."
     )
     placement: dict[Name, TfPairSpec] | None = Field(
         None,

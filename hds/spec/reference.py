@@ -8,7 +8,15 @@ from pydantic.fields import FieldInfo
 from hds.planning.costs import cost_term_names
 from hds.spec.controllers import CONTROLLER_MODELS, STRATEGY_MODELS
 from hds.spec.loader import MAX_FILE_BYTES
-from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec, WaypointSpec
+from hds.spec.models import (
+    DemonstrationSpec,
+    JointSpec,
+    StateSpec,
+    TaskSpec,
+    TfPairSpec,
+    TopicMapSpec,
+    WaypointSpec,
+)
 from hds.spec.refinement import BoxSpec, RefinementSpec
 from hds.spec.scene import (
     CompliantSpec,
@@ -46,6 +54,14 @@ _TYPE_NAMES = {
     ("TaskSpec", "controllers"): "list of [controllers](#controllers)",
     ("TaskSpec", "scene"): "[scene](#scene)",
     ("DemonstrationSpec", "waypoints"): "list of ≥ 2 [waypoints](#waypoints)",
+    ("DemonstrationSpec", "topics"): "[topic map](#topic-maps)",
+    ("TopicMapSpec", "pose"): "topic, or [tf pair](#tf-pairs)",
+    ("TopicMapSpec", "wrench"): "topic, or mapping: fixed part → topic",
+    ("TopicMapSpec", "compliant"): "topic, or [joint](#joints)",
+    ("TopicMapSpec", "placement"): "mapping: fixed part → [tf pair](#tf-pairs)",
+    ("TfPairSpec", "tf"): "[parent frame, child frame]",
+    ("JointSpec", "topic"): "topic",
+    ("JointSpec", "joint"): "text",
     ("TaskSpec", "refine"): "list of [refinements](#refinements)",
     ("StateSpec", "bands"): "list of band names",
     ("RefinementSpec", "channel"): "`compression`, `theta` or `region`",
@@ -188,6 +204,9 @@ def markdown_reference() -> str:
         ("Top level", TaskSpec),
         ("States", StateSpec),
         ("Demonstrations", DemonstrationSpec),
+        ("Topic maps", TopicMapSpec),
+        ("Tf pairs", TfPairSpec),
+        ("Joints", JointSpec),
         ("Refinements", RefinementSpec),
         ("Regions", BoxSpec),
     ]

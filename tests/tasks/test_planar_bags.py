@@ -340,6 +340,19 @@ def test_an_exported_trial_reads_back_with_both_readers(tmp_path: Path) -> None:
         "hds/moving",
         "hds/moving/plunger",
     }
+    layout = json.loads(
+        (
+            Path(__file__).parents[2] / "docs" / "pages" / "how-to" / "foxglove-layout.json"
+        ).read_text()
+    )
+    panels = layout["configById"].values()
+    paths = [p["value"] for panel in panels for p in panel.get("paths", [])]
+    named = {
+        *(panel["topicPath"] for panel in panels if "topicPath" in panel),
+        *(path.split(".")[0] for path in paths),
+        *(topic for panel in panels for topic in panel.get("topics", {})),
+    }
+    assert named <= set(messages), "the Foxglove layout shows topics the export writes"
 
 
 def test_export_refuses_what_it_cannot_write(tmp_path: Path) -> None:

@@ -158,8 +158,8 @@ def export_bag(task_file: Path, trials: Path | None, out: Path) -> str:
             logs.append((demo.name, PlanarLog.load(path)))
     if not logs:
         raise UsageError(f"{task_file}: no recorded demonstrations to export")
-    beside = os.path.relpath(out, folder)
-    named = str(Path(out).resolve()) if beside.startswith("..") else beside
+    beside = os.path.relpath(Path(out).resolve(), folder.resolve())
+    named = str(out) if beside.startswith("..") else beside  # as given: for a file beside it
     entries = export_logs(spec.scene, logs, out, named)
     return f"wrote {out}: {len(logs)} demonstration(s); to read them back:\n{entries}"
 
