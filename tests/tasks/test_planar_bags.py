@@ -40,10 +40,12 @@ def _log() -> PlanarLog:
     return PlanarLog.load(SPINDLE / "demos" / f"{DEMO}.npz")
 
 
-def _write_bag(path: Path, log: PlanarLog, ros1: bool, edit: Edit | None = None) -> Path:
-    """The log as a ROS 1 bag or a ROS 2 bag (MCAP), written with rosbags' writers: a pose, a
-    wrench per support, the plunger's joint state and the supports' placement on /tf_static;
-    stamps start at 100 s."""
+def _write_bag(
+    path: Path, log: PlanarLog, ros1: bool, edit: Edit | None = None, sqlite: bool = False
+) -> Path:
+    """The log as a ROS 1 bag or a ROS 2 bag (its MCAP file; with ``sqlite``, its folder with
+    sqlite3 storage), written with rosbags' writers: a pose, a wrench per support, the
+    plunger's joint state and the supports' placement on /tf_static; stamps start at 100 s."""
     from rosbags.rosbag1 import Writer as Ros1Writer
     from rosbags.rosbag2 import StoragePlugin
     from rosbags.rosbag2 import Writer as Ros2Writer
@@ -59,9 +61,8 @@ def _write_bag(path: Path, log: PlanarLog, ros1: bool, edit: Edit | None = None)
             )
         )
     t = types.types
-    bag = (
-        Ros1Writer(path) if ros1 else Ros2Writer(path, version=9, storage_plugin=StoragePlugin.MCAP)
-    )
+    storage = StoragePlugin.SQLITE3 if sqlite else StoragePlugin.MCAP
+    bag = Ros1Writer(path) if ros1 else Ros2Writer(path, version=9, storage_plugin=storage)
     serialize = types.serialize_ros1 if ros1 else types.serialize_cdr
     connections: dict[str, Any] = {}
 
@@ -139,7 +140,7 @@ def _write_bag(path: Path, log: PlanarLog, ros1: bool, edit: Edit | None = None)
                 effort=np.zeros(0),
             )
             write("/joint_states", state, received)
-    if ros1:
+    if ros1 or sqlite:
         return path
     return next(path.glob("*.mcap"))
 
@@ -147,7 +148,8 @@ def _write_bag(path: Path, log: PlanarLog, ros1: bool, edit: Edit | None = None)
 def _task_file(folder: Path, bag: Path, topics: dict[str, Any] = TOPICS) -> Path:
     """The spindle's task file with one demonstration: ``bag`` read by ``topics``."""
     data = yaml.safe_load((SPINDLE / "spindle.yaml").read_text())
-    data["demonstrations"] = [{"name": "from-bag", "log": bag.name, "topics": topics}]
+    log = bag.relative_to(folder).as_posix()
+    data["demonstrations"] = [{"name": "from-bag", "log": log, "topics": topics}]
     file = folder / "spindle-bag.yaml"
     file.write_text(yaml.safe_dump(data, sort_keys=False))
     return file
@@ -158,13 +160,19 @@ def _formations(log: PlanarLog) -> list[str]:
     return [str(cell.contact_formation(sample)) for sample in log.samples()]
 
 
-@pytest.mark.parametrize("ros1", [False, True], ids=["ros2-mcap", "ros1"])
-def test_a_bag_imports_as_the_log_it_was_written_from(tmp_path: Path, ros1: bool) -> None:
+@pytest.mark.parametrize(
+    ("ros1", "sqlite"),
+    [(False, False), (False, True), (True, False)],
+    ids=["ros2-mcap", "ros2-sqlite3-folder", "ros1"],
+)
+def test_a_bag_imports_as_the_log_it_was_written_from(
+    tmp_path: Path, ros1: bool, sqlite: bool
+) -> None:
     from hds_tasks.planar.bag_log import planar_log
 
     log = _log()
-    bag = _write_bag(tmp_path / ("demo.bag" if ros1 else "ros2"), log, ros1)
-    document = read_task_document(_task_file(bag.parent, bag))
+    bag = _write_bag(tmp_path / ("demo.bag" if ros1 else "ros2"), log, ros1, sqlite=sqlite)
+    document = read_task_document(_task_file(tmp_path, bag))
     demo = document.spec.demonstrations[0]
     assert demo.topics is not None
     imported = planar_log(bag, demo.topics, scene(), demo.name)
@@ -176,7 +184,7 @@ def test_a_bag_imports_as_the_log_it_was_written_from(tmp_path: Path, ros1: bool
     assert count >= len(expected) - 1
     agreement = sum(a == b for a, b in zip(expected[:count], found[:count], strict=True))
     assert agreement / count >= 0.95
-    segmented = resolve_logs(document.spec, bag.parent, document.source)
+    segmented = resolve_logs(document.spec, tmp_path, document.source)
     original = resolve_logs(
         read_task_document(SPINDLE / "spindle.yaml").spec, SPINDLE, None
     ).demonstrations
