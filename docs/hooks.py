@@ -123,3 +123,12 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
     return SPINDLE_RESULTS.sub(
         lambda match: spindle_results(Path(config["docs_dir"]), match[1]), markdown
     )
+
+
+SPHINX_ROLE = re.compile(r":(?:func|class|data|meth|mod|attr|exc|obj):(?=<code>)")
+"""A Sphinx cross-reference role left in front of the code it names by the API reference."""
+
+
+def on_page_content(html: str, **_: Any) -> str:
+    """The API reference's docstrings without their Sphinx roles (``:func:`x``` reads ``x``)."""
+    return SPHINX_ROLE.sub("", html)

@@ -4,19 +4,57 @@ docs_dir: pages
 site_dir: ../site
 strict: true
 theme:
-  name: readthedocs
+  name: material
+  font: false  # the system's fonts: nothing fetched from a CDN, the site reads offline
+  features:
+    - navigation.sections
+    - navigation.top
+    - navigation.footer
+    - toc.follow
+    - search.highlight
+    - content.code.copy
+  palette:
+    - media: "(prefers-color-scheme: light)"
+      scheme: default
+      toggle:
+        icon: material/brightness-7
+        name: Dark mode
+    - media: "(prefers-color-scheme: dark)"
+      scheme: slate
+      toggle:
+        icon: material/brightness-4
+        name: Light mode
+extra_css:
+  - stylesheets/extra.css
 hooks:
   - hooks.py
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          options:
+            show_source: false
+            show_root_heading: true
+            show_signature_annotations: true
+            separate_signature: true
+            members_order: source
+            docstring_style: sphinx
+            filters: ["!^_"]
 markdown_extensions:
   - toc:
       permalink: true
   - tables
-  - fenced_code
   - admonition
+  - attr_list
+  - md_in_html
+  - pymdownx.highlight:
+      anchor_linenums: true
+  - pymdownx.inlinehilite
+  - pymdownx.superfences
+  - pymdownx.details
 nav:
   - Home: index.md
-  - Concepts: concepts.md
-  - Planar contact formations: planar.md
   - Tutorials:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
@@ -29,11 +67,24 @@ nav:
       - Train a policy on a declared cell with Gymnasium: how-to/gymnasium.md
       - Learn from demonstrations recorded in ROS bags: how-to/ros-bags.md
       - Look at demonstrations and trials in Foxglove or rviz: how-to/foxglove.md
-  - Results:
-      - Peg-in-hole generalisation: results/peg-generalization.md
-      - Spindle insertion (Table 1): results/spindle-table.md
+  - Explanation:
+      - Concepts: concepts.md
+      - Planar contact formations: planar.md
   - Reference:
       - Task language (YAML): reference/yaml.md
       - Command line: reference/cli.md
+      - Python API:
+          - Overview: reference/api/index.md
+          - "The monitor: ψ and α": reference/api/monitor.md
+          - "The planner: ξ": reference/api/planning.md
+          - "The controller: φ": reference/api/control.md
+          - The hybrid system and its plant: reference/api/runtime.md
+          - Automaton and task files: reference/api/automaton.md
+          - Task plugins: reference/api/plugins.md
+          - Experiments and the runner: reference/api/experiments.md
+          - Errors: reference/api/errors.md
       - Editor support: reference/editor.md
-  - Performance: performance.md
+  - Results:
+      - Peg-in-hole generalisation: results/peg-generalization.md
+      - Spindle insertion (Table 1): results/spindle-table.md
+      - Performance: performance.md
