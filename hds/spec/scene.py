@@ -367,9 +367,9 @@ class SceneSpec(_Strict):
     contact_tolerance_m: Positive | None = Field(
         None,
         description="How close a vertex must be to an edge to be in contact with it (m); ψ "
-        "reads contacts geometrically from the pose. Default (null): derived from how the "
-        "simulator builds the two parts, 0.3 mm, or 0.5 mm between two parts that both have "
-        "a non-rectangular convex piece (their convex meshes rest 0.36–0.40 mm apart).",
+        "reads contacts geometrically from the pose. Default (null): 0.3 mm; a corner where "
+        "either part has a non-rectangular convex piece may also lie inside the other part by "
+        "the simulator's 1 mm rounding of it.",
     )
     contact_stiffness_n_m: Positive | None = Field(
         1e5,

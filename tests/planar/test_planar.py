@@ -81,6 +81,28 @@ def test_tolerance_bounds_the_contact() -> None:
     assert not classify(block_at(0.0, 0.05 + 1e-3, 0.0), [TABLE], tolerance_m=2e-4)
 
 
+def test_a_rounded_corner_touches_from_inside_by_its_rounding() -> None:
+    """A simulator rounding corners by r lets a right-angled corner pressed along its bisector
+    lie 0.41 r inside the edge it touches; more than that (or without rounding) is no contact."""
+    from hds.planar.contacts import corner_sinks
+
+    r = 1e-3
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]])
+    assert corner_sinks(square, r) == pytest.approx([(math.sqrt(2) - 1) * r] * 4)
+    notch = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 1.0], [0.0, 2.0]])
+    assert corner_sinks(notch, r)[3] == 0.0  # a reflex corner is not rounded away
+    assert corner_sinks(notch, r)[2] == pytest.approx(r * (1 / math.sin(math.pi / 8) - 1))
+    half = 0.05 * math.sqrt(2)  # a 0.1 m square on its corner: the corner at y = -depth
+
+    def diamond(depth: float) -> Part:
+        return Part("block", Polygon.box(0.1, 0.1), Pose2(0.0, half - depth, math.pi / 4))
+
+    assert not classify(diamond(3e-4), [TABLE], tolerance_m=1e-4)
+    assert classify(diamond(3e-4), [TABLE], tolerance_m=1e-4, rounding_m=r)
+    assert classify(diamond(5e-4), [TABLE], tolerance_m=1e-4, rounding_m=r)  # 0.41 + 0.1 mm
+    assert not classify(diamond(6e-4), [TABLE], tolerance_m=1e-4, rounding_m=r)
+
+
 def test_detector_uses_pose_and_forces_only() -> None:
     detector = PlanarContactDetector(Part("block", BLOCK), [TABLE, WALL])
     observation = PlanarObservation(0.0, Pose2(0.0, 0.05, 0.0), {"table": 2.0, "wall": 0.0})

@@ -23,7 +23,7 @@ from hds_tasks.planar.force_replay import planar_force_controller
 from hds_tasks.planar.passage import Near, crowded, near_samples, shift
 
 from hds.automaton import Automaton
-from hds.contacts import ContactPair
+from hds.contacts import ContactFormation, ContactPair
 from hds.planar import Part, Polygon, Pose2
 from hds.spec import TaskSpec, parse_task, read_task
 
@@ -288,7 +288,6 @@ def test_in_free_motion_the_course_waits_for_the_robot_to_come_onto_it() -> None
     a passage, the robot high above it): its time stands while the robot is off it by more than
     the clearance, and runs at the demonstrated pace once the robot is on it; a course shifted
     to pass the parts is measured as shifted (the robot on the shifted course is on it)."""
-    from hds.contacts import ContactFormation
 
     dec = _controller(_spec())
     segment = SimpleNamespace(
@@ -317,3 +316,23 @@ def test_in_free_motion_the_course_waits_for_the_robot_to_come_onto_it() -> None
     assert advanced(0.0502) == pytest.approx(0.3)  # on it: the demonstrated pace
     assert advanced(0.0702, shift_y_m=0.02) == pytest.approx(0.3)  # on the shifted course
     assert advanced(0.0502, shift_y_m=0.02) == pytest.approx(0.2)  # off it by the shift
+
+
+def test_a_state_passed_over_lies_between_when_its_contacts_come_from_both_ends() -> None:
+    from hds_tasks.planar.contact_driven import between
+
+    def formation(*pairs: str, bands: tuple[str, ...] = ()) -> ContactFormation:
+        return ContactFormation.of((pair.split("-") for pair in pairs), bands)
+
+    seated = formation("4-B", "5-B", "e-s1", "e-s2")  # the peg's corner B in the slot's corner
+    off_the_chamfer = formation("5-B", "e-s2")
+    # breaking 4-B then e-s1 (through {5-B, e-s1, e-s2}), or both in one sample
+    assert between(seated, formation("5-B", "e-s1", "e-s2"), off_the_chamfer)
+    assert between(formation("4-B", "e-s1"), seated, off_the_chamfer)
+    # a contact neither end holds, or one both hold and the state passed over lacks, is not
+    assert not between(seated, formation("5-B", "e-s2", "h-s4"), off_the_chamfer)
+    assert not between(seated, formation("e-s1", "e-s2"), off_the_chamfer)
+    # bands count as the contacts do, by channel
+    low, high = formation("4-B", bands=("c0", "t1")), formation("4-B", "5-B", bands=("c1", "t1"))
+    assert between(low, formation("4-B", bands=("c1", "t1")), high)
+    assert not between(low, formation("4-B", bands=("c1", "t0")), high)

@@ -11,9 +11,9 @@ from dataclasses import replace
 
 import pytest
 from hds_tasks.planar.calibration import CellModel
-from hds_tasks.planar.cell import PlanarSample
+from hds_tasks.planar.cell import COLLISION_ROUNDING_M, PlanarSample
 from hds_tasks.planar.contact_driven import ContactNote, ContactSplit, StepNote
-from hds_tasks.planar.explain import MESH_ROUNDING_M, Explanation, Failure, explain
+from hds_tasks.planar.explain import Explanation, Failure, explain
 
 from hds.automaton import Automaton, StateId
 from hds.contacts import ContactFormation, ContactPair
@@ -159,7 +159,7 @@ def test_a_contact_met_by_a_part_of_mesh_pieces_names_the_collision_rounding() -
     met = _failure(spec, UNEXPECTED_EVENT, formation=ContactFormation.of([("A", "5"), ("g", "s6")]))
     explanation = _explained(met, spec)
     assert explanation.kind == "contact-met"
-    assert f"larger than {MESH_ROUNDING_M * 1e3:.2f} mm" in explanation.change
+    assert f"larger than {COLLISION_ROUNDING_M * 1e3:.2f} mm" in explanation.change
 
 
 def test_a_made_contact_far_from_the_part_asks_for_a_waypoint_beyond_it() -> None:

@@ -190,22 +190,19 @@ def test_an_unreachable_goal_is_a_clear_message_and_exit_1(tmp_path: Path) -> No
     assert code == 1
     assert "exploration did not reach the goal formation {6-A, 6-B} (closest reached" in output
     assert "within 3 simulated seconds; give a larger --budget-s" in output
-    assert "loses about" not in output  # a box peg: the gaps are simulated as declared
     assert not (tmp_path / "out.yaml").exists()
 
 
-def test_an_unreached_goal_behind_a_gap_between_meshes_names_the_gap_lost(tmp_path: Path) -> None:
-    """A dovetail key 0.6 mm under a lip: both parts are built of convex mesh pieces, so the
-    key jams at the lip's mouth, and ``discover`` says how much of a gap the simulator loses."""
+def test_a_key_under_a_lip_closer_than_the_collision_margin_is_discovered(tmp_path: Path) -> None:
+    """A dovetail key 0.6 mm under a lip, both parts built of convex mesh pieces: their faces
+    collide where the polygons have them (the pieces inset by the 1 mm margin), so the key
+    passes under the lip (with the faces 0.2 mm out, 0.8 mm of the gap was lost and it jammed
+    at the lip's mouth)."""
     source = Path(__file__).resolve().parents[1] / "data" / "discover" / "dovetail_tight_lip.yaml"
     code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "20")
-    assert code == 1, output
-    assert "closest reached, holding 1 of its 2 contacts" in output
-    assert (
-        "'key' and 'groove' have non-rectangular convex pieces, between which the simulator "
-        "loses about 0.8 mm of a gap" in " ".join(output.split())
-    )
-    assert "give it 1 mm or more" in " ".join(output.split())
+    assert code == 0, output
+    spec = read_task(tmp_path / "out.yaml")
+    assert spec.goal is not None and not spec.state(spec.goal).formation.is_free
 
 
 def test_an_unreached_goal_pose_names_the_nearest_pose_reached(tmp_path: Path) -> None:

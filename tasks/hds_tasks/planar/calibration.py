@@ -32,6 +32,7 @@ import numpy as np
 import scipy.optimize
 
 from hds.planar import Part
+from hds.planar.contacts import corner_sink_towards
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample, has_mesh_pieces, placement
 
@@ -45,8 +46,10 @@ MEASUREMENT_SIGMA_M = 1e-4
 """How far a touching vertex may read from the edge it touches (penetration of compliant
 contacts)."""
 MESH_SIGMA_M = 2e-4
-"""... and in addition on a part built with convex mesh pieces: they collide within about
-±0.2 mm of the polygon (:data:`hds_tasks.planar.world.MESH_INSET_M`)."""
+"""... and in addition on a part built with convex mesh pieces: their faces collide where the
+polygon has them, their corners (and a box's against them) are rounded
+(:data:`hds_tasks.planar.cell.COLLISION_ROUNDING_M`) and touch up to a few tenths of a
+millimetre inside."""
 GATE_SIGMAS = 3.0
 """Pairs farther apart than this many standard deviations of the belief, plus the contact
 tolerance, are not taken as the contact."""
@@ -129,6 +132,25 @@ def _signed_distance(vertex_part: Part, vertex: int, edge_part: Part, edge: int)
     if not CORNER_MARGIN_M <= position <= length - CORNER_MARGIN_M:
         return None
     return float((point - start) @ outward)
+
+
+def _rounded_sink(
+    vertex_part: Part, vertex: int, edge_part: Part, edge: int, rounding_m: float
+) -> float:
+    """How deep a vertex whose corner the simulator rounds by ``rounding_m`` lies inside the
+    edge it presses on (:func:`hds.planar.contacts.corner_sink_towards`): a contact measures
+    the edge there, not on the vertex."""
+    if rounding_m <= 0.0:
+        return 0.0
+    _, outward, _ = _edge_frame(edge_part, edge)
+    turn = vertex_part.pose.theta_rad
+    local = np.array(
+        [
+            math.cos(turn) * -outward[0] + math.sin(turn) * -outward[1],
+            -math.sin(turn) * -outward[0] + math.cos(turn) * -outward[1],
+        ]
+    )
+    return corner_sink_towards(vertex_part.polygon.vertices, vertex, local, rounding_m)
 
 
 class CellModel:
@@ -284,11 +306,14 @@ class CellModel:
         fixed = self._part(name, offset)
         values = []
         for moving, moving_index, moving_vertex, fixed_index in pairs:
+            rounding = self.cell.corner_rounding_m(name, moving.name)
             if moving_vertex:
                 distance = _signed_distance(moving, moving_index, fixed, fixed_index)
+                sink = _rounded_sink(moving, moving_index, fixed, fixed_index, rounding)
             else:
                 distance = _signed_distance(fixed, fixed_index, moving, moving_index)
-            values.append(0.0 if distance is None else distance)
+                sink = _rounded_sink(fixed, fixed_index, moving, moving_index, rounding)
+            values.append(0.0 if distance is None else distance + sink)
         return np.array(values)
 
     def _update(

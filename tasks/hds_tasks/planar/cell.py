@@ -29,12 +29,16 @@ Array = NDArray[np.float64]
 
 FORCE_THRESHOLD_N = 0.05
 BOX_TOLERANCE_M = 3e-4
-"""ψ's default contact tolerance: a box, or a box and an inset convex mesh, rest within
-0.1–0.2 mm of their polygons (:data:`hds_tasks.planar.world.MESH_INSET_M`)."""
-MESH_PAIR_TOLERANCE_M = 5e-4
-"""... and between two parts that both have a convex mesh piece: pressed together they rest
-0.36–0.40 mm apart (measured: a wedge between slanted posts, a hexagon in a V of inclined
-stops), each mesh's collision margin adding to the other's."""
+"""ψ's default contact tolerance: boxes, and inset convex meshes, collide within 0.1 mm of their
+polygons' faces (:data:`hds_tasks.planar.world.MESH_INSET_M`)."""
+COLLISION_ROUNDING_M = 1e-3
+"""How much the simulator rounds the corners of two parts in contact when either has a convex
+mesh piece: PyBullet collides a convex mesh, and a box against one, through their 1 mm
+collision margin (measured with 3.2.7: a mesh link rests 0.99 mm above a box at any angle; a
+box's right-angled corner pressed on a chamfer at 45° lies 0.44 mm inside it, the 0.41 mm its
+rounding cuts off). Meshes are inset by it, so faces are where the polygon has them; ψ lets a
+corner lie inside a part by its rounding (:func:`hds.planar.contacts.corner_sinks`). Two boxes
+collide exactly (a box–box detector without the margin)."""
 
 
 def has_mesh_pieces(vertices: Sequence[Sequence[float]]) -> bool:
@@ -129,14 +133,16 @@ class PlanarCell:
         moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
         if moving.compliant is not None:
             moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
+        tolerance = scene.contact_tolerance_m
         self._tolerance = {
-            (name, part.name): (
-                scene.contact_tolerance_m
-                if scene.contact_tolerance_m is not None
-                else MESH_PAIR_TOLERANCE_M
-                if mesh and has_mesh_pieces(part.vertices)
-                else BOX_TOLERANCE_M
-            )
+            (name, part.name): BOX_TOLERANCE_M if tolerance is None else tolerance
+            for name in moving_meshes
+            for part in scene.fixed
+        }
+        self._rounding = {
+            (name, part.name): COLLISION_ROUNDING_M
+            if mesh or has_mesh_pieces(part.vertices)
+            else 0.0
             for name, mesh in moving_meshes.items()
             for part in scene.fixed
         }
@@ -186,6 +192,11 @@ class PlanarCell:
         if moving is not None:
             return self._tolerance[(moving, fixed)]
         return max(value for (_, name), value in self._tolerance.items() if name == fixed)
+
+    def corner_rounding_m(self, fixed: str, moving: str) -> float:
+        """How much the simulator rounds the corners of fixed part ``fixed`` and moving part
+        ``moving`` where they touch (:data:`COLLISION_ROUNDING_M`, or 0 for two boxes)."""
+        return self._rounding[(moving, fixed)]
 
     def tolerance_of(self, contact: PlanarContact) -> float:
         """ψ's tolerance for the two parts of ``contact``."""
@@ -256,7 +267,9 @@ class PlanarCell:
         found = []
         for part in self.moving_parts(sample.pose, sample.compression_m):
             for fixed in loaded:
-                found += classify(part, [fixed], self.contact_tolerance_m(fixed.name, part.name))
+                tolerance = self.contact_tolerance_m(fixed.name, part.name)
+                rounding = self.corner_rounding_m(fixed.name, part.name)
+                found += classify(part, [fixed], tolerance, rounding)
         return found
 
     def push_directions(

@@ -58,7 +58,7 @@ import numpy as np
 import scipy.linalg
 
 from hds.automaton import StateId, Transition
-from hds.contacts import ContactPair
+from hds.contacts import ContactFormation, ContactPair
 from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.control.force import ForceController, ForceReference
@@ -296,6 +296,17 @@ class _Progress:
     entry_s: float
     gap_m: float = math.inf
     at_s: float = 0.0
+
+
+def between(left: ContactFormation, passed: ContactFormation, reached: ContactFormation) -> bool:
+    """Whether ``passed`` lies between ``left`` and ``reached``: it holds every contact (and
+    band) both hold and none that neither holds, so going from ``left`` to ``reached`` past it
+    makes and breaks the same contacts as the two steps through it, only at once (a corner that
+    meets two faces in the same monitor sample, say)."""
+    first, middle, last = (
+        {*formation.pairs, *enumerate(formation.bands)} for formation in (left, passed, reached)
+    )
+    return first & last <= middle <= first | last
 
 
 class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
@@ -938,9 +949,24 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         return feedforward, self.gain_per_s * error
 
     def admits(self, state: StateId, observation: PlanarSample, context: RunContext) -> bool:
-        """Skip-ahead into ``state`` only inside its demonstrated entries: the robot's pose and
+        """Skip-ahead into ``state``: when the states the plan passes over lie between the
+        state left and ``state`` (:func:`between`), the contact changes of the steps skipped
+        happened together; otherwise only inside its demonstrated entries: the robot's pose and
         channels within the spread of the entries of the segments that leave it (in each
         segment's frame), widened by the scene's ``graze_tube_m``."""
+        if context.plan is not None and state in context.plan.states[2:]:
+            states = context.plan.states
+            passed = states[1 : states.index(state, 2)]
+            formation = context.automaton.state
+            if all(
+                between(
+                    formation(states[0]).formation,
+                    formation(s).formation,
+                    formation(state).formation,
+                )
+                for s in passed
+            ):
+                return True
         for frame, low, high in self.entry_regions.get(state, ()):
             vector = self.state_vector(observation, frame)
             if np.all((vector >= low) & (vector <= high)):

@@ -33,12 +33,12 @@ from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds.spec.scene import pose_text
-from hds_tasks.planar.cell import PlanarCell, PlanarSample, has_mesh_pieces
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, free_dwell
 from hds_tasks.planar.spec import PlanarSpec
 from hds_tasks.planar.waypoints import Segment, follow, segments
-from hds_tasks.planar.world import MESH_FACE_OFFSET_M, PlanarWorld, start_poses
+from hds_tasks.planar.world import PlanarWorld, start_poses
 
 SAMPLE_PERIOD_S = 1 / LOG_RATE_HZ
 APPROACH_SPEED_M_S = 0.03
@@ -377,7 +377,7 @@ def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> Task
         raise NoPathError(
             f"exploration did not reach {_goal_text(cell, found)} within {budget_s:g} "
             "simulated seconds; give a larger --budget-s, or a waypoint demonstration that "
-            f"reaches the goal{_mesh_gap_hint(spec)}"
+            f"reaches the goal"
         )
     start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]
     start = _start_formation(cell, start_pose, found, discovery_refiner(spec))
@@ -447,28 +447,6 @@ def _goal_text(cell: PlanarCell, found: Discovery) -> str:
     return (
         f"the goal formation {wanted} (closest reached, holding {most} of its "
         f"{len(wanted.pairs)} contacts: {closest})"
-    )
-
-
-def _mesh_gap_hint(spec: PlanarSpec) -> str:
-    """Where the moving part and fixed parts are built with convex mesh pieces: the gap the
-    simulator loses between them, which a part cannot pass. Four mesh faces bound a part in a
-    gap (its two sides, the gap's two), each colliding :data:`MESH_FACE_OFFSET_M` early: 0.8 mm
-    (measured on the generated dovetails: keys 0.5–0.6 mm under a lip jam, 1.2 mm and more
-    pass; a key pressed on a mesh floor rests 0.36–0.40 mm above it)."""
-    scene = spec.scene
-    if not has_mesh_pieces(scene.moving.vertices):
-        return ""
-    meshes = [part.name for part in scene.fixed if has_mesh_pieces(part.vertices)]
-    if not meshes:
-        return ""
-    loss = 4 * MESH_FACE_OFFSET_M * 1e3
-    names = ", ".join(repr(name) for name in meshes)
-    return (
-        f"; {scene.moving.name!r} and {names} have non-rectangular convex pieces, between which "
-        f"the simulator loses about {loss:.1f} mm of a gap: a clearance under {loss:.1f} mm that "
-        "the part must pass there (under a lip, into a slot) jams; give it 1 mm or "
-        "more, or build the faces that form it from rectangles"
     )
 
 

@@ -25,13 +25,8 @@ from hds.contacts import ContactPair
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import LOADED_N, CellModel
-from hds_tasks.planar.cell import PlanarSample, has_mesh_pieces
+from hds_tasks.planar.cell import COLLISION_ROUNDING_M, PlanarSample, has_mesh_pieces
 from hds_tasks.planar.contact_driven import HOLD_FLOOR_N, ContactNote, ContactSplit, StepNote
-from hds_tasks.planar.world import COLLISION_MARGIN_M
-
-MESH_ROUNDING_M = COLLISION_MARGIN_M
-"""How much the simulator rounds the corners of a part built with convex mesh pieces (its
-collision margin): a chamfer or a clearance below this guides nothing."""
 
 TOLERANCE_BAND = 3.0
 """A load the robot believes within this many contact tolerances of the part is taken as ψ's
@@ -178,12 +173,12 @@ def _met(
     )
     sigma = max(model.sigmas_m().values(), default=0.0)
     if rounded:
+        rounding = _mm(COLLISION_ROUNDING_M)
         change = (
             f"the simulator rounds the corners of {part!r} or of the moving part by about "
-            f"{_mm(MESH_ROUNDING_M)} (a part with a non-rectangular convex piece): a chamfer or "
-            "a clearance smaller than that does not guide the part; make the chamfer or the "
-            f"clearance larger than {_mm(MESH_ROUNDING_M)}, or pass farther from {part!r} in "
-            f"{waypoint}"
+            f"{rounding} (a part with a non-rectangular convex piece): a chamfer smaller than "
+            f"that does not guide the part; make the chamfer larger than {rounding}, or pass "
+            f"farther from {part!r} in {waypoint}"
         )
     else:
         change = (

@@ -31,20 +31,17 @@ from hds.planar.contacts import vertex_edge_distances
 from hds.planar.decompose import as_rectangle, convex_pieces, inset_at_most
 from hds.sim import ForceTorqueSensor, JointStateSensor, LinkPoseSensor, Simulation
 from hds.spec.scene import SceneSpec
-from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
+from hds_tasks.planar.cell import COLLISION_ROUNDING_M, Array, PlanarCell, PlanarSample
 
 HEIGHT_M = 0.05
 """Height of the plane of motion above the world origin."""
-COLLISION_MARGIN_M = 0.001
-"""PyBullet's collision margin of a convex mesh loaded from URDF, measured (3.2.7, a box against
-a mesh): it collides 1.0 mm early for a face lying flush on the mesh's face, 0.62 mm for a corner
-pressed on it, at any face angle."""
-MESH_INSET_M = 0.0008
-"""How far convex mesh pieces are inset, against :data:`COLLISION_MARGIN_M`: 0.8 mm leaves both a
-flush face and a pressed corner within ±0.2 mm of the polygon, inside ψ's tolerance; rectangles
-are exact boxes."""
-MESH_FACE_OFFSET_M = COLLISION_MARGIN_M - MESH_INSET_M
-"""How far outside its polygon a mesh piece's face collides (0.2 mm)."""
+MESH_INSET_M = COLLISION_ROUNDING_M
+"""How far convex mesh pieces are inset: by the collision margin PyBullet gives a convex mesh
+loaded from URDF (1 mm; ``changeDynamics(collisionMargin=...)`` changes it for a body's base
+only, not for the links parts are). The margin dilates the inset piece by 1 mm all round, so
+every face collides where the polygon has it (a clearance between two faces is simulated as
+declared, however small) and only the corners are rounded, by the margin (ψ allows for it:
+:data:`hds_tasks.planar.cell.COLLISION_ROUNDING_M`). Rectangles are exact boxes."""
 GROUND_TRUTH_DISTANCE_M = 1e-4
 MOVING_FRICTION = 1.0
 """PyBullet's contact friction is the product of the two bodies' coefficients (measured: 0.3,
