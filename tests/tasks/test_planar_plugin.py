@@ -183,12 +183,18 @@ def test_unrecorded_and_stale_demonstrations_are_reported(discovered: Path) -> N
 
 
 def test_an_unreachable_goal_is_a_clear_message_and_exit_1(tmp_path: Path) -> None:
+    """A peg 24 mm wide cannot enter the 20 mm slot: the exploration meets the chamfers only."""
     text = (EXAMPLES / "peg_in_slot.yaml").read_text()
+    wide = text.replace(
+        "[[-0.009, -0.03], [0.009, -0.03], [0.009, 0.03], [-0.009, 0.03]]",
+        "[[-0.012, -0.03], [0.012, -0.03], [0.012, 0.03], [-0.012, 0.03]]",
+    )
+    assert wide != text
     source = tmp_path / "slot.yaml"
-    source.write_text(text[: text.index("demonstrations:")])
+    source.write_text(wide[: wide.index("demonstrations:")])
     code, output = _hds("discover", source, "-o", tmp_path / "out.yaml", "--budget-s", "3")
-    assert code == 1
-    assert "exploration did not reach the goal formation {6-A, 6-B} (closest reached" in output
+    assert code == 1, output
+    assert "exploration did not reach the goal formation {6-A, 6-B} within 3 simulated" in output
     assert "within 3 simulated seconds; give a larger --budget-s" in output
     assert not (tmp_path / "out.yaml").exists()
 
