@@ -255,6 +255,20 @@ def _tf_pose(
     return _compose(_inverse(along(up)), along(down))
 
 
+def unsorted_stamp(stamps: Array, what: str) -> str | None:
+    """What is wrong with header ``stamps`` (s) of ``what`` (a bag and topic) that do not
+    increase, with the fix; None when they do."""
+    steps = np.diff(stamps)
+    if not np.any(steps <= 0):
+        return None
+    index = int(np.argmax(steps <= 0)) + 1
+    return (
+        f"{what}: message {index} is stamped {stamps[index]:.6f} s, not after the one before "
+        f"({stamps[index - 1]:.6f} s); the header stamps must increase (stamp each message when "
+        "it is measured, not when it is written)"
+    )
+
+
 def _check(series: _Series, source: str, max_gap_s: float, rate_hz: float) -> None:
     """Stamps increasing and no gap longer than ``max_gap_s``."""
     stamps, _ = series.arrays()
@@ -264,15 +278,10 @@ def _check(series: _Series, source: str, max_gap_s: float, rate_hz: float) -> No
             "more",
             series.where,
         )
+    unsorted = unsorted_stamp(stamps, f"{source}: topic {series.topic}")
+    if unsorted is not None:
+        raise BagError(unsorted, series.where)
     steps = np.diff(stamps)
-    if np.any(steps <= 0):
-        index = int(np.argmax(steps <= 0)) + 1
-        raise BagError(
-            f"{source}: topic {series.topic}: message {index} is stamped {stamps[index]:.6f} s, "
-            f"not after the one before ({stamps[index - 1]:.6f} s); the header stamps must "
-            "increase (stamp each message when it is measured, not when it is written)",
-            series.where,
-        )
     widest = int(np.argmax(steps))
     if steps[widest] > max_gap_s:
         raise BagError(

@@ -151,6 +151,8 @@ def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> Join
     own times, so an uneven or lower rate is kept as recorded."""
     from rosbags.highlevel import AnyReader
 
+    from hds.bags import unsorted_stamp
+
     bag = Path(path)
     if not bag.exists():
         raise DemonstrationFileError(f"{bag}: no such bag")
@@ -190,14 +192,9 @@ def read_bag(path: str | os.PathLike[str], topic: str = "/joint_states") -> Join
     if names is None:
         raise DemonstrationFileError(f"{bag}: topic {topic!r} has no messages")
     time_s = np.array(times)
-    steps = np.diff(time_s)
-    if np.any(steps <= 0):
-        index = int(np.argmax(steps <= 0)) + 1
-        raise DemonstrationFileError(
-            f"{bag}: topic {topic}: message {index} is stamped {time_s[index]:.6f} s, not after "
-            f"the one before ({time_s[index - 1]:.6f} s); the header stamps must increase "
-            "(stamp each message when it is measured, not when it is written)"
-        )
+    unsorted = unsorted_stamp(time_s, f"{bag}: topic {topic}")
+    if unsorted is not None:
+        raise DemonstrationFileError(unsorted)
     return JointStateLog(
         names,
         time_s - time_s[0],
