@@ -32,7 +32,6 @@ class Outline:
     frame: str
     vertices: Sequence[Sequence[float]]
     color: Color
-    height_m: float = 0.01
 
 
 class McapBag:
