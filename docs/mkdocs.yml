@@ -55,6 +55,7 @@ markdown_extensions:
   - pymdownx.details
 nav:
   - Home: index.md
+  - Gallery: gallery.md
   - Tutorials:
       - Declare a task in YAML and plan it: tutorials/declare-and-plan.md
       - Peg-in-hole from demonstration with DMPs: tutorials/peg-in-hole-dmp.md
