@@ -1,7 +1,8 @@
 """The built docs site in a real browser (headless Chromium driven by Selenium), every page at a
 desktop (1280 px) and a phone (390 px) width: nothing wider than the window outside a box that
 scrolls (what an ``overflow: hidden`` ancestor clips is cut off, and counts), no broken image,
-no error in the console.
+no error in the console; and at the desktop width, no figure shown so much smaller than it was
+drawn that its lettering falls under about 9 px.
 
 Needs Debian's ``chromium`` and ``chromium-driver`` (``.ci/run`` installs them); elsewhere the
 test is skipped with the reason.
@@ -43,6 +44,51 @@ for (const element of document.querySelectorAll('.md-content *')) {
 const broken = [...document.images].filter((img) => img.complete && img.naturalWidth === 0)
   .map((img) => img.getAttribute('src'));
 return {wide: wide.slice(0, 5), broken: broken};
+"""
+
+TEXT_WIDTH = 1280
+"""The window width of the lettering check. At 390 px the column is narrower than nearly every
+figure, so the check would only say that phones scale figures down."""
+TEXT_SCALE_MIN = 0.9
+"""The smallest shown / natural width of a figure: a proxy for its text being at least about 9 px
+tall. The site's figures (plots, drawings, trial animations) all carry text, taken to be lettered
+at about 10 px of their natural size."""
+TO_RELETTER = frozenset(
+    {
+        "/images/gallery/corner-automaton.png",
+        "/images/gallery/corner-cell.png",
+        "/images/gallery/peg-automaton.png",
+        "/images/gallery/point-automaton.png",
+        "/images/gallery/slot-automaton.png",
+        "/images/gallery/slot-cell.png",
+        "/images/peg-in-slot-reliable.png",
+        "/images/peg/demonstrations.png",
+        "/images/peg/force-noise2.png",
+        "/images/peg/joint-noise2.png",
+        "/images/peg/joint.png",
+        "/images/peg/refine/seed4.png",
+        "/images/peg/scene.png",
+        "/images/planar/contact-split.png",
+        "/images/planar/corner-automaton.png",
+        "/images/planar/corner-scene.png",
+        "/images/spindle-like-reliable.png",
+        "/images/spindle/automaton-reliable.png",
+        "/images/spindle/automaton.png",
+        "/images/spindle/refine-after.png",
+        "/images/spindle/refine-before.png",
+        "/images/spindle/scene.png",
+        "/images/spindle/spindle-table-randomised.png",
+        "/images/spindle/spindle-table-recorded.png",
+    }
+)
+"""Figures that fail the lettering check at 1280 px today: drawn 800–1,755 px wide and shown in
+the 688 px column, to be drawn again with larger lettering (or narrower). A figure leaves the
+list once it passes; a figure not on it must pass."""
+IMAGES_JS = """
+return [...document.querySelectorAll('.md-content img')]
+  .filter((img) => img.complete && img.naturalWidth > 0)
+  .map((img) => ({src: new URL(img.src).pathname, shown: img.getBoundingClientRect().width,
+                  natural: img.naturalWidth}));
 """
 
 
@@ -129,3 +175,24 @@ def test_every_page_fits_the_window_and_loads_cleanly(site: str) -> None:
     finally:
         driver.quit()
     assert not problems, "\n".join(problems[:40])
+
+
+def test_figures_are_shown_large_enough_to_read(site: str) -> None:
+    driver = _driver_or_skip()
+    small: dict[str, str] = {}
+    try:
+        driver.set_window_size(TEXT_WIDTH, 900)
+        for page in _pages():
+            driver.get(f"{site}/{page}")
+            for image in driver.execute_script(IMAGES_JS):
+                if image["shown"] < TEXT_SCALE_MIN * image["natural"]:
+                    shown, natural = round(image["shown"]), image["natural"]
+                    small.setdefault(image["src"], f"/{page}: shown {shown} px of {natural} px")
+    finally:
+        driver.quit()
+    new = {src: where for src, where in small.items() if src not in TO_RELETTER}
+    assert not new, "lettering under ~9 px, draw them larger or narrower:\n" + "\n".join(
+        f"{src} ({where})" for src, where in sorted(new.items())
+    )
+    passing = sorted(TO_RELETTER - small.keys())
+    assert not passing, f"these pass the lettering check now: take them off TO_RELETTER: {passing}"
