@@ -85,11 +85,15 @@ TO_RELETTER = frozenset(
 the 688 px column, to be drawn again with larger lettering (or narrower). A figure leaves the
 list once it passes; a figure not on it must pass."""
 IMAGES_JS = """
-return [...document.querySelectorAll('.md-content img')]
-  .filter((img) => img.complete && img.naturalWidth > 0)
-  .map((img) => ({src: new URL(img.src).pathname, shown: img.getBoundingClientRect().width,
-                  natural: img.naturalWidth}));
+const done = arguments[arguments.length - 1];
+const images = [...document.querySelectorAll('.md-content img')];
+// measured once every image has loaded (or failed: a broken image is the other test's)
+Promise.all(images.map((img) => img.decode().catch(() => null))).then(() => done(
+  images.filter((img) => img.naturalWidth > 0)
+    .map((img) => ({src: new URL(img.src).pathname, shown: img.getBoundingClientRect().width,
+                    natural: img.naturalWidth}))));
 """
+"""Every figure of the page with its shown and natural width, once all have loaded."""
 
 
 def _driver_or_skip() -> Any:
@@ -182,9 +186,10 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
     small: dict[str, str] = {}
     try:
         driver.set_window_size(TEXT_WIDTH, 900)
+        driver.set_script_timeout(30)
         for page in _pages():
             driver.get(f"{site}/{page}")
-            for image in driver.execute_script(IMAGES_JS):
+            for image in driver.execute_async_script(IMAGES_JS):
                 if image["shown"] < TEXT_SCALE_MIN * image["natural"]:
                     shown, natural = round(image["shown"]), image["natural"]
                     small.setdefault(image["src"], f"/{page}: shown {shown} px of {natural} px")
