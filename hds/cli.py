@@ -1172,9 +1172,10 @@ def discover(
     dead_ends = spec.dead_ends()
     if dead_ends:
         out.print(
-            f"dead ends: {', '.join(map(str, dead_ends))} (formations the exploration entered "
-            "but never saw left; a trial that reaches one fails unless replanning finds a way "
-            "on, and a longer --budget-s or a demonstration through it may find its exits; "
+            f"dead-end states: {', '.join(map(str, dead_ends))} (formations the exploration "
+            "entered but never saw left; a trial that reaches one fails unless replanning "
+            "finds a way on, and a longer --budget-s or a demonstration through it may find "
+            "its exits; "
             "hds validate lists them, no other command repeats this)",
             markup=False,
         )

@@ -85,6 +85,12 @@ class RunContext:
     """Desired events passed over when an event reached a later state of the plan."""
     attempts: list[Attempt] = field(default_factory=list)
     """Every desired event attempted and how it ended (what an execution record keeps)."""
+    on_the_way: bool = False
+    """The state was entered on the way of the desired event (a part of its contact changes
+    came first): the plan still starts at the state its attempt began in."""
+    attempt_start_s: float = 0.0
+    """When the attempt of the desired event began: the state's entry, or on the way, the
+    entry of the state the plan starts at."""
     course_error_m: float | None = None
     """How far the plant is from the demonstrated course φ follows (in φ's metric, m), or None
     when φ follows none; φ writes it, ψ may read it (a graze near the course is no event)."""
@@ -106,15 +112,19 @@ class RunContext:
         """The desired event, attempted since the state was entered, ended now with
         ``outcome`` (a run that ends in the state: a fault, a timeout, an unknown formation)."""
         desired = self.desired_event
-        if desired is not None and desired[0] == self.state:
+        if desired is not None and (desired[0] == self.state or self.on_the_way):
             self.attempts.append(
-                Attempt(*desired, outcome, reached, self.time_s - self.state_entry_time_s)
+                Attempt(*desired, outcome, reached, self.time_s - self.attempt_start_s)
             )
 
-    def enter(self, state: StateId, observation: object) -> None:
-        """Record entry into ``state`` now, with the observation at entry."""
+    def enter(self, state: StateId, observation: object, *, on_the_way: bool = False) -> None:
+        """Record entry into ``state`` now, with the observation at entry; ``on_the_way``
+        when the desired event's attempt goes on there (its start time kept)."""
         self.state = state
         self.formation = self.automaton.state(state).formation
         self.state_entry_time_s = self.time_s
         self.state_entry_observation = observation
         self.visited.append(state)
+        self.on_the_way = on_the_way
+        if not on_the_way:
+            self.attempt_start_s = self.time_s

@@ -91,8 +91,9 @@ class MonitorReport:
 
     @property
     def expected(self) -> bool:
-        """Whether the observed transition is the desired event τ_d(k+1)."""
-        return self.desired is not None and (self.previous, self.state) == self.desired
+        """Whether the observed transition completes the desired event τ_d(k+1): it reaches
+        its target (from its source, or from a state entered on its way)."""
+        return self.desired is not None and self.state == self.desired[1]
 
 
 class ProcessMonitor(Generic[ObservationT]):

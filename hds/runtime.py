@@ -104,7 +104,8 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         With ``skip_ahead`` an event into a later state of the plan is progress along it, not
         an unexpected event (the desired events in between were too brief for the monitor to
         see), when the controller :meth:`admits` the plant there: the plan advances to that
-        state. Otherwise only the desired event τ_d(k+1) is.
+        state. Otherwise only the desired event τ_d(k+1) is, and an event the controller takes
+        as :meth:`on_the_way` of it: the plan stays, its attempt goes on from the new state.
         """
         context = RunContext.starting(self.automaton, start, goal)
         observation = plant.sense()
@@ -147,7 +148,9 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             context.attempted(ELSEWHERE, None)
             context.formation = report.event.formation
             return report.event, UNKNOWN_FORMATION
-        left = (context.state, context.desired_event, context.state_entry_time_s)
+        left = _Left(
+            context.state, context.desired_event, context.attempt_start_s, context.on_the_way
+        )
         context.enter(report.state, observation)
         if report.state == context.goal:
             _record(context, left, COMPLETED if report.expected else SKIPPED, report.state)
@@ -156,6 +159,14 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         ahead = _steps_ahead(context.plan, report.state) if skip_ahead else None
         if ahead is not None and not self.controller.admits(report.state, observation, context):
             ahead = None
+        if (
+            not report.expected
+            and ahead is None
+            and context.plan is not None
+            and self.controller.on_the_way(report.state, observation, context)
+        ):
+            context.on_the_way, context.attempt_start_s = True, left.attempt_start_s
+            return report.event, None
         outcome = COMPLETED if report.expected else SKIPPED if ahead is not None else ELSEWHERE
         _record(context, left, outcome, report.state)
         if context.plan is not None and (report.expected or ahead is not None):
@@ -173,18 +184,24 @@ class HybridSystem(Generic[ObservationT, CommandT]):
         return report.event, None
 
 
-def _record(
-    context: RunContext,
-    left: tuple[StateId, Transition | None, float],
-    outcome: str,
-    reached: StateId,
-) -> None:
-    """The attempt of the desired event of the state ``left`` (state, desired event, entry
-    time) that the event into ``reached`` ended."""
-    source, desired, entered_s = left
-    if desired is not None and desired[0] == source:
+@dataclass(frozen=True)
+class _Left:
+    """The state an event left: its desired event, when that event's attempt began, and
+    whether the state was entered on the attempt's way."""
+
+    state: StateId
+    desired: Transition | None
+    attempt_start_s: float
+    on_the_way: bool
+
+
+def _record(context: RunContext, left: _Left, outcome: str, reached: StateId) -> None:
+    """The attempt of the desired event of the state ``left`` that the event into ``reached``
+    ended."""
+    desired = left.desired
+    if desired is not None and (desired[0] == left.state or left.on_the_way):
         context.attempts.append(
-            Attempt(source, desired[1], outcome, reached, context.time_s - entered_s)
+            Attempt(*desired, outcome, reached, context.time_s - left.attempt_start_s)
         )
 
 

@@ -192,3 +192,38 @@ def test_the_controller_can_give_up() -> None:
     result = system.run(PointAmongWalls((0.5, 0.5)), spec.start, spec.goal, max_time_s=5.0)
     assert not result.success and result.reason == "gave-up"
     assert result.time_s == pytest.approx(0.06, abs=0.02)
+
+
+class _Partway(hds.PolicyTable):
+    """A controller that takes every event as on the way of the desired one."""
+
+    def on_the_way(self, state, observation, context) -> bool:  # type: ignore[no-untyped-def]
+        return True
+
+
+@pytest.mark.parametrize(("controller", "reason"), [(_Partway, "goal"), (hds.PolicyTable, None)])
+def test_an_event_on_the_way_keeps_the_desired_event(controller: type, reason: str | None) -> None:
+    spec = hds.read_task(TASK)
+    transitions = [*spec.transitions, ("free", "corner")]  # a corner demonstrated at once
+    automaton = hds.Automaton.from_spec(spec.model_copy(update={"transitions": transitions}))
+    system = hds.HybridSystem(
+        automaton,
+        hds.ProcessMonitor(WallContactDetector()),
+        hds.FixedPathPlanner(automaton, ["free", "corner"]),
+        controller({("free", "corner"): ConstantVelocity(-1.0, -0.3)}),
+    )
+    result = system.run(PointAmongWalls((0.5, 0.1)), "free", "corner", max_time_s=5.0, replan=False)
+    if reason is None:  # the bottom wall met first is an unexpected event
+        assert result.reason == UNEXPECTED_EVENT and result.path == ["free", "bottom"]
+        return
+    assert result.success and result.path == ["free", "bottom", "corner"]
+    assert result.context.replans == 0 and result.context.skipped == 0
+    desired = [r.desired for r in result.context.trace if r.state == "bottom"]
+    assert desired and set(desired) == {("free", "corner")}
+    [attempt] = result.context.attempts
+    assert (attempt.transition, attempt.outcome, attempt.reached) == (
+        ("free", "corner"),
+        "completed",
+        "corner",
+    )
+    assert attempt.time_s == pytest.approx(result.time_s, abs=0.02)

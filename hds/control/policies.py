@@ -57,6 +57,14 @@ class DiscreteEventController(ABC, Generic[ObservationT, CommandT]):
         example inside the demonstrated entries of that state). By default always."""
         return True
 
+    def on_the_way(self, state: StateId, observation: ObservationT, context: RunContext) -> bool:
+        """Whether an event into ``state``, neither the desired one nor a later state of the
+        plan, is a part of the desired event τ_d(k+1): some of the contacts it makes or breaks
+        changed before the others (a face landing on two parts placed at slightly different
+        heights meets one first). The desired event then stays, its attempt goes on from
+        ``state`` (:meth:`~hds.runtime.HybridSystem.run`). By default never."""
+        return False
+
 
 def _type_names(kinds: type | tuple[type, ...]) -> str:
     kinds = kinds if isinstance(kinds, tuple) else (kinds,)

@@ -45,7 +45,7 @@ def discovered(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPath
     budget = BUDGETS_S[request.param]
     assert f"discover: {budget}/{budget} simulated s" in output  # progress, on stderr
     dead_ends = read_task(target).dead_ends()
-    assert ("dead ends: " in output) == bool(dead_ends)  # said once, here, with what it means
+    assert ("dead-end states: " in output) == bool(dead_ends)  # said once, here, with what it means
     code, output = _hds("demonstrate", target, "--all")
     assert code == 0, output
     assert "dead end" not in output
@@ -175,7 +175,7 @@ def test_unrecorded_and_stale_demonstrations_are_reported(discovered: Path) -> N
     first = spec.demonstrations[0].waypoints[-1]  # type: ignore[index]
     stale.write_text(text.replace(f"x_m: {first.x_m}", f"x_m: {first.x_m + 0.001}", 1))
     code, output = _hds("plan", stale)
-    assert code == 2 and "record it again with 'hds demonstrate FILE --all'" in output
+    assert code == 2 and f"record it again with 'hds demonstrate {stale} --all'" in output
     renamed = folder / "renamed.yaml"
     renamed.write_text(text.replace(f"name: {spec.name}", f"name: {spec.name}-copy", 1))
     code, output = _hds("run", renamed)

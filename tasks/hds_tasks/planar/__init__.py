@@ -76,7 +76,7 @@ def stale_recordings(task: TaskSpec, task_file: Path) -> list[tuple[tuple[str | 
             recorded = json.loads(metadata.read_text(encoding="utf-8"))
         except (OSError, ValueError):
             continue  # not recorded yet, or unreadable: reported when it is read
-        stale = stale_message(demo, task.scene, recorded)
+        stale = stale_message(demo, task.scene, recorded, task_file)
         if stale is not None:
             found.append((("demonstrations", index, "waypoints"), f"{recording}: {stale}"))
     return found

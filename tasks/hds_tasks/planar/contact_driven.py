@@ -125,7 +125,8 @@ class ContactSplit:
         segment: FeatureSegment | None = None,
         time_s: float = 0.0,
     ) -> ContactSplit:
-        """The split of the desired event: of the state's formation i (unrefined), against j's.
+        """The split of the desired event: of the state's formation i (unrefined; on the way
+        of the event, the formation reached so far), against j's.
         A contact of i that the demonstrator of the event's ``segment`` still held at the event
         is kept (a state names fewer contacts than there were: a goal named by its declared
         contacts keeps the wall slid down to reach it); made ones are j's alone (ψ's tolerance
@@ -137,9 +138,8 @@ class ContactSplit:
         desired = context.desired_event
         if desired is None:
             return cls(frozenset(), frozenset(), frozenset())
-        state = context.automaton.state
-        source = state(desired[0]).formation.unrefined.pairs
-        target = state(desired[1]).formation.unrefined.pairs
+        source = context.formation.unrefined.pairs
+        target = context.automaton.state(desired[1]).formation.unrefined.pairs
         now: frozenset[ContactPair] = frozenset()
         held = target
         if segment is not None and segment.held:
@@ -972,6 +972,20 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             if np.all((vector >= low) & (vector <= high)):
                 return True
         return False
+
+    def on_the_way(self, state: StateId, observation: PlanarSample, context: RunContext) -> bool:
+        """An event into a state that lies :func:`between` the desired event's source and
+        target made or broke a part of its contacts first (or, back in the source, undid
+        them): the event's course goes on."""
+        desired = context.desired_event
+        if desired is None:
+            return False
+        formation = context.automaton.state
+        return between(
+            formation(desired[0]).formation,
+            formation(state).formation,
+            formation(desired[1]).formation,
+        )
 
     def failure(self, context: RunContext) -> str | None:
         if context.desired_event is None:

@@ -28,6 +28,7 @@ import json
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -192,16 +193,22 @@ def digest(scene: SceneSpec, demonstration: DemonstrationSpec) -> str:
 
 
 def stale_message(
-    demonstration: DemonstrationSpec, scene: SceneSpec, metadata: object
+    demonstration: DemonstrationSpec,
+    scene: SceneSpec,
+    metadata: object,
+    task_file: Path | None = None,
 ) -> str | None:
     """Why a recording with this metadata no longer fits the demonstration (its scene or its
-    waypoints changed since), or None when it fits."""
+    waypoints changed since), or None when it fits; the fix names ``task_file`` when given."""
     recorded = metadata.get("digest") if isinstance(metadata, dict) else None
     if recorded == digest(scene, demonstration):
         return None
+    command = f"hds demonstrate {task_file or 'FILE'} --all"
     return (
         f"recorded from another version of the scene or of the waypoints of "
-        f"{demonstration.name!r}; record it again with 'hds demonstrate FILE --all'"
+        f"{demonstration.name!r}; record it again with '{command}' (recordings are kept by "
+        "the task's name: files of the same name, such as a task and its discovered file, "
+        "record into the same folder)"
     )
 
 
