@@ -151,6 +151,15 @@ class Refiner:
         return formation.refined(labels)
 
 
+def bands_by_channel(
+    refinements: Sequence[RefinementSpec], formation: ContactFormation
+) -> dict[int, str]:
+    """The bands of ``formation`` by the index of the refinement (``refine:`` entry) each is a
+    band of: those entries split it, in their order (:meth:`Refiner.refine`)."""
+    splitting = [index for index, spec in enumerate(refinements) if refine_applies(spec, formation)]
+    return dict(zip(splitting, formation.bands, strict=False))
+
+
 def state_id(number: int, formation: ContactFormation) -> int | str:
     """The id of a discovered state: its number, with its bands for a refined formation
     (``9·c1``)."""

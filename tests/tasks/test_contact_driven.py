@@ -26,6 +26,7 @@ from hds.automaton import Automaton
 from hds.contacts import ContactFormation, ContactPair
 from hds.planar import Part, Polygon, Pose2
 from hds.spec import TaskSpec, parse_task, read_task
+from hds.spec.refinement import RefinementSpec
 
 TASKS = Path(__file__).resolve().parents[2] / "tasks" / "hds_tasks"
 
@@ -332,7 +333,19 @@ def test_a_state_passed_over_lies_between_when_its_contacts_come_from_both_ends(
     # a contact neither end holds, or one both hold and the state passed over lacks, is not
     assert not between(seated, formation("5-B", "e-s2", "h-s4"), off_the_chamfer)
     assert not between(seated, formation("e-s1", "e-s2"), off_the_chamfer)
-    # bands count as the contacts do, by channel
+    # a channel that splits all three puts the state passed over in the band of an end
+    compression = RefinementSpec(channel="compression", bands_m=[0.015])
+    heading = RefinementSpec(channel="theta", bands_deg=[18.0], states="contact")
+    refinements = [compression, heading]
     low, high = formation("4-B", bands=("c0", "t1")), formation("4-B", "5-B", bands=("c1", "t1"))
-    assert between(low, formation("4-B", bands=("c1", "t1")), high)
-    assert not between(low, formation("4-B", bands=("c1", "t0")), high)
+    assert between(low, formation("4-B", bands=("c1", "t1")), high, refinements)
+    assert not between(low, formation("4-B", bands=("c1", "t0")), high, refinements)
+    # one that does not split all three says nothing of the way between
+    region = RefinementSpec(channel="region", regions={"gap": {"x_m": [0, 1], "y_m": [0, 1]}})
+    moved = formation("5-B", bands=("c1", "t1"))
+    assert between(low, formation(bands=("c1",)), moved, refinements)  # free: no heading band
+    on_edge, on_wall = formation("7-B", "h-s1"), formation("2-A", "c-s8")
+    assert between(on_edge, formation(bands=("elsewhere",)), on_wall, [region])
+    assert between(on_edge, formation(bands=("gap",)), on_wall, [region])
+    free_in_gap, free_elsewhere = formation(bands=("gap",)), formation(bands=("elsewhere",))
+    assert not between(free_in_gap, free_elsewhere, formation(bands=("gap",)), [region])

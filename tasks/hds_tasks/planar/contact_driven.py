@@ -63,7 +63,9 @@ from hds.context import RunContext
 from hds.control import DiscreteEventController
 from hds.control.force import ForceController, ForceReference
 from hds.planar import Pose2
+from hds.refinement import bands_by_channel
 from hds.runtime import TIMEOUT
+from hds.spec.refinement import RefinementSpec
 from hds_tasks.planar.calibration import GATE_SIGMAS, LOADED_N, CellModel
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.feature_frame import (
@@ -298,15 +300,27 @@ class _Progress:
     at_s: float = 0.0
 
 
-def between(left: ContactFormation, passed: ContactFormation, reached: ContactFormation) -> bool:
-    """Whether ``passed`` lies between ``left`` and ``reached``: it holds every contact (and
-    band) both hold and none that neither holds, so going from ``left`` to ``reached`` past it
-    makes and breaks the same contacts as the two steps through it, only at once (a corner that
-    meets two faces in the same monitor sample, say)."""
-    first, middle, last = (
-        {*formation.pairs, *enumerate(formation.bands)} for formation in (left, passed, reached)
+def between(
+    left: ContactFormation,
+    passed: ContactFormation,
+    reached: ContactFormation,
+    refinements: Sequence[RefinementSpec] = (),
+) -> bool:
+    """Whether ``passed`` lies between ``left`` and ``reached``: it holds every contact both
+    hold and none that neither holds, so going from ``left`` to ``reached`` past it makes and
+    breaks the same contacts as the two steps through it, only at once (a corner that meets two
+    faces in the same monitor sample, say). Of the ``refinements`` (the task's ``refine:``),
+    a channel that splits all three formations puts ``passed`` in the band of one of the
+    others; one that does not split them all says nothing of the way between (a free state's
+    region between two contacts made and broken)."""
+    first, middle, last = (formation.pairs for formation in (left, passed, reached))
+    if not first & last <= middle <= first | last:
+        return False
+    bands = [bands_by_channel(refinements, f) for f in (left, passed, reached)]
+    return all(
+        bands[1][channel] in (bands[0][channel], bands[2][channel])
+        for channel in bands[0].keys() & bands[1].keys() & bands[2].keys()
     )
-    return first & last <= middle <= first | last
 
 
 class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
@@ -324,11 +338,13 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         controller: ForceController,
         max_velocity: Array,
         gain_per_s: float = TRACKING_GAIN_PER_S,
+        refinements: Sequence[RefinementSpec] = (),
     ) -> None:
         """``segments`` are every demonstrated transition's candidates; ``schedule`` (a
         demonstrated path's own segments) is followed until the first replanning; ``model`` is
         the robot's belief of the cell (the one ψ reads); ``controller`` is the force/impedance
-        QP every command goes through; ``max_velocity`` the stage's limits."""
+        QP every command goes through; ``max_velocity`` the stage's limits; ``refinements``
+        the task's ``refine:`` entries."""
         self.candidates: dict[Transition, list[FeatureSegment]] = {}
         for segment in segments:
             self.candidates.setdefault(segment.transition, []).append(segment)
@@ -337,6 +353,8 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         self.controller = controller
         self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
         self.gain_per_s = gain_per_s
+        self.refinements = tuple(refinements)
+        """The task's ``refine:`` entries (what :func:`between` compares bands by)."""
         self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
         self.part_of = fixed_part_of_features(model.scene)
         self._key: tuple[float, Transition | None] | None = None
@@ -963,6 +981,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                     formation(states[0]).formation,
                     formation(s).formation,
                     formation(state).formation,
+                    self.refinements,
                 )
                 for s in passed
             ):
@@ -985,6 +1004,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             formation(desired[0]).formation,
             formation(state).formation,
             formation(desired[1]).formation,
+            self.refinements,
         )
 
     def failure(self, context: RunContext) -> str | None:

@@ -233,16 +233,26 @@ def run_trial(
         dec: DiscreteEventController[PlanarSample, Array]
         if trial.dec in ("contact", "feature"):
             segments, schedule = every_and_own(skills.feature, demonstration)
-            kind = ContactDrivenController if trial.dec == "contact" else FeatureFrameController
-            dec = kind(
-                segments,
-                schedule,
-                model=model,
-                controller=planar_force_controller(
-                    world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
-                ),
-                max_velocity=world.max_velocity,
+            force = planar_force_controller(
+                world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
             )
+            if trial.dec == "contact":
+                dec = ContactDrivenController(
+                    segments,
+                    schedule,
+                    model=model,
+                    controller=force,
+                    max_velocity=world.max_velocity,
+                    refinements=spec.refine,
+                )
+            else:
+                dec = FeatureFrameController(
+                    segments,
+                    schedule,
+                    model=model,
+                    controller=force,
+                    max_velocity=world.max_velocity,
+                )
         else:
             replay, own = every_and_own(skills.replay, demonstration)
             if trial.dec == "force":
