@@ -1,10 +1,15 @@
-"""The segmentation of recorded demonstrations (ψ and α on a log), cached on disk by content.
+"""The segmentation of recorded demonstrations (ψ and α on a log), and what a plugin prepares
+from them (:func:`prepared`), cached on disk by content.
 
 A log's segmentation — its state path and durations — depends on the log's bytes (and the
 metadata file beside it), on the task as declared (its automaton, scene and refinement) and on
 the code that segments. The cache names an entry by a SHA-256 over all three, so a changed log,
 task file or installed version of hds or of the plugin computes it again; a second command on
 the same files reads it back instead of running ψ over every sample.
+
+A plugin's prepared skills (the segments its controllers follow, built from every log) are kept
+the same way, pickled, by a digest of what the plugin says they depend on and of the code, and
+once per process in memory.
 
 The cache lives in ``$HDS_CACHE_DIR`` (default ``$XDG_CACHE_HOME/hds``, else ``~/.cache/hds``);
 ``HDS_CACHE_DIR=off`` turns it off. An entry that cannot be read is computed again, one that
@@ -18,26 +23,31 @@ import hashlib
 import importlib.util
 import json
 import os
-from collections.abc import Callable
+import pickle
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar, cast
 
 from hds.errors import OutputError
 from hds.io import write_atomic
 
 CACHE_ENV = "HDS_CACHE_DIR"
 FORMAT = "hds-segments-1"
+PREPARED_FORMAT = "hds-prepared-1"
 
 Segmented = tuple[list[Any], list[float]]
+T = TypeVar("T")
+_in_process: dict[str, Any] = {}
 
 
-def cache_folder() -> Path | None:
-    """Where segmentations are kept (None: caching is off)."""
+def cache_folder(kind: str = "segments") -> Path | None:
+    """Where entries of ``kind`` (segmentations, prepared skills) are kept (None: caching is
+    off)."""
     configured = os.environ.get(CACHE_ENV)
     if configured is not None:
-        return None if configured.strip().lower() == "off" else Path(configured) / "segments"
+        return None if configured.strip().lower() == "off" else Path(configured) / kind
     base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "hds" / "segments"
+    return Path(base) / "hds" / kind
 
 
 @functools.cache
@@ -102,3 +112,36 @@ def cached_segmentation(
         except (OSError, OutputError):
             pass  # a read-only cache: the result is computed all the same
     return list(path), list(durations)
+
+
+def prepared(depends_on: Sequence[bytes | str], package: str, compute: Callable[[], T]) -> T:
+    """``compute()``, computed once per process and kept on disk: the entry is named by a
+    SHA-256 over ``depends_on`` (everything the result is computed from, such as the task's
+    JSON and the bytes of its logs) and the code of hds and of ``package``, so a changed log,
+    scene or plugin computes it again. A torn or unreadable entry is computed again, one that
+    cannot be written is skipped."""
+    hasher = hashlib.sha256(PREPARED_FORMAT.encode())
+    hasher.update(code_digest(package).encode())
+    for part in depends_on:
+        hasher.update(b"\0")
+        hasher.update(part.encode() if isinstance(part, str) else part)
+    key = hasher.hexdigest()
+    if key in _in_process:
+        return cast(T, _in_process[key])
+    folder = cache_folder("prepared")
+    entry = None if folder is None else folder / f"{key}.pickle"
+    result: T
+    try:
+        if entry is None:
+            raise OSError("caching is off")
+        result = cast(T, pickle.loads(entry.read_bytes()))  # the user's own cache folder
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, ValueError):
+        result = compute()
+        if entry is not None:
+            try:
+                entry.parent.mkdir(parents=True, exist_ok=True)
+                write_atomic(entry, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
+            except (OSError, OutputError):
+                pass  # a read-only cache: the result is computed all the same
+    _in_process[key] = result
+    return result

@@ -8,6 +8,7 @@ import dataclasses
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from hds.plugins import load_task, resolve_logs
@@ -89,3 +90,57 @@ def test_an_unwritable_cache_still_gives_the_result(
     blocked.write_text("a file where the cache folder would be")
     monkeypatch.setenv("HDS_CACHE_DIR", str(blocked))
     assert _resolved(task) == _resolved(task) and len(calls) == 10
+
+
+def test_prepared_skills_are_computed_once_and_again_for_changed_content(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from hds import segment_cache
+
+    monkeypatch.setenv("HDS_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(segment_cache, "_in_process", {})
+    calls: list[str] = []
+
+    def compute(value: str) -> dict[str, object]:
+        calls.append(value)
+        return {"skills": value, "array": [1.5, 2.5]}
+
+    first = segment_cache.prepared(["task", b"log"], "hds", lambda: compute("a"))
+    again = segment_cache.prepared(["task", b"log"], "hds", lambda: compute("b"))
+    assert first == again == {"skills": "a", "array": [1.5, 2.5]} and calls == ["a"]
+    segment_cache._in_process.clear()  # another process: read back from the disk
+    assert segment_cache.prepared(["task", b"log"], "hds", lambda: compute("c")) == first
+    assert calls == ["a"]
+    changed = segment_cache.prepared(["task", b"log2"], "hds", lambda: compute("d"))
+    assert changed["skills"] == "d" and calls == ["a", "d"]
+    [entry, _] = sorted(
+        (tmp_path / "cache" / "prepared").iterdir(), key=lambda p: p.stat().st_mtime
+    )
+    entry.write_bytes(entry.read_bytes()[:10])  # torn: computed again
+    segment_cache._in_process.clear()
+    assert segment_cache.prepared(["task", b"log"], "hds", lambda: compute("e"))["skills"] == "e"
+    monkeypatch.setenv("HDS_CACHE_DIR", "off")
+    segment_cache._in_process.clear()
+    assert segment_cache.prepared(["x"], "hds", lambda: compute("f"))["skills"] == "f"
+    assert len(list((tmp_path / "cache" / "prepared").iterdir())) == 2
+
+
+def test_a_second_preparation_of_the_spindle_reads_its_skills_back(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from hds_tasks.planar import execution
+    from hds_tasks.spindle.experiment import load
+
+    from hds import segment_cache
+    from hds.automaton import Automaton
+
+    monkeypatch.setenv("HDS_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(segment_cache, "_in_process", {})
+    spec, logs = load(SPINDLE / "spindle.yaml")
+    automaton = Automaton.from_spec(spec)
+    computed = execution.Skills.of(spec, logs, automaton)
+    segment_cache._in_process.clear()
+    monkeypatch.setattr(execution.Skills, "_segmented", None)  # computing again would fail
+    read = execution.Skills.of(spec, logs, automaton)
+    assert read is not computed
+    np.testing.assert_equal(dataclasses.asdict(read), dataclasses.asdict(computed))

@@ -23,6 +23,7 @@ from hds.monitor import ProcessMonitor
 from hds.planar import Pose2
 from hds.planning import EventPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
+from hds.segment_cache import prepared
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import CellModel, calibrate
 from hds_tasks.planar.cell import Array, PlanarSample
@@ -34,7 +35,7 @@ from hds_tasks.planar.feature_frame import (
     feature_segments_of,
 )
 from hds_tasks.planar.force_replay import ForceReplayController, planar_force_controller
-from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
+from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog, log_digest
 from hds_tasks.planar.monitor import PlanarDetector
 from hds_tasks.planar.replay import ReplayController, ReplaySegment, segments_of
 from hds_tasks.planar.segmentation import task_refiner
@@ -141,7 +142,16 @@ class Skills:
 
     @classmethod
     def of(cls, spec: TaskSpec, logs: Mapping[str, PlanarLog], automaton: Automaton) -> Skills:
-        """Every demonstration log's segments, both kinds."""
+        """Every demonstration log's segments, both kinds: computed once per process and kept
+        in the cache by the content of the task and of the logs
+        (:func:`hds.segment_cache.prepared`; ``automaton`` is the task's own)."""
+        depends_on = [spec.model_dump_json(), *(log_digest(name, logs[name]) for name in logs)]
+        return prepared(depends_on, "hds_tasks", lambda: cls._segmented(spec, logs, automaton))
+
+    @classmethod
+    def _segmented(
+        cls, spec: TaskSpec, logs: Mapping[str, PlanarLog], automaton: Automaton
+    ) -> Skills:
         starts = {
             name: [float(v) for v in times]
             for name, log in logs.items()

@@ -9,6 +9,8 @@ the waypoints it was recorded from), each written atomically.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import math
 import os
 from collections.abc import Callable, Mapping
@@ -148,6 +150,17 @@ class PlanarLog:
             truth,
             metadata,
         )
+
+
+def log_digest(name: str, log: PlanarLog) -> str:
+    """SHA-256 of a loaded log's content under ``name``: its channels, the simulator's ground
+    truth and its metadata (what a cache of anything computed from it is keyed by)."""
+    hasher = hashlib.sha256(name.encode())
+    for channel in (log.time_s, log.pose, log.compression_m, log.forces_n):
+        hasher.update(np.ascontiguousarray(channel, dtype=np.float64).tobytes())
+    hasher.update("\0".join(log.truth).encode())
+    hasher.update(json.dumps(log.metadata, sort_keys=True, default=str).encode())
+    return hasher.hexdigest()
 
 
 def record_on(
