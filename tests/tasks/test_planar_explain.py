@@ -193,6 +193,18 @@ def test_a_goal_formation_reached_off_the_goal_pose_moves_the_goal_pose() -> Non
     assert "move the goal pose to x_m: 0.0000, y_m: 0.0014" in explanation.change
 
 
+def test_a_part_stopped_short_of_a_pose_goal_on_the_way_in_asks_for_clearance() -> None:
+    """The bar 3.6 mm above its seat, the goal pose along the demonstrations' last direction of
+    travel (down): jammed on the way in, not resting in a seat the goal pose misses."""
+    spec = _spec("pose: {x_m: 0.0, y_m: 0.0014, theta_deg: 0}")
+    short = _failure(spec, "goal-pose", state=3, path=(3,), pose=Pose2(0.0, 0.005, 0.0))
+    explanation = _explained(short, spec)
+    assert explanation.kind == "stopped-short"
+    assert "stopped 3.60 mm short of the goal pose" in explanation.what
+    assert "more clearance per side than the robot's uncertainty" in explanation.change
+    assert "0.90 mm here" in explanation.change  # 3 σ of 0.2 mm + ψ's 0.3 mm
+
+
 def test_an_overload_asks_for_less_force_on_the_waypoint() -> None:
     spec = _spec()
     overload = _failure(spec, "force-limit", peak_force_n=160.0, limit_n=150.0)

@@ -24,7 +24,7 @@ from hds.automaton import StateId
 from hds.contacts import ContactPair
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
 from hds.spec.models import TaskSpec
-from hds_tasks.planar.calibration import LOADED_N, CellModel
+from hds_tasks.planar.calibration import GATE_SIGMAS, LOADED_N, CellModel
 from hds_tasks.planar.cell import COLLISION_ROUNDING_M, PlanarSample, has_mesh_pieces
 from hds_tasks.planar.contact_driven import HOLD_FLOOR_N, ContactNote, ContactSplit, StepNote
 
@@ -33,6 +33,10 @@ TOLERANCE_BAND = 3.0
 tolerance being too tight (the suggestion: a larger ``contact_tolerance_m``); farther, as the
 part being elsewhere than believed (the suggestion: more clearance)."""
 
+SHORT_COS = math.cos(math.radians(45.0))
+"""A part that ends off a pose goal with the goal within 45° of the demonstrations' last
+direction of travel stopped short of its seat on the way in (jammed), rather than resting in a
+seat the goal pose misses."""
 STILL_M_S = 0.002
 """A kept contact lost where the demonstration moved along it slower than this was not slid
 off (a slower waypoint would not help): the event's other contacts pushed the part off it."""
@@ -198,7 +202,8 @@ def _where(failure: Failure) -> str:
 
 
 def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
-    """The goal's contacts reached away from a pose goal."""
+    """The goal's contacts reached away from a pose goal: short of it on the way in (jammed),
+    or beside it (the goal pose off the seat)."""
     goal = None if spec.scene is None else spec.scene.goal.pose
     last = failure.last
     if goal is None or last is None:
@@ -207,6 +212,22 @@ def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
         )
     x, y, _ = goal.as_tuple()
     off = math.hypot(last.pose.x_m - x, last.pose.y_m - y)
+    way_in = _way_in(spec)
+    if way_in is not None and off > 0.0:
+        along = ((x - last.pose.x_m) * way_in[0] + (y - last.pose.y_m) * way_in[1]) / off
+        if along >= SHORT_COS:
+            cell = failure.model.cell
+            tolerance = max(cell.contact_tolerance_m(part.name) for part in cell.fixed)
+            uncertainty = GATE_SIGMAS * cell.scene.variation.calibration_error_m + tolerance
+            return Explanation(
+                "stopped-short",
+                f"stopped {_mm(off)} short of the goal pose on the way in {_where(failure)}",
+                "the part jammed before its seat: give the fit more clearance per side than the "
+                f"robot's uncertainty of the parts ({_mm(uncertainty)} here: {GATE_SIGMAS:g} σ "
+                "of calibration_error_m plus contact_tolerance_m), a chamfer wider than that to "
+                "guide it in, or, for a fixture the robot knows better, a smaller "
+                "calibration_error_m",
+            )
     return Explanation(
         "goal-pose-off-seat",
         f"reached the goal's contacts {_mm(off)} from the goal pose {_where(failure)}",
@@ -215,6 +236,23 @@ def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
         f"{math.degrees(last.pose.theta_rad):.1f}, or give tolerance_m: "
         f"{math.ceil(off * 1e4 + 1) / 1e4:g}",
     )
+
+
+def _way_in(spec: TaskSpec) -> tuple[float, float] | None:
+    """The direction the waypoint demonstrations last moved in towards the goal (the mean of
+    their last steps' unit directions), or None without any."""
+    total = [0.0, 0.0]
+    for demonstration in spec.demonstrations:
+        waypoints = demonstration.waypoints or []
+        if len(waypoints) < 2:
+            continue
+        dx = waypoints[-1].x_m - waypoints[-2].x_m
+        dy = waypoints[-1].y_m - waypoints[-2].y_m
+        length = math.hypot(dx, dy)
+        if length > 0.0:
+            total = [total[0] + dx / length, total[1] + dy / length]
+    norm = math.hypot(*total)
+    return None if norm == 0.0 else (total[0] / norm, total[1] / norm)
 
 
 def _not_made(
