@@ -43,7 +43,10 @@ A state is followed with the segment of the desired transition whose sample is n
 robot's pose and channels (of segments entered within the belief's uncertainty of the nearest,
 the one that reaches its event soonest). An event that comes before the demonstrated moment is
 carried through: the robot goes on along the course it was following up to where the
-demonstrator met the event, then takes the next segment where it then is. The DEC gives up
+demonstrator met the event, then takes the next segment where it then is. An event into a
+state that lies :func:`between` the desired event's source and target is a part of it that came
+first (:meth:`ContactDrivenController.on_the_way`): the event's course goes on from there, the
+contacts already made now kept. The DEC gives up
 (``timeout``) once the course has run out and for ``PATIENCE_S`` no made contact has come closer
 by ψ's tolerance.
 """
