@@ -275,25 +275,27 @@ POCKET = Path(__file__).resolve().parent / "data" / "refine" / "wall_then_pocket
 SLIDE_OVER_THE_EDGE = ["1·elsewhere", 2, 3, 5]
 
 
-def test_refinement_leaves_a_route_the_robot_fails_for_one_it_completes(tmp_path: Path) -> None:
-    """A newcomer's block pushed along a plate's face until it drops into a pocket: the
-    reliable plan first follows the slide over the pocket's edge (``slide-then-drop``, whose
-    contacts are broken before the pocket's are made), which the robot fails; refinement
-    leaves it after one round for the drop from above the pocket (``straight-in``), completed
-    every time, and no round is worse than round 0."""
+def test_a_slide_over_the_pocket_edge_is_completed_and_refinement_keeps_it(
+    tmp_path: Path,
+) -> None:
+    """A newcomer's block pushed along a plate's face until it drops into a pocket: the reliable
+    plan follows the slide over the pocket's edge (``slide-then-drop``), whose contacts are
+    broken before the pocket's are made, so the part is free for a moment on the way. The
+    contact-driven DEC takes that free moment as on the way of the event (it lies between the
+    two formations) and completes the route every time, and refinement keeps it. (Taken as an
+    unexpected event, the route failed half its trials or more and refinement left it.)"""
     import shutil
 
     task = tmp_path / "wall_then_pocket.yaml"
     shutil.copy(POCKET, task)
     recorded = CliRunner().invoke(app, ["demonstrate", str(task), "--all"])
     assert recorded.exit_code == 0, recorded.output
-    words = ["refine", str(task), "--rounds", "3", "--trials", "20", "--workers", "2", "--json"]
+    words = ["refine", str(task), "--rounds", "2", "--trials", "10", "--workers", "2", "--json"]
     result = CliRunner().invoke(app, words)
     assert result.exit_code == 0, result.output
     rounds = json.loads(result.stdout)["rounds"]
-    assert rounds[0]["path"] == SLIDE_OVER_THE_EDGE and rounds[0]["successes"] <= 10
-    assert all(r["path"] != SLIDE_OVER_THE_EDGE and r["successes"] >= 19 for r in rounds[1:])
-    assert min(r["successes"] for r in rounds) == rounds[0]["successes"]
+    assert [r["path"] for r in rounds] == [SLIDE_OVER_THE_EDGE] * 2
+    assert [r["successes"] for r in rounds] == [10, 10]
 
 
 def test_landings_no_demonstration_leaves_are_named_for_a_demonstration() -> None:
