@@ -67,25 +67,29 @@ def test_hds_refine_demonstrate_auto_records_and_learns_the_asked_transition(
     task = tmp_path / "wall_then_pocket.yaml"
     shutil.copy(POCKET, task)
     assert CliRunner().invoke(app, ["demonstrate", str(task), "--all"]).exit_code == 0
+    # the paper's replay DEC, which times out on the landing on the face (the contact-driven
+    # DEC completes this route every time: nothing to ask for)
     words = ["refine", str(task), "--rounds", "2", "--trials", "6", "--demonstrate", "auto"]
-    result = CliRunner().invoke(app, [*words, "--workers", "2", "--json"])
+    result = CliRunner().invoke(app, [*words, "--dec", "replay", "--workers", "2", "--json"])
     assert result.exit_code == 0, result.output
     first, second = json.loads(result.stdout)["rounds"]
-    slide = ["1·elsewhere", 2, 3, 5]  # along the face and over the pocket's edge: failed
+    slide = ["1·elsewhere", 2, 3, 5]  # along the face and over the pocket's edge
     assert first["path"] == slide and first["demonstrations_added"] == 1
     [added] = first["demonstrated"]
-    assert added["transition"] == "3->5"
-    assert added["strategy"] in ("slide-then-drop", "one-long-push")  # the two that made it
+    assert added["transition"] == "1·elsewhere->2"
+    assert added["strategy"] == "slide-then-drop"  # the file's own demonstration of it
     log = Path(added["log"])
     assert log.is_relative_to(tmp_path / "wall_then_pocket.demonstrations")
     segmented = CliRunner().invoke(app, ["segment", str(task), str(log), "--json"])
-    assert segmented.exit_code == 0 and json.loads(segmented.stdout)["path"] == slide
+    assert segmented.exit_code == 0
+    learned = json.loads(segmented.stdout)["path"]
+    assert learned[:2] == ["1·elsewhere", 2] and learned[-1] == 5  # the asked transition on
     assert second["demonstrations_added"] == 0  # the last round asks, nothing is run after it
     assert second["demonstrations"] == first["demonstrations"] + 1  # round 1 learned it
     from hds_tasks.planar.run import load
 
     spec, logs = load(task, (log,))
-    assert len(logs) == 4 and spec.demonstrations[-1].path == slide  # learned with the file's
+    assert len(logs) == 4 and spec.demonstrations[-1].path == learned  # with the file's
 
 
 @pytest.mark.parametrize(

@@ -69,7 +69,11 @@ def _pairs(*pairs: tuple[str, str]) -> frozenset[ContactPair]:
 
 
 def _split(spec: TaskSpec, source: int, target: int) -> ContactSplit:
-    context = SimpleNamespace(desired_event=(source, target), automaton=Automaton.from_spec(spec))
+    automaton = Automaton.from_spec(spec)
+    formation = automaton.state(source).formation  # in the event's source state
+    context = SimpleNamespace(
+        desired_event=(source, target), automaton=automaton, formation=formation
+    )
     cell = PlanarCell(spec.scene, {})  # type: ignore[arg-type]
     return ContactSplit.of(context, cell)  # type: ignore[arg-type]
 

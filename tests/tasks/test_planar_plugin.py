@@ -175,7 +175,10 @@ def test_unrecorded_and_stale_demonstrations_are_reported(discovered: Path) -> N
     first = spec.demonstrations[0].waypoints[-1]  # type: ignore[index]
     stale.write_text(text.replace(f"x_m: {first.x_m}", f"x_m: {first.x_m + 0.001}", 1))
     code, output = _hds("plan", stale)
-    assert code == 2 and f"record it again with 'hds demonstrate {stale} --all'" in output
+    assert code == 2 and "record it again with 'hds demonstrate FILE --all'" in output
+    code, output = _hds("validate", stale)
+    compact = "".join(output.split())  # however the console wrapped it
+    assert code == 2 and f"recorditagainwith'hdsdemonstrate{stale}--all'" in compact
     renamed = folder / "renamed.yaml"
     renamed.write_text(text.replace(f"name: {spec.name}", f"name: {spec.name}-copy", 1))
     code, output = _hds("run", renamed)
