@@ -117,14 +117,17 @@ class RunContext:
                 Attempt(*desired, outcome, reached, self.time_s - self.attempt_start_s)
             )
 
-    def enter(self, state: StateId, observation: object, *, on_the_way: bool = False) -> None:
-        """Record entry into ``state`` now, with the observation at entry; ``on_the_way``
-        when the desired event's attempt goes on there (its start time kept)."""
+    def enter(self, state: StateId, observation: object) -> None:
+        """Record entry into ``state`` now, with the observation at entry (the desired event's
+        attempt begins here unless :meth:`goes_on` says it began earlier)."""
         self.state = state
         self.formation = self.automaton.state(state).formation
         self.state_entry_time_s = self.time_s
         self.state_entry_observation = observation
         self.visited.append(state)
-        self.on_the_way = on_the_way
-        if not on_the_way:
-            self.attempt_start_s = self.time_s
+        self.on_the_way, self.attempt_start_s = False, self.time_s
+
+    def goes_on(self, attempt_start_s: float) -> None:
+        """The state just entered is on the desired event's way: its attempt, begun at
+        ``attempt_start_s``, goes on from here."""
+        self.on_the_way, self.attempt_start_s = True, attempt_start_s

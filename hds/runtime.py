@@ -165,7 +165,7 @@ class HybridSystem(Generic[ObservationT, CommandT]):
             and context.plan is not None
             and self.controller.on_the_way(report.state, observation, context)
         ):
-            context.on_the_way, context.attempt_start_s = True, left.attempt_start_s
+            context.goes_on(left.attempt_start_s)
             return report.event, None
         outcome = COMPLETED if report.expected else SKIPPED if ahead is not None else ELSEWHERE
         _record(context, left, outcome, report.state)

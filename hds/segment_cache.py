@@ -96,22 +96,22 @@ def cached_segmentation(
         if demonstration is not None:
             task_json += demonstration.model_dump_json()
         entry = folder / f"{entry_key(log, task_json, package)}.json"
-        try:
-            data = json.loads(entry.read_text())
-            return list(data["path"]), [float(d) for d in data["durations"]]
-        except (OSError, ValueError, KeyError, TypeError):
-            pass  # no entry yet, or a torn one: compute it
-    if demonstration is None:
-        path, durations, _ = segment(log, spec)
-    else:
-        path, durations, _ = segment(log, spec, demonstration=demonstration)
-    if entry is not None:
-        try:
-            entry.parent.mkdir(parents=True, exist_ok=True)
-            write_atomic(entry, json.dumps({"path": list(path), "durations": list(durations)}))
-        except (OSError, OutputError):
-            pass  # a read-only cache: the result is computed all the same
-    return list(path), list(durations)
+
+    def computed() -> Segmented:
+        if demonstration is None:
+            path, durations, _ = segment(log, spec)
+        else:
+            path, durations, _ = segment(log, spec, demonstration=demonstration)
+        return list(path), list(durations)
+
+    def read(data: bytes) -> Segmented:
+        loaded = json.loads(data)
+        return list(loaded["path"]), [float(d) for d in loaded["durations"]]
+
+    def written(result: Segmented) -> bytes:
+        return json.dumps({"path": result[0], "durations": result[1]}).encode()
+
+    return _kept(entry, read, computed, written)
 
 
 def prepared(depends_on: Sequence[bytes | str], package: str, compute: Callable[[], T]) -> T:
@@ -126,22 +126,48 @@ def prepared(depends_on: Sequence[bytes | str], package: str, compute: Callable[
         hasher.update(b"\0")
         hasher.update(part.encode() if isinstance(part, str) else part)
     key = hasher.hexdigest()
-    if key in _in_process:
-        return cast(T, _in_process[key])
-    folder = cache_folder("prepared")
-    entry = None if folder is None else folder / f"{key}.pickle"
-    result: T
-    try:
-        if entry is None:
-            raise OSError("caching is off")
-        result = cast(T, pickle.loads(entry.read_bytes()))  # the user's own cache folder
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, ValueError):
-        result = compute()
-        if entry is not None:
-            try:
-                entry.parent.mkdir(parents=True, exist_ok=True)
-                write_atomic(entry, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
-            except (OSError, OutputError):
-                pass  # a read-only cache: the result is computed all the same
-    _in_process[key] = result
+    if key not in _in_process:
+        folder = cache_folder("prepared")
+        entry = None if folder is None else folder / f"{key}.pickle"
+        _in_process[key] = _kept(entry, pickle.loads, compute, _pickled)  # the user's own cache
+    return cast(T, _in_process[key])
+
+
+def _pickled(result: object) -> bytes:
+    return pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL)
+
+
+_UNREADABLE = (
+    OSError,
+    ValueError,
+    KeyError,
+    TypeError,
+    EOFError,
+    AttributeError,
+    ImportError,
+    pickle.UnpicklingError,
+)
+"""What reading a missing, torn or outdated entry raises."""
+
+
+def _kept(
+    entry: Path | None,
+    read: Callable[[bytes], T],
+    compute: Callable[[], T],
+    write: Callable[[T], bytes],
+) -> T:
+    """The result kept in ``entry`` (None: caching is off), or ``compute()``'s, written there;
+    an entry that cannot be read is computed again, one that cannot be written is skipped."""
+    if entry is not None:
+        try:
+            return read(entry.read_bytes())
+        except _UNREADABLE:
+            pass  # no entry yet, or a torn one: compute it
+    result = compute()
+    if entry is not None:
+        try:
+            entry.parent.mkdir(parents=True, exist_ok=True)
+            write_atomic(entry, write(result))
+        except (OSError, OutputError):
+            pass  # a read-only cache: the result is computed all the same
     return result

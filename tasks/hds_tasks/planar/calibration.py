@@ -218,6 +218,13 @@ class CellModel:
         """Every part's standard deviation of position in the belief (its larger axis, m)."""
         return {name: self._sigma(name) for name in self.estimate}
 
+    def uncertainty_m(self, part: str, *, prior: bool = False) -> float:
+        """How far the belief may place part ``part``'s edges from where they are:
+        ``GATE_SIGMAS`` of its position's σ (with ``prior``, the calibration's, before any
+        contact refined it) plus ψ's tolerance."""
+        sigma = self.calibration_sigma_m if prior else self._sigma(part)
+        return GATE_SIGMAS * sigma + self.cell.contact_tolerance_m(part)
+
     def _sigma(self, name: str) -> float:
         """The belief's standard deviation of part ``name``'s position (its larger axis)."""
         return math.sqrt(float(np.max(np.linalg.eigvalsh(self.covariance[name]))))

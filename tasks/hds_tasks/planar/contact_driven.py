@@ -69,7 +69,7 @@ from hds.planar import Pose2
 from hds.refinement import bands_by_channel
 from hds.runtime import TIMEOUT
 from hds.spec.refinement import RefinementSpec
-from hds_tasks.planar.calibration import GATE_SIGMAS, LOADED_N, CellModel
+from hds_tasks.planar.calibration import LOADED_N, CellModel
 from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.feature_frame import (
     FeatureSegment,
@@ -388,12 +388,6 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         pose = in_frame(observation.pose, frame.pose(self.model.cell))
         return np.array([pose.x_m, pose.y_m, pose.theta_rad, *channel_vector(observation)])
 
-    def uncertainty_m(self, part: str) -> float:
-        """How far the belief may place part ``part``'s edges from where they are:
-        ``GATE_SIGMAS`` of its position's σ plus ψ's tolerance."""
-        cell = self.model.cell
-        return GATE_SIGMAS * self.model.sigmas_m()[part] + cell.contact_tolerance_m(part)
-
     def course(self, context: RunContext, observation: PlanarSample) -> _Course | None:
         """The course of the current state: on a new state or desired event, the previous
         course carried on to its event when the event came early, else the nearest segment."""
@@ -455,7 +449,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         cell = self.model.cell
         placed = segment.frame.pose(cell)
         made = context.automaton.state(segment.target).formation.unrefined.pairs
-        room = {name: self.uncertainty_m(name) for name in cell.fixed_names}
+        room = {name: self.model.uncertainty_m(name) for name in cell.fixed_names}
         # as far as the belief puts any part from where the demonstrator had it, relative to the
         # frame's part, and the uncertainty beyond that
         offsets = {name: np.array(value[:2]) for name, value in self.model.offsets_m().items()}
@@ -558,7 +552,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
 
     def _room(self) -> float:
         """The belief's largest uncertainty of a fixed part's placement (m)."""
-        return max(self.uncertainty_m(name) for name in self.model.cell.fixed_names)
+        return max(self.model.uncertainty_m(name) for name in self.model.cell.fixed_names)
 
     def elapsed(self, context: RunContext, course: _Course) -> float:
         """The segment time now (at the demonstrated pace since the last step)."""
@@ -677,7 +671,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 for pair, normal in zip(pairs, planar, strict=True)
             ]
         )
-        uncertainty = max(self.uncertainty_m(part) for part in parts)
+        uncertainty = max(self.model.uncertainty_m(part) for part in parts)
         inwards = stacked.mean(axis=0)
         basis: list[Array] = []
         for index in np.argsort(-stiffness, kind="stable"):
@@ -723,7 +717,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         push on top of what that friction can take (the belief's friction coefficient times the
         kept contacts' normal load on the part)."""
         cell = self.model.cell
-        uncertainty = {name: self.uncertainty_m(name) for name in cell.fixed_names}
+        uncertainty = {name: self.model.uncertainty_m(name) for name in cell.fixed_names}
         pairs = sorted(made, key=sorted)
         gaps = cell.gaps(observation, pairs, uncertainty)
         normals = self.generalised(

@@ -216,9 +216,10 @@ def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
     if way_in is not None and off > 0.0:
         along = ((x - last.pose.x_m) * way_in[0] + (y - last.pose.y_m) * way_in[1]) / off
         if along >= SHORT_COS:
-            cell = failure.model.cell
-            tolerance = max(cell.contact_tolerance_m(part.name) for part in cell.fixed)
-            uncertainty = GATE_SIGMAS * cell.scene.variation.calibration_error_m + tolerance
+            model = failure.model
+            uncertainty = max(
+                model.uncertainty_m(name, prior=True) for name in model.cell.fixed_names
+            )
             return Explanation(
                 "stopped-short",
                 f"stopped {_mm(off)} short of the goal pose on the way in {_where(failure)}",
