@@ -84,14 +84,21 @@ TO_RELETTER = frozenset(
 """Figures that fail the lettering check at 1280 px today: drawn 800–1,755 px wide and shown in
 the 688 px column, to be drawn again with larger lettering (or narrower). A figure leaves the
 list once it passes; a figure not on it must pass."""
+PAGE_TRIES = 3
+"""Loads of a page before a figure that has not loaded counts as missing: on a loaded machine a
+figure can still be on its way when the page reports it."""
 IMAGES_JS = """
 const done = arguments[arguments.length - 1];
 const images = [...document.querySelectorAll('.md-content img')];
-// measured once every image has loaded (or failed: a broken image is the other test's)
-Promise.all(images.map((img) => img.decode().catch(() => null))).then(() => done(
-  images.filter((img) => img.naturalWidth > 0)
-    .map((img) => ({src: new URL(img.src).pathname, shown: img.getBoundingClientRect().width,
-                    natural: img.naturalWidth}))));
+// measured once every image has loaded or failed (a broken image is the other test's); decode()
+// alone can reject on a loaded image under load, which left a page's figures unmeasured
+const settled = (img) => img.complete ? Promise.resolve() : new Promise((resolve) => {
+  img.addEventListener('load', resolve, {once: true});
+  img.addEventListener('error', resolve, {once: true});
+});
+Promise.all(images.map(settled)).then(() => done(
+  images.map((img) => ({src: new URL(img.src).pathname, shown: img.getBoundingClientRect().width,
+                        natural: img.naturalWidth}))));
 """
 """Every figure of the page with its shown and natural width, once all have loaded."""
 
@@ -184,12 +191,20 @@ def test_every_page_fits_the_window_and_loads_cleanly(site: str) -> None:
 def test_figures_are_shown_large_enough_to_read(site: str) -> None:
     driver = _driver_or_skip()
     small: dict[str, str] = {}
+    measured: set[str] = set()
     try:
         driver.set_window_size(TEXT_WIDTH, 900)
         driver.set_script_timeout(30)
         for page in _pages():
-            driver.get(f"{site}/{page}")
-            for image in driver.execute_async_script(IMAGES_JS):
+            for _ in range(PAGE_TRIES):
+                driver.get(f"{site}/{page}")
+                images = driver.execute_async_script(IMAGES_JS)
+                if all(image["natural"] > 0 for image in images):
+                    break
+            for image in images:
+                if image["natural"] == 0:
+                    continue
+                measured.add(image["src"])
                 if image["shown"] < TEXT_SCALE_MIN * image["natural"]:
                     shown, natural = round(image["shown"]), image["natural"]
                     small.setdefault(image["src"], f"/{page}: shown {shown} px of {natural} px")
@@ -199,5 +214,7 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
     assert not new, "lettering under ~9 px, draw them larger or narrower:\n" + "\n".join(
         f"{src} ({where})" for src, where in sorted(new.items())
     )
+    unmeasured = sorted(TO_RELETTER - measured)
+    assert not unmeasured, f"these figures did not load in {PAGE_TRIES} tries: {unmeasured}"
     passing = sorted(TO_RELETTER - small.keys())
     assert not passing, f"these pass the lettering check now: take them off TO_RELETTER: {passing}"
