@@ -128,3 +128,16 @@ def test_bad_runner_requests_are_errors_not_tracebacks(tmp_path: Path) -> None:
         quiet(out=tmp_path / "results.json").run(_sweep(1))
     with pytest.raises(TypeError, match="pure JSON"):
         Sweep("test", {"path": Path("x")}, [{"k": 0}], sweep_functions.noisy_sum)
+
+
+def test_no_more_workers_than_pending_trials_and_none_for_one() -> None:
+    sweep_functions.INHERITED.append("parent state")
+    try:
+        one = quiet(workers=4)
+        assert one.run(_sweep(1)) == [{**_direct(_sweep(1))[0], "saw_parent_global": True}]
+        assert one.executor.description == "this process"
+        three = quiet(workers=4)
+        assert all(not r["saw_parent_global"] for r in three.run(_sweep(3)))
+        assert three.executor.description == "3 local processes"
+    finally:
+        sweep_functions.INHERITED.clear()

@@ -68,7 +68,10 @@ class InProcess:
 
 
 class LocalProcesses:
-    """``workers`` local processes through :class:`joblib.Parallel` on the loky backend."""
+    """Up to ``workers`` local processes through :class:`joblib.Parallel` on the loky backend:
+    no more than there are pending trials, and none for a single trial, which runs in this
+    process (starting a worker costs more than a short trial, and it prepares the task again).
+    ``description`` says what the last run used."""
 
     def __init__(self, workers: int) -> None:
         self.workers = workers
@@ -77,11 +80,17 @@ class LocalProcesses:
     def run(
         self, function: TrialFunction, job: Mapping[str, Any], pending: Pending, record: bool
     ) -> Iterator[tuple[int, TrialOutput]]:
+        used = min(self.workers, len(pending))
+        if used <= 1:
+            self.description = InProcess.description
+            yield from InProcess().run(function, job, pending, record)
+            return
+        self.description = f"{used} local processes"
         from joblib import Parallel, delayed
         from joblib.externals.loky.process_executor import TerminatedWorkerError
 
         parallel = Parallel(
-            n_jobs=self.workers, backend="loky", return_as="generator_unordered", batch_size=1
+            n_jobs=used, backend="loky", return_as="generator_unordered", batch_size=1
         )
         outputs = parallel(
             delayed(call)(function, job, index, trial, record) for index, trial in pending
