@@ -176,6 +176,7 @@ class CellModel:
         variance = self.calibration_sigma_m**2
         self.covariance = {name: np.eye(2) * variance for name in self.estimate}
         """Of each part's position error (dx, dy); its orientation stays as calibrated."""
+        self._sigmas: dict[str, tuple[Array, float]] = {}
         self.friction = max(scene.friction, *scene.variation.friction)
         """The friction coefficient contact forces are explained with (the most the scene's
         variation allows: the robot does not know a cell's friction)."""
@@ -226,8 +227,15 @@ class CellModel:
         return GATE_SIGMAS * sigma + self.cell.contact_tolerance_m(part)
 
     def _sigma(self, name: str) -> float:
-        """The belief's standard deviation of part ``name``'s position (its larger axis)."""
-        return math.sqrt(float(np.max(np.linalg.eigvalsh(self.covariance[name]))))
+        """The belief's standard deviation of part ``name``'s position (its larger axis); kept
+        until its covariance is replaced (a control step asks for it many times)."""
+        covariance = self.covariance[name]
+        kept = self._sigmas.get(name)
+        if kept is not None and kept[0] is covariance:
+            return kept[1]
+        sigma = math.sqrt(float(np.max(np.linalg.eigvalsh(covariance))))
+        self._sigmas[name] = (covariance, sigma)
+        return sigma
 
     def _part(self, name: str, offset: Array) -> Part:
         spec = next(part for part in self.scene.fixed if part.name == name)

@@ -10,6 +10,7 @@ for the vertex–edge rule and how near-flush faces are named.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import math
 from collections.abc import Iterable, Mapping, Sequence
@@ -44,6 +45,13 @@ collide exactly (a box–box detector without the margin)."""
 def has_mesh_pieces(vertices: Sequence[Sequence[float]]) -> bool:
     """Whether a part's convex decomposition has a piece that is no rectangle: the simulator
     builds it as a convex mesh, not a box."""
+    return _has_mesh_pieces(tuple(tuple(float(c) for c in vertex) for vertex in vertices))
+
+
+@functools.cache
+def _has_mesh_pieces(vertices: tuple[tuple[float, ...], ...]) -> bool:
+    """:func:`has_mesh_pieces` once per outline: a belief's cell is rebuilt at every refined
+    observation, and decomposing its parts again was a sixth of a trial's time."""
     pieces = convex_pieces(np.asarray(vertices, dtype=np.float64))
     return any(as_rectangle(piece) is None for piece in pieces)
 
@@ -130,6 +138,13 @@ class PlanarCell:
         self._fixed_shape: shapely.Geometry | None = None
         self._ends: dict[str, tuple[str, str]] | None = None
         self._moving: tuple[tuple[float, float, float, float], list[Part]] | None = None
+        self._labels: (
+            tuple[
+                tuple[float, float, float, float],
+                tuple[dict[str, Array], dict[str, tuple[Part, int]]],
+            ]
+            | None
+        ) = None
         moving_meshes = {moving.name: has_mesh_pieces(moving.vertices)}
         if moving.compliant is not None:
             moving_meshes[moving.compliant.name] = has_mesh_pieces(moving.compliant.vertices)
@@ -290,13 +305,35 @@ class PlanarCell:
 
     def _edges(self, sample: PlanarSample) -> dict[str, tuple[Part, int]]:
         """Every edge label of the placed parts (the moving ones at the sensed pose): its part
-        and index."""
+        and index (read-only)."""
+        return self._labelled(sample)[1]
+
+    def _vertices(self, sample: PlanarSample) -> dict[str, Array]:
+        """Every vertex label of the placed parts (the moving ones at the sensed pose): where
+        it is (world; read-only)."""
+        return self._labelled(sample)[0]
+
+    def _labelled(
+        self, sample: PlanarSample
+    ) -> tuple[dict[str, Array], dict[str, tuple[Part, int]]]:
+        """The vertex and edge maps of :meth:`_vertices` and :meth:`_edges`, the last pose's
+        kept (a control step asks for them many times)."""
+        key = (sample.pose.x_m, sample.pose.y_m, sample.pose.theta_rad, sample.compression_m)
+        if self._labels is not None and self._labels[0] == key:
+            return self._labels[1]
         parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
-        return {
+        vertices = {
+            label: point
+            for part in parts
+            for label, point in zip(part.polygon.vertex_labels, part.world_vertices(), strict=True)
+        }
+        edges = {
             label: (part, index)
             for part in parts
             for index, label in enumerate(part.polygon.edge_labels)
         }
+        self._labels = (key, (vertices, edges))
+        return vertices, edges
 
     def _press(self, part: Part, index: int) -> Array:
         """The unit direction in which the moving part closes a pair on edge ``index`` of
@@ -328,12 +365,7 @@ class PlanarCell:
         from either end (at the sensed pose). A vertex at an end is at the corner there (a
         vertex–vertex contact, whose normal is no edge's), one past it has slid off the edge."""
         edges = self._edges(sample)
-        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
-        vertices = {
-            label: part.world_vertices()[index]
-            for part in parts
-            for index, label in enumerate(part.polygon.vertex_labels)
-        }
+        vertices = self._vertices(sample)
         found = []
         for pair in sorted(pairs, key=sorted):
             edge = next((label for label in pair if label in edges), None)
@@ -358,12 +390,7 @@ class PlanarCell:
     def pair_points(self, sample: PlanarSample, pairs: Iterable[frozenset[str]]) -> list[Array]:
         """For each vertex–edge pair (sorted as :meth:`press_directions` returns them): where
         the contact is, the vertex's position (world, the moving parts at the sensed pose)."""
-        parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
-        vertices = {
-            label: part.world_vertices()[index]
-            for part in parts
-            for index, label in enumerate(part.polygon.vertex_labels)
-        }
+        vertices = self._vertices(sample)
         edges = self._edges(sample)
         found = []
         for pair in sorted(pairs, key=sorted):

@@ -53,6 +53,7 @@ by ψ's tolerance.
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -360,6 +361,13 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         """The task's ``refine:`` entries (what :func:`between` compares bands by)."""
         self.entry_regions = entry_regions(segments, model.scene.graze_tube_m)
         self.part_of = fixed_part_of_features(model.scene)
+        spring = model.scene.moving.compliant
+        self._spring_features = (
+            frozenset()
+            if spring is None
+            else frozenset(itertools.chain(*model.scene.part_labels()[spring.name]))
+        )
+        """The compliant part's vertex and edge names (contacts that meet its spring)."""
         self._key: tuple[float, Transition | None] | None = None
         self._course: _Course | None = None
         self._progress = _Progress(-1.0)
@@ -592,8 +600,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         spring = scene.moving.compliant
         if spring is None:
             return contact
-        vertices, edges = scene.part_labels()[spring.name]
-        if not pair & {*vertices, *edges}:
+        if not pair & self._spring_features:
             return contact
         axis = observation.pose.rotation() @ np.asarray(spring.axis, dtype=np.float64)
         along = float(normal @ axis)
