@@ -3,8 +3,8 @@
 Prints, in one run on this machine, the median wall time of segmenting the spindle's five
 demonstration logs (:func:`hds.plugins.resolve_logs`, what every ``hds`` command on a task file
 with logs does first) with the cache off, and read back from a warm cache, and their ratio; then
-the median wall time of the whole command ``hds run spindle --trials 1 --workers 1`` (one
-simulated trial, about 6 s of simulated time) the first time (an empty cache: the logs
+the median wall time of the whole command ``hds run spindle --trials 1`` (one simulated
+trial, about 6 s of simulated time, run in the command's own process) the first time (an empty cache: the logs
 segmented and the DECs' skills prepared) and the second time (both read back).
 
     python benchmarks/segment_cache.py [--repeats 5]
@@ -41,11 +41,11 @@ def seconds(repeats: int) -> float:
 
 
 def command_seconds(cache: str) -> float:
-    """The wall time of ``hds run spindle --trials 1 --workers 1`` with the cache in ``cache``."""
+    """The wall time of ``hds run spindle --trials 1`` with the cache in ``cache``."""
     hds = Path(sys.executable).with_name("hds")
     started = time.perf_counter()
     subprocess.run(
-        [str(hds), "run", "spindle", "--trials", "1", "--workers", "1", "-q"],
+        [str(hds), "run", "spindle", "--trials", "1", "-q"],
         check=True,
         capture_output=True,
         env={**os.environ, "HDS_CACHE_DIR": cache},
@@ -79,7 +79,7 @@ def main() -> None:
     print(f"  read back (warm cache): {warm:6.3f} s")
     print(f"ratio: {cold / warm:.0f}x")
     first, second = first_and_second(args.repeats)
-    print(f"hds run spindle --trials 1 --workers 1, median of {args.repeats}")
+    print(f"hds run spindle --trials 1, median of {args.repeats}")
     print(f"   first run (empty cache): {first:6.2f} s")
     print(f"  second run (warm cache):  {second:6.2f} s")
 
