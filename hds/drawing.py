@@ -16,6 +16,7 @@ from pathlib import Path
 import networkx as nx
 
 from hds.automaton import Automaton, StateId, Transition
+from hds.figures import write_png
 from hds.io import write_atomic
 
 PATH_COLOUR = "#d62728"
@@ -149,7 +150,10 @@ def draw(
     axes.set_title(title or "")
     axes.axis("off")
     figure.tight_layout()
+    kind = target.suffix.lstrip(".").lower() or "png"
+    if kind == "png":
+        return write_png(figure, target, RASTER_DPI)
     buffer = io.BytesIO()
-    figure.savefig(buffer, format=target.suffix.lstrip(".").lower() or "png", dpi=RASTER_DPI)
+    figure.savefig(buffer, format=kind, dpi=RASTER_DPI)
     plt.close(figure)
     return write_atomic(target, buffer.getvalue())

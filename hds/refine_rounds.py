@@ -199,14 +199,13 @@ def demonstrations_to_ask(
 
 def plot_rounds(result: Mapping[str, Any], path: Path) -> Path:
     """Success per round (bars) and mean time of the successes (line), as a PNG."""
-    import io
 
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from hds.io import write_atomic
+    from hds.figures import write_png
 
     reports = result["rounds"]
     rounds = [r["round"] for r in reports]
@@ -232,7 +231,4 @@ def plot_rounds(result: Mapping[str, Any], path: Path) -> Path:
         fontsize=10,
     )
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
-    return write_atomic(path, buffer.getvalue())
+    return write_png(figure, path, 110)

@@ -22,6 +22,8 @@ from typing import Any
 
 import pytest
 
+from hds.figures import lettering_px
+
 ROOT = Path(__file__).resolve().parent.parent
 WIDTHS = (1280, 390)
 OVERFLOW_JS = """
@@ -49,41 +51,24 @@ return {wide: wide.slice(0, 5), broken: broken};
 TEXT_WIDTH = 1280
 """The window width of the lettering check. At 390 px the column is narrower than nearly every
 figure, so the check would only say that phones scale figures down."""
-TEXT_SCALE_MIN = 0.9
-"""The smallest shown / natural width of a figure: a proxy for its text being at least about 9 px
-tall. The site's figures (plots, drawings, trial animations) all carry text, taken to be lettered
-at about 10 px of their natural size."""
+LETTERING_MIN_PX = 9.0
+"""The smallest lettering a figure may show: its smallest font's height at natural size (what
+the PNG records, :func:`hds.figures.lettering_px`) times the figure's shown / natural width."""
+UNRECORDED_LETTERING_PX = 10.0
+"""A figure that records no lettering size (trial animations) is taken to be lettered at about
+this many pixels of its natural size."""
 TO_RELETTER = frozenset(
     {
-        "/images/gallery/corner-automaton.png",
-        "/images/gallery/corner-cell.png",
-        "/images/gallery/peg-automaton.png",
-        "/images/gallery/point-automaton.png",
-        "/images/gallery/slot-automaton.png",
-        "/images/gallery/slot-cell.png",
-        "/images/peg-in-slot-reliable.png",
-        "/images/peg/demonstrations.png",
-        "/images/peg/force-noise2.png",
-        "/images/peg/joint-noise2.png",
-        "/images/peg/joint.png",
-        "/images/peg/refine/seed4.png",
-        "/images/peg/scene.png",
-        "/images/planar/contact-split.png",
-        "/images/planar/corner-automaton.png",
-        "/images/planar/corner-scene.png",
-        "/images/spindle-like-reliable.png",
         "/images/spindle/automaton-reliable.png",
         "/images/spindle/automaton.png",
         "/images/spindle/refine-after.png",
         "/images/spindle/refine-before.png",
-        "/images/spindle/scene.png",
-        "/images/spindle/spindle-table-randomised.png",
-        "/images/spindle/spindle-table-recorded.png",
     }
 )
-"""Figures that fail the lettering check at 1280 px today: drawn 800–1,755 px wide and shown in
-the 688 px column, to be drawn again with larger lettering (or narrower). A figure leaves the
-list once it passes; a figure not on it must pass."""
+"""Figures that fail the lettering check at 1280 px today: the spindle's discovered automaton,
+1,755 px wide for its refined states, shown in the 688 px column (to be drawn grouped, its
+refined states folded into their formations). A figure leaves the list once it passes; a
+figure not on it must pass."""
 PAGE_TRIES = 3
 """Loads of a page before a figure that has not loaded counts as missing: on a loaded machine a
 figure can still be on its way when the page reports it."""
@@ -205,15 +190,20 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
                 if image["natural"] == 0:
                     continue
                 measured.add(image["src"])
-                if image["shown"] < TEXT_SCALE_MIN * image["natural"]:
+                recorded = lettering_px((ROOT / "docs" / "pages" / image["src"][1:]).read_bytes())
+                lettering = UNRECORDED_LETTERING_PX if recorded is None else recorded
+                shown_px = lettering * image["shown"] / image["natural"]
+                if shown_px < LETTERING_MIN_PX:
                     shown, natural = round(image["shown"]), image["natural"]
-                    small.setdefault(image["src"], f"/{page}: shown {shown} px of {natural} px")
+                    small.setdefault(
+                        image["src"],
+                        f"/{page}: shown {shown} px of {natural} px, lettering {shown_px:.1f} px",
+                    )
     finally:
         driver.quit()
     new = {src: where for src, where in small.items() if src not in TO_RELETTER}
-    assert not new, "lettering under ~9 px, draw them larger or narrower:\n" + "\n".join(
-        f"{src} ({where})" for src, where in sorted(new.items())
-    )
+    listed = "\n".join(f"{src} ({where})" for src, where in sorted(new.items()))
+    assert not new, f"lettering shown under 9 px: draw it larger, or the figure narrower:\n{listed}"
     unmeasured = sorted(TO_RELETTER - measured)
     assert not unmeasured, f"these figures did not load in {PAGE_TRIES} tries: {unmeasured}"
     passing = sorted(TO_RELETTER - small.keys())

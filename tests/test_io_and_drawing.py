@@ -12,6 +12,7 @@ import pytest
 from hds import Automaton, read_task
 from hds.drawing import draw, layered_layout, to_dot
 from hds.errors import OutputError
+from hds.figures import lettering_px, write_png
 from hds.io import write_atomic
 
 
@@ -108,3 +109,39 @@ def test_png_and_svg_are_written(spindle_file: Path, tmp_path: Path) -> None:
     automaton = Automaton.from_spec(read_task(spindle_file))
     draw(automaton, tmp_path / "a.svg", start=2, path=[2, 5])
     assert "<svg" in (tmp_path / "a.svg").read_text()
+
+
+def test_an_automaton_png_records_its_smallest_lettering(
+    spindle_file: Path, tmp_path: Path
+) -> None:
+    automaton = Automaton.from_spec(read_task(spindle_file))
+    draw(automaton, tmp_path / "a.png", start=2, path=[2, 5])
+    # the state labels: 8 pt at the drawing's 150 dpi
+    assert lettering_px((tmp_path / "a.png").read_bytes()) == pytest.approx(8 * 150 / 72, abs=0.1)
+
+
+def test_lettering_counts_only_the_text_drawn(tmp_path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(3, 2))
+    axes.text(0.5, 0.5, "label", fontsize=12)
+    axes.text(0.5, 0.2, "", fontsize=4)  # empty: nothing drawn
+    axes.tick_params(labelsize=5)
+    axes.axis("off")  # its 5 pt tick labels are not drawn
+    write_png(figure, tmp_path / "f.png", 100)
+    assert lettering_px((tmp_path / "f.png").read_bytes()) == pytest.approx(12 * 100 / 72, abs=0.1)
+    figure, axes = plt.subplots(figsize=(3, 2))
+    axes.tick_params(labelsize=5)
+    write_png(figure, tmp_path / "g.png", 100, tight=True)
+    assert lettering_px((tmp_path / "g.png").read_bytes()) == pytest.approx(5 * 100 / 72, abs=0.1)
+
+
+def test_a_picture_without_a_lettering_record_is_unknown(tmp_path: Path) -> None:
+    from PIL import Image
+
+    Image.new("RGB", (4, 4)).save(tmp_path / "plain.png")
+    assert lettering_px((tmp_path / "plain.png").read_bytes()) is None
+    assert lettering_px(b"not a png") is None

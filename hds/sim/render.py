@@ -12,6 +12,7 @@ import numpy as np
 import pybullet
 from numpy.typing import NDArray
 
+from hds.figures import LETTERING_KEY, NO_LETTERING
 from hds.io import write_atomic
 from hds.sim.world import Simulation
 
@@ -59,11 +60,14 @@ def capture(sim: Simulation, camera: Camera) -> NDArray[np.uint8]:
 
 
 def render_png(sim: Simulation, path: str | os.PathLike[str], camera: Camera) -> Path:
-    """Write one picture of the scene, atomically."""
-    from PIL import Image
+    """Write one picture of the scene, atomically (recorded as lettered with no text:
+    :data:`hds.figures.NO_LETTERING`)."""
+    from PIL import Image, PngImagePlugin
 
+    info = PngImagePlugin.PngInfo()
+    info.add_text(LETTERING_KEY, NO_LETTERING)
     buffer = io.BytesIO()
-    Image.fromarray(capture(sim, camera)).save(buffer, format="PNG")
+    Image.fromarray(capture(sim, camera)).save(buffer, format="PNG", pnginfo=info)
     return write_atomic(path, buffer.getvalue())
 
 

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from hds.figures import lettering_px
 from hds.sim import Camera, ForceTorqueSensor, Simulation, render_png, write_gif
 from hds.sim.render import capture
 
@@ -100,6 +102,7 @@ def test_rendering_writes_png_and_gif(pendulum: Path, tmp_path: Path) -> None:
         render_png(sim, tmp_path / "scene.png", camera)
         write_gif([image, image[::-1]], tmp_path / "run.gif")
     assert (tmp_path / "scene.png").read_bytes()[:4] == b"\x89PNG"
+    assert lettering_px((tmp_path / "scene.png").read_bytes()) == math.inf  # a camera: no text
     assert (tmp_path / "run.gif").read_bytes()[:3] == b"GIF"
 
 

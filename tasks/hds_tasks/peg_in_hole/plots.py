@@ -3,25 +3,23 @@ rate against distance."""
 
 from __future__ import annotations
 
-import io
 import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.io import write_atomic
+from hds.figures import write_png
+
+PAGE_WIDTH_IN = 6.2
+"""The width the figures are drawn at: the docs' text column (688 px) at 110 dpi, so that they
+are shown at their natural size and their lettering (8–10 pt, 12–15 px) as drawn."""
 
 
 def _save(figure: Any, path: Path, dpi: int) -> None:
     """Lay out, write ``figure`` as a PNG atomically, and close it."""
-    import matplotlib.pyplot as plt
-
     figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi)
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    write_png(figure, path, dpi)
 
 
 def plot(result: Mapping[str, Any], path: Path) -> None:
@@ -33,7 +31,10 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     from matplotlib.patches import Circle
 
     origin = result["settings"]["original_hole_xy_m"]
-    figure, (paths, holes, rate) = plt.subplots(1, 3, figsize=(15, 4.8))
+    figure = plt.figure(figsize=(PAGE_WIDTH_IN, 7.6))
+    grid = figure.add_gridspec(2, 2, height_ratios=(1.15, 1))
+    paths, holes = figure.add_subplot(grid[0, 0]), figure.add_subplot(grid[0, 1])
+    rate = figure.add_subplot(grid[1, :])
     for trajectory in result["trajectories_tip_xy_m"]:
         xs = [(p[0] - origin[0]) * 1000 for p in trajectory]
         ys = [(p[1] - origin[1]) * 1000 for p in trajectory]
@@ -49,15 +50,16 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
         axes.set_ylim(-140, 140)
         axes.set_xlabel("x from the original hole (mm)")
         axes.set_ylabel("y (mm)")
-    paths.set_title("Generated trajectories (tip, top view) and holes")
-    holes.set_title("Success (green) and failure (red)")
+    paths.set_title("Generated trajectories\n(tip, top view) and holes")
+    holes.set_title("Success (green)\nand failure (red)")
     radii = sorted(int(r) for r in result["success_rate"])
     rate.plot(radii, [100 * result["success_rate"][str(r)] for r in radii], "o-")
     rate.set_ylim(-5, 105)
     rate.set_xticks(radii)
     rate.set_xlabel("distance from the original hole (mm)")
     rate.set_ylabel("success rate (%)")
-    rate.set_title(f"Success vs distance ({result['variant']}, noise {result['hole_noise_mm']} mm)")
+    noise = result["hole_noise_mm"]
+    rate.set_title(f"Success vs distance ({result['variant']}, hole noise {noise} mm)")
     rate.grid(alpha=0.3)
     figure.suptitle(f"peg-generalization, seed {result['seed']}")
     _save(figure, path, dpi=110)
@@ -92,9 +94,9 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure = plt.figure(figsize=(14, 5))
-    joints = figure.add_subplot(1, 2, 1)
-    space = figure.add_subplot(1, 2, 2, projection="3d")
+    figure = plt.figure(figsize=(PAGE_WIDTH_IN, 10.5))
+    joints = figure.add_subplot(2, 1, 1)
+    space = figure.add_subplot(2, 1, 2, projection="3d")
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for index, (log, tip) in enumerate(zip(logs, tips, strict=True)):
         colour = colours[index % len(colours)]
@@ -117,7 +119,7 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     space.set_xlabel("x (m)")
     space.set_ylabel("y (m)")
     space.set_zlabel("z (m)")
-    _save(figure, path, dpi=100)
+    _save(figure, path, dpi=110)
 
 
 RADII = ("30", "60", "90", "120")
@@ -208,8 +210,14 @@ def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
     radii = list(result["rounds"][0]["success_rate"])
     colours = plt.get_cmap("viridis")([i / max(len(radii) - 1, 1) for i in range(len(radii))])
     series = _refinement_series(result)
-    figure, panels = plt.subplots(1, len(series), figsize=(4.2 * len(series), 4), squeeze=False)
-    for axes, (label, rates) in zip(panels[0], series, strict=True):
+    columns = min(len(series), 2)
+    lines = -(-len(series) // columns)
+    figure, panels = plt.subplots(
+        lines, columns, figsize=(PAGE_WIDTH_IN, 3.4 * lines), squeeze=False
+    )
+    for axes in panels.flat[len(series) :]:
+        axes.set_visible(False)
+    for axes, (label, rates) in zip(panels.flat, series, strict=False):
         for radius, colour in zip(radii, colours, strict=True):
             axes.plot(
                 rounds,
@@ -220,7 +228,7 @@ def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
             )
         axes.set_xticks(rounds)
         axes.set_ylim(-5, 105)
-        axes.set_xlabel("round (refits from the force DEC's insertions)", fontsize=8)
+        axes.set_xlabel("round (refits from the\nforce DEC's insertions)", fontsize=8)
         axes.set_title(label, fontsize=9)
         axes.grid(alpha=0.3)
     panels[0][0].set_ylabel("pure-DMP success (%)")

@@ -7,7 +7,6 @@ the parts on their way to the first contact."""
 
 from __future__ import annotations
 
-import io
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -16,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hds.io import write_atomic
+from hds.figures import write_png
 from hds.planar import Part, Pose2
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
@@ -73,12 +72,7 @@ def _draw_part(axes: Axes, part: Part, colour: str, text_colour: str, size_m: fl
 
 def _save_png(figure: Figure, path: str | os.PathLike[str], dpi: int) -> Path:
     """Write ``figure`` as a PNG atomically and close it."""
-    import matplotlib.pyplot as plt
-
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
-    plt.close(figure)
-    return write_atomic(path, buffer.getvalue())
+    return write_png(figure, path, dpi, tight=True)
 
 
 def _label_plane(axes: Axes, title: str) -> None:
@@ -327,7 +321,7 @@ def render_split(
     moving = cell.moving_parts(sample.pose, sample.compression_m)
     points = np.vstack([part.world_vertices() for part in moving])
     size = float(np.ptp(points, axis=0).max())
-    figure, axes = plt.subplots(figsize=(9, 4.5))
+    figure, axes = plt.subplots(figsize=(6.4, 3.4))
     for part in cell.fixed:
         _draw_part(axes, part, FIXED_COLOUR, "#333333", size)
     for part in moving:
@@ -384,5 +378,5 @@ def render_split(
     for text in axes.texts:
         text.set_clip_on(True)
     _label_plane(axes, title or "kept, made and broken contacts")
-    axes.legend(loc="upper left", fontsize=8)
+    axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=2, fontsize=8)
     return _save_png(figure, path, 110)

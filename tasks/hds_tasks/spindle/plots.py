@@ -3,14 +3,16 @@ failure reasons, and the mean execution time of the successful trials."""
 
 from __future__ import annotations
 
-import io
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.io import write_atomic
+from hds.figures import write_png
 
 DEFAULT_DEC = "contact"
+PAGE_WIDTH_IN = 6.2
+"""The width the table is drawn at: the docs' text column (688 px) at 110 dpi, so that it is
+shown at its natural size and its lettering (8–10 pt, 12–15 px) as drawn."""
 
 
 def _label(row: Mapping[str, Any]) -> str:
@@ -67,7 +69,11 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     labels = list(dict.fromkeys(_label(row) for row in rows))
     modes = sorted({row["replanning"] for row in rows})
     figure, (rate, reasons) = plt.subplots(
-        1, 2, figsize=(14, 0.5 * len(labels) + 2.5), layout="constrained"
+        2,
+        1,
+        figsize=(PAGE_WIDTH_IN, 0.3 * len(labels) + 0.22 * len(rows) + 3.2),
+        layout="constrained",
+        height_ratios=(len(labels) + 1, len(rows) + 1),
     )
     y = np.arange(len(labels))
     height = 0.8 / len(modes)
@@ -82,7 +88,6 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     rate.set_xlim(0, 100)
     rate.set_xlabel("successful trials (%)")
     rate.set_title("Success per path")
-    figure.legend(*rate.get_legend_handles_labels(), loc="outside lower left", ncols=len(modes))
     names = sorted({reason for row in rows for reason in row["failures"]})
     left = np.zeros(len(rows))
     row_labels = [f"{_label(r)} ({'replan' if r['replanning'] else 'no replan'})" for r in rows]
@@ -94,19 +99,18 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     reasons.invert_yaxis()
     reasons.set_xlabel("failed trials")
     reasons.set_title("Failure reasons")
-    if names:
-        figure.legend(
-            *reasons.get_legend_handles_labels(), loc="outside lower right", ncols=len(names)
-        )
+    handles, shown = rate.get_legend_handles_labels()
+    more, reasons_shown = reasons.get_legend_handles_labels()
+    figure.legend(
+        [*handles, *more], [*shown, *reasons_shown], loc="outside lower center", ncols=3, fontsize=8
+    )
     settings = result["settings"]
     figure.suptitle(
-        f"spindle-table: dec {','.join(settings['dec'])}, {settings['trials']} trials per row, "
-        f"{settings['cells']} cells, seed {result['seed']}"
+        f"spindle-table: dec {','.join(settings['dec'])}, {settings['trials']} trials per row,\n"
+        f"{settings['cells']} cells, seed {result['seed']}",
+        fontsize=10,
     )
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=110)
-    plt.close(figure)
-    write_atomic(path, buffer.getvalue())
+    write_png(figure, path, 110)
 
 
 def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
