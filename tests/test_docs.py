@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import itertools
 from pathlib import Path
+from typing import Any
 
 import pytest
 from doc_examples import PAGES, pages, run_page
@@ -93,3 +94,40 @@ def test_the_committed_reference_pages_are_current() -> None:
     assert stale_pages(PAGES) == [], "regenerate them: python -m hds.reference_pages docs/pages"
     for page in GENERATED:
         assert "| --- |" in (PAGES / page).read_text()  # generated text, not a placeholder
+
+
+def _docs_figures() -> Any:
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("docs_figures", PAGES.parent / "figures.py")
+    assert spec is not None and spec.loader is not None
+    figures = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(figures)
+    return figures
+
+
+def test_the_plots_of_committed_results_are_drawn_by_todays_code(tmp_path: Path) -> None:
+    """Each committed plot of a result is what ``docs/figures.py`` draws from it today: the same
+    size and lettering (a changed layout or font redrawn and committed, not left stale)."""
+    import json
+    import struct
+
+    from hds.figures import lettering_px
+
+    figures = _docs_figures()
+    stale, checked = [], 0
+    for result_file in sorted(figures.IMAGES.rglob("*.json")):
+        committed = result_file.with_suffix(".png")
+        draw = figures.plotter(json.loads(result_file.read_text()))
+        if draw is None or not committed.exists():
+            continue
+        drawn = tmp_path / f"{checked}.png"
+        draw(json.loads(result_file.read_text()), drawn)
+        checked += 1
+        old, new = committed.read_bytes(), drawn.read_bytes()
+        if struct.unpack(">II", old[16:24]) != struct.unpack(">II", new[16:24]) or (
+            lettering_px(old) != lettering_px(new)
+        ):
+            stale.append(str(committed.relative_to(PAGES)))
+    assert checked >= 20
+    assert not stale, f"redraw them: python docs/figures.py ({', '.join(stale)})"
