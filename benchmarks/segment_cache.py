@@ -3,9 +3,9 @@
 Prints, in one run on this machine, the median wall time of segmenting the spindle's five
 demonstration logs (:func:`hds.plugins.resolve_logs`, what every ``hds`` command on a task file
 with logs does first) with the cache off, and read back from a warm cache, and their ratio; then
-the median wall time of the whole command ``hds run spindle --trials 1`` (one simulated
-trial, about 6 s of simulated time, run in the command's own process) the first time (an empty cache: the logs
-segmented and the DECs' skills prepared) and the second time (both read back).
+the median wall time of the whole command ``hds run spindle --trials 1`` (one simulated trial,
+about 6 s of simulated time, run in the command's own process) the first time (an empty cache:
+the logs segmented and the DECs' skills prepared) and the second time (both read back).
 
     python benchmarks/segment_cache.py [--repeats 5]
 """
@@ -63,6 +63,14 @@ def first_and_second(repeats: int) -> tuple[float, float]:
     return statistics.median(first), statistics.median(second)
 
 
+def print_first_and_second(repeats: int) -> None:
+    """Time and print the command's first and second run (:func:`first_and_second`)."""
+    first, second = first_and_second(repeats)
+    print(f"hds run spindle --trials 1, median of {repeats}")
+    print(f"   first run (empty cache): {first:6.2f} s")
+    print(f"  second run (warm cache):  {second:6.2f} s")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=5)
@@ -78,10 +86,7 @@ def main() -> None:
     print(f"   segmented (cache off): {cold:6.3f} s")
     print(f"  read back (warm cache): {warm:6.3f} s")
     print(f"ratio: {cold / warm:.0f}x")
-    first, second = first_and_second(args.repeats)
-    print(f"hds run spindle --trials 1, median of {args.repeats}")
-    print(f"   first run (empty cache): {first:6.2f} s")
-    print(f"  second run (warm cache):  {second:6.2f} s")
+    print_first_and_second(args.repeats)
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from hds_tasks.spindle.experiment import (
     build_rows,
     cell_seed,
 )
-from segment_cache import first_and_second
+from segment_cache import print_first_and_second
 
 from hds.planar import Pose2
 from hds.plugins import resolve_logs
@@ -133,10 +133,7 @@ def main() -> None:
         ratio = "" if name == "trial" else f"   trial / this: {trial_median / median:5.1f}x"
         print(f"  {name:>13}: {median:.4f} s wall per simulated s{ratio}")
     print(f"  the replays end {max(apart_m) * 1e3:.3f} mm at most from where the trials ended")
-    first, second = first_and_second(args.repeats)
-    print(f"hds run spindle --trials 1, median of {args.repeats}")
-    print(f"   first run (empty cache): {first:6.2f} s")
-    print(f"  second run (warm cache):  {second:6.2f} s")
+    print_first_and_second(args.repeats)
 
 
 if __name__ == "__main__":

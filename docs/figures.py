@@ -24,9 +24,10 @@ Plot = Callable[[Mapping[str, Any], Path], object]
 def plotter(result: Mapping[str, Any]) -> Plot | None:
     """The function that draws ``result``, by the experiment it records; None for a result
     that is drawn as part of another (the peg's per-seed fits)."""
-    from hds.refine_rounds import plot_rounds
     from hds_tasks.peg_in_hole.plots import plot, plot_refinement
     from hds_tasks.spindle.plots import plot as plot_table
+
+    from hds.refine_rounds import plot_rounds
 
     if "rows" in result and "settings" in result and "cells" in result["settings"]:
         return plot_table
