@@ -671,6 +671,14 @@ def draw(
     start: FromOption = None,
     goal: ToOption = None,
     executions: ExecutionsOption = None,
+    folded: Annotated[
+        bool,
+        typer.Option(
+            "--folded",
+            help="Fold refined states into their contact formation, one node each (a big "
+            "refined automaton in a picture that fits a page); not with .dot.",
+        ),
+    ] = False,
 ) -> None:
     """Draw the automaton with the planned path highlighted (DOT text with -o OUT.dot)."""
     from hds.drawing import draw as draw_automaton
@@ -678,6 +686,8 @@ def draw(
 
     if output.suffix.lower() not in (".png", ".svg", ".pdf", ".dot"):
         raise UsageError(f"-o {output}: choose a .png, .svg, .pdf or .dot file")
+    if folded and output.suffix.lower() == ".dot":
+        raise UsageError(f"-o {output} --folded: DOT is drawn whole; choose .png, .svg or .pdf")
     request = _request(file, disposition, weight, start, goal, executions)
     try:
         states: tuple[StateId, ...] = request.planner.plan(request.start, request.goal).states
@@ -692,6 +702,7 @@ def draw(
         path=states,
         demonstrated=request.planner.database.transitions,
         title=title,
+        folded=folded,
     )
     out.print(f"wrote {output}", markup=False)
 

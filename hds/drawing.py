@@ -11,7 +11,9 @@ import io
 import itertools
 import os
 from collections.abc import Collection, Sequence
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import networkx as nx
 
@@ -69,24 +71,75 @@ def to_dot(
 
 def layered_layout(automaton: Automaton, start: StateId) -> dict[StateId, tuple[float, float]]:
     """Positions: x = event distance from ``start``, y ordered to limit crossings."""
-    graph = automaton.graph
+    return _layered(automaton.graph, start)
+
+
+def _layered(graph: nx.DiGraph[Any], start: object) -> dict[Any, tuple[float, float]]:
+    """:func:`layered_layout` of any directed graph (nodes ``start`` does not reach last)."""
     layers = [list(layer) for layer in nx.bfs_layers(graph, [start])]
-    reached = {state for layer in layers for state in layer}
-    rest = [state.id for state in automaton if state.id not in reached]
+    reached = {node for layer in layers for node in layer}
+    rest = [node for node in graph.nodes if node not in reached]
     if rest:
         layers.append(rest)
-    position: dict[StateId, tuple[float, float]] = {}
+    position: dict[Any, tuple[float, float]] = {}
     for x, layer in enumerate(layers):
 
-        def barycentre(state: StateId) -> float:
-            ys = [position[p][1] for p in graph.predecessors(state) if p in position]
+        def barycentre(node: object) -> float:
+            ys = [position[p][1] for p in graph.predecessors(node) if p in position]
             return sum(ys) / len(ys) if ys else 0.0
 
         ordered = sorted(layer, key=barycentre) if x else layer
         height = len(ordered) - 1
-        for rank, state in enumerate(ordered):
-            position[state] = (float(x), rank - height / 2)
+        for rank, node in enumerate(ordered):
+            position[node] = (float(x), rank - height / 2)
     return position
+
+
+@dataclass(frozen=True)
+class Folded:
+    """What :func:`draw` draws: a graph, its start node, the path and the demonstrated arcs.
+    :meth:`of` folds an automaton's refined states into their contact formation: one node per
+    formation (labelled by what its states' ids share, and how many they are), an arc where a
+    transition joins two formations; the path and the demonstrated transitions mapped onto
+    them (a transition inside one formation, a band changing, is not drawn)."""
+
+    graph: nx.DiGraph[Any]
+    start: Any
+    path: tuple[Any, ...]
+    demonstrated: frozenset[tuple[Any, Any]]
+
+    @classmethod
+    def of(
+        cls,
+        automaton: Automaton,
+        start: StateId,
+        path: Sequence[StateId] = (),
+        demonstrated: Collection[Transition] = (),
+    ) -> Folded:
+        members: dict[object, list[StateId]] = {}
+        for state in automaton:
+            members.setdefault(state.formation.unrefined, []).append(state.id)
+        label: dict[StateId, str] = {}
+        for ids in members.values():
+            name = _shared_name(ids)
+            for state_id in ids:
+                label[state_id] = name
+        graph: nx.DiGraph[str] = nx.DiGraph()
+        graph.add_nodes_from(dict.fromkeys(label.values()))
+        graph.add_edges_from(
+            (label[a], label[b]) for a, b in automaton.graph.edges if label[a] != label[b]
+        )
+        folded_path = tuple(name for name, _ in itertools.groupby(label[s] for s in path))
+        shown = frozenset((label[a], label[b]) for a, b in demonstrated if label[a] != label[b])
+        return cls(graph, label[start], folded_path, shown)
+
+
+def _shared_name(ids: Sequence[StateId]) -> str:
+    """A formation's node label: its states' id up to the first ``·`` (a refined state's
+    formation part), when they share it, else the first id; with ``×n`` for n states."""
+    heads = {str(state_id).split("·")[0] for state_id in ids}
+    head = heads.pop() if len(heads) == 1 else str(ids[0])
+    return head if len(ids) == 1 else f"{head} ×{len(ids)}"
 
 
 def draw(
@@ -97,8 +150,11 @@ def draw(
     path: Sequence[StateId] = (),
     demonstrated: Collection[Transition] = (),
     title: str | None = None,
+    folded: bool = False,
 ) -> Path:
-    """Draw the automaton to ``out`` (``.png``, ``.svg``, ``.pdf`` or ``.dot``), atomically."""
+    """Draw the automaton to ``out`` (``.png``, ``.svg``, ``.pdf`` or ``.dot``), atomically;
+    ``folded``: its refined states folded into their formations (:class:`Folded`), the picture
+    of a big refined automaton that fits a page (DOT is always drawn whole)."""
     target = Path(out)
     if target.suffix.lower() == ".dot":
         return write_atomic(
@@ -109,13 +165,18 @@ def draw(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    position = layered_layout(automaton, start)
+    view = (
+        Folded.of(automaton, start, path, demonstrated)
+        if folded
+        else Folded(automaton.graph, start, tuple(path), frozenset(demonstrated))
+    )
+    graph = view.graph
+    position = _layered(graph, view.start)
     columns = 1 + max(x for x, _ in position.values())
     rows = 1 + max(sum(1 for p in position.values() if p[0] == x) for x in range(int(columns)))
     figure, axes = plt.subplots(figsize=(max(6.0, 1.3 * columns), max(3.0, 0.55 * rows)))
-    on_path = list(itertools.pairwise(path))
-    demonstrated = set(demonstrated)
-    graph = automaton.graph
+    on_path = list(itertools.pairwise(view.path))
+    demonstrated = view.demonstrated
     others = [e for e in graph.edges if e not in demonstrated and e not in set(on_path)]
     shown = [e for e in graph.edges if e in demonstrated and e not in set(on_path)]
     for edges, colour, width, style in (
@@ -137,7 +198,7 @@ def draw(
             connectionstyle="arc3,rad=0.08",
         )
     for state in graph.nodes:
-        highlighted = state in path
+        highlighted = state in view.path
         box = {
             "boxstyle": "round,pad=0.35",
             "fc": STATE_COLOUR,

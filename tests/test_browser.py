@@ -57,18 +57,6 @@ the PNG records, :func:`hds.figures.lettering_px`) times the figure's shown / na
 UNRECORDED_LETTERING_PX = 10.0
 """A figure that records no lettering size (trial animations) is taken to be lettered at about
 this many pixels of its natural size."""
-TO_RELETTER = frozenset(
-    {
-        "/images/spindle/automaton-reliable.png",
-        "/images/spindle/automaton.png",
-        "/images/spindle/refine-after.png",
-        "/images/spindle/refine-before.png",
-    }
-)
-"""Figures that fail the lettering check at 1280 px today: the spindle's discovered automaton,
-1,755 px wide for its refined states, shown in the 688 px column (to be drawn grouped, its
-refined states folded into their formations). A figure leaves the list once it passes; a
-figure not on it must pass."""
 PAGE_TRIES = 3
 """Loads of a page before a figure that has not loaded counts as missing: on a loaded machine a
 figure can still be on its way when the page reports it."""
@@ -177,6 +165,7 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
     driver = _driver_or_skip()
     small: dict[str, str] = {}
     measured: set[str] = set()
+    seen: set[str] = set()
     try:
         driver.set_window_size(TEXT_WIDTH, 900)
         driver.set_script_timeout(30)
@@ -187,6 +176,7 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
                 if all(image["natural"] > 0 for image in images):
                     break
             for image in images:
+                seen.add(image["src"])
                 if image["natural"] == 0:
                     continue
                 measured.add(image["src"])
@@ -201,10 +191,7 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
                     )
     finally:
         driver.quit()
-    new = {src: where for src, where in small.items() if src not in TO_RELETTER}
-    listed = "\n".join(f"{src} ({where})" for src, where in sorted(new.items()))
-    assert not new, f"lettering shown under 9 px: draw it larger, or the figure narrower:\n{listed}"
-    unmeasured = sorted(TO_RELETTER - measured)
-    assert not unmeasured, f"these figures did not load in {PAGE_TRIES} tries: {unmeasured}"
-    passing = sorted(TO_RELETTER - small.keys())
-    assert not passing, f"these pass the lettering check now: take them off TO_RELETTER: {passing}"
+    listed = "\n".join(f"{src} ({where})" for src, where in sorted(small.items()))
+    assert not small, f"lettering shown under 9 px: draw it larger, or narrower:\n{listed}"
+    unmeasured = sorted(seen - measured)
+    assert measured and not unmeasured, f"not loaded in {PAGE_TRIES} tries: {unmeasured}"

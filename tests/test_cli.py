@@ -146,6 +146,10 @@ def test_draw_writes_png_and_dot(runner: CliRunner, spindle_file: Path, tmp_path
     assert '"29" -> "28" [color="#d62728", penwidth=2.5];' in dot
     code, output = _run(runner, "draw", str(spindle_file), "-o", str(tmp_path / "a.gif"))
     assert code == 2 and "choose a .png" in output
+    folded = ("draw", str(spindle_file), "--folded", "-o")
+    assert _run(runner, *folded, str(tmp_path / "f.png"))[0] == 0
+    code, output = _run(runner, *folded, str(tmp_path / "f.dot"))
+    assert code == 2 and "DOT is drawn whole" in output
 
 
 def test_tasks_without_plugins_says_so(runner: CliRunner, monkeypatch) -> None:

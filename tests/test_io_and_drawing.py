@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from hds import Automaton, read_task
-from hds.drawing import draw, layered_layout, to_dot
+from hds.drawing import Folded, draw, layered_layout, to_dot
 from hds.errors import OutputError
 from hds.figures import lettering_px, write_png
 from hds.io import write_atomic
@@ -145,3 +145,28 @@ def test_a_picture_without_a_lettering_record_is_unknown(tmp_path: Path) -> None
     Image.new("RGB", (4, 4)).save(tmp_path / "plain.png")
     assert lettering_px((tmp_path / "plain.png").read_bytes()) is None
     assert lettering_px(b"not a png") is None
+
+
+SPINDLE_TASK = Path(__file__).parents[1] / "tasks" / "hds_tasks" / "spindle" / "spindle.yaml"
+
+
+def test_a_folded_drawing_has_one_node_per_contact_formation() -> None:
+    automaton = Automaton.from_spec(read_task(SPINDLE_TASK))
+    path = ["1·c0", "4·c0·t1", "4·c1·t1", "6·c1·t1", "7·c1·t0", "9·c1·t0", "10·c1·t0", 11]
+    view = Folded.of(automaton, "1·c0", path, [("1·c0", "4·c0·t1"), ("4·c0·t1", "4·c1·t1")])
+    formations = {state.formation.unrefined for state in automaton}
+    assert view.graph.number_of_nodes() == len(formations) < len(automaton)
+    assert view.start == "1" and view.path == ("1", "4 ×3", "6 ×2", "7", "9 ×3", "10 ×2", "11")
+    assert view.demonstrated == {("1", "4 ×3")}  # a band changing inside 4 is no arc
+    assert not any(a == b for a, b in view.graph.edges)
+
+
+def test_a_folded_picture_of_the_spindle_fits_the_page(tmp_path: Path) -> None:
+    automaton = Automaton.from_spec(read_task(SPINDLE_TASK))
+    draw(automaton, tmp_path / "whole.png", start="1·c0")
+    draw(automaton, tmp_path / "folded.png", start="1·c0", folded=True)
+    whole, folded = (
+        int.from_bytes((tmp_path / f"{name}.png").read_bytes()[16:20], "big")
+        for name in ("whole", "folded")
+    )
+    assert folded < 1000 < whole  # 5 layers of formations against 9 of refined states
