@@ -156,3 +156,31 @@ def test_the_force_phase_options_take_effect() -> None:
     assert data["settings"]["approach_clearance_m"] == 0.03
     assert not hole["success"] and hole["failure"] == "timeout"  # 0.5 s cannot cover 30 mm
     assert hole["force_phase"]["states"] == ["free"]
+
+
+@pytest.mark.parametrize("stiffness_n_mm", [10.0, 50.0])
+def test_the_same_force_dec_inserts_on_softer_contacts(stiffness_n_mm: float) -> None:
+    import pybullet
+
+    soft = PegScene(contact_stiffness_n_m=stiffness_n_mm * 1000)
+    try:
+        info = pybullet.getDynamicsInfo(soft.robot, soft.peg, physicsClientId=soft.sim.client)
+        damping, stiffness = info[8:10]  # the same damping ratio as the default 100 N/mm's
+        assert stiffness == pytest.approx(stiffness_n_mm * 1000)
+        assert damping == pytest.approx(100.0 * (stiffness_n_mm / 100.0) ** 0.5)
+        soft.place_hole(HOLE + np.array([0.0015, -0.0015]))  # the robot believes it is at HOLE
+        _above(soft, HOLE, 0.01)
+        result, _ = insert(soft, HOLE, np.array(TOOL_DOWN_XYZW), max_time_s=30.0)
+        assert result.success, (result.reason, result.path)
+        assert soft.inserted() and not soft.stopped
+    finally:
+        soft.close()
+
+
+def test_the_contact_stiffness_is_checked_before_anything_runs() -> None:
+    result = CliRunner().invoke(
+        app, ["experiment", "peg-generalization", "--contact-stiffness-n-mm", "0"]
+    )
+    assert result.exit_code == 2 and "--contact-stiffness-n-mm: Input should be greater than 0" in (
+        result.output
+    )

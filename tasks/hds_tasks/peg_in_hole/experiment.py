@@ -37,6 +37,7 @@ from hds_tasks.peg_in_hole.force import insert
 from hds_tasks.peg_in_hole.model import JOINT_NAMES, PEG_DIAMETER_M
 from hds_tasks.peg_in_hole.recording import JointStateLog
 from hds_tasks.peg_in_hole.scene import (
+    CONTACT_STIFFNESS_N_M,
     FORCE_FILTER_S,
     INSERTION_DEPTH_M,
     ORIGINAL_HOLE_XY_M,
@@ -106,6 +107,14 @@ class PegGeneralizationSettings(BaseModel):
         le=10,
         description="Hole axis error: each hole's plate tilted this much, towards a direction "
         "drawn per hole.",
+    )
+    contact_stiffness_n_mm: float = Field(
+        CONTACT_STIFFNESS_N_M / 1000,
+        gt=0,
+        le=10_000,
+        description="Stiffness of the peg's contacts with the plate, per contact point (N/mm; "
+        "10 soft like rubber, 250 stiff like metal), the damping scaled to keep its ratio; the "
+        "force DEC's settings do not change with it.",
     )
     n_kernels: int = Field(50, ge=2, description="Gaussian kernels per DoF.")
     settle_s: float = Field(2.0, ge=0, description="Time after the trajectory to insert.")
@@ -389,14 +398,15 @@ def _joint_paths(
     return paths, unreachable, library.model(np.array(ORIGINAL_HOLE_XY_M))
 
 
-_scenes: dict[float, PegScene] = {}
+_scenes: dict[tuple[float, float], PegScene] = {}
 
 
-def _worker_scene(hole_diameter: float) -> PegScene:
-    """This process's cell with holes of ``hole_diameter`` (m), built once."""
-    if hole_diameter not in _scenes:
-        _scenes[hole_diameter] = PegScene(hole_diameter_m=hole_diameter)
-    return _scenes[hole_diameter]
+def _worker_scene(settings: PegGeneralizationSettings) -> PegScene:
+    """This process's cell with the holes and contacts of ``settings``, built once."""
+    key = (hole_diameter_m(settings), settings.contact_stiffness_n_mm * 1000)
+    if key not in _scenes:
+        _scenes[key] = PegScene(hole_diameter_m=key[0], contact_stiffness_n_m=key[1])
+    return _scenes[key]
 
 
 def execute(
@@ -404,7 +414,7 @@ def execute(
 ) -> dict[str, object]:
     """Run one trajectory on the simulated cell (with ``dec=force``, its approach and then the
     force DEC); return its outcome row."""
-    return _executed(trial, settings, scene or _worker_scene(hole_diameter_m(settings)))[0]
+    return _executed(trial, settings, scene or _worker_scene(settings))[0]
 
 
 def _executed(
@@ -526,7 +536,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
     arm, the sensor and the force filter)."""
     trials, _ = _prepare(canonical_json(job))
     settings = PegGeneralizationSettings.model_validate(job)
-    scene = _worker_scene(hole_diameter_m(settings))
+    scene = _worker_scene(settings)
     scene.recorded = [] if record else None
     try:
         row, trace = _executed(trials[int(spec["index"])], settings, scene)

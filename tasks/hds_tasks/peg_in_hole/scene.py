@@ -105,8 +105,15 @@ class PegScene:
     """The cell: simulation, arm, wrist F/T sensor, plate; one instance per process or trial."""
 
     def __init__(
-        self, *, seed: int = 0, gui: bool = False, hole_diameter_m: float = HOLE_DIAMETER_M
+        self,
+        *,
+        seed: int = 0,
+        gui: bool = False,
+        hole_diameter_m: float = HOLE_DIAMETER_M,
+        contact_stiffness_n_m: float = CONTACT_STIFFNESS_N_M,
     ) -> None:
+        """``contact_stiffness_n_m``: the peg's contacts per point, the damping scaled with its
+        square root from ``CONTACT_DAMPING_N_S_M`` (the same damping ratio)."""
         self.sim = Simulation(dt_s=PHYSICS_DT_S, seed=seed, gui=gui)
         self.robot = self.sim.load_urdf(robot_urdf())
         self.arm = PositionControlledArm(self.sim, self.robot, JOINT_NAMES)
@@ -117,9 +124,8 @@ class PegScene:
         self.hole_diameter_m = hole_diameter_m
         self.plate = self.sim.static_compound(plate_boxes(hole_diameter_m), friction=FRICTION)
         self.sim.set_friction(self.robot, self.peg, FRICTION)
-        self.sim.set_contact_compliance(
-            self.robot, self.peg, CONTACT_STIFFNESS_N_M, CONTACT_DAMPING_N_S_M
-        )
+        damping = CONTACT_DAMPING_N_S_M * math.sqrt(contact_stiffness_n_m / CONTACT_STIFFNESS_N_M)
+        self.sim.set_contact_compliance(self.robot, self.peg, contact_stiffness_n_m, damping)
         self.hole_xy_m = np.array(ORIGINAL_HOLE_XY_M)
         self.hole_rotation = Rotation.identity()
         self.place_hole(self.hole_xy_m)
