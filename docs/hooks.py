@@ -46,9 +46,25 @@ PEG_FIT_RUNS = (
 )
 
 
-def _peg_runs(docs_dir: Path, names: tuple[str, ...]) -> list[dict[str, Any]]:
-    folder = docs_dir / "images" / "peg" / "seeds"
-    return [json.loads((folder / f"{name}.json").read_text()) for name in names]
+PEG_MATERIALS = "<!-- hds:peg-materials -->"
+PEG_MATERIAL_RUNS = tuple(
+    f"force-seed{seed}-k{stiffness}" for stiffness in (250, 100, 50, 10) for seed in range(5)
+)
+
+
+def _peg_runs(
+    docs_dir: Path, names: tuple[str, ...], folder: str = "seeds"
+) -> list[dict[str, Any]]:
+    runs = docs_dir / "images" / "peg" / folder
+    return [json.loads((runs / f"{name}.json").read_text()) for name in names]
+
+
+def peg_materials(docs_dir: Path) -> str:
+    """The force DEC, its settings unchanged, on contacts of 250, 100, 50 and 10 N/mm."""
+    from hds_tasks.peg_in_hole.plots import robustness_table
+
+    runs = _peg_runs(docs_dir, PEG_MATERIAL_RUNS, "materials")
+    return robustness_table(runs, stiffness=True)
 
 
 def peg_robustness(docs_dir: Path) -> str:
@@ -116,6 +132,8 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
         markdown = markdown.replace(PEG_ROBUSTNESS, peg_robustness(Path(config["docs_dir"])))
     if PEG_FITS in markdown:
         markdown = markdown.replace(PEG_FITS, peg_fits(Path(config["docs_dir"])))
+    if PEG_MATERIALS in markdown:
+        markdown = markdown.replace(PEG_MATERIALS, peg_materials(Path(config["docs_dir"])))
     if PEG_REFINEMENT in markdown:
         markdown = markdown.replace(PEG_REFINEMENT, peg_refinement(Path(config["docs_dir"])))
     if SPINDLE_SUMMARY in markdown:

@@ -54,6 +54,9 @@ def test_results_page_table_is_generated_from_the_committed_runs() -> None:
     fits = hooks.peg_fits(PAGES)
     assert fits.count("\n") == len(hooks.PEG_FIT_RUNS) + 2 and hooks.PEG_FITS in page
     assert "| force | 2 | 2 | 0.2 | 1 | inserted | 100.0 % |" in fits
+    materials = hooks.peg_materials(PAGES)
+    assert materials.count("\n") == len(hooks.PEG_MATERIAL_RUNS) + 2 and hooks.PEG_MATERIALS in page
+    assert "| force | 4 | 2 | 0.2 | 0 | 10 | inserted | 100.0 % | 100.0 % |" in materials
     refined = hooks.peg_refinement(PAGES)
     # 4 runs × 4 rounds × (the seed refined on + 2 evaluations), the rotated run × 4 × 2
     assert refined.count("\n") == 4 * 4 * 3 + 4 * 2 + 2 and hooks.PEG_REFINEMENT in page

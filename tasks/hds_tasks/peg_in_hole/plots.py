@@ -159,16 +159,18 @@ def results_table(results: list[Mapping[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
-def robustness_table(results: list[Mapping[str, Any]]) -> str:
+def robustness_table(results: list[Mapping[str, Any]], *, stiffness: bool = False) -> str:
     """A Markdown table of ``peg-generalization`` runs across seeds, believed-hole errors, fits
-    and hole tilts: success per radius, protective stops, the largest peak force
-    (8 ms average) against the DEC's cap, and the QP fallbacks of all trials."""
+    and hole tilts (and, with ``stiffness``, the contacts' stiffness): success per radius,
+    protective stops, the largest peak force (8 ms average) against the DEC's cap, and the QP
+    fallbacks of all trials."""
+    material = " contact stiffness (N/mm) |" if stiffness else ""
     lines = [
-        "| dec | seed | hole error (mm) | clearance (mm) | tilt (°) | original hole | 30 mm "
-        "| 60 mm | 90 mm | 120 mm | protective stops | largest peak (N) | QP fallbacks "
+        f"| dec | seed | hole error (mm) | clearance (mm) | tilt (°) |{material} original hole "
+        "| 30 mm | 60 mm | 90 mm | 120 mm | protective stops | largest peak (N) | QP fallbacks "
         "| mean insertion time (s) |",
-        "| --- | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
-        "| ---: |",
+        "| --- | ---: | ---: | ---: | ---: |" + (" ---: |" if stiffness else "") + " --- | ---: "
+        "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
     ]
     for result in results:
         settings = result["settings"]
@@ -177,10 +179,11 @@ def robustness_table(results: list[Mapping[str, Any]]) -> str:
         peak = max(t["peak_force_n"] for t in trials)
         fallbacks = sum(t.get("force_phase", {}).get("fallbacks", 0) for t in trials)
         original, cells, mean_time = _outcome_cells(result)
+        contacts = f" {settings['contact_stiffness_n_mm']:g} |" if stiffness else ""
         lines.append(
             f"| {result['dec']} | {result['seed']} | {result['hole_noise_mm']:g} | "
-            f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} | {original} | "
-            f"{cells} | {stops} | {peak:.1f} | {fallbacks} | {mean_time} |"
+            f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} |{contacts} "
+            f"{original} | {cells} | {stops} | {peak:.1f} | {fallbacks} | {mean_time} |"
         )
     return "\n".join(lines) + "\n"
 
