@@ -234,8 +234,8 @@ def _load(file: Path, *, warn: bool = True) -> TaskDocument:
 
 
 def _resolved(document: TaskDocument, *, warn: bool = True) -> TaskDocument:
-    """A read task document with its warnings printed and its logs segmented (see
-    :func:`_load`)."""
+    """A read task document with its warnings printed, its recordings checked against the file
+    (:func:`_check_recordings`) and its logs segmented (see :func:`_load`)."""
     from dataclasses import replace
 
     from hds.errors import UsageError
@@ -249,6 +249,7 @@ def _resolved(document: TaskDocument, *, warn: bool = True) -> TaskDocument:
             f"{file}: the task has no states yet; run 'hds discover {file} -o FILE' to explore "
             "its scene and write them"
         )
+    _check_recordings(document)  # located, the file named in the fix, before any log is read
     return replace(document, spec=resolve_logs(document.spec, Path(file).parent, document.source))
 
 

@@ -174,11 +174,11 @@ def test_unrecorded_and_stale_demonstrations_are_reported(discovered: Path) -> N
     stale = folder / "stale.yaml"
     first = spec.demonstrations[0].waypoints[-1]  # type: ignore[index]
     stale.write_text(text.replace(f"x_m: {first.x_m}", f"x_m: {first.x_m + 0.001}", 1))
-    code, output = _hds("plan", stale)
-    assert code == 2 and "record it again with 'hds demonstrate FILE --all'" in output
-    code, output = _hds("validate", stale)
-    compact = "".join(output.split())  # however the console wrapped it
-    assert code == 2 and f"recorditagainwith'hdsdemonstrate{stale}--all'" in compact
+    for command in ("plan", "validate"):  # located, and the fix names the file, either way
+        code, output = _hds(command, stale)
+        compact = "".join(output.split())  # however the console wrapped it
+        assert code == 2 and f"recorditagainwith'hdsdemonstrate{stale}--all'" in compact
+        assert f"{stale}:" in compact
     renamed = folder / "renamed.yaml"
     renamed.write_text(text.replace(f"name: {spec.name}", f"name: {spec.name}-copy", 1))
     code, output = _hds("run", renamed)

@@ -152,7 +152,7 @@ def export_bag(task_file: Path, trials: Path | None, out: Path) -> str:
         elif not path.exists():
             raise UsageError(
                 f"{task_file}: demonstration {demo.name!r} has no recording ({path} is "
-                "missing); run 'hds demonstrate FILE --all'"
+                f"missing); run 'hds demonstrate {task_file} --all'"
             )
         else:
             logs.append((demo.name, PlanarLog.load(path)))

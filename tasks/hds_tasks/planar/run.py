@@ -57,7 +57,7 @@ def load(task_file: Path, added: Sequence[Path] = ()) -> tuple[PlanarSpec, dict[
     if not logs:
         raise UsageError(
             f"{task_file}: no demonstrations to replay; declare waypoint demonstrations and "
-            "record them with 'hds demonstrate FILE --all'"
+            f"record them with 'hds demonstrate {task_file} --all'"
         )
     return resolved, logs
 
