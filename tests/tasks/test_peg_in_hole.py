@@ -357,13 +357,7 @@ def test_the_fit_and_tilt_settings_reach_the_cell() -> None:
 def test_the_clearance_and_the_tilt_reach_the_simulated_cell() -> None:
     """The pure DMP at 60 mm / 225° (seed 0, exact hole) inserts in the 12 mm hole and hits the
     rim of the 10.6 mm one; the worker's cell has that hole, tilted as asked."""
-    from hds_tasks.peg_in_hole.experiment import (
-        PROTECTIVE_STOP,
-        _worker_scene,
-        hole_diameter_m,
-        sweep,
-        trial,
-    )
+    from hds_tasks.peg_in_hole.experiment import PROTECTIVE_STOP, _worker_scene, sweep, trial
 
     default = PegGeneralizationSettings(radii_mm=(60.0,), angles_deg=(225.0,))
     tight = default.model_copy(update={"clearance_mm": 0.2, "hole_tilt_deg": 1.0})
@@ -372,7 +366,7 @@ def test_the_clearance_and_the_tilt_reach_the_simulated_cell() -> None:
         holes = sweep(settings)
         outcomes.append(trial(holes.job, holes.trials[1], False).result["failure"])
     assert outcomes == [None, PROTECTIVE_STOP]
-    cell = _worker_scene(hole_diameter_m(tight))
+    cell = _worker_scene(tight)
     assert cell.hole_diameter_m == pytest.approx(0.0106)
     assert math.degrees(cell.hole_rotation.magnitude()) == pytest.approx(1.0)
 
