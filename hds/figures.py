@@ -24,10 +24,20 @@ if TYPE_CHECKING:
 
 LETTERING_KEY = "hds-lettering-px"
 """The PNG text key of the smallest lettering's height (pixels, at the written resolution)."""
+TEXT_COLUMN_PX = 688
+"""The width of the docs' text column at the browser test's 1280 px window (Material for
+MkDocs): a figure drawn this wide or narrower is shown at its natural size, its lettering as
+drawn."""
 NO_LETTERING = "none"
 """The value of ``LETTERING_KEY`` in a picture with no text (a camera image of a scene)."""
 POINTS_PER_INCH = 72.0
 _PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+
+def column_width_in(dpi: float) -> float:
+    """The width in inches of a figure written at ``dpi`` that fills the docs' text column
+    (:data:`TEXT_COLUMN_PX`)."""
+    return TEXT_COLUMN_PX / dpi
 
 
 def smallest_font_pt(figure: Figure) -> float | None:

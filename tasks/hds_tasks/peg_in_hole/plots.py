@@ -9,17 +9,17 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.figures import write_png
+from hds.figures import column_width_in, write_png
 
-PAGE_WIDTH_IN = 6.2
-"""The width the figures are drawn at: the docs' text column (688 px) at 110 dpi, so that they
-are shown at their natural size and their lettering (8–10 pt, 12–15 px) as drawn."""
+DPI = 110
+"""The resolution the peg's plots are written at; they are drawn the docs' column wide
+(:func:`hds.figures.column_width_in`)."""
 
 
-def _save(figure: Any, path: Path, dpi: int) -> None:
+def _save(figure: Any, path: Path) -> None:
     """Lay out, write ``figure`` as a PNG atomically, and close it."""
     figure.tight_layout()
-    write_png(figure, path, dpi)
+    write_png(figure, path, DPI)
 
 
 def plot(result: Mapping[str, Any], path: Path) -> None:
@@ -31,7 +31,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     from matplotlib.patches import Circle
 
     origin = result["settings"]["original_hole_xy_m"]
-    figure = plt.figure(figsize=(PAGE_WIDTH_IN, 7.6))
+    figure = plt.figure(figsize=(column_width_in(DPI), 7.6))
     grid = figure.add_gridspec(2, 2, height_ratios=(1.15, 1))
     paths, holes = figure.add_subplot(grid[0, 0]), figure.add_subplot(grid[0, 1])
     rate = figure.add_subplot(grid[1, :])
@@ -62,7 +62,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     rate.set_title(f"Success vs distance ({result['variant']}, hole noise {noise} mm)")
     rate.grid(alpha=0.3)
     figure.suptitle(f"peg-generalization, seed {result['seed']}")
-    _save(figure, path, dpi=110)
+    _save(figure, path)
 
 
 def report(result: Mapping[str, Any]) -> str:
@@ -94,7 +94,7 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure = plt.figure(figsize=(PAGE_WIDTH_IN, 10.5))
+    figure = plt.figure(figsize=(column_width_in(DPI), 10.5))
     joints = figure.add_subplot(2, 1, 1)
     space = figure.add_subplot(2, 1, 2, projection="3d")
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
@@ -119,7 +119,7 @@ def plot_demonstrations(logs: list[Any], tips: list[Any], path: Path) -> None:
     space.set_xlabel("x (m)")
     space.set_ylabel("y (m)")
     space.set_zlabel("z (m)")
-    _save(figure, path, dpi=110)
+    _save(figure, path)
 
 
 RADII = ("30", "60", "90", "120")
@@ -216,7 +216,7 @@ def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
     columns = min(len(series), 2)
     lines = -(-len(series) // columns)
     figure, panels = plt.subplots(
-        lines, columns, figsize=(PAGE_WIDTH_IN, 3.4 * lines), squeeze=False
+        lines, columns, figsize=(column_width_in(DPI), 3.4 * lines), squeeze=False
     )
     for axes in panels.flat[len(series) :]:
         axes.set_visible(False)
@@ -237,7 +237,7 @@ def plot_refinement(result: Mapping[str, Any], path: Path) -> None:
     panels[0][0].set_ylabel("pure-DMP success (%)")
     panels[0][0].legend(fontsize=7, loc="lower right")
     figure.suptitle("peg-in-hole: the DMP refined from its executions", fontsize=10)
-    _save(figure, path, dpi=110)
+    _save(figure, path)
 
 
 def refinement_report(result: Mapping[str, Any]) -> str:

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hds.figures import write_png
+from hds.figures import column_width_in, write_png
 from hds.planar import Part, Pose2
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
@@ -26,6 +26,8 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
+DPI = 110
+"""The resolution the cell's drawings are written at."""
 FIXED_COLOUR = "#b8bcc4"
 MOVING_COLOUR = "#4a7fc1"
 COMPLIANT_COLOUR = "#e8913a"
@@ -205,7 +207,7 @@ def render_segment(
         f"'{segment.frame.position}' (event pose outlined)"
     )
     figure.tight_layout()
-    return _save_png(figure, path, 110)
+    return _save_png(figure, path, DPI)
 
 
 APPROACH_STYLES = (("#d62728", "--"), (GOAL_COLOUR, "-"), ("#9467bd", ":"))
@@ -252,7 +254,7 @@ def render_approach(
         text.set_clip_on(True)
     _label_plane(axes, title or "approach")
     axes.legend(loc="upper right", fontsize=8)
-    return _save_png(figure, path, 110)
+    return _save_png(figure, path, DPI)
 
 
 def render_clearance(
@@ -288,7 +290,7 @@ def render_clearance(
     axes.set_ylabel("clearance to the parts (mm)")
     axes.set_title(title or "free motion to the first contact")
     axes.legend(loc="upper right", fontsize=8)
-    return _save_png(figure, path, 110)
+    return _save_png(figure, path, DPI)
 
 
 SPLIT_COLOURS = {"kept": "#2ca02c", "made": "#e8913a", "broken": "#d62728"}
@@ -321,7 +323,7 @@ def render_split(
     moving = cell.moving_parts(sample.pose, sample.compression_m)
     points = np.vstack([part.world_vertices() for part in moving])
     size = float(np.ptp(points, axis=0).max())
-    figure, axes = plt.subplots(figsize=(6.4, 3.4))
+    figure, axes = plt.subplots(figsize=(column_width_in(DPI), 3.4))
     for part in cell.fixed:
         _draw_part(axes, part, FIXED_COLOUR, "#333333", size)
     for part in moving:
@@ -379,4 +381,4 @@ def render_split(
         text.set_clip_on(True)
     _label_plane(axes, title or "kept, made and broken contacts")
     axes.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncols=2, fontsize=8)
-    return _save_png(figure, path, 110)
+    return _save_png(figure, path, DPI)

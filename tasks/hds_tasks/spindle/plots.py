@@ -7,12 +7,12 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.figures import write_png
+from hds.figures import column_width_in, write_png
 
 DEFAULT_DEC = "contact"
-PAGE_WIDTH_IN = 6.2
-"""The width the table is drawn at: the docs' text column (688 px) at 110 dpi, so that it is
-shown at its natural size and its lettering (8–10 pt, 12–15 px) as drawn."""
+DPI = 110
+"""The resolution the table is written at; it is drawn the docs' column wide
+(:func:`hds.figures.column_width_in`)."""
 
 
 def _label(row: Mapping[str, Any]) -> str:
@@ -71,7 +71,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     figure, (rate, reasons) = plt.subplots(
         2,
         1,
-        figsize=(PAGE_WIDTH_IN, 0.3 * len(labels) + 0.22 * len(rows) + 3.2),
+        figsize=(column_width_in(DPI), 0.3 * len(labels) + 0.22 * len(rows) + 3.2),
         layout="constrained",
         height_ratios=(len(labels) + 1, len(rows) + 1),
     )
@@ -110,7 +110,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
         f"{settings['cells']} cells, seed {result['seed']}",
         fontsize=10,
     )
-    write_png(figure, path, 110)
+    write_png(figure, path, DPI)
 
 
 def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
