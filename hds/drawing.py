@@ -96,12 +96,9 @@ def _layered(graph: nx.DiGraph[Any], start: object) -> dict[Any, tuple[float, fl
 
 
 @dataclass(frozen=True)
-class Folded:
-    """What :func:`draw` draws: a graph, its start node, the path and the demonstrated arcs.
-    :meth:`of` folds an automaton's refined states into their contact formation: one node per
-    formation (labelled by what its states' ids share, and how many they are), an arc where a
-    transition joins two formations; the path and the demonstrated transitions mapped onto
-    them (a transition inside one formation, a band changing, is not drawn)."""
+class AutomatonView:
+    """What :func:`draw` draws: a graph, its start node, the path and the demonstrated arcs;
+    the automaton itself (:meth:`whole`) or its refined states folded (:meth:`folded`)."""
 
     graph: nx.DiGraph[Any]
     start: Any
@@ -109,19 +106,34 @@ class Folded:
     demonstrated: frozenset[tuple[Any, Any]]
 
     @classmethod
-    def of(
+    def whole(
         cls,
         automaton: Automaton,
         start: StateId,
         path: Sequence[StateId] = (),
         demonstrated: Collection[Transition] = (),
-    ) -> Folded:
+    ) -> AutomatonView:
+        """Every state a node, every transition an arc."""
+        return cls(automaton.graph, start, tuple(path), frozenset(demonstrated))
+
+    @classmethod
+    def folded(
+        cls,
+        automaton: Automaton,
+        start: StateId,
+        path: Sequence[StateId] = (),
+        demonstrated: Collection[Transition] = (),
+    ) -> AutomatonView:
+        """One node per contact formation, its refined states folded in (labelled by what
+        their ids share and how many they are); an arc where a transition joins two
+        formations, the path and the demonstrated transitions mapped onto them (a transition
+        inside one formation, a band changing, is not drawn)."""
         members: dict[object, list[StateId]] = {}
         for state in automaton:
             members.setdefault(state.formation.unrefined, []).append(state.id)
         label: dict[StateId, str] = {}
         for ids in members.values():
-            name = _shared_name(ids)
+            name = _shared_name(ids, taken=set(label.values()))
             for state_id in ids:
                 label[state_id] = name
         graph: nx.DiGraph[str] = nx.DiGraph()
@@ -134,12 +146,15 @@ class Folded:
         return cls(graph, label[start], folded_path, shown)
 
 
-def _shared_name(ids: Sequence[StateId]) -> str:
+def _shared_name(ids: Sequence[StateId], taken: Collection[str]) -> str:
     """A formation's node label: its states' id up to the first ``·`` (a refined state's
-    formation part), when they share it, else the first id; with ``×n`` for n states."""
+    formation part) when they share it and no other formation has it, else its first state's
+    id; with ``×n`` for n states."""
     heads = {str(state_id).split("·")[0] for state_id in ids}
-    head = heads.pop() if len(heads) == 1 else str(ids[0])
-    return head if len(ids) == 1 else f"{head} ×{len(ids)}"
+    suffix = "" if len(ids) == 1 else f" ×{len(ids)}"
+    if len(heads) == 1 and (name := f"{heads.pop()}{suffix}") not in taken:
+        return name
+    return f"{ids[0]}{suffix}"  # state ids are unique
 
 
 def draw(
@@ -153,8 +168,9 @@ def draw(
     folded: bool = False,
 ) -> Path:
     """Draw the automaton to ``out`` (``.png``, ``.svg``, ``.pdf`` or ``.dot``), atomically;
-    ``folded``: its refined states folded into their formations (:class:`Folded`), the picture
-    of a big refined automaton that fits a page (DOT is always drawn whole)."""
+    ``folded``: its refined states folded into their formations
+    (:meth:`AutomatonView.folded`), the picture of a big refined automaton that fits a page
+    (DOT is always drawn whole)."""
     target = Path(out)
     if target.suffix.lower() == ".dot":
         return write_atomic(
@@ -165,10 +181,8 @@ def draw(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    view = (
-        Folded.of(automaton, start, path, demonstrated)
-        if folded
-        else Folded(automaton.graph, start, tuple(path), frozenset(demonstrated))
+    view = (AutomatonView.folded if folded else AutomatonView.whole)(
+        automaton, start, path, demonstrated
     )
     graph = view.graph
     position = _layered(graph, view.start)
@@ -176,9 +190,9 @@ def draw(
     rows = 1 + max(sum(1 for p in position.values() if p[0] == x) for x in range(int(columns)))
     figure, axes = plt.subplots(figsize=(max(6.0, 1.3 * columns), max(3.0, 0.55 * rows)))
     on_path = list(itertools.pairwise(view.path))
-    demonstrated = view.demonstrated
-    others = [e for e in graph.edges if e not in demonstrated and e not in set(on_path)]
-    shown = [e for e in graph.edges if e in demonstrated and e not in set(on_path)]
+    planned = set(on_path)
+    others = [e for e in graph.edges if e not in view.demonstrated and e not in planned]
+    shown = [e for e in graph.edges if e in view.demonstrated and e not in planned]
     for edges, colour, width, style in (
         (others, OTHER_COLOUR, 0.6, "dashed"),
         (shown, DEMONSTRATED_COLOUR, 1.0, "solid"),

@@ -146,9 +146,14 @@ def test_draw_writes_png_and_dot(runner: CliRunner, spindle_file: Path, tmp_path
     assert '"29" -> "28" [color="#d62728", penwidth=2.5];' in dot
     code, output = _run(runner, "draw", str(spindle_file), "-o", str(tmp_path / "a.gif"))
     assert code == 2 and "choose a .png" in output
-    folded = ("draw", str(spindle_file), "--folded", "-o")
-    assert _run(runner, *folded, str(tmp_path / "f.png"))[0] == 0
-    code, output = _run(runner, *folded, str(tmp_path / "f.dot"))
+    refined = str(Path(__file__).parents[1] / "tasks" / "hds_tasks" / "spindle" / "spindle.yaml")
+    widths = []
+    for flags in ((), ("--folded",)):
+        out = tmp_path / f"refined{len(flags)}.png"
+        assert _run(runner, "draw", refined, *flags, "-o", str(out))[0] == 0
+        widths.append(int.from_bytes(out.read_bytes()[16:20], "big"))
+    assert widths[1] < widths[0]  # 41 formations in 5 layers against 63 states in 9
+    code, output = _run(runner, "draw", refined, "--folded", "-o", str(tmp_path / "f.dot"))
     assert code == 2 and "DOT is drawn whole" in output
 
 

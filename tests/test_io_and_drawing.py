@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from hds import Automaton, read_task
-from hds.drawing import Folded, draw, layered_layout, to_dot
+from hds.drawing import AutomatonView, _shared_name, draw, layered_layout, to_dot
 from hds.errors import OutputError
 from hds.figures import lettering_px, write_png
 from hds.io import write_atomic
@@ -153,7 +153,8 @@ SPINDLE_TASK = Path(__file__).parents[1] / "tasks" / "hds_tasks" / "spindle" / "
 def test_a_folded_drawing_has_one_node_per_contact_formation() -> None:
     automaton = Automaton.from_spec(read_task(SPINDLE_TASK))
     path = ["1·c0", "4·c0·t1", "4·c1·t1", "6·c1·t1", "7·c1·t0", "9·c1·t0", "10·c1·t0", 11]
-    view = Folded.of(automaton, "1·c0", path, [("1·c0", "4·c0·t1"), ("4·c0·t1", "4·c1·t1")])
+    demonstrated = [("1·c0", "4·c0·t1"), ("4·c0·t1", "4·c1·t1")]
+    view = AutomatonView.folded(automaton, "1·c0", path, demonstrated)
     formations = {state.formation.unrefined for state in automaton}
     assert view.graph.number_of_nodes() == len(formations) < len(automaton)
     assert view.start == "1" and view.path == ("1", "4 ×3", "6 ×2", "7", "9 ×3", "10 ×2", "11")
@@ -170,3 +171,9 @@ def test_a_folded_picture_of_the_spindle_fits_the_page(tmp_path: Path) -> None:
         for name in ("whole", "folded")
     )
     assert folded < 1000 < whole  # 5 layers of formations against 9 of refined states
+
+
+def test_formations_whose_states_share_an_id_head_stay_apart() -> None:
+    assert _shared_name(["5·a", "5·b"], taken=()) == "5 ×2"
+    assert _shared_name(["5·c", "5·d"], taken={"5 ×2"}) == "5·c ×2"  # another formation's
+    assert _shared_name(["door", "hinge"], taken=()) == "door ×2"
