@@ -334,11 +334,11 @@ def validate(file: TaskFile) -> None:
 
     document = read_task_document(file)
     spec = document.spec
-    _check_recordings(document)
     unrecorded = _unrecorded(document)
     if spec.discovered and not unrecorded:
-        document = _resolved(document)  # its logs segment against the automaton
+        document = _resolved(document)  # its recordings checked, its logs segmented
     else:
+        _check_recordings(document)
         for warning in document.warnings:
             err.print(str(warning), markup=False)
     for warning in document.shape_warnings:
