@@ -18,10 +18,11 @@ the medians and the trial's ratio to each; then the median wall time of the whol
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
 import statistics
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,11 +61,20 @@ class Timing:
         return self.wall_s / self.simulated_s
 
 
-def replayed(trial: Trial, scene: SceneSpec, commands: Sequence[np.ndarray], sense: bool) -> Timing:
-    """The trial's stage commands on a fresh copy of its cell, one per step."""
+@contextlib.contextmanager
+def fresh_cell(trial: Trial, scene: SceneSpec) -> Iterator[PlanarWorld]:
+    """A new copy of the trial's cell, the moving part at the trial's start."""
     world = PlanarWorld(scene, seed=trial.seed, randomise=trial.randomise)
     try:
         world.reset(Pose2(*trial.start_pose))
+        yield world
+    finally:
+        world.close()
+
+
+def replayed(trial: Trial, scene: SceneSpec, commands: Sequence[np.ndarray], sense: bool) -> Timing:
+    """The trial's stage commands on a fresh copy of its cell, one per step."""
+    with fresh_cell(trial, scene) as world:
         started = time.perf_counter()
         for command in commands:
             world.command(command)
@@ -73,21 +83,15 @@ def replayed(trial: Trial, scene: SceneSpec, commands: Sequence[np.ndarray], sen
                 world.sense()
         wall = time.perf_counter() - started
         return Timing(wall, world.sim.time_s, world.sense().pose)
-    finally:
-        world.close()
 
 
 def stepped(trial: Trial, scene: SceneSpec, steps: int) -> Timing:
     """Raw physics steps of the trial's cell, no commands, no sensing."""
-    world = PlanarWorld(scene, seed=trial.seed, randomise=trial.randomise)
-    try:
-        world.reset(Pose2(*trial.start_pose))
+    with fresh_cell(trial, scene) as world:
         started = time.perf_counter()
         for _ in range(steps):
             world.sim.step()
         return Timing(time.perf_counter() - started, world.sim.time_s)
-    finally:
-        world.close()
 
 
 def main() -> None:
