@@ -22,7 +22,7 @@ from typing import Any
 
 import pytest
 
-from hds.figures import lettering_px
+from hds.figures import TEXT_COLUMN_PX, lettering_px
 
 ROOT = Path(__file__).resolve().parent.parent
 WIDTHS = (1280, 390)
@@ -169,6 +169,11 @@ def test_figures_are_shown_large_enough_to_read(site: str) -> None:
     try:
         driver.set_window_size(TEXT_WIDTH, 900)
         driver.set_script_timeout(30)
+        driver.get(f"{site}/")
+        column = driver.execute_script(
+            "return document.querySelector('.md-content .md-typeset').getBoundingClientRect().width"
+        )
+        assert round(column) == TEXT_COLUMN_PX  # what the figures are drawn to fill
         for page in _pages():
             for _ in range(PAGE_TRIES):
                 driver.get(f"{site}/{page}")
