@@ -76,40 +76,57 @@ def _commands(body: str) -> list[tuple[str, str]]:
     return [(command, "\n".join(output)) for command, output in pairs]
 
 
-def run_page(page: Path, update: bool = False) -> list[tuple[str, str, str]]:
-    """Run every block of ``page``; return (command, expected, actual) for each console command."""
-    results: list[tuple[str, str, str]] = []
-    module = types.ModuleType(f"docs_{page.stem.replace('-', '_')}")
-    sys.modules[module.__name__] = module  # dataclasses and pickling look modules up
-    replacements: list[tuple[int, int, str]] = []
-    with tempfile.TemporaryDirectory() as folder:
-        shutil.copytree(ROOT / "examples", Path(folder) / "examples")
-        previous = os.getcwd()
-        os.chdir(folder)
-        try:
-            for block in blocks(page):
-                if block.file:
-                    Path(block.file).write_text(block.body, encoding="utf-8")
-                elif block.lang == "console":
-                    new_body = []
-                    for command, expected in _commands(block.body):
-                        actual = _console(command)
-                        results.append((command, expected, actual))
-                        new_body.append(f"$ {command}" + (f"\n{actual}" if actual else ""))
-                    replacements.append((block.start, block.end, "\n".join(new_body) + "\n"))
-                elif block.lang == "python":
-                    stdout = io.StringIO()
-                    with contextlib.redirect_stdout(stdout):
-                        exec(compile(block.body, f"{page.name}:python", "exec"), module.__dict__)
-        finally:
-            os.chdir(previous)
-            sys.modules.pop(module.__name__, None)
+def run_page(
+    page: Path, update: bool = False, folder: Path | None = None
+) -> list[tuple[str, str, str]]:
+    """Run every block of ``page``; return (command, expected, actual) for each console command.
+
+    The blocks run in ``folder`` when given, which is kept with what they wrote (the pictures
+    the page draws), else in a temporary folder."""
+    with contextlib.ExitStack() as stack:
+        if folder is None:
+            folder = Path(stack.enter_context(tempfile.TemporaryDirectory()))
+        results, replacements = _run_blocks(page, folder)
     if update:
         text = page.read_text(encoding="utf-8")
         for start, end, body in reversed(replacements):
             text = text[:start] + body + text[end:]
         page.write_text(text, encoding="utf-8")
     return results
+
+
+def _run_blocks(
+    page: Path, folder: Path
+) -> tuple[list[tuple[str, str, str]], list[tuple[int, int, str]]]:
+    """Run the blocks of ``page`` in ``folder`` beside a copy of ``examples/``; return
+    (command, expected, actual) for each console command, and each console block's span in the
+    page with the body its commands print now."""
+    results: list[tuple[str, str, str]] = []
+    module = types.ModuleType(f"docs_{page.stem.replace('-', '_')}")
+    sys.modules[module.__name__] = module  # dataclasses and pickling look modules up
+    replacements: list[tuple[int, int, str]] = []
+    shutil.copytree(ROOT / "examples", folder / "examples")
+    previous = os.getcwd()
+    os.chdir(folder)
+    try:
+        for block in blocks(page):
+            if block.file:
+                Path(block.file).write_text(block.body, encoding="utf-8")
+            elif block.lang == "console":
+                new_body = []
+                for command, expected in _commands(block.body):
+                    actual = _console(command)
+                    results.append((command, expected, actual))
+                    new_body.append(f"$ {command}" + (f"\n{actual}" if actual else ""))
+                replacements.append((block.start, block.end, "\n".join(new_body) + "\n"))
+            elif block.lang == "python":
+                stdout = io.StringIO()
+                with contextlib.redirect_stdout(stdout):
+                    exec(compile(block.body, f"{page.name}:python", "exec"), module.__dict__)
+    finally:
+        os.chdir(previous)
+        sys.modules.pop(module.__name__, None)
+    return results, replacements
 
 
 def pages() -> list[Path]:
