@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import functools
 import itertools
+import re
 from pathlib import Path
 from typing import Any
 
@@ -15,9 +17,15 @@ from hds.spec.reference import _TYPE_NAMES, markdown_reference
 
 
 @pytest.mark.parametrize("page", pages(), ids=lambda p: str(p.relative_to(PAGES)))
-def test_page_blocks_run_and_outputs_match(page: Path) -> None:
-    for command, expected, actual in run_page(page):
+def test_page_blocks_run_and_outputs_match(page: Path, tmp_path: Path) -> None:
+    """Every block of the page runs, its console blocks print what the page says, and the
+    figures its blocks draw are the committed ones (``docs/figures.py``)."""
+    for command, expected, actual in run_page(page, folder=tmp_path):
         assert actual == expected, f"$ {command}\n(run python tests/doc_examples.py --update)"
+    figures = _docs_figures()
+    drawn = figures.drawn_by_page(str(page.relative_to(PAGES)))
+    stale = _stale(figures, {image: tmp_path / name for image, name in drawn.items()})
+    assert not stale, f"redraw them: python docs/figures.py {' '.join(stale)}"
 
 
 def test_generated_references_cover_every_field_and_command() -> None:
@@ -99,38 +107,64 @@ def test_the_committed_reference_pages_are_current() -> None:
         assert "| --- |" in (PAGES / page).read_text()  # generated text, not a placeholder
 
 
+@functools.cache
 def _docs_figures() -> Any:
+    """``docs/figures.py``, the table of the docs' figures and the code that redraws them."""
     import importlib.util
+    import sys
 
     spec = importlib.util.spec_from_file_location("docs_figures", PAGES.parent / "figures.py")
     assert spec is not None and spec.loader is not None
     figures = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = figures  # its dataclasses look their module up
     spec.loader.exec_module(figures)
     return figures
+
+
+def _stale(figures: Any, drawn: dict[str, Path]) -> list[str]:
+    """The committed figures (paths under ``docs/pages/images/``) that differ from the file
+    drawn for each today (:func:`docs/figures.py:fingerprint`)."""
+    return [
+        image
+        for image, path in drawn.items()
+        if figures.fingerprint(path) != figures.fingerprint(figures.IMAGES / image)
+    ]
 
 
 def test_the_plots_of_committed_results_are_drawn_by_todays_code(tmp_path: Path) -> None:
     """Each committed plot of a result is what ``docs/figures.py`` draws from it today: the same
     size and lettering (a changed layout or font redrawn and committed, not left stale)."""
-    import json
-    import struct
-
-    from hds.figures import lettering_px
-
     figures = _docs_figures()
-    stale, checked = [], 0
-    for result_file in sorted(figures.IMAGES.rglob("*.json")):
-        committed = result_file.with_suffix(".png")
-        draw = figures.plotter(json.loads(result_file.read_text()))
-        if draw is None or not committed.exists():
-            continue
-        drawn = tmp_path / f"{checked}.png"
-        draw(json.loads(result_file.read_text()), drawn)
-        checked += 1
-        old, new = committed.read_bytes(), drawn.read_bytes()
-        if struct.unpack(">II", old[16:24]) != struct.unpack(">II", new[16:24]) or (
-            lettering_px(old) != lettering_px(new)
-        ):
-            stale.append(str(committed.relative_to(PAGES)))
-    assert checked >= 20
-    assert not stale, f"redraw them: python docs/figures.py ({', '.join(stale)})"
+    drawn = {
+        image: figures.redraw_result(result, tmp_path / f"{index}.png")
+        for index, (image, result) in enumerate(figures.plots().items())
+    }
+    assert len(drawn) >= 20
+    stale = _stale(figures, drawn)
+    assert not stale, f"redraw them: python docs/figures.py {' '.join(stale)}"
+
+
+@pytest.mark.parametrize("group", _docs_figures().command_groups(), ids="+".join)
+def test_the_figures_drawn_by_commands_are_current(group: list[str], tmp_path: Path) -> None:
+    """Each committed figure that command lines draw (``docs/figures.py``: ``hds draw``,
+    ``hds render`` after a discovery or a recorded trial, an example script) is what they draw
+    today: a PNG's size and lettering, a GIF's size and frames, an SVG's size and labels. All
+    the groups take about 50 s on one core, the recorded spindle trials 15 s of it."""
+    figures = _docs_figures()
+    stale = _stale(figures, figures.redraw(group, tmp_path))
+    assert not stale, f"redraw them: python docs/figures.py {' '.join(stale)}"
+
+
+SHOWN = re.compile(r"\((?:\.\./)*images/([^)\s]+\.(?:png|gif|svg))\)")
+"""A picture a page shows or links, by its path under ``docs/pages/images/``."""
+
+
+def test_every_figure_the_pages_show_is_drawn_by_code() -> None:
+    """Each picture a page shows or links is a plot of a committed result or in the table of
+    ``docs/figures.py``, so the tests above check it; each figure the table names exists."""
+    figures = _docs_figures()
+    drawn = set(figures.plots()) | set(figures.FIGURES)
+    shown = {image for page in pages() for image in SHOWN.findall(page.read_text())}
+    assert len(shown) >= 30
+    assert not shown - drawn, f"add what draws them to docs/figures.py: {sorted(shown - drawn)}"
+    assert all((figures.IMAGES / image).exists() for image in drawn)
