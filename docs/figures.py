@@ -37,6 +37,7 @@ import shutil
 import struct
 import sys
 import tempfile
+from collections import Counter
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -303,8 +304,9 @@ def redraw(images: Iterable[str], into: Path) -> dict[str, Path]:
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 SVG_SIZE = re.compile(r'<svg[^>]* width="([^"]+)" height="([^"]+)" viewBox="([^"]+)"')
-SVG_TEXT = re.compile(r"<!-- (.*?) -->")
-"""Matplotlib writes each text of an SVG as glyph paths after a comment holding the text."""
+SVG_TEXT = re.compile(r'<!-- (.*?) -->\s*<g transform="[^"]*scale\(([\d.]+)')
+"""A text of an SVG matplotlib draws: a comment holding the text, then its glyphs' group, scaled
+by the font's size (points / 100)."""
 SVG_ELEMENT = re.compile(r'<g id="([a-zA-Z0-9]+)_\d+"')
 
 
@@ -312,8 +314,8 @@ def fingerprint(picture: Path) -> tuple[object, ...]:
     """What must stay the same for a committed figure to be what its code draws today, without
     comparing bytes that vary from one drawing to the next (an SVG's ids and date, a GIF's
     palette): a PNG's pixel size and recorded lettering (:func:`hds.figures.lettering_px`); a
-    GIF's size, frame count and frame duration; an SVG's size, its texts in order and how many
-    elements of each kind (patches, texts, …) it draws."""
+    GIF's size, frame count and frame duration; an SVG's size, its texts in order with their
+    sizes, and how many elements of each kind (patches, texts, …) it draws."""
     from hds.figures import lettering_px
 
     data = picture.read_bytes()
@@ -327,9 +329,7 @@ def fingerprint(picture: Path) -> tuple[object, ...]:
     if picture.suffix == ".svg":
         text = data.decode("utf-8")
         size = SVG_SIZE.search(text)
-        elements: dict[str, int] = {}
-        for kind in SVG_ELEMENT.findall(text):
-            elements[kind] = elements.get(kind, 0) + 1
+        elements = Counter(SVG_ELEMENT.findall(text))
         return ("svg", size and size.groups(), tuple(SVG_TEXT.findall(text)), elements)
     raise ValueError(f"{picture}: no PNG, GIF or SVG")
 
