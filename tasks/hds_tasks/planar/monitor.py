@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from hds.automaton import Automaton
+from hds.automaton import Automaton, StateId
 from hds.contacts import ContactFormation
 from hds.debounce import Debouncer, Visit
 from hds.monitor import EventDetector
@@ -86,19 +86,45 @@ class PlanarDetector(EventDetector[PlanarSample]):
             self.debouncer.current = context.formation
             self.watch(context)
         held = context.formation.unrefined.pairs
+        desired = context.desired_event
+        expected = (
+            None if desired is None else (self._pairs_of(desired[0]), self._pairs_of(desired[1]))
+        )
         visit = self.debouncer.update(
-            self.known_formation(observation, held), observation.time_s, index
+            self.known_formation(observation, held, expected), observation.time_s, index
         )
         return None if visit is None else visit.item
 
+    def _pairs_of(self, state: StateId) -> frozenset[frozenset[str]]:
+        return self.automaton.state(state).formation.unrefined.pairs
+
     def known_formation(
-        self, observation: PlanarSample, held: frozenset[frozenset[str]] = frozenset()
+        self,
+        observation: PlanarSample,
+        held: frozenset[frozenset[str]] = frozenset(),
+        expected: tuple[frozenset[frozenset[str]], frozenset[frozenset[str]]] | None = None,
     ) -> ContactFormation | None:
         """The (refined) formation in one observation, or None when it is no state of the
         automaton; the belief refined first, ``held`` the contacts of the state the run is in
-        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`)."""
+        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`).
+
+        ``expected`` (a run's desired event: the source's and the target's contacts): a
+        formation no state names that holds every contact of the target and none of those the
+        event breaks is the event, read with contacts besides it — a peg slid down one wall of
+        a bore whose other wall the belief puts within ψ's tolerance, where the demonstrations
+        never read both."""
         self.model.observe(observation, held)
-        formation = self.model.cell.formation(observation, self.refiner)
+        cell = self.model.cell
+        contacts = cell.contact_formation(observation)
+        formation = cell.as_state(contacts, observation, self.refiner)
+        if self.automaton.by_formation(formation) is not None:
+            return formation
+        if expected is None:
+            return None
+        source, target = expected
+        if not target or not target <= contacts.pairs or contacts.pairs & (source - target):
+            return None
+        formation = cell.as_state(ContactFormation(target), observation, self.refiner)
         return formation if self.automaton.by_formation(formation) is not None else None
 
     def update(self, observation: PlanarSample, index: int) -> Visit | None:
