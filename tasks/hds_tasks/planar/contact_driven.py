@@ -26,6 +26,13 @@ is what the controller does, whatever the shape:
   ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
 - a **broken** contact is left along its normal: the motion never presses into it.
 
+A load on a fixed part beyond the demonstrator's at that moment moves the part off its course
+across the course's direction of travel (:meth:`ContactDrivenController.yielding`): the course
+is held no stiffer than ``HOLD_FLOOR_N`` over the belief's uncertainty of the part, so that a
+chamfer or a corner the belief misplaces guides the part instead of jamming it. A goal given as a
+pose is reached by the pose, not by its contacts: its course is followed to where the
+demonstrator went before the made contacts are pressed (:meth:`ContactDrivenController.posed`).
+
 A made contact no press can close — its direction among those the kept contacts hold (a key
 slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
 course, which goes on past the demonstrated event (:meth:`ContactDrivenController.pressable`).
@@ -767,6 +774,20 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 nominal = float(row @ tracking)  # the course, guarded by the force row's cap
             rows.add(row, pressed, nominal, cap, k_row, float(row @ load), (pair,), "made")
 
+    def posed(self, context: RunContext) -> bool:
+        """Whether the desired event is reaching a goal given as a pose: the pose makes the
+        event, not its contacts (those at the goal pose in the nominal cell). The demonstrated
+        event lies on the edge of the goal's tolerance, where a seat the placement error moved
+        may leave the part, so the course goes on to where the demonstrator went before the
+        made contacts are pressed (a stepped pin seated 2 mm below where its demonstration
+        entered the goal's tolerance)."""
+        desired = context.desired_event
+        return (
+            desired is not None
+            and desired[1] == context.goal
+            and self.model.scene.goal.pose is not None
+        )
+
     def pressable(
         self,
         split: ContactSplit,
@@ -863,10 +884,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         split = self.split(context, segment, time_s)
         seen = self._seen(observation)
         made_one = bool(split.made & seen)  # the event has begun: close the rest
+        posed = self.posed(context)
+        closing_s = segment.duration_s if posed else segment.event_s
         pressing = (
             bool(split.made)
             and not course.carried
-            and (time_s >= segment.event_s or made_one)
+            and (time_s >= closing_s or (made_one and not posed))
             and self.pressable(
                 split,
                 observation,
@@ -876,7 +899,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             )
         )
         if pressing:  # the made contacts are closed from the event pose, held
-            time_s = course.time_s = segment.event_s
+            time_s = course.time_s = closing_s
             pace = 0.0
             if course.pressing_from_s is None:
                 course.pressing_from_s = context.time_s
@@ -894,7 +917,8 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 rows, split.made, observation, segment, pressing, context, seen, tracking
             )
         self.felt_rows(rows, observation, split.kept & seen)
-        velocity = rows.tangent(tracking)
+        yielded = self.yielding(observation, segment, time_s, feedforward)
+        velocity = rows.tangent(tracking + yielded)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)
         for row, along in zip(rows.rows, rows.nominal, strict=True):
@@ -905,6 +929,37 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         command = self.controller(rows.reference(nominal), applied, context.time_s)
         self._remember(context, course, time_s, split, rows, seen, command)
         return command
+
+    def yielding(
+        self, observation: PlanarSample, segment: FeatureSegment, time_s: float, rate: Array
+    ) -> Array:
+        """The velocity by which a load the demonstration did not have moves the part off its
+        course, across the course's direction of travel (``rate``; along it a load is a slide's
+        friction or a contact ahead, which the force rows meet): on each fixed part, the load
+        beyond the demonstrator's at this moment, at a stiffness that costs ``HOLD_FLOOR_N``
+        over the belief's uncertainty of that part — the course is held no stiffer than the
+        robot knows where it is, so a chamfer or a corner the belief misplaces guides the part
+        instead of jamming it. The shift stays within the largest such uncertainty."""
+        shift = np.zeros(2)
+        for name, force in observation.forces_n.items():
+            if name not in segment.part_names:
+                continue
+            column = segment.part_names.index(name)
+            demonstrated = [
+                np.interp(time_s, segment.time_s, segment.loads_n[:, column, axis])
+                for axis in range(2)
+            ]
+            excess = np.asarray(force, dtype=np.float64) - np.array(demonstrated)
+            shift -= excess * self.model.uncertainty_m(name) / HOLD_FLOOR_N
+        travel = float(np.linalg.norm(rate[:2]))
+        if travel > 0.0:
+            along = rate[:2] / travel
+            shift -= along * float(along @ shift)
+        limit = self._room()
+        size = float(np.linalg.norm(shift))
+        if size > limit:
+            shift *= limit / size
+        return np.array([*(self.gain_per_s * shift), 0.0])
 
     def _remember(
         self,
