@@ -788,6 +788,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             and self.model.scene.goal.pose is not None
         )
 
+    def closing_s(self, context: RunContext, segment: FeatureSegment) -> float:
+        """The segment time from which the made contacts are pressed, the course held there:
+        the demonstrated event, or for a goal given as a pose (:meth:`posed`) the end of the
+        demonstration."""
+        return segment.duration_s if self.posed(context) else segment.event_s
+
     def pressable(
         self,
         split: ContactSplit,
@@ -885,7 +891,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         seen = self._seen(observation)
         made_one = bool(split.made & seen)  # the event has begun: close the rest
         posed = self.posed(context)
-        closing_s = segment.duration_s if posed else segment.event_s
+        closing_s = self.closing_s(context, segment)
         pressing = (
             bool(split.made)
             and not course.carried
