@@ -299,3 +299,58 @@ def test_the_automatons_gaps_say_what_to_explore_or_demonstrate(
     spec = _spec()
     explanation = _explained(_failure(spec, reason), spec)
     assert explanation.kind == kind and change in explanation.change
+
+
+SHELF = """
+hds: 1
+name: plate-under-shelf
+scene:
+  fixed:
+  - name: floor
+    vertices: [[-0.08, -0.01], [0.02, -0.01], [0.02, 0.0], [-0.08, 0.0]]
+  - name: shelf
+    vertices: [[-0.01, 0.0045], [0.03, 0.0045], [0.03, 0.02], [-0.01, 0.02]]
+  moving:
+    name: plate
+    vertices: [[-0.012, -0.002], [0.012, -0.002], [0.012, 0.002], [-0.012, 0.002]]
+  start:
+    pose: {x_m: -0.05, y_m: 0.02}
+  goal:
+    contacts: [[A, '3'], [B, '3']]
+states:
+  - {id: 1, label: free, contacts: [], dof: 3}
+  - {id: 2, label: goal, contacts: [['3', A], ['3', B]], dof: 2}
+transitions: [[1, 2]]
+start: 1
+goal: 2
+"""
+"""A 4 mm plate slid along a floor under a shelf 4.5 mm above it (0.5 mm clearance), the two
+placed independently with the default 1 mm error."""
+
+
+def test_a_stall_caught_between_parts_the_cell_placed_closer_names_the_placement_error() -> None:
+    """The floor believed 0.4 mm higher and the shelf 0.3 mm lower than declared: the plate,
+    pressed down on the floor and against the shelf's front corner, stalls in free motion as
+    ψ reads it. Two loads the same way (the shelf pushed down too) are no passage closed."""
+    spec = parse_task(SHELF).spec
+    assert spec.scene is not None
+    offsets = {"floor": [0.0002, 0.0004, 0.0], "shelf": [-0.0001, -0.0003, 0.0]}
+    context = RunContext.starting(Automaton.from_spec(spec), 1, 2)
+    context.plan = _timed(1, 2)
+    context.time_s = 2.4
+    caught = PlanarSample(
+        2.4, Pose2(-0.022, 0.0024, 0.0), 0.0, {"floor": (0.0, -1.1), "shelf": (0.7, 0.4)}
+    )
+    failure = Failure(
+        RunResult(False, TIMEOUT, 2.4, context),
+        caught,
+        CellModel(spec.scene, offsets),
+        max_time_s=2.0,
+    )
+    explanation = explain(failure, spec, {})
+    assert explanation.kind == "passage-closed"
+    assert "caught between 'floor' and 'shelf'" in explanation.what
+    assert "'floor' moved by (+0.20, +0.40) mm" in explanation.what
+    assert "placement_error_m: 1.00 mm" in explanation.change and "2.00 mm" in explanation.change
+    apart = replace(caught, forces_n={"floor": (0.0, -1.1), "shelf": (0.7, -0.4)})
+    assert explain(replace(failure, last=apart), spec, {}).kind != "passage-closed"

@@ -14,10 +14,12 @@ larger than the simulator's collision rounding, a goal pose where the part rests
 from __future__ import annotations
 
 import bisect
+import itertools
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+import numpy as np
 import shapely
 
 from hds.automaton import StateId
@@ -53,6 +55,7 @@ class Explanation:
     """A failed trial in words: what happened, and what to change (``kind`` names the case:
     ``contact-lost``, ``contact-met``, ``contact-not-made``, ``contact-not-read``,
     ``goal-pose-off-seat``, ``tolerance``, ``force-limit``, ``time-limit``, ``stalled``,
+    ``passage-closed``,
     ``unknown-formation``, ``no-path``, ``no-demonstration``, ``other``)."""
 
     kind: str
@@ -338,6 +341,33 @@ def _held_unseen(failure: Failure) -> tuple[str, float, float] | None:
     return part, forces[part], gap
 
 
+def _squeezed(failure: Failure) -> tuple[str, str, float] | None:
+    """Two fixed parts the part presses from opposite sides (their sensors loaded over
+    ``LOADED_N`` along directions more than 90° apart), and how much closer together along
+    those loads the robot's belief of this cell places them than the task declares them (m;
+    the most closed pair): a passage between independently placed parts that the placement
+    error closed."""
+    last = failure.last
+    if last is None:
+        return None
+    loads = {
+        name: np.asarray(force, dtype=np.float64)
+        for name, force in last.forces_n.items()
+        if math.hypot(*force) > LOADED_N
+    }
+    offsets = {name: np.array(value[:2]) for name, value in failure.model.offsets_m().items()}
+    closest: tuple[str, str, float] | None = None
+    for first, second in itertools.combinations(sorted(loads), 2):
+        if float(loads[first] @ loads[second]) >= 0.0:
+            continue  # pressed the same way: no passage between them
+        across = loads[second] - loads[first]  # from the first part's side to the second's
+        across /= float(np.linalg.norm(across))
+        closed = float((offsets[first] - offsets[second]) @ across)
+        if closed > 0.0 and (closest is None or closed > closest[2]):
+            closest = (first, second, closed)
+    return closest
+
+
 def _stalled(
     failure: Failure,
     split: ContactSplit | None,
@@ -365,6 +395,26 @@ def _stalled(
         made = _not_made(failure, split, context.goal, step.target, spec, starts)
         return Explanation(made.kind, f"{what}; {made.what}", made.change)
     held = _held_unseen(failure)
+    squeezed = _squeezed(failure)
+    if held is not None and squeezed is not None:
+        first, second, closed = squeezed
+        error_m = spec.scene.variation.placement_error_m if spec.scene is not None else 0.0
+        moved = {
+            name: ", ".join(f"{v * 1e3:+.2f}" for v in failure.model.offsets_m()[name][:2])
+            for name in (first, second)
+        }
+        what += (
+            f"; the part is caught between {first!r} and {second!r}, which this cell places "
+            f"{_mm(closed)} closer together along the loads on them than the task file declares "
+            f"them ({first!r} moved by ({moved[first]}) mm, {second!r} by ({moved[second]}) mm)"
+        )
+        change = (
+            "the passage between them leaves less room than their placement error takes away "
+            f"(variation.placement_error_m: {_mm(error_m)} per part and axis, so two parts may "
+            f"come {_mm(2 * error_m)} closer): give the passage more clearance than that, or "
+            "declare the placement error the cell really has"
+        )
+        return Explanation("passage-closed", what, change)
     if held is not None:
         part, load, gap = held
         tolerance = failure.model.cell.contact_tolerance_m(part)
