@@ -41,7 +41,8 @@ def report(result: Mapping[str, Any]) -> str:
 
 
 def markdown_table(result: Mapping[str, Any]) -> str:
-    """The rows as a Markdown table, for the docs: the outcome first, the state path last."""
+    """The rows as a Markdown table, for the docs: the outcome first, the state path last, as
+    code (one line: the table scrolls sideways to it instead of wrapping it down the row)."""
     lines = [
         "| path | dec | replanning | successes | mean time (s) | failures | kind | state path |",
         "| --- | --- | --- | ---: | ---: | --- | --- | --- |",
@@ -52,7 +53,7 @@ def markdown_table(result: Mapping[str, Any]) -> str:
         lines.append(
             f"| {_label(row)} | {row['dec']} | {'on' if row['replanning'] else 'off'} | "
             f"{row['successes']}/{row['trials']} | {time_s} | {failures} | {row['kind']} | "
-            f"{' '.join(map(str, row['path']))} |"
+            f"`{' → '.join(map(str, row['path']))}` |"
         )
     return "\n".join(lines) + "\n"
 
