@@ -361,7 +361,8 @@ def test_a_load_beyond_the_demonstrated_one_moves_the_part_across_its_course() -
     at the floor force over the belief's uncertainty (here over the cap: the belief's
     uncertainty itself), and not along the travel (a slide's friction, a contact ahead); a load
     the demonstration had is no reason to give way; with no travel it gives way along the whole
-    load."""
+    load; a load on a part a kept contact of the step touches is the kept rows' to hold (and
+    their friction), not a reason to give way."""
     dec = _controller(_spec())
     segment = SimpleNamespace(
         time_s=np.array([0.0, 1.0]), part_names=("plate",), loads_n=np.zeros((2, 1, 2))
@@ -383,6 +384,8 @@ def test_a_load_beyond_the_demonstrated_one_moves_the_part_across_its_course() -
     assert still[:2] == pytest.approx(dec.gain_per_s * room * np.array([-1.0, 1.0]) / math.sqrt(2))
     sample = replace(sample, forces_n={"plate": (0.0, -0.1)})  # under the floor force
     assert yielded(rate=np.zeros(3))[1] == pytest.approx(dec.gain_per_s * 0.1 * room)
+    floor = frozenset({frozenset({"A", "5"})})  # a kept contact on the plate: its rows' load
+    assert dec.yielding(sample, segment, 0.5, np.zeros(3), floor) == pytest.approx(np.zeros(3))  # type: ignore[arg-type]
 
 
 def test_a_pose_goal_is_pressed_for_at_the_end_of_its_course_not_at_its_event() -> None:

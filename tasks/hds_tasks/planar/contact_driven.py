@@ -26,12 +26,13 @@ is what the controller does, whatever the shape:
   ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
 - a **broken** contact is left along its normal: the motion never presses into it.
 
-A load on a fixed part beyond the demonstrator's at that moment moves the part off its course
-across the course's direction of travel (:meth:`ContactDrivenController.yielding`): the course
-is held no stiffer than ``HOLD_FLOOR_N`` over the belief's uncertainty of the part, so that a
-chamfer or a corner the belief misplaces guides the part instead of jamming it. A goal given as a
-pose is reached by the pose, not by its contacts: its course is followed to where the
-demonstrator went before the made contacts are pressed (:meth:`ContactDrivenController.posed`).
+A load beyond the demonstrator's at that moment on a fixed part no kept contact touches moves
+the part off its course across the course's direction of travel
+(:meth:`ContactDrivenController.yielding`): the course is held no stiffer than ``HOLD_FLOOR_N``
+over the belief's uncertainty of the part, so that a chamfer or a corner the belief misplaces
+guides the part instead of jamming it. A goal given as a pose is reached by the pose, not by its
+contacts: its course is followed to where the demonstrator went before the made contacts are
+pressed (:meth:`ContactDrivenController.posed`).
 
 A made contact no press can close — its direction among those the kept contacts hold (a key
 slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
@@ -923,7 +924,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 rows, split.made, observation, segment, pressing, context, seen, tracking
             )
         self.felt_rows(rows, observation, split.kept & seen)
-        yielded = self.yielding(observation, segment, time_s, feedforward)
+        yielded = self.yielding(observation, segment, time_s, feedforward, split.kept)
         velocity = rows.tangent(tracking + yielded)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)
@@ -937,18 +938,27 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         return command
 
     def yielding(
-        self, observation: PlanarSample, segment: FeatureSegment, time_s: float, rate: Array
+        self,
+        observation: PlanarSample,
+        segment: FeatureSegment,
+        time_s: float,
+        rate: Array,
+        kept: frozenset[ContactPair] = frozenset(),
     ) -> Array:
         """The velocity by which a load the demonstration did not have moves the part off its
         course, across the course's direction of travel (``rate``; along it a load is a slide's
-        friction or a contact ahead, which the force rows meet): on each fixed part, the load
-        beyond the demonstrator's at this moment, at a stiffness that costs ``HOLD_FLOOR_N``
-        over the belief's uncertainty of that part — the course is held no stiffer than the
-        robot knows where it is, so a chamfer or a corner the belief misplaces guides the part
-        instead of jamming it. The shift stays within the largest such uncertainty."""
+        friction or a contact ahead, which the force rows meet): on each fixed part that none
+        of the ``kept`` contacts touches (on those, the kept rows hold the load along their
+        normals and the rest is their friction: a bar pivoted on its corner drags the floor),
+        the load beyond the demonstrator's at this moment, at a stiffness that costs
+        ``HOLD_FLOOR_N`` over the belief's uncertainty of that part — the course is held no
+        stiffer than the robot knows where it is, so a chamfer or a corner the belief misplaces
+        guides the part instead of jamming it. The shift stays within the largest such
+        uncertainty."""
+        held = self._touched([*kept])
         shift = np.zeros(2)
         for name, force in observation.forces_n.items():
-            if name not in segment.part_names:
+            if name not in segment.part_names or name in held:
                 continue
             column = segment.part_names.index(name)
             demonstrated = [

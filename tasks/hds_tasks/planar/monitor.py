@@ -33,13 +33,14 @@ class PlanarDetector(EventDetector[PlanarSample]):
 
     Formations that are not states of ``automaton`` are transients (skipped, as on logs), but
     during a run one that holds every contact of the desired event's target and none of those
-    the event breaks is that target (:meth:`known_formation`); a return to free motion counts once it has lasted the segmentation's free dwell. During a run
-    the monitor knows the plan σ: a formation of a state on the plan counts after the debounce;
-    one off the plan only after ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is
-    no event, as for the paper's human monitor, who entered the states he was watching for),
-    and while the controller reports the robot within the scene's ``graze_tube_m`` of the
-    demonstrated course (``context.course_error_m``), only after ``graze_dwell_s``: a graze of
-    a neighbouring formation that the demonstrated motion itself passes by.
+    the event breaks is that target (:meth:`known_formation`); a return to free motion counts
+    once it has lasted the segmentation's free dwell. During a run the monitor knows the plan σ:
+    a formation of a state on the plan counts after the debounce; one off the plan only after
+    ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is no event, as for the paper's
+    human monitor, who entered the states he was watching for), and while the controller reports
+    the robot within the scene's ``graze_tube_m`` of the demonstrated course
+    (``context.course_error_m``), only after ``graze_dwell_s``: a graze of a neighbouring
+    formation that the demonstrated motion itself passes by.
     """
 
     def __init__(
