@@ -386,21 +386,3 @@ def test_a_load_beyond_the_demonstrated_one_moves_the_part_across_its_course() -
     assert yielded(rate=np.zeros(3))[1] == pytest.approx(dec.gain_per_s * 0.1 * room)
     floor = frozenset({frozenset({"A", "5"})})  # a kept contact on the plate: its rows' load
     assert dec.yielding(sample, segment, 0.5, np.zeros(3), floor) == pytest.approx(np.zeros(3))  # type: ignore[arg-type]
-
-
-def test_a_pose_goal_is_pressed_for_at_the_end_of_its_course_not_at_its_event() -> None:
-    """The demonstrated event of a pose goal is where the demonstration entered the goal's
-    tolerance: the made contacts are pressed from the end of the demonstration (a seat moved by
-    the placement error lies beyond the event); a goal given by contacts, and a step that is
-    not the goal's, from the event."""
-    contacts = _controller(_spec())
-    posed_spec = parse_task(
-        BAR_IN_SLOT.replace("contacts: [[A, '5'], [B, '5']]", "pose: {x_m: 0.0, y_m: 0.0014}")
-    ).spec
-    posed = _controller(posed_spec)
-    segment = SimpleNamespace(event_s=1.2, duration_s=2.0)
-    to_goal = SimpleNamespace(desired_event=(2, 3), goal=3)
-    on_the_way = SimpleNamespace(desired_event=(1, 2), goal=3)
-    assert posed.closing_s(to_goal, segment) == 2.0  # type: ignore[arg-type]
-    assert posed.closing_s(on_the_way, segment) == 1.2  # type: ignore[arg-type]
-    assert contacts.closing_s(to_goal, segment) == 1.2  # type: ignore[arg-type]

@@ -30,9 +30,7 @@ A load beyond the demonstrator's at that moment on a fixed part no kept contact 
 the part off its course across the course's direction of travel
 (:meth:`ContactDrivenController.yielding`): the course is held no stiffer than ``HOLD_FLOOR_N``
 over the belief's uncertainty of the part, so that a chamfer or a corner the belief misplaces
-guides the part instead of jamming it. A goal given as a pose is reached by the pose, not by its
-contacts: its course is followed to where the demonstrator went before the made contacts are
-pressed (:meth:`ContactDrivenController.posed`).
+guides the part instead of jamming it.
 
 A made contact no press can close — its direction among those the kept contacts hold (a key
 slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
@@ -775,26 +773,6 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 nominal = float(row @ tracking)  # the course, guarded by the force row's cap
             rows.add(row, pressed, nominal, cap, k_row, float(row @ load), (pair,), "made")
 
-    def posed(self, context: RunContext) -> bool:
-        """Whether the desired event is reaching a goal given as a pose: the pose makes the
-        event, not its contacts (those at the goal pose in the nominal cell). The demonstrated
-        event lies on the edge of the goal's tolerance, where a seat the placement error moved
-        may leave the part, so the course goes on to where the demonstrator went before the
-        made contacts are pressed (a stepped pin seated 2 mm below where its demonstration
-        entered the goal's tolerance)."""
-        desired = context.desired_event
-        return (
-            desired is not None
-            and desired[1] == context.goal
-            and self.model.scene.goal.pose is not None
-        )
-
-    def closing_s(self, context: RunContext, segment: FeatureSegment) -> float:
-        """The segment time from which the made contacts are pressed, the course held there:
-        the demonstrated event, or for a goal given as a pose (:meth:`posed`) the end of the
-        demonstration."""
-        return segment.duration_s if self.posed(context) else segment.event_s
-
     def pressable(
         self,
         split: ContactSplit,
@@ -891,12 +869,10 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         split = self.split(context, segment, time_s)
         seen = self._seen(observation)
         made_one = bool(split.made & seen)  # the event has begun: close the rest
-        posed = self.posed(context)
-        closing_s = self.closing_s(context, segment)
         pressing = (
             bool(split.made)
             and not course.carried
-            and (time_s >= closing_s or (made_one and not posed))
+            and (time_s >= segment.event_s or made_one)
             and self.pressable(
                 split,
                 observation,
@@ -906,7 +882,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             )
         )
         if pressing:  # the made contacts are closed from the event pose, held
-            time_s = course.time_s = closing_s
+            time_s = course.time_s = segment.event_s
             pace = 0.0
             if course.pressing_from_s is None:
                 course.pressing_from_s = context.time_s
