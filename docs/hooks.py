@@ -101,8 +101,6 @@ SPINDLE_SUMMARY = "<!-- hds:spindle-summary -->"
 SPINDLE_RUNS = {
     "randomised cells, seed 0": "randomised",
     "recorded cells, seed 0": "recorded",
-    "randomised cells, seed 0, reliable EPP row now": "randomised-seed0",
-    "recorded cells, seed 0, reliable EPP row now": "recorded-seed0",
     "randomised cells, seed 1": "randomised-seed1",
     "randomised cells, seed 2": "randomised-seed2",
     "recorded cells, seed 1": "recorded-seed1",

@@ -85,13 +85,13 @@ def test_spindle_results_tables_are_generated_from_the_committed_runs() -> None:
         # (5 demonstrations + 5 dispositions) × replanning off/on × the DECs run (randomised
         # cells: contact, feature, replay, force; recorded: contact, feature)
         assert table.count("\n") == 20 * decs + 2
-    for seed, cells in itertools.product((0, 1, 2), ("randomised", "recorded")):
+    for seed, cells in itertools.product((1, 2), ("randomised", "recorded")):
         # the default DEC's reliable EPP row, replanning off and on
         assert hooks.spindle_results(PAGES, f"{cells}-seed{seed}").count("\n") == 2 + 2
     assert hooks.SPINDLE_SUMMARY in page
     summary = hooks.spindle_summary(PAGES)
-    # one line per run, DEC and replanning setting: (4 + 2 DECs) × 2 + 6 runs × 1 × 2
-    assert summary.count("\n") == 12 + 12 + 2
+    # one line per run, DEC and replanning setting: (4 + 2 DECs) × 2 + 4 runs × 1 × 2
+    assert summary.count("\n") == 12 + 8 + 2
     randomised = hooks.spindle_results(PAGES, "randomised")
     assert "| EPP reliable | contact | off |" in randomised and "| EPP reliable (replay) |" in (
         randomised

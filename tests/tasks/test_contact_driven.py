@@ -353,36 +353,3 @@ def test_a_state_passed_over_lies_between_when_its_contacts_come_from_both_ends(
     assert between(on_edge, formation(bands=("gap",)), on_wall, [region])
     free_in_gap, free_elsewhere = formation(bands=("gap",)), formation(bands=("elsewhere",))
     assert not between(free_in_gap, free_elsewhere, formation(bands=("gap",)), [region])
-
-
-def test_a_load_beyond_the_demonstrated_one_moves_the_part_across_its_course() -> None:
-    """The bar slid along x (the course's travel) meets 3 N on the plate up and across it that
-    the demonstration did not have: the course gives way across the travel, away from the load,
-    at the floor force over the belief's uncertainty (here over the cap: the belief's
-    uncertainty itself), and not along the travel (a slide's friction, a contact ahead); a load
-    the demonstration had is no reason to give way; with no travel it gives way along the whole
-    load; a load on a part a kept contact of the step touches is the kept rows' to hold (and
-    their friction), not a reason to give way."""
-    dec = _controller(_spec())
-    segment = SimpleNamespace(
-        time_s=np.array([0.0, 1.0]), part_names=("plate",), loads_n=np.zeros((2, 1, 2))
-    )
-    sample = PlanarSample(0.0, Pose2(0.0, 0.0014, 0.0), 0.0, {"plate": (3.0, -3.0)})
-    along_x = np.array([0.01, 0.0, 0.0])
-    room = dec.model.uncertainty_m("plate")
-
-    def yielded(demonstrated: float = 0.0, rate: np.ndarray = along_x) -> np.ndarray:
-        segment.loads_n = np.full((2, 1, 2), demonstrated)
-        segment.loads_n[:, :, 0] *= -1.0  # (-d, d): demonstrated (3, -3) for d = -3
-        return dec.yielding(sample, segment, 0.5, rate)  # type: ignore[arg-type]
-
-    velocity = yielded()
-    assert velocity[0] == pytest.approx(0.0) and velocity[2] == 0.0
-    assert velocity[1] == pytest.approx(dec.gain_per_s * room)  # away from the load, capped
-    assert yielded(demonstrated=-3.0) == pytest.approx(np.zeros(3))
-    still = yielded(rate=np.zeros(3))
-    assert still[:2] == pytest.approx(dec.gain_per_s * room * np.array([-1.0, 1.0]) / math.sqrt(2))
-    sample = replace(sample, forces_n={"plate": (0.0, -0.1)})  # under the floor force
-    assert yielded(rate=np.zeros(3))[1] == pytest.approx(dec.gain_per_s * 0.1 * room)
-    floor = frozenset({frozenset({"A", "5"})})  # a kept contact on the plate: its rows' load
-    assert dec.yielding(sample, segment, 0.5, np.zeros(3), floor) == pytest.approx(np.zeros(3))  # type: ignore[arg-type]

@@ -26,12 +26,6 @@ is what the controller does, whatever the shape:
   ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
 - a **broken** contact is left along its normal: the motion never presses into it.
 
-A load beyond the demonstrator's at that moment on a fixed part no kept contact touches moves
-the part off its course across the course's direction of travel
-(:meth:`ContactDrivenController.yielding`): the course is held no stiffer than ``HOLD_FLOOR_N``
-over the belief's uncertainty of the part, so that a chamfer or a corner the belief misplaces
-guides the part instead of jamming it.
-
 A made contact no press can close — its direction among those the kept contacts hold (a key
 slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
 course, which goes on past the demonstrated event (:meth:`ContactDrivenController.pressable`).
@@ -900,8 +894,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 rows, split.made, observation, segment, pressing, context, seen, tracking
             )
         self.felt_rows(rows, observation, split.kept & seen)
-        yielded = self.yielding(observation, segment, time_s, feedforward, split.kept)
-        velocity = rows.tangent(tracking + yielded)
+        velocity = rows.tangent(tracking)
         if split.broken:
             velocity = self.leave_broken(split.broken, observation, velocity)
         for row, along in zip(rows.rows, rows.nominal, strict=True):
@@ -912,46 +905,6 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         command = self.controller(rows.reference(nominal), applied, context.time_s)
         self._remember(context, course, time_s, split, rows, seen, command)
         return command
-
-    def yielding(
-        self,
-        observation: PlanarSample,
-        segment: FeatureSegment,
-        time_s: float,
-        rate: Array,
-        kept: frozenset[ContactPair] = frozenset(),
-    ) -> Array:
-        """The velocity by which a load the demonstration did not have moves the part off its
-        course, across the course's direction of travel (``rate``; along it a load is a slide's
-        friction or a contact ahead, which the force rows meet): on each fixed part that none
-        of the ``kept`` contacts touches (on those, the kept rows hold the load along their
-        normals and the rest is their friction: a bar pivoted on its corner drags the floor),
-        the load beyond the demonstrator's at this moment, at a stiffness that costs
-        ``HOLD_FLOOR_N`` over the belief's uncertainty of that part — the course is held no
-        stiffer than the robot knows where it is, so a chamfer or a corner the belief misplaces
-        guides the part instead of jamming it. The shift stays within the largest such
-        uncertainty."""
-        held = self._touched([*kept])
-        shift = np.zeros(2)
-        for name, force in observation.forces_n.items():
-            if name not in segment.part_names or name in held:
-                continue
-            column = segment.part_names.index(name)
-            demonstrated = [
-                np.interp(time_s, segment.time_s, segment.loads_n[:, column, axis])
-                for axis in range(2)
-            ]
-            excess = np.asarray(force, dtype=np.float64) - np.array(demonstrated)
-            shift -= excess * self.model.uncertainty_m(name) / HOLD_FLOOR_N
-        travel = float(np.linalg.norm(rate[:2]))
-        if travel > 0.0:
-            along = rate[:2] / travel
-            shift -= along * float(along @ shift)
-        limit = self._room()
-        size = float(np.linalg.norm(shift))
-        if size > limit:
-            shift *= limit / size
-        return np.array([*(self.gain_per_s * shift), 0.0])
 
     def _remember(
         self,

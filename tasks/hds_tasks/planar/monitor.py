@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from hds.automaton import Automaton, StateId
+from hds.automaton import Automaton
 from hds.contacts import ContactFormation
 from hds.debounce import Debouncer, Visit
 from hds.monitor import EventDetector
@@ -31,16 +31,14 @@ OFF_PLAN_DWELL_S = 0.25
 class PlanarDetector(EventDetector[PlanarSample]):
     """ψ: the debounced (refined) formation, read from every ``sample_every``-th observation.
 
-    Formations that are not states of ``automaton`` are transients (skipped, as on logs), but
-    during a run one that holds every contact of the desired event's target and none of those
-    the event breaks is that target (:meth:`known_formation`); a return to free motion counts
-    once it has lasted the segmentation's free dwell. During a run the monitor knows the plan σ:
-    a formation of a state on the plan counts after the debounce; one off the plan only after
-    ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is no event, as for the paper's
-    human monitor, who entered the states he was watching for), and while the controller reports
-    the robot within the scene's ``graze_tube_m`` of the demonstrated course
-    (``context.course_error_m``), only after ``graze_dwell_s``: a graze of a neighbouring
-    formation that the demonstrated motion itself passes by.
+    Formations that are not states of ``automaton`` are transients (skipped, as on logs); a
+    return to free motion counts once it has lasted the segmentation's free dwell. During a run
+    the monitor knows the plan σ: a formation of a state on the plan counts after the debounce;
+    one off the plan only after ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is
+    no event, as for the paper's human monitor, who entered the states he was watching for),
+    and while the controller reports the robot within the scene's ``graze_tube_m`` of the
+    demonstrated course (``context.course_error_m``), only after ``graze_dwell_s``: a graze of
+    a neighbouring formation that the demonstrated motion itself passes by.
     """
 
     def __init__(
@@ -88,45 +86,19 @@ class PlanarDetector(EventDetector[PlanarSample]):
             self.debouncer.current = context.formation
             self.watch(context)
         held = context.formation.unrefined.pairs
-        desired = context.desired_event
-        expected = (
-            None if desired is None else (self._pairs_of(desired[0]), self._pairs_of(desired[1]))
-        )
         visit = self.debouncer.update(
-            self.known_formation(observation, held, expected), observation.time_s, index
+            self.known_formation(observation, held), observation.time_s, index
         )
         return None if visit is None else visit.item
 
-    def _pairs_of(self, state: StateId) -> frozenset[frozenset[str]]:
-        return self.automaton.state(state).formation.unrefined.pairs
-
     def known_formation(
-        self,
-        observation: PlanarSample,
-        held: frozenset[frozenset[str]] = frozenset(),
-        expected: tuple[frozenset[frozenset[str]], frozenset[frozenset[str]]] | None = None,
+        self, observation: PlanarSample, held: frozenset[frozenset[str]] = frozenset()
     ) -> ContactFormation | None:
         """The (refined) formation in one observation, or None when it is no state of the
         automaton; the belief refined first, ``held`` the contacts of the state the run is in
-        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`).
-
-        ``expected`` (a run's desired event: the source's and the target's contacts): a
-        formation no state names that holds every contact of the target and none of those the
-        event breaks is the event, read with contacts besides it — a peg slid down one wall of
-        a bore whose other wall the belief puts within ψ's tolerance, where the demonstrations
-        never read both."""
+        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`)."""
         self.model.observe(observation, held)
-        cell = self.model.cell
-        contacts = cell.contact_formation(observation)
-        formation = cell.as_state(contacts, observation, self.refiner)
-        if self.automaton.by_formation(formation) is not None:
-            return formation
-        if expected is None:
-            return None
-        source, target = expected
-        if not target or not target <= contacts.pairs or contacts.pairs & (source - target):
-            return None
-        formation = cell.as_state(ContactFormation(target), observation, self.refiner)
+        formation = self.model.cell.formation(observation, self.refiner)
         return formation if self.automaton.by_formation(formation) is not None else None
 
     def update(self, observation: PlanarSample, index: int) -> Visit | None:
