@@ -98,7 +98,7 @@ def _layered(graph: nx.DiGraph[Any], start: object) -> dict[Any, tuple[float, fl
 @dataclass(frozen=True)
 class AutomatonView:
     """What :func:`draw` draws: a graph, its start node, the path and the demonstrated arcs;
-    the automaton itself (:meth:`whole`) or its refined states folded (:meth:`folded`)."""
+    the automaton itself or its refined states folded (:meth:`of`)."""
 
     graph: nx.DiGraph[Any]
     start: Any
@@ -106,28 +106,22 @@ class AutomatonView:
     demonstrated: frozenset[tuple[Any, Any]]
 
     @classmethod
-    def whole(
+    def of(
         cls,
         automaton: Automaton,
         start: StateId,
         path: Sequence[StateId] = (),
         demonstrated: Collection[Transition] = (),
+        *,
+        folded: bool = False,
     ) -> AutomatonView:
-        """Every state a node, every transition an arc."""
-        return cls(automaton.graph, start, tuple(path), frozenset(demonstrated))
-
-    @classmethod
-    def folded(
-        cls,
-        automaton: Automaton,
-        start: StateId,
-        path: Sequence[StateId] = (),
-        demonstrated: Collection[Transition] = (),
-    ) -> AutomatonView:
-        """One node per contact formation, its refined states folded in (labelled by what
-        their ids share and how many they are); an arc where a transition joins two
-        formations, the path and the demonstrated transitions mapped onto them (a transition
-        inside one formation, a band changing, is not drawn)."""
+        """Every state a node and every transition an arc; ``folded``: one node per contact
+        formation, its refined states folded in (labelled by what their ids share and how many
+        they are), an arc where a transition joins two formations, the path and the
+        demonstrated transitions mapped onto them (a transition inside one formation, a band
+        changing, is not drawn)."""
+        if not folded:
+            return cls(automaton.graph, start, tuple(path), frozenset(demonstrated))
         members: dict[object, list[StateId]] = {}
         for state in automaton:
             members.setdefault(state.formation.unrefined, []).append(state.id)
@@ -169,7 +163,7 @@ def draw(
 ) -> Path:
     """Draw the automaton to ``out`` (``.png``, ``.svg``, ``.pdf`` or ``.dot``), atomically;
     ``folded``: its refined states folded into their formations
-    (:meth:`AutomatonView.folded`), the picture of a big refined automaton that fits a page
+    (:meth:`AutomatonView.of`), the picture of a big refined automaton that fits a page
     (DOT is always drawn whole)."""
     target = Path(out)
     if target.suffix.lower() == ".dot":
@@ -181,9 +175,7 @@ def draw(
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    view = (AutomatonView.folded if folded else AutomatonView.whole)(
-        automaton, start, path, demonstrated
-    )
+    view = AutomatonView.of(automaton, start, path, demonstrated, folded=folded)
     graph = view.graph
     position = _layered(graph, view.start)
     columns = 1 + max(x for x, _ in position.values())

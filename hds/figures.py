@@ -24,6 +24,9 @@ if TYPE_CHECKING:
 
 LETTERING_KEY = "hds-lettering-px"
 """The PNG text key of the smallest lettering's height (pixels, at the written resolution)."""
+DPI = 110
+"""The resolution of the figures hds draws for the docs (plots, cells, tables): a point is
+1.53 px, so the browser test's 9 px is 6 pt lettering at natural size."""
 TEXT_COLUMN_PX = 688
 """The width of the docs' text column at the browser test's 1280 px window (Material for
 MkDocs): a figure drawn this wide or narrower is shown at its natural size, its lettering as

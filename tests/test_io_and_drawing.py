@@ -154,7 +154,7 @@ def test_a_folded_drawing_has_one_node_per_contact_formation() -> None:
     automaton = Automaton.from_spec(read_task(SPINDLE_TASK))
     path = ["1·c0", "4·c0·t1", "4·c1·t1", "6·c1·t1", "7·c1·t0", "9·c1·t0", "10·c1·t0", 11]
     demonstrated = [("1·c0", "4·c0·t1"), ("4·c0·t1", "4·c1·t1")]
-    view = AutomatonView.folded(automaton, "1·c0", path, demonstrated)
+    view = AutomatonView.of(automaton, "1·c0", path, demonstrated, folded=True)
     formations = {state.formation.unrefined for state in automaton}
     assert view.graph.number_of_nodes() == len(formations) < len(automaton)
     assert view.start == "1" and view.path == ("1", "4 ×3", "6 ×2", "7", "9 ×3", "10 ×2", "11")

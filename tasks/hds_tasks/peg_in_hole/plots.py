@@ -9,11 +9,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.figures import column_width_in, write_png
-
-DPI = 110
-"""The resolution the peg's plots are written at; they are drawn the docs' column wide
-(:func:`hds.figures.column_width_in`)."""
+from hds.figures import DPI, column_width_in, write_png
 
 
 def _save(figure: Any, path: Path) -> None:

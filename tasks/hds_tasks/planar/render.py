@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from hds.figures import column_width_in, write_png
+from hds.figures import DPI, column_width_in, write_png
 from hds.planar import Part, Pose2
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
@@ -26,8 +26,6 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-DPI = 110
-"""The resolution the cell's drawings are written at."""
 FIXED_COLOUR = "#b8bcc4"
 MOVING_COLOUR = "#4a7fc1"
 COMPLIANT_COLOUR = "#e8913a"

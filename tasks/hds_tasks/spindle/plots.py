@@ -7,12 +7,9 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from hds.figures import column_width_in, write_png
+from hds.figures import DPI, column_width_in, write_png
 
 DEFAULT_DEC = "contact"
-DPI = 110
-"""The resolution the table is written at; it is drawn the docs' column wide
-(:func:`hds.figures.column_width_in`)."""
 
 
 def _label(row: Mapping[str, Any]) -> str:
