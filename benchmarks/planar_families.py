@@ -48,6 +48,8 @@ import numpy as np
 import yaml
 from bench_header import machine_line
 
+from hds.user_mappings import display_name
+
 Point = tuple[float, float]
 Document = dict[str, Any]
 
@@ -1219,18 +1221,18 @@ def task_lines(result: dict[str, Any], decs: Sequence[str]) -> list[str]:
         return [f"{head}: FAILED in {result['error']} [{result['wall_time_s']:.0f} s]"]
     runs = result["runs"]
     counts = ", ".join(
-        f"{dec} {runs[dec]['successes']}/{runs[dec]['trials']}"
+        f"{display_name(dec)} {runs[dec]['successes']}/{runs[dec]['trials']}"
         if "successes" in runs[dec]
-        else f"{dec} FAILED"
+        else f"{display_name(dec)} FAILED"
         for dec in decs
     )
     lines = [f"{head}: {counts} [{result['wall_time_s']:.0f} s]"]
     for dec in decs:
         if "error" in runs[dec]:
-            lines.append(f"    {dec}: {runs[dec]['error']}")
+            lines.append(f"    {display_name(dec)}: {runs[dec]['error']}")
         for failed in runs[dec].get("failed_trials", []):
             lines.append(
-                f"    {dec} trial {failed['trial']}: {failed['reason']} in state "
+                f"    {display_name(dec)} trial {failed['trial']}: {failed['reason']} in state "
                 f"{failed['state']}, desired {failed['desired']}, at t = {failed['time_s']} s, "
                 f"pose {failed['pose']}, formation {failed['formation']}"
             )
@@ -1241,7 +1243,7 @@ def table(results: Sequence[dict[str, Any]], decs: Sequence[str], wall_s: float)
     """Per family: tasks, those that failed before running (discovery or demonstration), and
     those with ≥ 5/6 per DEC; overall percentages; wall time."""
     lines = [f"{'family':<16} {'tasks':>5} {'not run':>7}"]
-    lines[0] += "".join(f" {dec + ' ≥5/6':>14}" for dec in decs)
+    lines[0] += "".join(f" {display_name(dec) + ' ≥5/6':>14}" for dec in decs)
     for family in [*FAMILIES, "all"]:
         chosen = [r for r in results if family in ("all", r["family"])]
         if not chosen:
@@ -1273,14 +1275,20 @@ def write_json(path: Path, report: dict[str, Any]) -> None:
 
 
 def main() -> None:
-    from hds_tasks.planar.execution import DECS
+    from hds_tasks.planar.decs import DECS, dec_choice
+
+    from hds.errors import UsageError
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, nargs="+", default=[0])
     parser.add_argument("--per-family", type=int, default=PER_FAMILY)
     parser.add_argument("--families", default=",".join(FAMILIES), help="comma-separated")
     default_decs = [dec for dec in ("contact", "feature") if dec in DECS]
-    parser.add_argument("--decs", default=",".join(default_decs), help=f"of {', '.join(DECS)}")
+    parser.add_argument(
+        "--decs",
+        default=",".join(default_decs),
+        help=f"of {', '.join(DECS)}, or a class of one's own (path/to/file.py:Class)",
+    )
     parser.add_argument("--trials", type=int, default=6)
     parser.add_argument("--budget-s", type=float, default=120.0)
     parser.add_argument("--workers", type=int, default=2)
@@ -1290,8 +1298,10 @@ def main() -> None:
     families, decs = args.families.split(","), args.decs.split(",")
     if unknown := [f for f in families if f not in FAMILIES]:
         parser.error(f"unknown families {unknown}: use {', '.join(FAMILIES)}")
-    if unknown := [dec for dec in decs if dec not in DECS]:
-        parser.error(f"unknown DECs {unknown}: use {', '.join(DECS)}")
+    try:
+        decs = [dec_choice(dec) for dec in decs]  # a class of one's own: its file made absolute
+    except UsageError as error:
+        parser.error(str(error))
     print(machine_line())
     tasks = [
         (task, seed)

@@ -105,8 +105,8 @@ def execute(
     import shutil
     import tempfile
 
+    from hds_tasks.planar.decs import DECS
     from hds_tasks.planar.discovery import discovered_spec
-    from hds_tasks.planar.execution import DECS
     from hds_tasks.planar.run import run_plan
     from hds_tasks.planar.waypoints import record
 

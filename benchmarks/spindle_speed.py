@@ -31,7 +31,7 @@ import time
 from pathlib import Path
 
 from hds_tasks.planar.cell import PlanarSample
-from hds_tasks.planar.execution import DECS, Trial, execute
+from hds_tasks.planar.decs import DECS, Trial, execute
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.spindle.cell import world
 from hds_tasks.spindle.discovery import discover

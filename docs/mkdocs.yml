@@ -63,6 +63,7 @@ nav:
       - Adding force control to a transition: tutorials/force-control.md
       - Your own planar task in YAML: tutorials/planar-task-in-yaml.md
       - "Refinement: let the robot's executions improve the plan": tutorials/refinement.md
+      - Your own DEC on the spindle and on a generated task: tutorials/your-own-dec.md
   - How-to guides:
       - Run sweeps on many cores or a cluster: how-to/sweeps.md
       - Train a policy on a declared cell with Gymnasium: how-to/gymnasium.md
@@ -82,6 +83,7 @@ nav:
           - The hybrid system and its plant: reference/api/runtime.md
           - Automaton and task files: reference/api/automaton.md
           - Task plugins: reference/api/plugins.md
+          - The shipped cells from Python: reference/api/cells.md
           - Experiments and the runner: reference/api/experiments.md
           - Errors: reference/api/errors.md
       - Editor support: reference/editor.md

@@ -1323,7 +1323,8 @@ def run(
             "--dec",
             help="The discrete event controller the plugin offers (the planar plugins: "
             "contact, the contact-driven DEC, the default; feature, the feature-frame DEC; "
-            "replay, paper 1's; force; peg_in_hole: force, the default, or dmp).",
+            "replay, paper 1's; force; peg_in_hole: force, the default, or dmp), or a class "
+            "of one's own, module:Class or path/to/file.py:Class.",
             show_default=False,
         ),
     ] = None,
@@ -1450,7 +1451,8 @@ def refine(
         str | None,
         typer.Option(
             "--dec",
-            help="The discrete event controller (default: the plugin's).",
+            help="The discrete event controller (default: the plugin's), by the plugin's "
+            "name or a class of one's own, module:Class or path/to/file.py:Class.",
             show_default=False,
         ),
     ] = None,

@@ -5,7 +5,9 @@ Conventions inside docs/pages/**/*.md:
 - a fenced block preceded by ``<!-- file: NAME -->`` is written to NAME in the page's folder;
 - a ``console`` block holds ``$ hds ...`` commands, each followed by its exact output;
 - ``python`` blocks run in order in one namespace per page;
-- every block runs in a fresh temporary folder holding a copy of ``examples/``.
+- every block runs in a fresh temporary folder holding a copy of ``examples/``;
+- a console output is compared with the page's up to wall-clock figures (``(16.0 s wall)``,
+  :func:`comparable`): the rest of it is deterministic.
 
 ``python tests/doc_examples.py --update`` rewrites the console outputs in place after a
 deliberate change of output.
@@ -39,6 +41,14 @@ class Block:
     file: str | None
     start: int
     end: int
+
+
+WALL_CLOCK = re.compile(r"\(\d+(?:\.\d+)? s wall\)")
+
+
+def comparable(output: str) -> str:
+    """``output`` with its wall-clock figures masked."""
+    return WALL_CLOCK.sub("(… s wall)", output)
 
 
 def blocks(page: Path) -> list[Block]:

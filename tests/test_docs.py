@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from doc_examples import PAGES, pages, run_page
+from doc_examples import PAGES, comparable, pages, run_page
 
 from hds.cli_docs import markdown_cli_reference
 from hds.spec.models import DemonstrationSpec, StateSpec, TaskSpec
@@ -21,7 +21,9 @@ def test_page_blocks_run_and_outputs_match(page: Path, tmp_path: Path) -> None:
     """Every block of the page runs, its console blocks print what the page says, and the
     figures its blocks draw are the committed ones (``docs/figures.py``)."""
     for command, expected, actual in run_page(page, folder=tmp_path):
-        assert actual == expected, f"$ {command}\n(run python tests/doc_examples.py --update)"
+        assert comparable(actual) == comparable(expected), (
+            f"$ {command}\n(run python tests/doc_examples.py --update)"
+        )
     figures = _docs_figures()
     drawn = figures.drawn_by_page(str(page.relative_to(PAGES)))
     stale = _stale(figures, {image: tmp_path / name for image, name in drawn.items()})

@@ -2,7 +2,8 @@
 supplies the force control the papers lacked.
 
 - :mod:`hds.control.policies`: :class:`DiscreteEventController`, :class:`TransitionPolicy`,
-  :class:`PolicyTable` — φ as one policy per desired transition;
+  :class:`PolicyTable` — φ as one policy per desired transition; :class:`ConvertedCommands`,
+  a φ whose typed commands are converted to the plant's;
 - :mod:`hds.control.force`: :class:`ForceController`, a small CasADi QP per control step;
 - :mod:`hds.control.strategies`: guarded move, force-controlled slide, compliant insertion,
   spiral search — per-transition references for the force controller, declared in the task
@@ -10,7 +11,12 @@ supplies the force control the papers lacked.
 """
 
 from hds.control.force import ForceController, ForceLimits, ForceReference
-from hds.control.policies import DiscreteEventController, PolicyTable, TransitionPolicy
+from hds.control.policies import (
+    ConvertedCommands,
+    DiscreteEventController,
+    PolicyTable,
+    TransitionPolicy,
+)
 from hds.control.strategies import (
     CompliantInsertion,
     ContactState,
@@ -24,6 +30,7 @@ from hds.control.strategies import (
 __all__ = [
     "CompliantInsertion",
     "ContactState",
+    "ConvertedCommands",
     "DiscreteEventController",
     "ForceController",
     "ForceDEC",

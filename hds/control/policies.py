@@ -10,8 +10,8 @@ controller, …).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from collections.abc import Mapping
-from typing import TYPE_CHECKING, ClassVar, Generic, TypeVar
+from collections.abc import Callable, Mapping
+from typing import TYPE_CHECKING, Any, ClassVar, Generic, TypeVar
 
 from hds.automaton import StateId, Transition
 from hds.errors import MappingContractError
@@ -98,3 +98,30 @@ class PolicyTable(DiscreteEventController[ObservationT, CommandT]):
             what = "the goal" if desired is None else f"transition {desired[0]} -> {desired[1]}"
             raise MappingContractError(f"{type(self).__name__} has no policy for {what}")
         return policy.command(context, observation)
+
+
+class ConvertedCommands(DiscreteEventController[ObservationT, CommandT]):
+    """φ that is another φ (``inner``) with each of its commands converted to the plant's type
+    by ``convert``: a user's controller returning a typed command (a dataclass of named
+    velocities) drives a plant that takes an array. The hooks besides :meth:`command`
+    (failure, skip-ahead, parts of the desired event) are ``inner``'s."""
+
+    def __init__(
+        self,
+        inner: DiscreteEventController[ObservationT, Any],
+        convert: Callable[[object], CommandT],
+    ) -> None:
+        self.inner = inner
+        self.convert = convert
+
+    def command(self, context: RunContext, observation: ObservationT) -> CommandT:
+        return self.convert(self.inner(context, observation))
+
+    def failure(self, context: RunContext) -> str | None:
+        return self.inner.failure(context)
+
+    def admits(self, state: StateId, observation: ObservationT, context: RunContext) -> bool:
+        return self.inner.admits(state, observation, context)
+
+    def on_the_way(self, state: StateId, observation: ObservationT, context: RunContext) -> bool:
+        return self.inner.on_the_way(state, observation, context)

@@ -45,6 +45,14 @@ def test_every_family_writes_valid_task_files_the_same_for_a_seed() -> None:
     assert [task.text() for task in families.generate(1)] != [task.text() for task in tasks]
 
 
+def test_the_tutorials_generated_task_is_the_generators() -> None:
+    """The page on one's own DEC shows the first corner task of seed 1 as generated."""
+    page = (BENCHMARK.parents[1] / "docs/pages/tutorials/your-own-dec.md").read_text()
+    shown = page.split("<!-- file: corner-1-0.yaml -->\n```yaml\n")[1].split("```")[0]
+    task = next(task for task in families.generate(1, 1) if task.family == "corner")
+    assert task.name == "corner-1-0" and shown == task.text()
+
+
 def test_a_generated_task_works_the_first_time_with_the_default_dec() -> None:
     """A block slid along a floor into a corner (seed 1, not developed on)."""
     task = next(task for task in families.generate(1, 1) if task.family == "corner")

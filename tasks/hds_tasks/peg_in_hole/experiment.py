@@ -26,6 +26,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 from scipy.spatial.transform import Rotation
 
 from hds.context import TraceRecord
+from hds.control import ForceDEC
 from hds.control.force import Solver
 from hds.experiments import Runner, Sweep, TrialOutput, TrialRecording, canonical_json
 from hds.learning.cartesian_dmp import fit_cartesian
@@ -33,7 +34,7 @@ from hds.learning.dmp import Demonstration, Dmp
 from hds.learning.dmp_library import DmpLibrary
 from hds.plugins import CommaSeparated
 from hds.sim.arm import UnreachablePose
-from hds_tasks.peg_in_hole.force import insert
+from hds_tasks.peg_in_hole.force import dec_choice, insert
 from hds_tasks.peg_in_hole.model import JOINT_NAMES, PEG_DIAMETER_M
 from hds_tasks.peg_in_hole.recording import JointStateLog
 from hds_tasks.peg_in_hole.scene import (
@@ -82,10 +83,11 @@ class PegGeneralizationSettings(BaseModel):
         "joint",
         description="DMP: joint (paper), joint-dtw, joint-hoffmann, joint-amplitude or cartesian.",
     )
-    dec: Literal["dmp", "force"] = Field(
+    dec: str = Field(
         "dmp",
-        description="Controller: the DMP trajectory as is, or the DMP approach then the force "
-        "DEC of peg.yaml (guarded move, spiral search, compliant insertion).",
+        description="Controller: dmp (the DMP trajectory as is), force (the DMP approach, then "
+        "the force DEC of peg.yaml: guarded move, spiral search, compliant insertion), or a "
+        "class of one's own for the force phase, module:Class or path/to/file.py:Class.",
     )
     approach_clearance_m: float = Field(
         0.01,
@@ -146,6 +148,11 @@ class PegGeneralizationSettings(BaseModel):
     angles_deg: Annotated[tuple[float, ...], CommaSeparated] = Field(
         ANGLES_DEG, description="Angles on each circle, comma-separated."
     )
+
+    @field_validator("dec")
+    @classmethod
+    def _known_dec(cls, value: str) -> str:
+        return dec_choice(value)
 
     @field_validator("demos", "executions")
     @classmethod
@@ -417,6 +424,31 @@ def execute(
     return _executed(trial, settings, scene or _worker_scene(settings))[0]
 
 
+def approach(
+    trial: Trial, settings: PegGeneralizationSettings, scene: PegScene
+) -> tuple[float, float | None]:
+    """The trial's hole placed and its DMP trajectory servoed from the start (with a force
+    phase to follow, until the tip is ``approach_clearance_m`` above the plate); when it
+    started (simulated s), and when the peg was inserted (None: not by the trajectory)."""
+    scene.place_hole(np.array(trial.hole_xy_m), settings.hole_tilt_deg, trial.tilt_towards_deg)
+    scene.start_at(trial.joints[0])
+    started = scene.sim.time_s
+    handover = PLATE_TOP_Z_M + settings.approach_clearance_m
+    previous = trial.joints[0]
+    settle = [trial.joints[-1]] * int(settings.settle_s * SERVO_RATE_HZ)
+    inserted_at: float | None = None
+    for target in [*trial.joints[1:], *settle]:
+        scene.servo(target, (target - previous) * SERVO_RATE_HZ)
+        previous = target
+        if scene.stopped:
+            break
+        if settings.dec != "dmp" and scene.tip_pose()[0][2] <= handover:
+            break
+        if inserted_at is None and scene.inserted():
+            inserted_at = scene.sim.time_s - started
+    return started, inserted_at
+
+
 def _executed(
     trial: Trial, settings: PegGeneralizationSettings, scene: PegScene
 ) -> tuple[dict[str, object], list[TraceRecord]]:
@@ -445,30 +477,16 @@ def _executed(
             },
             "attempts": attempts,
         }, trace
-    scene.place_hole(np.array(trial.hole_xy_m), settings.hole_tilt_deg, trial.tilt_towards_deg)
-    scene.start_at(trial.joints[0])
-    started = scene.sim.time_s
-    handover = PLATE_TOP_Z_M + settings.approach_clearance_m
-    previous = trial.joints[0]
-    settle = [trial.joints[-1]] * int(settings.settle_s * SERVO_RATE_HZ)
-    inserted_at: float | None = None
-    for target in [*trial.joints[1:], *settle]:
-        scene.servo(target, (target - previous) * SERVO_RATE_HZ)
-        previous = target
-        if scene.stopped:
-            break
-        if settings.dec == "force" and scene.tip_pose()[0][2] <= handover:
-            break
-        if inserted_at is None and scene.inserted():
-            inserted_at = scene.sim.time_s - started
+    started, inserted_at = approach(trial, settings, scene)
     row: dict[str, object] = {}
-    if settings.dec == "force" and not scene.stopped:
+    if settings.dec != "dmp" and not scene.stopped:
         result, dec = insert(
             scene,
             np.array(trial.believed_xy_m or trial.hole_xy_m),
             np.array(trial.quaternion),
             max_time_s=settings.force_time_s,
             solver=settings.solver,
+            dec=settings.dec,
         )
         inserted_at = scene.sim.time_s - started if result.success else None
         trace = result.context.trace
@@ -484,7 +502,7 @@ def _executed(
                 "reason": result.reason,
                 "states": [str(s) for s in result.path],
                 "time_s": round(result.time_s, 3),
-                "fallbacks": len(dec.controller.fallbacks),
+                "fallbacks": len(dec.controller.fallbacks) if isinstance(dec, ForceDEC) else 0,
             }
         }
         failure = None if result.success else result.reason
@@ -519,7 +537,7 @@ def _executed(
 
 
 @functools.cache
-def _prepare(job_text: str) -> tuple[list[Trial], dict[str, object]]:
+def prepare(job_text: str) -> tuple[list[Trial], dict[str, object]]:
     """The DMP learned and every hole's trajectory, once per worker process (deterministic in
     the settings)."""
     settings = PegGeneralizationSettings.model_validate(json.loads(job_text))
@@ -534,7 +552,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
     """Hole ``spec["index"]`` of the job (the runner's trial function); each worker keeps one
     scene (a trial's outcome does not depend on the trials before it: ``start_at`` resets the
     arm, the sensor and the force filter)."""
-    trials, _ = _prepare(canonical_json(job))
+    trials, _ = prepare(canonical_json(job))
     settings = PegGeneralizationSettings.model_validate(job)
     scene = _worker_scene(settings)
     scene.recorded = [] if record else None
@@ -606,7 +624,7 @@ def run(settings: PegGeneralizationSettings, runner: Runner) -> dict[str, Any]:
     """The experiment's JSON object (DESIGN §5, experiment outputs)."""
     started = time.perf_counter()
     trials = sweep(settings)
-    planned, info = _prepare(canonical_json(trials.job))
+    planned, info = prepare(canonical_json(trials.job))
     rows = runner.run(trials)
     original, holes = rows[0], rows[1:]
     rate = {

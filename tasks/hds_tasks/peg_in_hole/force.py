@@ -2,7 +2,8 @@
 of ``peg.yaml`` (guarded move to the plate, spiral search for the hole, compliant insertion),
 run through :class:`~hds.runtime.HybridSystem`.
 
-- Plant: the command is the peg tip's linear velocity (world, m/s); each control step is one
+- Plant: the command is the peg tip's linear velocity (world, m/s; a user's DEC returns it as
+  a :class:`TipVelocity`); each control step is one
   servo period (125 Hz), turned into joint velocities by resolved-rate control that also holds
   the tool's orientation; the UR5's protective stop is the plant's fault.
 - ψ: from the wrist force and the tip height (forward kinematics of the joint states) above the
@@ -22,13 +23,22 @@ import numpy as np
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation
 from hds.context import RunContext
+from hds.control import ConvertedCommands, DiscreteEventController
 from hds.control.force import Array, ForceController, ForceLimits
 from hds.control.strategies import ContactState, ForceDEC, strategy_from_spec
 from hds.debounce import Debouncer
+from hds.errors import MappingContractError, UsageError
 from hds.monitor import EventDetector, ProcessMonitor
 from hds.planning import FixedPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec import TaskSpec, read_task
+from hds.user_mappings import (
+    REFERENCE_FORM,
+    absolute_reference,
+    construct,
+    is_reference,
+    load_class,
+)
 from hds_tasks.peg_in_hole.scene import CONTACT_DAMPING_N_S_M as POINT_DAMPING_N_S_M
 from hds_tasks.peg_in_hole.scene import (
     INSERTION_DEPTH_M,
@@ -136,29 +146,97 @@ class PegDetector(EventDetector[PegObservation]):
         return None if visit is None else visit.item
 
 
+@dataclass(frozen=True)
+class TipVelocity:
+    """A peg DEC's command: the tip's linear velocity (world frame, m/s) until the next servo
+    period; the tool's orientation is held."""
+
+    vx_m_s: float = 0.0
+    vy_m_s: float = 0.0
+    vz_m_s: float = 0.0
+
+
+def tip_command(command: object) -> Array:
+    """A DEC's command as the plant's array: a :class:`TipVelocity`, or three numbers."""
+    if isinstance(command, TipVelocity):
+        return np.array([command.vx_m_s, command.vy_m_s, command.vz_m_s])
+    if isinstance(command, np.ndarray | list | tuple) and np.shape(command) == (3,):
+        return np.asarray(command, dtype=np.float64)
+    raise MappingContractError(
+        "a peg DEC's command() must return a TipVelocity (or the array (vx, vy, vz)), not "
+        f"{type(command).__name__}"
+    )
+
+
+@dataclass(frozen=True)
+class PegDecInputs:
+    """What a peg DEC is built from (a user's: ``MyDEC(inputs)``): the task (its
+    ``controllers:`` strategies), where the robot believes the hole's mouth is, the QP solver."""
+
+    spec: TaskSpec
+    goal_position_m: Array
+    """The believed centre of the hole's mouth (world, m)."""
+    solver: str = "daqp"
+
+    def force_controller(self) -> ForceController:
+        """The cell's force/impedance controller (CasADi QP): the speed, acceleration and
+        force caps (``FORCE_LIMIT_N``) and the contact's measured stiffness."""
+        limits = ForceLimits(
+            np.full(3, MAX_VELOCITY_M_S),
+            np.full(3, MAX_ACCELERATION_M_S2),
+            FORCE_LIMIT_N,
+            magnitude_n=FORCE_LIMIT_N,
+        )
+        return ForceController(
+            3,
+            1.0 / SERVO_RATE_HZ,
+            limits,
+            solver=self.solver,
+            admittance_m_s_n=ADMITTANCE_M_S_N,
+            stiffness_n_m=CONTACT_STIFFNESS_N_M,
+            damping_n_s_m=CONTACT_DAMPING_N_S_M,
+        )
+
+
 def force_dec(
     spec: TaskSpec, goal_position: Array, *, solver: str = "daqp"
 ) -> ForceDEC[PegObservation]:
     """φ: the strategies of ``spec``'s controllers through one force controller."""
-    limits = ForceLimits(
-        np.full(3, MAX_VELOCITY_M_S),
-        np.full(3, MAX_ACCELERATION_M_S2),
-        FORCE_LIMIT_N,
-        magnitude_n=FORCE_LIMIT_N,
-    )
-    controller = ForceController(
-        3,
-        1.0 / SERVO_RATE_HZ,
-        limits,
-        solver=solver,
-        admittance_m_s_n=ADMITTANCE_M_S_N,
-        stiffness_n_m=CONTACT_STIFFNESS_N_M,
-        damping_n_s_m=CONTACT_DAMPING_N_S_M,
-    )
     strategies = {c.transition: strategy_from_spec(c) for c in spec.controllers}
     return ForceDEC(
-        strategies, controller, lambda o: o.contact, goal_position=np.asarray(goal_position)
+        strategies,
+        PegDecInputs(spec, goal_position, solver).force_controller(),
+        lambda o: o.contact,
+        goal_position=np.asarray(goal_position),
     )
+
+
+DECS = ("force", "dmp")
+"""The plugin's DECs: the force DEC after the DMP approach, the DMP trajectory alone."""
+
+
+def dec_choice(text: str) -> str:
+    """A DEC named on the command line: one of :data:`DECS`, or a user's class for the force
+    phase (checked now, its file's path made absolute for workers); a usage error otherwise."""
+    if text in DECS:
+        return text
+    if is_reference(text):
+        load_class(text, DiscreteEventController)  # its errors name the reference as given
+        return absolute_reference(text)
+    raise UsageError(
+        f"unknown DEC {text!r} for peg_in_hole: use {', '.join(DECS)}, or a class, {REFERENCE_FORM}"
+    )
+
+
+def peg_dec(choice: str, inputs: PegDecInputs) -> DiscreteEventController[PegObservation, Array]:
+    """φ of the force phase: the force DEC (``force``), or the user's class ``choice`` names
+    (:func:`dec_choice`), built as ``Class(inputs)``."""
+    if choice == "force":
+        return force_dec(inputs.spec, inputs.goal_position_m, solver=inputs.solver)
+    users: DiscreteEventController[PegObservation, object] = construct(
+        load_class(choice, DiscreteEventController), inputs
+    )
+    return ConvertedCommands(users, tip_command)
 
 
 def insert(
@@ -169,14 +247,16 @@ def insert(
     max_time_s: float,
     spec: TaskSpec | None = None,
     solver: str = "daqp",
-    dec: ForceDEC[PegObservation] | None = None,
-) -> tuple[RunResult, ForceDEC[PegObservation]]:
-    """From wherever the arm is (above the plate, free), insert with the force DEC (by default
-    the strategies of ``spec``, the shipped ``peg.yaml`` unless given)."""
+    dec: str | DiscreteEventController[PegObservation, Array] = "force",
+) -> tuple[RunResult, DiscreteEventController[PegObservation, Array]]:
+    """From wherever the arm is (above the plate, free), insert with ``dec``: the force DEC
+    (the strategies of ``spec``, the shipped ``peg.yaml`` unless given), a user's class by
+    reference, or a DEC built already."""
     spec = spec or read_task(TASK_FILE)
     automaton = Automaton.from_spec(spec)
     goal = np.array([*believed_hole_xy_m, PLATE_TOP_Z_M])
-    dec = dec or force_dec(spec, goal, solver=solver)
+    if isinstance(dec, str):
+        dec = peg_dec(dec, PegDecInputs(spec, goal, solver))
     system = HybridSystem(
         automaton, ProcessMonitor(PegDetector()), FixedPathPlanner(automaton, PATH), dec
     )

@@ -10,6 +10,7 @@ from pathlib import Path
 from typing import Any
 
 from hds.figures import DPI, column_width_in, write_png
+from hds.user_mappings import display_name
 
 
 def _save(figure: Any, path: Path) -> None:
@@ -64,7 +65,7 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
 def report(result: Mapping[str, Any]) -> str:
     """Success per radius and the failures, as text."""
     lines = [
-        f"peg-generalization · variant {result['variant']} · dec {result['dec']} · "
+        f"peg-generalization · variant {result['variant']} · dec {display_name(result['dec'])} · "
         f"hole noise {result['hole_noise_mm']} mm · seed {result['seed']}",
         f"original hole: {'inserted' if result['original']['success'] else 'failed'}",
     ]
@@ -148,7 +149,7 @@ def results_table(results: list[Mapping[str, Any]]) -> str:
         original, cells, mean_time = _outcome_cells(result)
         peak = max(hole["peak_force_n"] for hole in result["holes"])
         lines.append(
-            f"| `{result['variant']}` | {result['dec']} | {result['seed']} | "
+            f"| `{result['variant']}` | {display_name(result['dec'])} | {result['seed']} | "
             f"{result['hole_noise_mm']:g} | {original} | {cells} | {failed} | {peak:.0f} | "
             f"{mean_time} | {result['wall_time_s']:g} |"
         )
@@ -177,7 +178,7 @@ def robustness_table(results: list[Mapping[str, Any]], *, stiffness: bool = Fals
         original, cells, mean_time = _outcome_cells(result)
         contacts = f" {settings['contact_stiffness_n_mm']:g} |" if stiffness else ""
         lines.append(
-            f"| {result['dec']} | {result['seed']} | {result['hole_noise_mm']:g} | "
+            f"| {display_name(result['dec'])} | {result['seed']} | {result['hole_noise_mm']:g} | "
             f"{settings['clearance_mm']:g} | {settings['hole_tilt_deg']:g} |{contacts} "
             f"{original} | {cells} | {stops} | {peak:.1f} | {fallbacks} | {mean_time} |"
         )

@@ -4,7 +4,8 @@ Each trial: the DMP learned from the five scripted demonstrations takes the peg 
 original hole towards where the robot believes the hole is, ``HOLE_ERROR_MM`` off in a direction
 drawn from the seed (a calibration error), then (``--dec force``, the default) the force DEC
 runs the path free → on-surface → in-hole → inserted with the strategies declared per
-transition in ``peg.yaml``; ``--dec dmp`` runs the DMP trajectory alone. The trials are the
+transition in ``peg.yaml`` (or a user's class, ``--dec path/to/file.py:Class``, runs it);
+``--dec dmp`` runs the DMP trajectory alone. The trials are the
 ``peg-generalization`` experiment's, at radius 0, through the caller's runner.
 """
 
@@ -17,26 +18,22 @@ from typing import Any
 
 import numpy as np
 
-from hds.errors import UsageError
 from hds.experiments import Runner
 from hds.plugins import RunRequest
 from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings, sweep
-from hds_tasks.peg_in_hole.force import PATH
+from hds_tasks.peg_in_hole.force import PATH, dec_choice
 
 HOLE_ERROR_MM = 2.0
 """How far off the robot believes the hole is in every trial."""
-DECS = ("force", "dmp")
 
 
 def run_plan(request: RunRequest, runner: Runner) -> dict[str, Any]:
     """``trials`` insertions into the original hole; successes, times, located failures."""
-    dec = request.dec or "force"
-    if dec not in DECS:
-        raise UsageError(f"unknown DEC {dec!r} for peg_in_hole: use {', '.join(DECS)}")
+    dec = dec_choice(request.dec or "force")
     started = time.perf_counter()
     settings = PegGeneralizationSettings(
         seed=request.seed,
-        dec="force" if dec == "force" else "dmp",
+        dec=dec,
         hole_noise_mm=HOLE_ERROR_MM,
         radii_mm=(0.0,),
         angles_deg=(0.0,),
@@ -52,7 +49,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, Any]:
         "dec": dec,
         "seed": request.seed,
         "settings": {"hole_error_mm": HOLE_ERROR_MM, **settings.model_dump(mode="json")},
-        "path": list(PATH) if dec == "force" else [],
+        "path": [] if dec == "dmp" else list(PATH),
         "successes": len(times),
         "trials": request.trials,
         "mean_time_s": round(float(np.mean(times)), 3) if times else None,

@@ -12,13 +12,12 @@ from __future__ import annotations
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Literal, TypeVar, get_args
+from typing import TypeVar
 
 import numpy as np
 
 from hds.automaton import Automaton, StateId
-from hds.control import DiscreteEventController
-from hds.errors import UsageError
+from hds.control import ConvertedCommands, DiscreteEventController
 from hds.monitor import ProcessMonitor
 from hds.planar import Pose2
 from hds.planning import EventPathPlanner
@@ -28,16 +27,12 @@ from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import CellModel, calibrate
 from hds_tasks.planar.cell import Array, PlanarSample
 from hds_tasks.planar.contact_driven import ContactDrivenController
+from hds_tasks.planar.decs import DecInputs, build_dec
 from hds_tasks.planar.explain import Explanation, Failure, explain
-from hds_tasks.planar.feature_frame import (
-    FeatureFrameController,
-    FeatureSegment,
-    feature_segments_of,
-)
-from hds_tasks.planar.force_replay import ForceReplayController, planar_force_controller
+from hds_tasks.planar.feature_frame import FeatureSegment, feature_segments_of
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog, log_digest
 from hds_tasks.planar.monitor import PlanarDetector
-from hds_tasks.planar.replay import ReplayController, ReplaySegment, segments_of
+from hds_tasks.planar.replay import ReplaySegment, segments_of
 from hds_tasks.planar.segmentation import task_refiner
 from hds_tasks.planar.world import PlanarWorld
 
@@ -92,20 +87,6 @@ class PlanarPlant(Plant[PlanarSample, Array]):
         return FORCE_LIMIT if self._forces.mean() > self.limit_n else None
 
 
-DecName = Literal["contact", "feature", "replay", "force"]
-"""The DECs: the contact-driven DEC (default), the feature-frame DEC it grew from, paper 1's
-entry-relative replay, and the replay with the push force-controlled."""
-DECS: tuple[DecName, ...] = get_args(DecName)
-
-
-def dec_name(text: str) -> DecName:
-    """A DEC named on the command line; a usage error for any other name."""
-    for name in DECS:
-        if text == name:
-            return name
-    raise UsageError(f"unknown DEC {text!r}: use {', '.join(DECS)}")
-
-
 @dataclass(frozen=True)
 class Trial:
     """One execution: the cell's seed, the start pose, and what drives it."""
@@ -119,7 +100,9 @@ class Trial:
     skip_ahead: bool = True
     noise_seed: int | None = None
     """Its own actuation-noise stream on the cell of ``seed`` (None: the cell's stream)."""
-    dec: DecName = "contact"
+    dec: str = "contact"
+    """The DEC: one of :data:`~hds_tasks.planar.decs.DECS`, or a user's class reference
+    (:func:`~hds_tasks.planar.decs.dec_choice`)."""
     randomise: bool = True
     """On a randomised cell (the scene's variation), or the nominal one."""
     placement_m: tuple[tuple[str, float, float], ...] | None = None
@@ -202,83 +185,93 @@ def execute(
     return done.result, done.peak_force_n
 
 
-def run_trial(
-    trial: Trial,
-    spec: TaskSpec,
-    automaton: Automaton,
-    planner: EventPathPlanner,
-    skills: Skills,
-    demonstration: str | None = None,
-    *,
-    record: bool = False,
-    gui: bool = False,
-) -> Execution:
-    """Run one trial on a fresh cell. With ``demonstration`` the DEC copies that
-    demonstration's own segments along its path (until the first replanning); ``record`` keeps
-    every observation; ``gui`` shows the cell in PyBullet's window (a display is needed)."""
-    scene = spec.scene
-    if scene is None:
-        raise ValueError(f"task {spec.name!r} declares no scene")
-    placement = None if trial.placement_m is None else {n: (x, y) for n, x, y in trial.placement_m}
-    world = PlanarWorld(
-        scene,
-        seed=trial.seed,
-        randomise=trial.randomise,
-        noise_seed=trial.noise_seed,
-        offsets_m=placement,
-        gui=gui,
-    )
-    try:
-        world.reset(Pose2(*trial.start_pose))
-        every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
-        stream = trial.seed if trial.noise_seed is None else trial.noise_seed
-        believed = (
-            calibrate(scene, world.offsets_m(), np.random.default_rng([stream, CALIBRATION_STREAM]))
-            if trial.calibration_m is None
-            else {name: [x, y, turn] for name, x, y, turn in trial.calibration_m}
+@dataclass
+class TrialCell:
+    """One trial's cell, opened: the simulated world and the plant over it, the robot's belief
+    of the cell, ψ and α (the process monitor), and what its DEC is built from."""
+
+    trial: Trial
+    world: PlanarWorld
+    plant: PlanarPlant
+    model: CellModel
+    monitor: ProcessMonitor[PlanarSample]
+    inputs: DecInputs
+
+    @classmethod
+    def open(
+        cls,
+        trial: Trial,
+        spec: TaskSpec,
+        automaton: Automaton,
+        skills: Skills,
+        demonstration: str | None = None,
+        *,
+        record: bool = False,
+        gui: bool = False,
+    ) -> TrialCell:
+        """A fresh cell for ``trial`` (close it with :meth:`close`). With ``demonstration``
+        the DEC copies that demonstration's own segments along its path (until the first
+        replanning); ``record`` keeps every observation; ``gui`` shows the cell in PyBullet's
+        window (a display is needed)."""
+        scene = spec.scene
+        if scene is None:
+            raise ValueError(f"task {spec.name!r} declares no scene")
+        placement = (
+            None if trial.placement_m is None else {n: (x, y) for n, x, y in trial.placement_m}
         )
-        model = CellModel(scene, believed)
-        monitor = ProcessMonitor(PlanarDetector(automaton, model, task_refiner(spec), every))
-        limit_n = FORCE_LIMIT_FACTOR * scene.robot.max_force_n
-        dec: DiscreteEventController[PlanarSample, Array]
-        if trial.dec in ("contact", "feature"):
-            segments, schedule = every_and_own(skills.feature, demonstration)
-            force = planar_force_controller(
-                world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
+        world = PlanarWorld(
+            scene,
+            seed=trial.seed,
+            randomise=trial.randomise,
+            noise_seed=trial.noise_seed,
+            offsets_m=placement,
+            gui=gui,
+        )
+        try:
+            world.reset(Pose2(*trial.start_pose))
+            every = max(1, round(1 / LOG_RATE_HZ / world.sim.dt_s))
+            stream = trial.seed if trial.noise_seed is None else trial.noise_seed
+            believed = (
+                calibrate(
+                    scene, world.offsets_m(), np.random.default_rng([stream, CALIBRATION_STREAM])
+                )
+                if trial.calibration_m is None
+                else {name: [x, y, turn] for name, x, y, turn in trial.calibration_m}
             )
-            if trial.dec == "contact":
-                dec = ContactDrivenController(
-                    segments,
-                    schedule,
-                    model=model,
-                    controller=force,
-                    max_velocity=world.max_velocity,
-                    refinements=spec.refine,
-                )
-            else:
-                dec = FeatureFrameController(
-                    segments,
-                    schedule,
-                    model=model,
-                    controller=force,
-                    max_velocity=world.max_velocity,
-                )
-        else:
-            replay, own = every_and_own(skills.replay, demonstration)
-            if trial.dec == "force":
-                dec = ForceReplayController(
-                    replay,
-                    own,
-                    max_velocity=world.max_velocity,
-                    controller=planar_force_controller(
-                        world.max_velocity, world.sim.dt_s, limit_n, scene.contact_stiffness_n_m
-                    ),
-                    cell=model,
-                )
-            else:
-                dec = ReplayController(replay, own, max_velocity=world.max_velocity)
-        system = HybridSystem(automaton, monitor, planner, dec)
-        plant = PlanarPlant(world, keep=record, realtime=gui)
+            model = CellModel(scene, believed)
+            monitor = ProcessMonitor(PlanarDetector(automaton, model, task_refiner(spec), every))
+            features, feature_schedule = every_and_own(skills.feature, demonstration)
+            replay, replay_schedule = every_and_own(skills.replay, demonstration)
+            inputs = DecInputs(
+                spec,
+                automaton,
+                features,
+                feature_schedule,
+                replay,
+                replay_schedule,
+                model,
+                world.max_velocity,
+                world.sim.dt_s,
+                FORCE_LIMIT_FACTOR * scene.robot.max_force_n,
+            )
+        except BaseException:
+            world.close()
+            raise
+        return cls(
+            trial, world, PlanarPlant(world, keep=record, realtime=gui), model, monitor, inputs
+        )
+
+    def run(
+        self,
+        planner: EventPathPlanner,
+        dec: DiscreteEventController[PlanarSample, Array],
+        waypoint_starts_s: Mapping[str, Sequence[float]] | None = None,
+    ) -> Execution:
+        """The trial's plan executed by ``dec`` through :class:`~hds.runtime.HybridSystem`
+        (ψ, α from :attr:`monitor`, ξ ``planner``); a failure explained in words (pointing at
+        the waypoints of ``waypoint_starts_s`` where it can)."""
+        trial, plant = self.trial, self.plant
+        system = HybridSystem(self.inputs.automaton, self.monitor, planner, dec)
         result = system.run(
             plant,
             trial.start,
@@ -290,31 +283,53 @@ def run_trial(
         if (
             result.success
             and plant.last is not None
-            and not world.cell.at_goal_pose(plant.last.pose)
+            and not self.world.cell.at_goal_pose(plant.last.pose)
         ):
             result = replace(result, success=False, reason=GOAL_POSE)
         explanation = None
         if not result.success:
-            contact = dec if isinstance(dec, ContactDrivenController) else None
+            inner = dec.inner if isinstance(dec, ConvertedCommands) else dec
+            contact = inner if isinstance(inner, ContactDrivenController) else None
             failure = Failure(
                 result,
                 plant.last,
-                model,
+                self.model,
                 None if contact is None else contact.last,
                 None if contact is None else contact.notes,
                 plant.peak_force_n,
                 plant.limit_n,
                 trial.max_time_s,
             )
-            explanation = explain(failure, spec, skills.waypoint_starts_s)
+            explanation = explain(failure, self.inputs.spec, waypoint_starts_s or {})
         return Execution(
             result,
             plant.peak_force_n,
             plant.last,
-            world.offsets_m(),
-            world.friction,
+            self.world.offsets_m(),
+            self.world.friction,
             tuple(plant.samples or ()),
             explanation,
         )
+
+    def close(self) -> None:
+        """Disconnect the cell's simulator."""
+        self.world.close()
+
+
+def run_trial(
+    trial: Trial,
+    spec: TaskSpec,
+    automaton: Automaton,
+    planner: EventPathPlanner,
+    skills: Skills,
+    demonstration: str | None = None,
+    *,
+    record: bool = False,
+    gui: bool = False,
+) -> Execution:
+    """Run one trial on a fresh cell with the DEC ``trial.dec`` (see :meth:`TrialCell.open`)."""
+    cell = TrialCell.open(trial, spec, automaton, skills, demonstration, record=record, gui=gui)
+    try:
+        return cell.run(planner, build_dec(trial.dec, cell.inputs), skills.waypoint_starts_s)
     finally:
-        world.close()
+        cell.close()

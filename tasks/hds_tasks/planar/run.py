@@ -28,7 +28,8 @@ from hds.experiments import Runner, Sweep, TrialOutput, canonical_json, digest
 from hds.planning import LeastCostPlanner, resolve_weights
 from hds.plugins import RunRequest, resolve_logs, with_demonstration_logs
 from hds.spec.loader import read_task_document
-from hds_tasks.planar.execution import Skills, Trial, dec_name, run_trial
+from hds_tasks.planar.decs import dec_choice
+from hds_tasks.planar.execution import Skills, Trial, run_trial
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.planar.trial_record import outcome, recording_of
@@ -150,22 +151,27 @@ def _prepare(job_text: str) -> _Prepared:
     )
 
 
-def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
-    """Trial ``spec["trial"]`` of the job (the runner's trial function)."""
+def trial_of(job: Mapping[str, Any], k: int) -> tuple[_Prepared, Trial]:
+    """Trial ``k`` of a job on its cell (``cell_seed``), and what every trial shares."""
     prepared = _prepare(canonical_json(job))
-    k = int(spec["trial"])
     cell = cell_seed(int(job["seed"]), k)
-    scene = prepared.spec.scene
-    pose = start_poses(scene, np.random.default_rng(cell), 1)[0]
-    run = Trial(
+    pose = start_poses(prepared.spec.scene, np.random.default_rng(cell), 1)[0]
+    return prepared, Trial(
         cell,
         (pose.x_m, pose.y_m, pose.theta_rad),
         prepared.start,
         prepared.goal,
         float(job["max_time_s"]),
         bool(job["replan"]),
-        dec=dec_name(str(job["dec"])),
+        dec=dec_choice(str(job["dec"])),
     )
+
+
+def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
+    """Trial ``spec["trial"]`` of the job (the runner's trial function)."""
+    k = int(spec["trial"])
+    prepared, run = trial_of(job, k)
+    cell = run.seed
     done = run_trial(
         run,
         prepared.spec,
@@ -199,7 +205,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
 
 def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
     """The trials of ``hds run`` as a sweep (the task and its logs checked here, first)."""
-    name = dec_name(request.dec or "contact")
+    name = dec_choice(request.dec or "contact")
     task_file = Path(request.task_file).resolve()
     spec, logs = load(task_file, request.demonstrations)
     job = {

@@ -29,7 +29,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.errors import UnknownNameError
@@ -38,13 +38,13 @@ from hds.experiments import Runner, Sweep, TrialOutput, canonical_json
 from hds.planning import EventPathPlanner, FixedPathPlanner, LeastCostPlanner, resolve_weights
 from hds.plugins import CommaSeparated, RunRequest, resolve_logs, with_demonstration_logs
 from hds.spec.loader import read_task_document
+from hds.user_mappings import file_label
+from hds_tasks.planar.decs import dec_choice
 from hds_tasks.planar.execution import (
     FORCE_FILTER_S,
     FORCE_LIMIT_FACTOR,
-    DecName,
     Skills,
     Trial,
-    dec_name,
     run_trial,
 )
 from hds_tasks.planar.logs import PlanarLog
@@ -65,13 +65,13 @@ class SpindleTableSettings(BaseModel):
         0, description="Seed of the randomised cells (trial k: same cell in every row)."
     )
     trials: int = Field(20, ge=1, description="Executions per row.")
-    dec: Annotated[tuple[DecName, ...], CommaSeparated] = Field(
+    dec: Annotated[tuple[str, ...], CommaSeparated] = Field(
         ("contact",),
         min_length=1,
         description="Controllers, comma-separated, side by side: contact (the contact-driven "
         "DEC, the default), feature (the feature-frame DEC it replaced), replay (paper 1's "
         "entry-relative replay, the baseline), force (the replay with the push "
-        "force-controlled).",
+        "force-controlled), or a class of one's own, module:Class or path/to/file.py:Class.",
     )
     replanning: Literal["off", "on", "both"] = Field(
         "both", description="Rows without replanning (the paper), with it, or both."
@@ -93,6 +93,13 @@ class SpindleTableSettings(BaseModel):
         "demonstration was recorded on (actuation noise drawn anew per trial).",
     )
 
+    @field_validator("dec")
+    @classmethod
+    def _known_decs(cls, value: tuple[str, ...]) -> tuple[str, ...]:
+        """Every DEC one of the plugin's or a user's class that loads (a file's path made
+        absolute, for workers in another folder)."""
+        return tuple(dec_choice(name) for name in value)
+
 
 @dataclass(frozen=True)
 class Row:
@@ -109,7 +116,7 @@ class Row:
     start_pose: tuple[float, float, float]
     recorded_seed: int
     """The seed of the cell the (first) replayed demonstration was recorded on."""
-    dec: DecName = "contact"
+    dec: str = "contact"
 
     @property
     def identity(self) -> dict[str, Any]:
@@ -166,7 +173,7 @@ class Table:
         return self._planners[name]
 
     def row(
-        self, kind: Literal["demonstrated", "epp"], name: str, dec: DecName, replanning: bool
+        self, kind: Literal["demonstrated", "epp"], name: str, dec: str, replanning: bool
     ) -> Row:
         """The row of demonstration ``name`` (kind ``demonstrated``) or of the EPP path of
         disposition ``name`` (kind ``epp``)."""
@@ -240,7 +247,7 @@ def _start(log: PlanarLog) -> tuple[float, float, float]:
     return x, y, theta
 
 
-def _job(
+def job_of(
     task_file: Path, logs: Mapping[str, PlanarLog], settings: SpindleTableSettings
 ) -> dict[str, Any]:
     """What every trial shares, as pure data (the task by path and content)."""
@@ -263,24 +270,33 @@ def _prepare(job_text: str) -> Table:
     return Table.of(spec, logs, job.get("weights"), execution_outcomes(job, automaton))
 
 
+def trial_of(job: Mapping[str, Any], spec: Mapping[str, Any]) -> tuple[Table, Row, Trial]:
+    """Trial ``spec["trial"]`` of the row ``spec`` names, the row and the job's table."""
+    table = _prepare(canonical_json(job))
+    row = table.row(spec["kind"], spec["name"], dec_choice(spec["dec"]), bool(spec["replanning"]))
+    seed = cell_seed(int(job["seed"]), int(spec["trial"]))
+    recorded = job["cells"] == "recorded"
+    return (
+        table,
+        row,
+        Trial(
+            row.recorded_seed if recorded else seed,
+            row.start_pose,
+            row.path[0],
+            row.path[-1],
+            float(job["max_time_s"]),
+            row.replanning,
+            bool(job["skip_ahead"]),
+            seed if recorded else None,
+            row.dec,
+        ),
+    )
+
+
 def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> TrialOutput:
     """Trial ``spec["trial"]`` of the row ``spec`` names (the runner's trial function)."""
-    table = _prepare(canonical_json(job))
-    row = table.row(spec["kind"], spec["name"], dec_name(spec["dec"]), bool(spec["replanning"]))
+    table, row, run = trial_of(job, spec)
     k = int(spec["trial"])
-    seed = cell_seed(int(job["seed"]), k)
-    recorded = job["cells"] == "recorded"
-    run = Trial(
-        row.recorded_seed if recorded else seed,
-        row.start_pose,
-        row.path[0],
-        row.path[-1],
-        float(job["max_time_s"]),
-        row.replanning,
-        bool(job["skip_ahead"]),
-        seed if recorded else None,
-        row.dec,
-    )
     done = run_trial(
         run,
         table.spec,
@@ -303,7 +319,7 @@ def trial(job: Mapping[str, Any], spec: Mapping[str, Any], record: bool) -> Tria
         replanning = "replan" if row.replanning else "strict"
         recording = recording_of(
             done,
-            f"{row.name}-{row.dec}-{replanning}-trial-{k:04d}",
+            f"{row.name}-{file_label(row.dec)}-{replanning}-trial-{k:04d}",
             {
                 "task_file": job["task_file"],
                 "trial": k,
@@ -328,7 +344,7 @@ def sweep(
     table or ``hds run`` runs them: one result file serves both)."""
     return Sweep(
         "spindle-table",
-        {**_job(task_file, logs, settings), **(planning or {})},
+        {**job_of(task_file, logs, settings), **(planning or {})},
         [{**row.identity, "trial": k} for row in rows for k in range(settings.trials)],
         trial,
         label,
@@ -418,14 +434,14 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
     settings = SpindleTableSettings(
         seed=request.seed,
         trials=request.trials,
-        dec=(dec_name(request.dec or "contact"),),
+        dec=(dec_choice(request.dec or "contact"),),
         replanning="on" if request.replan else "off",
         dispositions=(request.disposition or "balanced",),
     )
     planning = executions_job(request)
     automaton = Automaton.from_spec(spec)
     table = Table.of(spec, logs, planning["weights"], execution_outcomes(planning, automaton))
-    dec = dec_name(request.dec or "contact")
+    dec = dec_choice(request.dec or "contact")
     row = table.row("epp", request.disposition or "balanced", dec, request.replan)
     outcomes = runner.run(sweep(task_file, logs, [row], settings, "run", planning))
     return {

@@ -8,20 +8,22 @@ from pathlib import Path
 from typing import Any
 
 from hds.figures import DPI, column_width_in, write_png
+from hds.user_mappings import display_name
 
 DEFAULT_DEC = "contact"
 
 
 def _label(row: Mapping[str, Any]) -> str:
     name = row["name"] if row["kind"] == "demonstrated" else f"EPP {row['disposition']}"
-    return name if row["dec"] == DEFAULT_DEC else f"{name} ({row['dec']})"
+    return name if row["dec"] == DEFAULT_DEC else f"{name} ({display_name(row['dec'])})"
 
 
 def report(result: Mapping[str, Any]) -> str:
     """One line per row: path, successes/trials, mean time, failures and where they happened."""
     settings = result["settings"]
     lines = [
-        f"spindle-table · dec {','.join(settings['dec'])} · {settings['trials']} trials per row · "
+        f"spindle-table · dec {','.join(map(display_name, settings['dec']))} · "
+        f"{settings['trials']} trials per row · "
         f"{settings['cells']} cells · seed {result['seed']}",
     ]
     for row in result["rows"]:
@@ -48,7 +50,8 @@ def markdown_table(result: Mapping[str, Any]) -> str:
         time_s = "—" if row["mean_time_s"] is None else f"{row['mean_time_s']:.2f}"
         failures = ", ".join(f"{k}: {v}" for k, v in row["failures"].items()) or "none"
         lines.append(
-            f"| {_label(row)} | {row['dec']} | {'on' if row['replanning'] else 'off'} | "
+            f"| {_label(row)} | {display_name(row['dec'])} | "
+            f"{'on' if row['replanning'] else 'off'} | "
             f"{row['successes']}/{row['trials']} | {time_s} | {failures} | {row['kind']} | "
             f"`{' → '.join(map(str, row['path']))}` |"
         )
@@ -104,7 +107,8 @@ def plot(result: Mapping[str, Any], path: Path) -> None:
     )
     settings = result["settings"]
     figure.suptitle(
-        f"spindle-table: dec {','.join(settings['dec'])}, {settings['trials']} trials per row,\n"
+        f"spindle-table: dec {','.join(map(display_name, settings['dec']))}, "
+        f"{settings['trials']} trials per row,\n"
         f"{settings['cells']} cells, seed {result['seed']}",
         fontsize=10,
     )
@@ -147,7 +151,8 @@ def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
                     else "—"
                 )
                 lines.append(
-                    f"| {name} | {dec} | {'on' if replanning else 'off'} | {epp_range} | "
+                    f"| {name} | {display_name(dec)} | {'on' if replanning else 'off'} | "
+                    f"{epp_range} | "
                     f"{_percent(rate)} | {_percent(demonstrated)} | {versus} | {quickest} |"
                 )
     return "\n".join(lines) + "\n"
