@@ -7,6 +7,7 @@ every family on a seed no change was tuned on in the slow one
 from __future__ import annotations
 
 import importlib.util
+import subprocess
 import sys
 from pathlib import Path
 from types import ModuleType
@@ -16,6 +17,7 @@ import pytest
 from hds.spec import parse_task
 
 BENCHMARK = Path(__file__).resolve().parents[2] / "benchmarks" / "planar_families.py"
+USER_DECS = Path(__file__).resolve().parents[1] / "data" / "user_decs" / "planar_decs.py"
 
 
 def _families() -> ModuleType:
@@ -54,11 +56,24 @@ def test_the_tutorials_generated_task_is_the_generators() -> None:
 
 
 def test_a_generated_task_works_the_first_time_with_the_default_dec() -> None:
-    """A block slid along a floor into a corner (seed 1, not developed on)."""
+    """A block slid along a floor into a corner (seed 1, not developed on); a user's DEC (the
+    replay, its commands typed) runs beside it and gives the shipped replay's trials."""
     task = next(task for task in families.generate(1, 1) if task.family == "corner")
-    result = families.execute(task, 1, ("contact",), 6, 120.0)
+    mine = f"{USER_DECS}:TypedReplay"
+    result = families.execute(task, 1, ("contact", "replay", mine), 6, 120.0)
     assert "error" not in result, result
     assert families.succeeded(result["runs"]["contact"]), result["runs"]["contact"]
+    for key in ("successes", "failures", "failed_trials"):
+        assert result["runs"][mine][key] == result["runs"]["replay"][key], key
+    assert "planar_decs.py:TypedReplay " in families.task_lines(result, ("replay", mine))[0]
+
+
+def test_the_benchmark_names_a_dec_reference_it_cannot_load(tmp_path: Path) -> None:
+    words = [sys.executable, str(BENCHMARK), "--decs", "contact,absent.py:Mine"]
+    done = subprocess.run([*words, "--write", str(tmp_path)], capture_output=True, text=True)
+    assert done.returncode == 2 and "--dec 'absent.py:Mine': absent.py: no such file" in (
+        done.stderr
+    )
 
 
 @pytest.mark.slow
