@@ -1328,6 +1328,16 @@ def run(
             show_default=False,
         ),
     ] = None,
+    monitor: Annotated[
+        str | None,
+        typer.Option(
+            "--monitor",
+            help="ψ (an EventDetector) or ψ and α (a ProcessMonitor) of one's own, "
+            "module:Class or path/to/file.py:Class, where the plugin takes one (the planar "
+            "plugins; default: the plugin's monitor).",
+            show_default=False,
+        ),
+    ] = None,
     trials: Annotated[int, typer.Option("--trials", min=1, help="Executions.")] = 1,
     seed: Annotated[int, typer.Option("--seed", help="Seed of the randomised cells.")] = 0,
     replan: Annotated[
@@ -1386,6 +1396,7 @@ def run(
         gui,
         weights,
         None if executions is None else executions.path,
+        monitor=monitor,
     )
     result = dict(_offered(plugin.run)(request, runner))
     if executions is not None:

@@ -117,7 +117,8 @@ class RunRequest:
     task_file: Path
     disposition: str | None = None
     dec: str | None = None
-    """The DEC by the plugin's name for it (None: the plugin's default)."""
+    """The DEC by the plugin's name for it, or a class of one's own (``module:Class``,
+    ``path/to/file.py:Class``; None: the plugin's default)."""
     trials: int = 1
     seed: int = 0
     replan: bool = False
@@ -131,6 +132,9 @@ class RunRequest:
     demonstrations: tuple[Path, ...] = ()
     """Demonstration logs beyond the task file's (recorded on demand during refinement), learned
     with them: segmented into the database and replayed by the DEC."""
+    monitor: str | None = None
+    """ψ (or ψ and α) of one's own, ``module:Class`` or ``path/to/file.py:Class`` (None: the
+    plugin's process monitor); a plugin that reads no such class refuses it."""
 
 
 class Run(Protocol):

@@ -103,9 +103,9 @@ def _module(origin: str, text: str, option: str) -> ModuleType:
         ) from None
 
 
-def load_class(text: str, base: type, option: str = "--dec") -> type[Any]:
-    """The class ``text`` names, checked to be a concrete subclass of ``base`` (every abstract
-    hook implemented)."""
+def load_class(text: str, base: type | tuple[type, ...], option: str = "--dec") -> type[Any]:
+    """The class ``text`` names, checked to be a concrete subclass of ``base`` (of one of them,
+    given several; every abstract hook implemented)."""
     origin, name = _split(text, option)
     module = _module(origin, text, option)
     found = getattr(module, name, None)
@@ -120,16 +120,19 @@ def load_class(text: str, base: type, option: str = "--dec") -> type[Any]:
         )
         hint = f"; it defines {', '.join(offered)}" if offered else ""
         raise UsageError(f"{option} {text!r}: {origin} has no class {name!r}{hint}")
-    if not inspect.isclass(found) or not issubclass(found, base):
+    bases = base if isinstance(base, tuple) else (base,)
+    if not inspect.isclass(found) or not issubclass(found, bases):
+        wanted = " or ".join(f"{b.__module__}.{b.__name__}" for b in bases)
         raise UsageError(
-            f"{option} {text!r}: {name} is not a subclass of {base.__module__}.{base.__name__}; "
-            f"subclass it and implement its hooks"
+            f"{option} {text!r}: {name} is not a subclass of {wanted}; subclass it and "
+            "implement its hooks"
         )
     missing = sorted(getattr(found, "__abstractmethods__", ()))
     if missing:
+        of = next(b for b in bases if issubclass(found, b))
         raise UsageError(
             f"{option} {text!r}: {name} does not implement {', '.join(missing)}, the "
-            f"abstract hook(s) of {base.__name__}"
+            f"abstract hook(s) of {of.__name__}"
         )
     return found
 

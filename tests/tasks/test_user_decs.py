@@ -156,3 +156,55 @@ def test_a_wrong_dec_reference_is_a_usage_error(args: list[str], message: str) -
     result = CliRunner().invoke(app, [*args, "--trials", "1"])
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
+
+
+PLANAR_MONITORS = DATA / "user_decs" / "planar_monitors.py"
+
+
+def test_a_users_monitor_reads_the_spindles_trials_as_the_plugins_does() -> None:
+    theirs = _run("run", "spindle", "--trials", "2", "--seed", "1")
+    for name in ("CountingDetector", "PluginMonitor"):
+        mine = _run("run", "spindle", "--trials", "2", "--seed", "1", "--workers", "2",
+                    "--monitor", f"{PLANAR_MONITORS}:{name}")  # fmt: skip
+        _same_trials(mine, theirs)
+    deaf = _run("run", "spindle", "--trials", "1", "--monitor", f"{PLANAR_MONITORS}:Deaf")
+    assert deaf["successes"] == 0 and deaf["executed_paths"] == [["1·c0"]]
+    words = ["experiment", "spindle-table", "--trials", "1", "--dispositions", "reliable"]
+    words += ["--demonstrated", "false", "--replanning", "off"]
+    table = _run(*words, "--monitor", f"{PLANAR_MONITORS}:Deaf")
+    assert table["settings"]["monitor"] == f"{PLANAR_MONITORS}:Deaf"
+    assert (table["rows"][0]["successes"], _run(*words)["rows"][0]["successes"]) == (0, 1)
+
+
+def test_from_python_a_users_psi_replaces_the_plugins() -> None:
+    from hds import ProcessMonitor
+
+    cell = open_spindle_cell(seed=1, trial=0, row="epp-reliable")
+    psi = load_class(f"{PLANAR_MONITORS}:CountingDetector", object)(cell.monitor_inputs)
+    done = cell.run(monitor=ProcessMonitor(psi))
+    assert done.result.success and psi.read > 1000
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["run", "spindle", "--monitor", f"{PLANAR_MONITORS}:Blind"], "does not implement detect"),
+        (["run", "spindle", "--monitor", "contact"], "--monitor 'contact': name a class"),
+        (
+            ["run", "spindle", "--monitor", f"{PLANAR_DECS}:TypedReplay"],
+            "is not a subclass of hds.monitor.EventDetector or hds.monitor.ProcessMonitor",
+        ),
+        (
+            ["run", "peg_in_hole", "--monitor", f"{PLANAR_MONITORS}:PluginMonitor"],
+            "peg_in_hole takes no --monitor",
+        ),
+        (
+            ["experiment", "spindle-table", "--monitor", f"{PLANAR_MONITORS}:Absent"],
+            "has no class 'Absent'; it defines CountingDetector, Deaf, PluginMonitor",
+        ),
+    ],
+)
+def test_a_wrong_monitor_is_a_usage_error(args: list[str], message: str) -> None:
+    result = CliRunner().invoke(app, [*args, "--trials", "1"])
+    assert result.exit_code == 2, result.output
+    assert message in result.output and "Traceback" not in result.output

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from hds.errors import UsageError
 from hds.experiments import Runner
 from hds.plugins import RunRequest
 from hds_tasks.peg_in_hole.experiment import PegGeneralizationSettings, sweep
@@ -30,6 +31,11 @@ HOLE_ERROR_MM = 2.0
 def run_plan(request: RunRequest, runner: Runner) -> dict[str, Any]:
     """``trials`` insertions into the original hole; successes, times, located failures."""
     dec = dec_choice(request.dec or "force")
+    if request.monitor is not None:
+        raise UsageError(
+            "peg_in_hole takes no --monitor: its ψ reads the wrist force and the tip's height "
+            "(hds_tasks.peg_in_hole.api.open_cell(...).run(monitor=...) replaces it from Python)"
+        )
     started = time.perf_counter()
     settings = PegGeneralizationSettings(
         seed=request.seed,

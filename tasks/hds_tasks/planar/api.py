@@ -28,6 +28,7 @@ from hds.plugins import RunRequest
 from hds_tasks.planar.cell import PlanarSample
 from hds_tasks.planar.decs import DecInputs, StageVelocity, build_dec, stage_command
 from hds_tasks.planar.execution import Execution, PlanarPlant, Skills, Trial, TrialCell
+from hds_tasks.planar.monitors import MonitorInputs
 from hds_tasks.planar.spec import PlanarSpec
 
 
@@ -66,6 +67,12 @@ class OpenCell:
     def inputs(self) -> DecInputs:
         """What a DEC of this trial is built from (a user's DEC: ``MyDEC(cell.inputs)``)."""
         return self.cell.inputs
+
+    @property
+    def monitor_inputs(self) -> MonitorInputs:
+        """What a monitor of this trial is built from (a user's ψ:
+        ``MyPsi(cell.monitor_inputs)``)."""
+        return self.cell.monitor_inputs
 
     @property
     def start(self) -> StateId:

@@ -31,7 +31,7 @@ from hds_tasks.planar.decs import DecInputs, build_dec
 from hds_tasks.planar.explain import Explanation, Failure, explain
 from hds_tasks.planar.feature_frame import FeatureSegment, feature_segments_of
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog, log_digest
-from hds_tasks.planar.monitor import PlanarDetector
+from hds_tasks.planar.monitors import MonitorInputs, build_monitor
 from hds_tasks.planar.replay import ReplaySegment, segments_of
 from hds_tasks.planar.segmentation import task_refiner
 from hds_tasks.planar.world import PlanarWorld
@@ -110,6 +110,9 @@ class Trial:
     calibration_m: tuple[tuple[str, float, float, float], ...] | None = None
     """What the robot believes the placement errors are, ``(name, dx, dy, dθ)``, instead of a
     calibration drawn with the scene's calibration errors."""
+    monitor: str | None = None
+    """ψ (or ψ and α) of one's own by reference (None: the plugin's;
+    :func:`~hds_tasks.planar.monitors.monitor_choice`)."""
 
 
 @dataclass(frozen=True)
@@ -196,6 +199,7 @@ class TrialCell:
     model: CellModel
     monitor: ProcessMonitor[PlanarSample]
     inputs: DecInputs
+    monitor_inputs: MonitorInputs
 
     @classmethod
     def open(
@@ -239,7 +243,8 @@ class TrialCell:
                 else {name: [x, y, turn] for name, x, y, turn in trial.calibration_m}
             )
             model = CellModel(scene, believed)
-            monitor = ProcessMonitor(PlanarDetector(automaton, model, task_refiner(spec), every))
+            reads = MonitorInputs(spec, automaton, model, task_refiner(spec), every)
+            monitor = build_monitor(trial.monitor, reads)
             features, feature_schedule = every_and_own(skills.feature, demonstration)
             replay, replay_schedule = every_and_own(skills.replay, demonstration)
             inputs = DecInputs(
@@ -258,7 +263,13 @@ class TrialCell:
             world.close()
             raise
         return cls(
-            trial, world, PlanarPlant(world, keep=record, realtime=gui), model, monitor, inputs
+            trial,
+            world,
+            PlanarPlant(world, keep=record, realtime=gui),
+            model,
+            monitor,
+            inputs,
+            reads,
         )
 
     def run(

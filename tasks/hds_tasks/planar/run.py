@@ -31,6 +31,7 @@ from hds.spec.loader import read_task_document
 from hds_tasks.planar.decs import dec_choice
 from hds_tasks.planar.execution import Skills, Trial, run_trial
 from hds_tasks.planar.logs import PlanarLog
+from hds_tasks.planar.monitors import monitor_choice
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
 from hds_tasks.planar.trial_record import outcome, recording_of
 from hds_tasks.planar.world import start_poses
@@ -125,6 +126,13 @@ def execution_outcomes(
     return attempt_outcomes(record.read(automaton))
 
 
+def monitor_job(request: RunRequest) -> dict[str, Any]:
+    """The part of a job that names a monitor of one's own (none without: a job of the
+    plugin's monitor is the one it always was, its result files resume)."""
+    choice = monitor_choice(request.monitor)
+    return {} if choice is None else {"monitor": choice}
+
+
 def executions_job(request: RunRequest) -> dict[str, Any]:
     """The part of a job that names the weights, the execution record planned with and the
     demonstrations added to the task file's."""
@@ -164,6 +172,7 @@ def trial_of(job: Mapping[str, Any], k: int) -> tuple[_Prepared, Trial]:
         float(job["max_time_s"]),
         bool(job["replan"]),
         dec=dec_choice(str(job["dec"])),
+        monitor=monitor_choice(job.get("monitor")),
     )
 
 
@@ -218,6 +227,7 @@ def sweep(request: RunRequest) -> tuple[Sweep, PlanarSpec]:
         "seed": request.seed,
         "gui": request.gui,
         **executions_job(request),
+        **monitor_job(request),
     }
     return Sweep("run", job, [{"trial": k} for k in range(request.trials)], trial), spec
 
@@ -247,6 +257,7 @@ def summary(
         "file": str(request.task_file),
         "disposition": request.disposition or "balanced",
         "dec": request.dec or "contact",
+        **({"monitor": request.monitor} if request.monitor else {}),
         "replanning": request.replan,
         "seed": request.seed,
         "settings": {

@@ -49,6 +49,7 @@ from hds_tasks.planar.execution import (
 )
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.monitor import OFF_PLAN_DWELL_S
+from hds_tasks.planar.monitors import monitor_choice
 from hds_tasks.planar.replay import HOLD_S, TAIL_S, TRACKING_GAIN_PER_S
 from hds_tasks.planar.run import execution_outcomes, executions_job, inputs_digest, load_for
 from hds_tasks.planar.spec import PlanarSpec, endpoints, planar_spec
@@ -93,12 +94,23 @@ class SpindleTableSettings(BaseModel):
         "demonstration was recorded on (actuation noise drawn anew per trial).",
     )
 
+    monitor: str | None = Field(
+        None,
+        description="ψ (or ψ and α) of one's own for every row, module:Class or "
+        "path/to/file.py:Class (default: the plugin's monitor).",
+    )
+
     @field_validator("dec")
     @classmethod
     def _known_decs(cls, value: tuple[str, ...]) -> tuple[str, ...]:
         """Every DEC one of the plugin's or a user's class that loads (a file's path made
         absolute, for workers in another folder)."""
         return tuple(dec_choice(name) for name in value)
+
+    @field_validator("monitor")
+    @classmethod
+    def _known_monitor(cls, value: str | None) -> str | None:
+        return monitor_choice(value)
 
 
 @dataclass(frozen=True)
@@ -258,6 +270,7 @@ def job_of(
         "max_time_s": settings.max_time_s,
         "skip_ahead": settings.skip_ahead,
         "cells": settings.cells,
+        **({} if settings.monitor is None else {"monitor": settings.monitor}),
     }
 
 
@@ -289,6 +302,7 @@ def trial_of(job: Mapping[str, Any], spec: Mapping[str, Any]) -> tuple[Table, Ro
             bool(job["skip_ahead"]),
             seed if recorded else None,
             row.dec,
+            monitor=monitor_choice(job.get("monitor")),
         ),
     )
 
@@ -437,6 +451,7 @@ def run_plan(request: RunRequest, runner: Runner) -> dict[str, object]:
         dec=(dec_choice(request.dec or "contact"),),
         replanning="on" if request.replan else "off",
         dispositions=(request.disposition or "balanced",),
+        monitor=monitor_choice(request.monitor),  # its errors as usage errors, first
     )
     planning = executions_job(request)
     automaton = Automaton.from_spec(spec)
