@@ -214,6 +214,23 @@ def test_the_command_line_starts_without_the_numeric_libraries() -> None:
         hds.Automata  # noqa: B018
 
 
+def test_validate_and_plan_of_a_file_without_a_scene_load_no_geometry_nor_drawing() -> None:
+    """``hds validate`` and ``hds plan`` on a task file without a ``scene:`` import NumPy and
+    SciPy (the planner's graph search) but no networkx, matplotlib, PyBullet, CasADi or
+    shapely."""
+    heavy = ("networkx", "matplotlib", "pybullet", "casadi", "shapely")
+    task = str(Path(__file__).resolve().parents[1] / "examples" / "spindle_like.yaml")
+    probe = (
+        "import sys\nfrom typer.testing import CliRunner\nfrom hds.cli import app\n"
+        f"for words in (['validate', {task!r}], ['plan', {task!r}]):\n"
+        "    assert CliRunner().invoke(app, words).exit_code == 0, words\n"
+        f"print(','.join(m for m in {heavy!r} if m in sys.modules))"
+    )
+    result = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == ""
+
+
 def test_version_and_debug(runner: CliRunner, tmp_path: Path) -> None:
     code, output = _run(runner, "--version")
     assert code == 0 and output.startswith("hds ")

@@ -22,10 +22,9 @@ from __future__ import annotations
 import difflib
 import math
 from collections.abc import Iterable
-from typing import Annotated, ClassVar
+from typing import TYPE_CHECKING, Annotated, ClassVar
 
 import numpy as np
-import shapely
 from pydantic import (
     BaseModel,
     ConfigDict,
@@ -36,9 +35,12 @@ from pydantic import (
     model_validator,
 )
 from pydantic_core import InitErrorDetails, PydanticCustomError
-from shapely.geometry.base import BaseGeometry
 
 from hds.spec.yaml_source import format_loc
+
+if TYPE_CHECKING:  # shapely is imported where a scene's geometry is used: not for a task
+    import shapely  # file without a scene (``hds validate``, ``hds plan`` start faster)
+    from shapely.geometry.base import BaseGeometry
 
 SCENE_PLUGIN = "planar"
 """The task plugin that runs a file with a ``scene:`` and no ``task:``."""
@@ -146,6 +148,8 @@ class _Outline(_Strict):
         return self
 
     def shape(self, offset: tuple[float, float] = (0.0, 0.0)) -> shapely.Polygon:
+        import shapely
+
         return shapely.Polygon(np.asarray(self.vertices) + np.asarray(offset))
 
 
@@ -158,6 +162,8 @@ def _outline_problem(
     vertices: list[tuple[float, float]], vertex_labels: list[str], edge_labels: list[str]
 ) -> str | None:
     """What makes an outline no simple polygon (crossing edges, no area), or None."""
+    import shapely
+
     polygon = shapely.Polygon(vertices)
     if not polygon.is_valid:
         crossing = _crossing(vertices, vertex_labels, edge_labels)
@@ -174,6 +180,8 @@ def _crossing(
 ) -> str:
     """Which two edges of an outline cross or touch, by label (edge k runs from vertex k to
     k + 1)."""
+    import shapely
+
     n = len(vertices)
     edges = [shapely.LineString([vertices[k], vertices[(k + 1) % n]]) for k in range(n)]
     for i in range(n):
@@ -505,6 +513,9 @@ class SceneSpec(_Strict):
     def moving_shape(self, pose: tuple[float, float, float]) -> BaseGeometry:
         """The moving part (and its extended compliant part) placed at ``pose``: a polygon, or
         several where the compliant part does not touch the body."""
+        import shapely
+        import shapely.affinity
+
         shapes = [self.moving.shape()]
         if self.moving.compliant is not None:
             shapes.append(self.moving.compliant.shape())
