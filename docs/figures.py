@@ -163,6 +163,8 @@ FIGURES: dict[str, Commands | Page] = {
     "planar/approach-wedge.png": Page("tutorials/force-control.md", "approach-wedge.png"),
     "planar/contact-split.png": Page("concepts.md", "contact-split.png"),
     "planar/generated-corner.png": Page("tutorials/your-own-dec.md", "corner-1-0.png"),
+    "spindle/sweep-spindle-like.png": Page("results/spindle-table.md", "sweep-spindle-like.png"),
+    "spindle/sweep-spindle.png": Page("results/spindle-table.md", "sweep-spindle.png"),
     "planar/corner-automaton.png": Page("tutorials/planar-task-in-yaml.md", "automaton.png"),
     "planar/corner-scene.png": Commands(
         ("hds render examples/block_in_corner.yaml -o corner-scene.png",), "corner-scene.png"

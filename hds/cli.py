@@ -98,7 +98,12 @@ R = TypeVar("R")
 HookT = TypeVar("HookT")
 
 TaskFile = Annotated[
-    Path, typer.Argument(help="A task file (YAML, language version 1).", show_default=False)
+    Path,
+    typer.Argument(
+        help="A task file (YAML, language version 1), or an installed task that ships one "
+        "(spindle).",
+        show_default=False,
+    ),
 ]
 DispositionOption = Annotated[
     str | None, typer.Option("--disposition", "-d", help="A disposition declared in the file.")
@@ -225,12 +230,24 @@ def _main(
 
 
 def _load(file: Path, *, warn: bool = True) -> TaskDocument:
-    """Read a task file, print its warnings (unless printed already), and segment any
-    demonstration logs it names; the file must declare its automaton (a scene's is written by
-    ``hds discover``)."""
+    """Read a task file (or the one the installed task ``file`` names ships), print its
+    warnings (unless printed already), and segment any demonstration logs it names; the file
+    must declare its automaton (a scene's is written by ``hds discover``)."""
     from hds.spec import read_task_document
 
-    return _resolved(read_task_document(file), warn=warn)
+    return _resolved(read_task_document(_shipped_or(file)), warn=warn)
+
+
+def _shipped_or(file: Path) -> Path:
+    """``file``, or where no such file is and an installed task of that name ships one, the
+    task's own file (``hds plan spindle``)."""
+    if file.exists() or file.suffix or len(file.parts) != 1:
+        return file
+    from hds.plugins import installed_tasks, load_task
+
+    if str(file) not in {task.name for task in installed_tasks()}:
+        return file
+    return load_task(str(file)).task_file or file
 
 
 def _resolved(document: TaskDocument, *, warn: bool = True) -> TaskDocument:
@@ -332,6 +349,7 @@ def validate(file: TaskFile) -> None:
     from hds.automaton import Automaton
     from hds.spec import read_task_document
 
+    file = _shipped_or(file)
     document = read_task_document(file)
     spec = document.spec
     unrecorded = _unrecorded(document)
@@ -628,9 +646,45 @@ def plan(
     goal: ToOption = None,
     as_json: JsonOption = False,
     executions: ExecutionsOption = None,
+    sweep: Annotated[
+        list[str] | None,
+        typer.Option(
+            "--sweep",
+            metavar="TERM",
+            help="Vary this term's weight over --range, the others as given, and print which "
+            "path is chosen where (paper 1, Figure 6); repeatable, or 'all' for every term.",
+            show_default=False,
+        ),
+    ] = None,
+    value_range: Annotated[
+        str,
+        typer.Option(
+            "--range", metavar="LOW:HIGH", help="The swept weight's range (from LOW > 0: log)."
+        ),
+    ] = "0.1:100",
+    steps: Annotated[
+        int, typer.Option("--steps", min=2, max=10_000, help="Samples of the swept range.")
+    ] = 41,
+    output: Annotated[
+        Path | None,
+        typer.Option(
+            "-o",
+            "--output",
+            help="With --sweep: draw the bands to OUT.png, .svg or .pdf.",
+            show_default=False,
+        ),
+    ] = None,
 ) -> None:
-    """The least-cost event path over demonstrated transitions, with its cost breakdown."""
+    """The least-cost event path over demonstrated transitions, with its cost breakdown; with
+    --sweep, the paths chosen as one weight varies."""
+    from hds.errors import UsageError
+
     request = _request(file, disposition, weight, start, goal, executions)
+    if output is not None and not sweep:
+        raise UsageError(f"-o {output}: give --sweep TERM (the figure is the sweep's)")
+    if sweep:
+        _plan_sweep(request, disposition, sweep, value_range, steps, output, as_json)
+        return
     document, weights = request.document, request.weights
     path = request.planner.plan(request.start, request.goal)
     if as_json:
@@ -657,6 +711,76 @@ def plan(
             _fmt(step.cost),
         )
     out.print(table)
+
+
+def _plan_sweep(
+    request: _Request,
+    disposition: str | None,
+    terms: list[str],
+    value_range: str,
+    steps: int,
+    output: Path | None,
+    as_json: bool,
+) -> None:
+    """``hds plan --sweep``: per term, the bands of its weight and the path chosen in each."""
+    from hds.errors import UsageError
+    from hds.planning.sweep import parse_range, path_letters, sweep_weight
+    from hds.planning.sweep_figure import draw_sweeps, path_text
+
+    weights = request.weights
+    names = list(weights) if "all" in terms else list(dict.fromkeys(terms))
+    if unknown := [t for t in names if t not in weights]:
+        raise UsageError(
+            f"--sweep {unknown[0]}: not a term of these weights; use {', '.join(weights)} or all"
+        )
+    if output is not None and output.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise UsageError(f"-o {output}: choose a .png, .svg or .pdf file")
+    bounds = parse_range(value_range)
+    planner = request.planner
+    sweeps = [
+        sweep_weight(
+            planner.automaton,
+            planner.database,
+            weights,
+            term,
+            request.start,
+            request.goal,
+            bounds,
+            steps,
+        )
+        for term in names
+    ]
+    letters = path_letters(sweeps)
+    name = request.document.spec.name
+    if output is not None:
+        title = f"{name}: the path chosen as one weight varies ({disposition or 'default weights'})"
+        draw_sweeps(sweeps, letters, output, title)
+    if as_json:
+        result = {
+            "task": name,
+            "disposition": disposition,
+            "weights": dict(weights),
+            "range": list(bounds),
+            "steps": steps,
+            "paths": {letter: list(path) for path, letter in letters.items()},
+            "sweeps": {
+                s.term: [{"from": b.low, "to": b.high, "path": letters[b.path]} for b in s.bands]
+                for s in sweeps
+            },
+        }
+        sys.stdout.write(json.dumps(result, indent=2) + "\n")
+        return
+    out.print(
+        f"[bold]{name}[/bold] · one weight swept over {_fmt(bounds[0])}–{_fmt(bounds[1])}, "
+        f"the others as in {disposition or 'the default weights'} ({_weights_text(weights)})"
+    )
+    for sweep in sweeps:
+        bands = ", ".join(f"{letters[b.path]} {_fmt(b.low)}–{_fmt(b.high)}" for b in sweep.bands)
+        out.print(f"{sweep.term}: {bands}", markup=False)
+    for path, letter in letters.items():
+        out.print(f"{letter}: {path_text(path)}", markup=False)
+    if output is not None:
+        out.print(f"wrote {output}", markup=False)
 
 
 @app.command()
