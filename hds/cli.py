@@ -1436,7 +1436,8 @@ def run(
     task: Annotated[
         str,
         typer.Argument(
-            help="An installed task plugin, or a task file naming one in 'task:'.",
+            help="An installed task plugin, or a task file (one with a 'scene:' needs no plugin "
+            "code; another names its plugin in 'task:').",
             show_default=False,
         ),
     ],
@@ -1566,7 +1567,8 @@ def refine(
     task: Annotated[
         str,
         typer.Argument(
-            help="An installed task plugin, or a task file naming one in 'task:'.",
+            help="An installed task plugin, or a task file (one with a 'scene:' needs no plugin "
+            "code; another names its plugin in 'task:').",
             show_default=False,
         ),
     ],

@@ -23,9 +23,19 @@ def _param_rows(command: Any) -> list[str]:
             names = ", ".join(f"`{opt}`" for opt in param.opts)
             value = param.metavar or (param.name or "value").upper()
             name = names + ("" if param.is_flag else f" `{value}`")
-            meaning = param.help or ""
+            meaning = (param.help or "").strip() + _default_text(param)
         rows.append(f"| {name} | {meaning.strip()} |")
     return rows
+
+
+def _default_text(param: Any) -> str:
+    """`` Default: V.`` for an option with a value by default that its help shows (a flag's
+    default is its absence; a list's, none)."""
+    default = param.default
+    if param.is_flag or param.show_default is False or default in (None, (), []):
+        return ""
+    shown = default.value if hasattr(default, "value") else default
+    return f" Default: `{shown}`."
 
 
 def markdown_cli_reference() -> str:

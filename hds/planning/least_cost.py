@@ -20,7 +20,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from hds.automaton import Automaton, StateId, Transition
 from hds.bulk import paused_collection
-from hds.errors import MappingContractError
+from hds.errors import MappingContractError, NoPathError
 from hds.planning.costs import cost_term
 from hds.planning.database import DemonstrationDatabase
 from hds.planning.planner import EventPath, EventPathPlanner, PlannedTransition
@@ -77,6 +77,9 @@ class LeastCostPlanner(EventPathPlanner):
             (self.edge_cost, (database.target_index, database.source_index)), shape=(n, n)
         )
         self._tables: dict[StateId, NextEventTable] = {}
+        self.demonstration_ends: dict[str, StateId] = {}
+        """Where each demonstration of the task file ended (:meth:`for_spec`): what a missing
+        path's error names."""
 
     @classmethod
     def for_spec(
@@ -93,7 +96,31 @@ class LeastCostPlanner(EventPathPlanner):
         database = DemonstrationDatabase.from_spec(spec, automaton)
         if executions:
             database = database.with_executions(executions)
-        return cls(automaton, database, weights)
+        planner = cls(automaton, database, weights)
+        planner.demonstration_ends = {d.name: d.path[-1] for d in spec.demonstrations if d.path}
+        return planner
+
+    def plan(self, start: StateId, goal: StateId) -> EventPath:
+        """σ from ``start`` to ``goal``; a :class:`~hds.errors.NoPathError` without one names
+        where the demonstrations ended."""
+        try:
+            return super().plan(start, goal)
+        except NoPathError as error:
+            if not self.demonstration_ends:
+                raise
+            raise NoPathError(f"{error}; {self._ends_text(start, goal)}") from None
+
+    def _ends_text(self, start: StateId, goal: StateId) -> str:
+        ends = ", ".join(f"{name} in {end!r}" for name, end in self.demonstration_ends.items())
+        if goal not in self.demonstration_ends.values():
+            return (
+                f"the demonstrations end {ends}, none in the goal: record one that ends there "
+                "('hds segment' on its log shows where it ends)"
+            )
+        return (
+            f"the demonstrations end {ends}; none of their transitions leads from {start!r} "
+            "towards the goal"
+        )
 
     def table(self, goal: StateId) -> NextEventTable:
         """The next-event table towards ``goal``, computed on first use and kept."""

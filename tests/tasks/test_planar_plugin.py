@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog
 from hds_tasks.planar.waypoints import push_limits, record
@@ -598,3 +599,40 @@ def test_a_recording_does_not_depend_on_the_scenes_execution_settings() -> None:
     assert {"graze_tube_m", "free_clearance_m", "variation"} <= SceneSpec.EXECUTION_SETTINGS
     assert SceneSpec.EXECUTION_SETTINGS.issubset(SceneSpec.model_fields)  # no misspelt name
     assert digest(scene.model_copy(update={"friction": 0.4}), demonstration) != recorded
+
+
+def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
+    tmp_path: Path,
+) -> None:
+    """A demonstration whose slide stalls before the pocket ends elsewhere than the goal:
+    ``hds demonstrate`` says where, how far from its last waypoint and what to change; a
+    demonstration that ends in the goal draws no such warning, and the planner's no-path error
+    names where the demonstrations end."""
+    source = Path(__file__).resolve().parents[1] / "data" / "refine" / "wall_then_pocket.yaml"
+    text = source.read_text().replace(
+        "  - name: one-long-push\n",
+        "  - name: pushed-into-the-face\n"
+        "    waypoints:\n"
+        "      - {x_m: -0.045, y_m: 0.025}\n"
+        "      - {x_m: -0.045, y_m: -0.004, speed_m_s: 0.03, force_n: 3.0}\n"
+        "  - name: one-long-push\n",
+    )
+    task = tmp_path / "pocket.yaml"
+    task.write_text(text)
+    runner = CliRunner()
+    short = runner.invoke(app, ["demonstrate", str(task), "-s", "pushed-into-the-face"])
+    assert short.exit_code == 0, short.output
+    assert "pushed-into-the-face.npz: the recording ends in state " in short.output
+    assert "not in the goal 5; it stalled " in short.output and "more force_n" in short.output
+    whole = runner.invoke(app, ["demonstrate", str(task), "-s", "slide-then-drop"])
+    assert whole.exit_code == 0 and "warning" not in whole.output, whole.output
+    document = yaml.safe_load(text)
+    document["demonstrations"] = [
+        d for d in document["demonstrations"] if d["name"] == "pushed-into-the-face"
+    ]
+    lone = tmp_path / "lone.yaml"
+    lone.write_text(yaml.safe_dump(document, allow_unicode=True, sort_keys=False))
+    planned = runner.invoke(app, ["plan", str(lone)])
+    assert planned.exit_code != 0
+    assert "the demonstrations end pushed-into-the-face in " in planned.output
+    assert "none in the goal: record one that ends there" in planned.output

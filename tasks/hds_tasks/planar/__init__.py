@@ -221,13 +221,17 @@ def bind(task_file: Path) -> TaskPlugin:
     def check_log(path: Path) -> list[str]:
         from hds_tasks.planar.cell import PlanarCell
         from hds_tasks.planar.logs import PlanarLog
-        from hds_tasks.planar.segmentation import unseen_loads
+        from hds_tasks.planar.segmentation import short_of_goal, unseen_loads
+        from hds_tasks.planar.waypoints import REACHED_M
 
         log = PlanarLog.load(path)
         cell = PlanarCell(spec.scene, log.offsets_m)
         samples = log.samples()
         seen = [cell.contact_formation(sample) for sample in samples]
-        return unseen_loads(samples, cell, seen, str(log.metadata.get("source", path.name)))
+        source = str(log.metadata.get("source", path.name))
+        found = unseen_loads(samples, cell, seen, source)
+        task = planar_spec(read_task(task_file), task_file)  # with the automaton, if any
+        return [*found, *short_of_goal(log, task, REACHED_M)]
 
     return TaskPlugin(
         name=spec.name,

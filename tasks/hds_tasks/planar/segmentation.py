@@ -136,6 +136,34 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
     return Segmentation(path, durations, truth_path, exact, consistent, unknown, warnings)
 
 
+def short_of_goal(log: PlanarLog, spec: PlanarSpec, reached_m: float) -> list[str]:
+    """A warning when the recording of a task with states ends elsewhere than the goal (the
+    planner can use it only up to where it ended), saying how far it stopped from its last
+    waypoint when farther than ``reached_m`` (the stage's arrival tolerance: it stalled)."""
+    if not spec.states or spec.goal is None:
+        return []
+    try:
+        path = segment(log, spec).path
+    except PlanarLogError:
+        return []  # hds segment says why
+    if path[-1] == spec.goal:
+        return []
+    source = str(log.metadata.get("source", "the log"))
+    text = f"{source}: the recording ends in state {path[-1]!r}, not in the goal {spec.goal!r}"
+    name = log.metadata.get("demonstration")
+    demo = next((d for d in spec.demonstrations if d.name == name), None)
+    if demo is not None and demo.waypoints:
+        last, pose = demo.waypoints[-1], log.samples()[-1].pose
+        gap = math.hypot(pose.x_m - last.x_m, pose.y_m - last.y_m)
+        if gap > reached_m:
+            text += (
+                f"; it stalled {1000 * gap:.1f} mm short of its last waypoint (sliding along a "
+                "contact, the stage pushes with what the friction leaves of force_n): give the "
+                "last waypoints more force_n, or put the last one past the goal along the slide"
+            )
+    return [text]
+
+
 def unseen_loads(
     samples: Sequence[PlanarSample],
     cell: PlanarCell,
