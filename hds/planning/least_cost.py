@@ -80,6 +80,8 @@ class LeastCostPlanner(EventPathPlanner):
         self.demonstration_ends: dict[str, StateId] = {}
         """Where each demonstration of the task file ended (:meth:`for_spec`): what a missing
         path's error names."""
+        self.recorded = False
+        """Whether some of them are recordings (logs, waypoints), which ``hds segment`` reads."""
 
     @classmethod
     def for_spec(
@@ -98,6 +100,7 @@ class LeastCostPlanner(EventPathPlanner):
             database = database.with_executions(executions)
         planner = cls(automaton, database, weights)
         planner.demonstration_ends = {d.name: d.path[-1] for d in spec.demonstrations if d.path}
+        planner.recorded = any(d.log or d.waypoints for d in spec.demonstrations)
         return planner
 
     def plan(self, start: StateId, goal: StateId) -> EventPath:
@@ -113,9 +116,10 @@ class LeastCostPlanner(EventPathPlanner):
     def _ends_text(self, start: StateId, goal: StateId) -> str:
         ends = ", ".join(f"{name} in {end!r}" for name, end in self.demonstration_ends.items())
         if goal not in self.demonstration_ends.values():
+            where = " ('hds segment' on its log shows where it ends)" if self.recorded else ""
             return (
-                f"the demonstrations end {ends}, none in the goal: record one that ends there "
-                "('hds segment' on its log shows where it ends)"
+                f"the demonstrations end {ends}, none in {goal!r}: record one that ends "
+                f"there{where}"
             )
         return (
             f"the demonstrations end {ends}; none of their transitions leads from {start!r} "

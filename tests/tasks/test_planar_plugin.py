@@ -635,4 +635,4 @@ def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
     planned = runner.invoke(app, ["plan", str(lone)])
     assert planned.exit_code != 0
     assert "the demonstrations end pushed-into-the-face in " in planned.output
-    assert "none in the goal: record one that ends there" in planned.output
+    assert "none in 5: record one that ends there" in planned.output
