@@ -1,0 +1,56 @@
+"""Planar task files written from the docs alone by a newcomer, of shapes no test or example
+had, that the default DEC does not pass yet: each is a strict expected failure that says what
+is missing, so that the fix shows as a pass. Slow (about a minute each):
+``python -m pytest -m slow tests/tasks/test_planar_newcomers.py``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from hds.cli import app
+
+NEWCOMERS = Path(__file__).resolve().parents[1] / "data" / "newcomers"
+
+
+def _successes(name: str, folder: Path, seed: int) -> int:
+    """The file taken through discover → demonstrate → run (reliable, 6 trials, default DEC)."""
+    source = folder / name
+    source.write_text((NEWCOMERS / name).read_text())
+    task = folder / "discovered.yaml"
+    runner = CliRunner()
+    for step in (["discover", str(source), "-o", str(task)], ["demonstrate", str(task), "--all"]):
+        result = runner.invoke(app, step)
+        assert result.exit_code == 0, result.output
+    words = ["run", str(task), "-d", "reliable", "--trials", "6", "--seed", str(seed), "--json"]
+    ran = runner.invoke(app, words)
+    assert ran.exit_code == 0, ran.output
+    return int(json.loads(ran.stdout)["successes"])
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    raises=AssertionError,
+    reason="a made contact that only a turn about a kept contact closes (the short pin, with "
+    "the part resting on the tall one): the contact DEC's rows (d, r × d) mix metres and "
+    "radians, so what the made row has beyond the kept one is its turn, 0.05 of the unit row "
+    "(measured), under ALIGNED, and the made contact gets no press; 0/6 on seeds 0 and 1",
+)
+def test_a_stepped_part_placed_on_two_pins_of_different_height(tmp_path: Path) -> None:
+    assert _successes("two_pins.yaml", tmp_path, 0) >= 5
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    raises=AssertionError,
+    reason="both demonstrations stall on the floor 1.5 mm short of the seat (a slide pushes "
+    "with what the friction leaves of force_n), so no demonstration reaches the goal and the "
+    "plan has no path; hds demonstrate says so",
+)
+def test_a_block_through_a_gap_along_the_floor_into_a_seat(tmp_path: Path) -> None:
+    assert _successes("gap_then_seat.yaml", tmp_path, 0) >= 5
