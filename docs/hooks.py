@@ -98,6 +98,7 @@ def peg_refinement(docs_dir: Path) -> str:
 
 SPINDLE_RESULTS = re.compile(r"<!-- hds:spindle-results ([\w-]+) -->")
 SPINDLE_SUMMARY = "<!-- hds:spindle-summary -->"
+SPINDLE_DISPOSITIONS = re.compile(r"<!-- hds:spindle-dispositions ([\w-]+) -->")
 SPINDLE_RUNS = {
     "randomised cells, seed 0": "randomised",
     "recorded cells, seed 0": "recorded",
@@ -119,6 +120,17 @@ def spindle_results(docs_dir: Path, name: str) -> str:
     return markdown_table(_spindle_run(docs_dir, name))
 
 
+def spindle_dispositions(docs_dir: Path, name: str) -> str:
+    """The run ``name`` by disposition, each with the weights the shipped task file gives it."""
+    from hds_tasks.spindle.cell import TASK_FILE
+    from hds_tasks.spindle.plots import disposition_table
+
+    from hds.spec import read_task
+
+    dispositions = read_task(TASK_FILE, without_automaton=True).dispositions
+    return disposition_table(_spindle_run(docs_dir, name), dispositions)
+
+
 def spindle_summary(docs_dir: Path) -> str:
     from hds_tasks.spindle.plots import summary_table
 
@@ -138,6 +150,9 @@ def on_page_markdown(markdown: str, config: Any = None, **_: Any) -> str:
         markdown = markdown.replace(PEG_REFINEMENT, peg_refinement(Path(config["docs_dir"])))
     if SPINDLE_SUMMARY in markdown:
         markdown = markdown.replace(SPINDLE_SUMMARY, spindle_summary(Path(config["docs_dir"])))
+    markdown = SPINDLE_DISPOSITIONS.sub(
+        lambda match: spindle_dispositions(Path(config["docs_dir"]), match[1]), markdown
+    )
     return SPINDLE_RESULTS.sub(
         lambda match: spindle_results(Path(config["docs_dir"]), match[1]), markdown
     )

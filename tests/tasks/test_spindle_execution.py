@@ -404,3 +404,47 @@ def test_the_summary_reads_the_claims_off_the_rows() -> None:
     )
     result["rows"].append(row("epp-short", "epp", "short", 20, 5.5))  # the same path as fast
     assert summary_table({"run": result}).splitlines()[2].endswith("| EPP fast/short (5.50 s) |")
+
+
+def test_the_table_by_disposition_says_which_disposition_the_robot_showed() -> None:
+    from hds_tasks.spindle.plots import disposition_table
+
+    def row(name, kind, disposition, successes, time_s, path):  # type: ignore[no-untyped-def]
+        return {
+            "name": name,
+            "kind": kind,
+            "disposition": disposition,
+            "dec": "contact",
+            "replanning": False,
+            "successes": successes,
+            "trials": 20,
+            "mean_time_s": time_s,
+            "path": path,
+            "executed_paths": [path] * 20,
+        }
+
+    weights = {"balanced": {}, "fast": {"time": 10.0}, "reliable": {"reliability": 10.0}}
+    weights |= {"short": {"length": 10.0}}
+    rows = [
+        row("a", "demonstrated", None, 12, 8.0, [1, 2, 3, 9]),
+        row("epp-fast", "epp", "fast", 15, 5.9, [1, 2, 9]),
+        row("epp-reliable", "epp", "reliable", 20, 7.0, [1, 4, 5, 6, 9]),
+        row("epp-short", "epp", "short", 19, 6.5, [1, 7, 9]),
+    ]
+    table = disposition_table({"rows": rows}, weights).splitlines()
+    shown = {line.split(" | ")[0].removeprefix("| "): line.split(" | ")[5] for line in table[2:]}
+    assert shown == {
+        "EPP fast · no replanning": "yes",  # quickest, and 26 % quicker than row a
+        "EPP reliable · no replanning": "yes",
+        "EPP short · no replanning": "yes",  # ties the fast path's two transitions
+    }
+    assert "| time 10 | 15/20 | 5.90 | 2.0 |" in table[2]
+    rows[1]["mean_time_s"] = 6.1  # only 24 % quicker than the best demonstrated row
+    rows[3]["path"], rows[3]["executed_paths"] = [1, 2, 9], [[1, 2, 9]] * 20  # the fast path
+    table = disposition_table({"rows": rows}, weights).splitlines()
+    assert table[2].split(" | ")[5] == "no: the path of short too"
+    assert table[4].split(" | ")[5] == "no: the path of fast too"
+    rows[2]["successes"] = 18  # no longer the most reliable row
+    assert disposition_table({"rows": rows}, weights).splitlines()[3].split(" | ")[5] == "no"
+    rows[3]["path"], rows[3]["executed_paths"] = [1, 7, 9], [[1, 7, 9]] * 20
+    assert disposition_table({"rows": rows}, weights).splitlines()[2].split(" | ")[5] == "no"

@@ -158,6 +158,86 @@ def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
     return "\n".join(lines) + "\n"
 
 
+QUICKER_THAN_DEMONSTRATED = 0.25
+"""The time disposition shows when its path is at least this much quicker than the best
+demonstrated row (paper 1: "at least one third faster than any other")."""
+RELIABLE_SUCCESSES = 19 / 20
+"""The reliability disposition shows when its path succeeds at least this often (and as often
+as any other row)."""
+
+
+def disposition_table(
+    result: Mapping[str, Any],
+    dispositions: Mapping[str, Mapping[str, float]],
+    dec: str = DEFAULT_DEC,
+) -> str:
+    """Paper 1's Table 1 by disposition, for the DEC ``dec`` of ``result``: per replanning
+    setting and EPP row, the weights that selected it (``dispositions``, the task file's), its
+    path, successes and mean time, and whether the robot showed the disposition: the time path
+    the
+    quickest row that succeeds at least half the time and ``QUICKER_THAN_DEMONSTRATED`` quicker
+    than the best demonstrated row, the reliability path as reliable as any row and at least
+    ``RELIABLE_SUCCESSES``, the length and count paths the fewest transitions executed of the
+    EPP rows (on average over their trials); a path that another disposition plans too shows
+    nothing of its own."""
+    lines = [
+        "| disposition | weights | successes | mean time (s) | transitions executed | shown | "
+        "path |",
+        "| --- | --- | ---: | ---: | ---: | --- | --- |",
+    ]
+    for replanning in (False, True):
+        own = [r for r in result["rows"] if r["dec"] == dec and r["replanning"] == replanning]
+        for row in (r for r in own if r["kind"] == "epp"):
+            name = str(row["disposition"])
+            weights = ", ".join(f"{t} {w:g}" for t, w in dispositions.get(name, {}).items())
+            time_s = "—" if row["mean_time_s"] is None else f"{row['mean_time_s']:.2f}"
+            lines.append(
+                f"| {_label(row)} · {'replanning' if replanning else 'no replanning'} | "
+                f"{weights or 'all 1'} | {row['successes']}/{row['trials']} | {time_s} | "
+                f"{_executed(row):.1f} | {_shown(row, own, dispositions.get(name, {}))} | "
+                f"`{' → '.join(map(str, row['path']))}` |"
+            )
+    return "\n".join(lines) + "\n"
+
+
+def _shown(
+    row: Mapping[str, Any], rows: list[Mapping[str, Any]], weights: Mapping[str, float]
+) -> str:
+    """Whether ``row``'s disposition (the term ``weights`` stresses) shows among ``rows``."""
+    epp = [r for r in rows if r["kind"] == "epp"]
+    same = [str(r["disposition"]) for r in epp if r is not row and r["path"] == row["path"]]
+    stressed = max(weights, key=lambda term: weights[term], default=None)
+    if stressed is None:
+        return "—"
+    if same:
+        return f"no: the path of {', '.join(same)} too"
+    rate = row["successes"] / row["trials"]
+    if stressed == "time":
+        timed = [
+            r for r in rows if r["mean_time_s"] is not None and r["successes"] >= r["trials"] / 2
+        ]
+        shown = [r for r in rows if r["kind"] == "demonstrated" and r["mean_time_s"] is not None]
+        best = min((r["mean_time_s"] for r in shown), default=None)
+        quickest = row in timed and row["mean_time_s"] == min(r["mean_time_s"] for r in timed)
+        quicker = (
+            best is not None
+            and row["mean_time_s"] is not None
+            and (row["mean_time_s"] <= (1 - QUICKER_THAN_DEMONSTRATED) * best)
+        )
+        return "yes" if quickest and quicker else "no"
+    if stressed == "reliability":
+        top = max(r["successes"] / r["trials"] for r in rows)
+        return "yes" if rate >= top and rate >= RELIABLE_SUCCESSES else "no"
+    fewest = min(_executed(r) for r in epp)
+    return "yes" if _executed(row) == fewest else "no"
+
+
+def _executed(row: Mapping[str, Any]) -> float:
+    """The transitions a row's trials executed, on average."""
+    paths = row.get("executed_paths") or [row["path"]]
+    return sum(len(path) - 1 for path in paths) / len(paths)
+
+
 def _fastest(timed: list[Mapping[str, Any]]) -> str:
     """The row with the lowest mean time (rows tied with it named too: the EPP rows of
     dispositions that plan one path), and that time."""
