@@ -659,7 +659,10 @@ def plan(
     value_range: Annotated[
         str,
         typer.Option(
-            "--range", metavar="LOW:HIGH", help="The swept weight's range (from LOW > 0: log)."
+            "--range",
+            metavar="LOW:HIGH",
+            help="The swept weight's range (from LOW > 0: log-spaced); by default from a tenth "
+            "to a hundred times the others' unit weight.",
         ),
     ] = "0.1:100",
     steps: Annotated[

@@ -7,7 +7,6 @@ solid, the automaton's other arcs thin and dashed.
 
 from __future__ import annotations
 
-import io
 import itertools
 import os
 from collections.abc import Collection, Sequence
@@ -18,7 +17,7 @@ from typing import Any
 import networkx as nx
 
 from hds.automaton import Automaton, StateId, Transition
-from hds.figures import write_png
+from hds.figures import write_figure
 from hds.io import write_atomic
 
 PATH_COLOUR = "#d62728"
@@ -217,10 +216,4 @@ def draw(
     axes.set_title(title or "")
     axes.axis("off")
     figure.tight_layout()
-    kind = target.suffix.lstrip(".").lower() or "png"
-    if kind == "png":
-        return write_png(figure, target, RASTER_DPI)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format=kind, dpi=RASTER_DPI)
-    plt.close(figure)
-    return write_atomic(target, buffer.getvalue())
+    return write_figure(figure, target, RASTER_DPI)

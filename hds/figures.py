@@ -93,6 +93,22 @@ def write_png(
     return write_atomic(path, data)
 
 
+def write_figure(figure: Figure, path: str | os.PathLike[str], dpi: float) -> Path:
+    """Write ``figure`` atomically in the format its suffix names (a PNG as :func:`write_png`;
+    SVG, PDF as matplotlib writes them; none: PNG), and close it."""
+    import matplotlib.pyplot as plt
+
+    kind = Path(path).suffix.lstrip(".").lower() or "png"
+    if kind == "png":
+        return write_png(figure, path, dpi)
+    buffer = io.BytesIO()
+    try:
+        figure.savefig(buffer, format=kind, dpi=dpi)
+    finally:
+        plt.close(figure)
+    return write_atomic(path, buffer.getvalue())
+
+
 def lettering_px(png: bytes) -> float | None:
     """The smallest lettering's height a PNG records (:data:`LETTERING_KEY`, a ``tEXt``
     chunk): infinite for a picture with no text (:data:`NO_LETTERING`), None for a PNG that

@@ -137,6 +137,13 @@ def load_class(text: str, base: type | tuple[type, ...], option: str = "--dec") 
     return found
 
 
+def checked_reference(text: str, base: type | tuple[type, ...], option: str = "--dec") -> str:
+    """``text`` as a reference workers can import: its class loaded and checked now
+    (:func:`load_class`; errors name the reference as given), its file's path made absolute."""
+    load_class(text, base, option)
+    return absolute_reference(text, option)
+
+
 def construct(cls: Callable[..., T], inputs: object, option: str = "--dec") -> T:
     """``cls(inputs)``: a user's mapping built from what the plugin builds its own from; a
     constructor that cannot take that one argument is a usage error naming its signature."""

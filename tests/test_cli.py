@@ -231,11 +231,16 @@ def test_validate_and_plan_of_a_file_without_a_scene_load_no_geometry_nor_drawin
     assert result.stdout.strip() == ""
 
 
-def test_an_installed_tasks_name_stands_for_the_file_it_ships(runner: CliRunner) -> None:
+def test_an_installed_tasks_name_stands_for_the_file_it_ships(
+    runner: CliRunner, tmp_path: Path
+) -> None:
     code, output = _run(runner, "validate", "spindle")
     assert code == 0 and "spindle/spindle.yaml: ok (63 states, 134 transitions" in output
     code, output = _run(runner, "plan", "spindle", "-d", "reliable")
     assert code == 0 and "path: 1·c0 → 4·c0·t1 → 4·c1·t1" in output
+    dot = tmp_path / "spindle.dot"
+    code, output = _run(runner, "draw", "spindle", "-o", str(dot))
+    assert code == 0 and dot.read_text().startswith("digraph")
     code, output = _run(runner, "plan", "nonesuch")
     assert code == 2 and "nonesuch: no such file" in output
 

@@ -16,6 +16,7 @@ from hds.control.policies import (
     DiscreteEventController,
     PolicyTable,
     TransitionPolicy,
+    command_array,
 )
 from hds.control.strategies import (
     CompliantInsertion,
@@ -42,4 +43,5 @@ __all__ = [
     "PolicyTable",
     "SpiralSearch",
     "TransitionPolicy",
+    "command_array",
 ]

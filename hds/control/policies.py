@@ -9,6 +9,8 @@ controller, …).
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 from abc import ABC, abstractmethod
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar, Generic, TypeVar
@@ -17,6 +19,9 @@ from hds.automaton import StateId, Transition
 from hds.errors import MappingContractError
 
 if TYPE_CHECKING:
+    import numpy as np
+    from numpy.typing import NDArray
+
     from hds.context import RunContext
 
 ObservationT = TypeVar("ObservationT")
@@ -125,3 +130,26 @@ class ConvertedCommands(DiscreteEventController[ObservationT, CommandT]):
 
     def on_the_way(self, state: StateId, observation: ObservationT, context: RunContext) -> bool:
         return self.inner.on_the_way(state, observation, context)
+
+
+@functools.cache
+def _field_names(kind: type) -> tuple[str, ...]:
+    """The fields of a typed command, once per type (the conversion runs every control step)."""
+    return tuple(field.name for field in dataclasses.fields(kind))
+
+
+def command_array(command: object, kind: type) -> NDArray[np.float64]:
+    """A typed command (an instance of the dataclass ``kind``, its fields the plant's numbers in
+    order) as the plant's array; an array of as many numbers passes as it is. Anything else is
+    a :class:`~hds.errors.MappingContractError` naming ``kind`` and its fields."""
+    import numpy as np  # the core imports NumPy where numbers are handled
+
+    names = _field_names(kind)
+    if isinstance(command, kind):
+        return np.array([getattr(command, name) for name in names], dtype=np.float64)
+    if isinstance(command, np.ndarray | list | tuple) and np.shape(command) == (len(names),):
+        return np.asarray(command, dtype=np.float64)
+    raise MappingContractError(
+        f"command() must return a {kind.__name__} (or the array ({', '.join(names)})), not "
+        f"{type(command).__name__}"
+    )

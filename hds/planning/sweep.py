@@ -21,12 +21,8 @@ from hds.planning.database import DemonstrationDatabase
 from hds.planning.least_cost import LeastCostPlanner
 from hds.planning.weights import MAX_WEIGHT, Weights
 
-SWEEP_STEPS = 41
-"""Samples of a weight's range by default."""
 BOUNDARY_RTOL = 1e-3
 """A boundary between two bands is found to this fraction of the weight there."""
-DEFAULT_RANGE = (0.1, 100.0)
-"""A weight swept from a tenth to a hundred times the unit weight of the others."""
 
 Path = tuple[StateId, ...]
 
@@ -78,8 +74,8 @@ def sweep_weight(
     term: str,
     start: StateId,
     goal: StateId,
-    value_range: tuple[float, float] = DEFAULT_RANGE,
-    steps: int = SWEEP_STEPS,
+    value_range: tuple[float, float],
+    steps: int,
 ) -> WeightSweep:
     """The paths ξ chooses from ``start`` to ``goal`` as ``term``'s weight runs over
     ``value_range``, every other weight as in ``weights``."""

@@ -3,13 +3,11 @@ by the path ξ chooses there (:mod:`hds.planning.sweep`), each path lettered and
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Sequence
 from pathlib import Path
 
-from hds.figures import DPI, column_width_in, write_png
-from hds.io import write_atomic
+from hds.figures import DPI, column_width_in, write_figure
 from hds.planning.sweep import Path as StatePath
 from hds.planning.sweep import WeightSweep
 
@@ -74,10 +72,4 @@ def draw_sweeps(
     for k, (path, letter) in enumerate(letters.items()):
         y = (legend_in - LEGEND_LINE_IN * (k + 1)) / height
         figure.text(0.02, y, f"{letter}: {path_text(path)}", fontsize=7, color=colours(k % 10))
-    kind = out.suffix.lower().lstrip(".")
-    if kind == "png":
-        return write_png(figure, out, DPI)
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format=kind, dpi=DPI)
-    plt.close(figure)
-    return write_atomic(out, buffer.getvalue())
+    return write_figure(figure, out, DPI)

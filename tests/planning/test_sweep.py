@@ -80,6 +80,9 @@ def test_the_command_prints_draws_and_refuses_what_it_cannot_sweep(tmp_path: Pat
     done = runner.invoke(app, ["plan", str(SPINDLE_LIKE), "--sweep", "all", "-o", str(figure)])
     assert done.exit_code == 0 and figure.stat().st_size > 10_000
     assert "reliability: A 0.1–1.55, B 1.55–3.01, C 3.01–100" in done.output
+    vector = tmp_path / "sweep.svg"
+    done = runner.invoke(app, ["plan", str(SPINDLE_LIKE), "--sweep", "count", "-o", str(vector)])
+    assert done.exit_code == 0 and vector.read_text().startswith("<?xml")
     for words, message in [
         (["--sweep", "speed"], "--sweep speed: not a term of these weights"),
         (["-o", str(tmp_path / "x.png")], "give --sweep TERM"),

@@ -32,25 +32,34 @@ def _successes(name: str, folder: Path, seed: int) -> int:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="a made contact that only a turn about a kept contact closes (the short pin, with "
-    "the part resting on the tall one): the contact DEC's rows (d, r × d) mix metres and "
-    "radians, so what the made row has beyond the kept one is its turn, 0.05 of the unit row "
-    "(measured), under ALIGNED, and the made contact gets no press; 0/6 on seeds 0 and 1",
+@pytest.mark.parametrize(
+    "name",
+    [
+        pytest.param(
+            "two_pins.yaml",
+            marks=pytest.mark.xfail(
+                strict=True,
+                raises=AssertionError,
+                reason="a made contact that only a turn about a kept contact closes (the short "
+                "pin, with the part resting on the tall one): the contact DEC's rows (d, r × d) "
+                "mix metres and radians, so what the made row has beyond the kept one is its "
+                "turn, 0.05 of the unit row (measured), under ALIGNED, and the made contact "
+                "gets no press; 0/6 on seeds 0 and 1",
+            ),
+            id="stepped-part-on-two-pins-of-different-height",
+        ),
+        pytest.param(
+            "gap_then_seat.yaml",
+            marks=pytest.mark.xfail(
+                strict=True,
+                raises=AssertionError,
+                reason="both demonstrations stall on the floor 1.5 mm short of the seat (a "
+                "slide pushes with what the friction leaves of force_n), so no demonstration "
+                "reaches the goal and the plan has no path; hds demonstrate says so",
+            ),
+            id="block-through-a-gap-along-the-floor-into-a-seat",
+        ),
+    ],
 )
-def test_a_stepped_part_placed_on_two_pins_of_different_height(tmp_path: Path) -> None:
-    assert _successes("two_pins.yaml", tmp_path, 0) >= 5
-
-
-@pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    reason="both demonstrations stall on the floor 1.5 mm short of the seat (a slide pushes "
-    "with what the friction leaves of force_n), so no demonstration reaches the goal and the "
-    "plan has no path; hds demonstrate says so",
-)
-def test_a_block_through_a_gap_along_the_floor_into_a_seat(tmp_path: Path) -> None:
-    assert _successes("gap_then_seat.yaml", tmp_path, 0) >= 5
+def test_a_newcomers_task_works_the_first_time(name: str, tmp_path: Path) -> None:
+    assert _successes(name, tmp_path, 0) >= 5

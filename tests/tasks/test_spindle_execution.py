@@ -7,6 +7,7 @@ import itertools
 import json
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import hds_tasks.planar.execution as execution
 import numpy as np
@@ -375,20 +376,35 @@ def test_run_and_table_options_take_effect() -> None:
     assert all(row["failures"] == {"timeout": 1} for row in result["rows"])  # 0.5 s is too short
 
 
+def _table_row(
+    name: str,
+    kind: str,
+    disposition: str | None,
+    successes: int,
+    time_s: float | None,
+    path: list[int] | None = None,
+) -> dict[str, Any]:
+    """A row of a spindle-table result, of the contact-driven DEC without replanning, whose 20
+    trials executed ``path`` each."""
+    row: dict[str, Any] = {
+        "name": name,
+        "kind": kind,
+        "disposition": disposition,
+        "dec": "contact",
+        "replanning": False,
+        "successes": successes,
+        "trials": 20,
+        "mean_time_s": time_s,
+    }
+    if path is not None:
+        row |= {"path": path, "executed_paths": [path] * 20}
+    return row
+
+
 def test_the_summary_reads_the_claims_off_the_rows() -> None:
     from hds_tasks.spindle.plots import summary_table
 
-    def row(name, kind, disposition, successes, time_s):  # type: ignore[no-untyped-def]
-        return {
-            "name": name,
-            "kind": kind,
-            "disposition": disposition,
-            "dec": "contact",
-            "replanning": False,
-            "successes": successes,
-            "trials": 20,
-            "mean_time_s": time_s,
-        }
+    row = _table_row
 
     result = {
         "rows": [
@@ -409,19 +425,7 @@ def test_the_summary_reads_the_claims_off_the_rows() -> None:
 def test_the_table_by_disposition_says_which_disposition_the_robot_showed() -> None:
     from hds_tasks.spindle.plots import disposition_table
 
-    def row(name, kind, disposition, successes, time_s, path):  # type: ignore[no-untyped-def]
-        return {
-            "name": name,
-            "kind": kind,
-            "disposition": disposition,
-            "dec": "contact",
-            "replanning": False,
-            "successes": successes,
-            "trials": 20,
-            "mean_time_s": time_s,
-            "path": path,
-            "executed_paths": [path] * 20,
-        }
+    row = _table_row
 
     weights = {"balanced": {}, "fast": {"time": 10.0}, "reliable": {"reliability": 10.0}}
     weights |= {"short": {"length": 10.0}}

@@ -96,6 +96,10 @@ def test_a_planar_task_files_trial_opened_from_python_is_the_runs_trial(tmp_path
         assert done.result.success == (k not in failed)
     with pytest.raises(UsageError, match="no such task file"):
         open_cell(tmp_path / "absent.yaml")
+    words = ["refine", str(task), "--rounds", "1", "--trials", "2", "--seed", "3", "--workers", "1"]
+    refined = _run(*words, "--dec", f"{PLANAR_DECS}:TypedReplay")
+    [first] = refined["rounds"]
+    assert first["successes"] == ran["successes"]  # the same cells as the run of seed 3
 
 
 def test_a_dec_that_returns_no_velocity_is_stopped_with_the_contract() -> None:
@@ -146,6 +150,10 @@ def test_a_users_dec_runs_the_pegs_force_phase() -> None:
         (["run", "spindle", "--dec", f"{PLANAR_DECS}:NotADec"], "is not a subclass of"),
         (["run", "spindle", "--dec", "nope"], "use contact, feature, replay, force, or a class"),
         (["run", "peg_in_hole", "--dec", f"{PEG_DECS}:Absent"], "has no class 'Absent'"),
+        (
+            ["experiment", "peg-generalization", "--dec", f"{PEG_DECS}:NotThere"],
+            "has no class 'NotThere'; it defines TypedForce",
+        ),
         (
             ["experiment", "spindle-table", "--dec", f"replay,{PLANAR_DECS}:TwoArguments"],
             "cannot be called as TwoArguments(inputs)",

@@ -23,18 +23,18 @@ import numpy as np
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation
 from hds.context import RunContext
-from hds.control import ConvertedCommands, DiscreteEventController
+from hds.control import ConvertedCommands, DiscreteEventController, command_array
 from hds.control.force import Array, ForceController, ForceLimits
 from hds.control.strategies import ContactState, ForceDEC, strategy_from_spec
 from hds.debounce import Debouncer
-from hds.errors import MappingContractError, UsageError
+from hds.errors import UsageError
 from hds.monitor import EventDetector, ProcessMonitor
 from hds.planning import FixedPathPlanner
 from hds.runtime import HybridSystem, Plant, RunResult
 from hds.spec import TaskSpec, read_task
 from hds.user_mappings import (
     REFERENCE_FORM,
-    absolute_reference,
+    checked_reference,
     construct,
     is_reference,
     load_class,
@@ -157,15 +157,8 @@ class TipVelocity:
 
 
 def tip_command(command: object) -> Array:
-    """A DEC's command as the plant's array: a :class:`TipVelocity`, or three numbers."""
-    if isinstance(command, TipVelocity):
-        return np.array([command.vx_m_s, command.vy_m_s, command.vz_m_s])
-    if isinstance(command, np.ndarray | list | tuple) and np.shape(command) == (3,):
-        return np.asarray(command, dtype=np.float64)
-    raise MappingContractError(
-        "a peg DEC's command() must return a TipVelocity (or the array (vx, vy, vz)), not "
-        f"{type(command).__name__}"
-    )
+    """A DEC's command as the plant's array: a :class:`TipVelocity`, or ``(vx, vy, vz)``."""
+    return command_array(command, TipVelocity)
 
 
 @dataclass(frozen=True)
@@ -221,8 +214,7 @@ def dec_choice(text: str) -> str:
     if text in DECS:
         return text
     if is_reference(text):
-        load_class(text, DiscreteEventController)  # its errors name the reference as given
-        return absolute_reference(text)
+        return checked_reference(text, DiscreteEventController)
     raise UsageError(
         f"unknown DEC {text!r} for peg_in_hole: use {', '.join(DECS)}, or a class, {REFERENCE_FORM}"
     )

@@ -5,6 +5,7 @@ force DECs, and a picture of the scene. Bound to one task file by :func:`bind`."
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -16,6 +17,7 @@ if TYPE_CHECKING:
     from hds.automaton import StateId
     from hds.experiments import Runner
     from hds.spec.models import DemonstrationSpec, TaskSpec
+    from hds_tasks.planar.spec import PlanarSpec
 
 
 def segment_log(
@@ -230,8 +232,12 @@ def bind(task_file: Path) -> TaskPlugin:
         seen = [cell.contact_formation(sample) for sample in samples]
         source = str(log.metadata.get("source", path.name))
         found = unseen_loads(samples, cell, seen, source)
-        task = planar_spec(read_task(task_file), task_file)  # with the automaton, if any
-        return [*found, *short_of_goal(log, task, REACHED_M)]
+        return [*found, *short_of_goal(log, with_automaton(), REACHED_M)]
+
+    @functools.cache
+    def with_automaton() -> PlanarSpec:
+        """The task file read with its automaton (if it has one), once per binding."""
+        return planar_spec(read_task(task_file), task_file)
 
     return TaskPlugin(
         name=spec.name,

@@ -14,15 +14,18 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal, get_args
 
-import numpy as np
-
 from hds.automaton import Automaton
-from hds.control import ConvertedCommands, DiscreteEventController, ForceController
-from hds.errors import MappingContractError, UsageError
+from hds.control import (
+    ConvertedCommands,
+    DiscreteEventController,
+    ForceController,
+    command_array,
+)
+from hds.errors import UsageError
 from hds.spec.models import TaskSpec
 from hds.user_mappings import (
     REFERENCE_FORM,
-    absolute_reference,
+    checked_reference,
     construct,
     is_reference,
     load_class,
@@ -49,21 +52,10 @@ class StageVelocity:
     vy_m_s: float = 0.0
     omega_rad_s: float = 0.0
 
-    def array(self) -> Array:
-        """``(vx, vy, ω)``, as the plant takes it."""
-        return np.array([self.vx_m_s, self.vy_m_s, self.omega_rad_s])
-
 
 def stage_command(command: object) -> Array:
-    """A DEC's command as the plant's array: a :class:`StageVelocity`, or three numbers."""
-    if isinstance(command, StageVelocity):
-        return command.array()
-    if isinstance(command, np.ndarray | list | tuple) and np.shape(command) == (3,):
-        return np.asarray(command, dtype=np.float64)
-    raise MappingContractError(
-        f"a planar DEC's command() must return a StageVelocity (or the array (vx, vy, omega)), "
-        f"not {type(command).__name__}"
-    )
+    """A DEC's command as the plant's array: a :class:`StageVelocity`, or ``(vx, vy, ω)``."""
+    return command_array(command, StageVelocity)
 
 
 @dataclass(frozen=True)
@@ -102,8 +94,7 @@ def dec_choice(text: str) -> str:
     if text in DECS:
         return text
     if is_reference(text):
-        load_class(text, DiscreteEventController)  # its errors name the reference as given
-        return absolute_reference(text)
+        return checked_reference(text, DiscreteEventController)
     raise UsageError(f"unknown DEC {text!r}: use {', '.join(DECS)}, or a class, {REFERENCE_FORM}")
 
 

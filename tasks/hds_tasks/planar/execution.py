@@ -196,10 +196,14 @@ class TrialCell:
     trial: Trial
     world: PlanarWorld
     plant: PlanarPlant
-    model: CellModel
     monitor: ProcessMonitor[PlanarSample]
     inputs: DecInputs
     monitor_inputs: MonitorInputs
+
+    @property
+    def model(self) -> CellModel:
+        """The robot's belief of the cell, the one its DEC and ψ share."""
+        return self.inputs.model
 
     @classmethod
     def open(
@@ -266,7 +270,6 @@ class TrialCell:
             trial,
             world,
             PlanarPlant(world, keep=record, realtime=gui),
-            model,
             monitor,
             inputs,
             reads,

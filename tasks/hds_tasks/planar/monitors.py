@@ -18,7 +18,7 @@ from hds.refinement import Refiner
 from hds.spec.models import TaskSpec
 from hds.user_mappings import (
     REFERENCE_FORM,
-    absolute_reference,
+    checked_reference,
     construct,
     is_reference,
     load_class,
@@ -59,8 +59,7 @@ def monitor_choice(text: str | None) -> str | None:
             f"{OPTION} {text!r}: name a class, {REFERENCE_FORM} (without {OPTION}: the "
             "plugin's monitor)"
         )
-    load_class(text, KINDS, OPTION)
-    return absolute_reference(text, OPTION)
+    return checked_reference(text, KINDS, OPTION)
 
 
 def build_monitor(choice: str | None, inputs: MonitorInputs) -> ProcessMonitor[PlanarSample]:

@@ -160,7 +160,8 @@ def summary_table(results: Mapping[str, Mapping[str, Any]]) -> str:
 
 QUICKER_THAN_DEMONSTRATED = 0.25
 """The time disposition shows when its path is at least this much quicker than the best
-demonstrated row (paper 1: "at least one third faster than any other")."""
+demonstrated row: the bar set for the simulated cell (paper 1's robot ran its time path "at
+least one third faster than any other")."""
 RELIABLE_SUCCESSES = 19 / 20
 """The reliability disposition shows when its path succeeds at least this often (and as often
 as any other row)."""
