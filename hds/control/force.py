@@ -36,7 +36,8 @@ the pushing direction, records why in :attr:`ForceController.fallbacks`, and nev
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import copy
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Literal, get_args
 
 import numpy as np
@@ -133,6 +134,23 @@ class ForceController:
         self._failed_steps = 0
         self._solve = _build(dof, solver)
         self._eye = np.eye(dof)
+
+    def in_units(self, scale: Array) -> ForceController:
+        """This controller for commands stated as ``scale * v`` (per command axis): the same QP
+        with its velocity and acceleration limits in those units, its previous command too. A
+        caller whose rows mix a linear and an angular axis states the turn as the speed of a
+        point at a characteristic length, so that one metric measures both (orthonormal rows,
+        the tracking's projector and the smoothing then weigh a turn as the motion it makes)."""
+        scale = np.asarray(scale, dtype=np.float64)
+        scaled = copy.copy(self)
+        scaled.limits = replace(
+            self.limits,
+            velocity=self.limits.velocity * scale,
+            acceleration=self.limits.acceleration * scale,
+        )
+        scaled.previous = self.previous * scale
+        scaled.fallbacks = []
+        return scaled
 
     def reset(self) -> None:
         """Forget the previous command (a new run, at rest)."""

@@ -153,6 +153,20 @@ def test_limits_hold_for_free_motion() -> None:
     assert v == pytest.approx([0.02, -0.02, 0.0])  # saturated at the velocity limit
 
 
+def test_the_controller_in_other_units_limits_the_command_in_those_units() -> None:
+    """Commands stated as ``scale * v`` (a turn as the speed of a point 30 mm out): the limits
+    scale with them, so the command in the stage's units keeps the stage's limits."""
+    scale = np.array([1.0, 1.0, 0.03])
+    controller = _controller()
+    scaled = controller.in_units(scale)
+    assert scaled.limits.velocity == pytest.approx(LIMITS.velocity * scale)
+    assert controller.limits.velocity == pytest.approx(LIMITS.velocity)  # the original kept
+    wanted = np.array([1.0, -1.0, 1.0]) * scale * 1e3  # far past every limit
+    for k in range(200):
+        v = scaled(ForceReference(wanted), np.zeros(3), k * DT)
+    assert v / scale == pytest.approx(np.sign(wanted) * LIMITS.velocity)
+
+
 def test_solver_failure_falls_back_to_hold_then_back_off() -> None:
     controller = _controller()
     controller._solve = lambda data: np.full(3, np.nan)  # a solver that returns garbage

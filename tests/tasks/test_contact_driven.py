@@ -121,11 +121,12 @@ def test_a_contacts_row_moves_its_point_along_the_normal_a_turn_included() -> No
     (row,) = dec.generalised(sample, [pair], down[None, :])
     (point,) = dec.model.cell.pair_points(sample, [pair])
     arm = point - np.array([-0.004, 0.012])
-    norm = math.hypot(1.0, arm[0])  # |(d, r × d)| with d = (0, -1): r × d = -r_x
+    reach = dec.length_m  # the turn is stated as ω · reach (about the origin here)
+    norm = math.hypot(1.0, arm[0] / reach)  # |(d, r × d / L)| with d = (0, -1): r × d = -r_x
     assert np.linalg.norm(row) == pytest.approx(1.0)
     for command in (np.array([0.0, -0.01, 0.0]), np.array([0.003, 0.0, 0.2])):
         moved = command[:2] + command[2] * np.array([-arm[1], arm[0]])
-        assert row @ command * norm == pytest.approx(moved @ down)
+        assert row @ (dec.units(sample) @ command) * norm == pytest.approx(moved @ down)
 
 
 def test_the_guarded_speed_raises_the_force_by_at_most_the_cap_in_one_step() -> None:
@@ -249,7 +250,8 @@ def test_a_load_the_belief_does_not_explain_is_yielded_to() -> None:
 def test_a_contact_made_opposite_the_kept_ones_is_left_to_the_course_not_pressed() -> None:
     """The bar flat on the slot floor (A and B on 5): a contact made above it (its top edge s3
     up to the corner g, a key slid under a lip) cannot be pressed closed without leaving the
-    floor; the far corner B made while A alone is held lays the bar's face flush on the floor."""
+    floor; the far corner B made while A alone is held lays the bar's face flush on the floor
+    (the plate reads one resultant, so the turn about A is no direction of its force)."""
     dec = _controller(_spec())
     flat = PlanarSample(0.0, Pose2(0.0, 0.0014, 0.0), 0.0)
     floor = frozenset({frozenset({"A", "5"}), frozenset({"B", "5"})})
@@ -263,6 +265,52 @@ def test_a_contact_made_opposite_the_kept_ones_is_left_to_the_course_not_pressed
     assert dec.pressable(pivot, tilted, False, source, target)
     assert not dec.pressable(pivot, tilted, False, source, source)  # no face: turned by the course
     assert dec.pressable(under, flat, free=True)  # nothing kept in free motion
+
+
+BAR_ON_TWO_PINS = """
+hds: 1
+name: bar-on-two-pins
+scene:
+  fixed:
+  - name: tall
+    vertices: [[-0.035, -0.02], [-0.025, -0.02], [-0.025, 0.004], [-0.035, 0.004]]
+  - name: short
+    vertices: [[0.025, -0.02], [0.035, -0.02], [0.035, 0.0], [0.025, 0.0]]
+  moving:
+    name: bar
+    vertices: [[-0.03, 0.0], [0.03, 0.0], [0.03, 0.006], [-0.03, 0.006]]
+  start:
+    pose: {x_m: 0.0, y_m: 0.03}
+  goal:
+    contacts: [[A, '3'], [B, '7']]
+states:
+  - {id: 1, label: free, contacts: [], dof: 3}
+  - {id: 2, contacts: [[A, '3']], dof: 2}
+  - {id: 3, label: goal, contacts: [[A, '3'], [B, '7']], dof: 1}
+transitions: [[1, 2], [2, 3]]
+start: 1
+goal: 3
+"""
+"""A 60 mm bar (vertices A–D) set down on two pins of different height, each its own part
+(the tall one's top edge 3, 4 mm above the short one's, 7)."""
+
+
+def test_a_contact_only_a_turn_about_a_kept_one_closes_is_pressed_when_on_another_part() -> None:
+    """The bar's end A on the tall pin, B to be set down on the short one: each pin's sensor
+    reads its own load, so the turn about A that closes B is a direction of its own (the turn
+    stated as the speed of the bar's end: in rad/s its share was the lever in metres, 0.05,
+    and B seemed held by A already). On one part (the bar in the slot) it is not."""
+    spec = parse_task(BAR_ON_TWO_PINS).spec
+    dec = _controller(spec)
+    tilted = PlanarSample(0.0, Pose2(0.0, 0.004 - 0.03 * math.sin(0.05), -0.05), 0.0)
+    kept, made = frozenset({frozenset({"A", "3"})}), frozenset({frozenset({"B", "7"})})
+    assert dec.pressable(ContactSplit(kept, made, frozenset()), tilted, False, kept, kept)
+    down = np.array([[0.0, -1.0]])
+    dec.about = dec.turn_centre(tilted, sorted(kept, key=sorted), [])  # about A, as it is held
+    (on_tall,) = dec.generalised(tilted, sorted(kept, key=sorted), down)
+    assert on_tall == pytest.approx([0.0, -1.0, 0.0])  # a translation about its own point
+    (on_short,) = dec.generalised(tilted, sorted(made, key=sorted), down)
+    assert np.linalg.norm(on_short - on_tall * float(on_tall @ on_short)) > 0.8  # mostly the turn
 
 
 def test_a_kept_contact_psi_misses_is_approached_again_unless_it_carries_the_load() -> None:

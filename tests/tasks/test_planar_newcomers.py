@@ -1,6 +1,7 @@
 """Planar task files written from the docs alone by a newcomer, of shapes no test or example
-had, that the default DEC does not pass yet: each is a strict expected failure that says what
-is missing, so that the fix shows as a pass. Slow (about a minute each):
+had, that the default DEC once failed: each must reach at least 5 of 6 trials (a shape that
+fails is kept here as a strict expected failure that says what is missing, so that its fix
+shows as a pass). Slow (about a minute each):
 ``python -m pytest -m slow tests/tasks/test_planar_newcomers.py``."""
 
 from __future__ import annotations
@@ -35,19 +36,7 @@ def _successes(name: str, folder: Path, seed: int) -> int:
 @pytest.mark.parametrize(
     "name",
     [
-        pytest.param(
-            "two_pins.yaml",
-            marks=pytest.mark.xfail(
-                strict=True,
-                raises=AssertionError,
-                reason="a made contact that only a turn about a kept contact closes (the short "
-                "pin, with the part resting on the tall one): the contact DEC's rows (d, r × d) "
-                "mix metres and radians, so what the made row has beyond the kept one is its "
-                "turn, 0.05 of the unit row (measured), under ALIGNED, and the made contact "
-                "gets no press; 0/6 on seeds 0 and 1",
-            ),
-            id="stepped-part-on-two-pins-of-different-height",
-        ),
+        pytest.param("two_pins.yaml", id="stepped-part-on-two-pins-of-different-height"),
         pytest.param(
             "gap_then_seat.yaml",
             marks=pytest.mark.xfail(

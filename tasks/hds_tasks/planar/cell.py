@@ -162,6 +162,14 @@ class PlanarCell:
             for part in scene.fixed
         }
 
+    @property
+    def moving_radius_m(self) -> float:
+        """The moving part's reach: the farthest of its vertices (and its compliant part's, at
+        rest) from its origin, the point the stage's pose and turn are about."""
+        shapes = [self.body] if self.compliant is None else [self.body, self.compliant]
+        points = np.vstack([shape.vertices for shape in shapes])
+        return float(np.max(np.linalg.norm(points, axis=1)))
+
     def corner_pairs(self, pairs: Iterable[frozenset[str]]) -> frozenset[frozenset[str]]:
         """The pairs of ``pairs`` that name a vertex–vertex contact: a vertex on two adjacent
         edges of another part (at the corner they share), and that corner on the vertex's two

@@ -32,7 +32,16 @@ course, which goes on past the demonstrated event (:meth:`ContactDrivenControlle
 A load on a fixed part that no contact of the step is on is a contact the belief does not
 explain: along the load the part is held at ``HOLD_FLOOR_N``, the course going on in the other
 directions (:meth:`ContactDrivenController.felt_rows`). In free motion the course is shifted to
-pass the parts with room for the belief's uncertainty (:mod:`hds_tasks.planar.passage`).
+pass the parts with room for the belief's uncertainty (:mod:`hds_tasks.planar.passage`), and a
+course that begins far from the robot is reached round the parts where the straight way runs
+through one (:mod:`hds_tasks.planar.free_route`).
+
+Rows and commands are in the DEC's units (:meth:`ContactDrivenController.units`): the velocity
+of the kept contacts' centre and the turn as the speed of a point the moving part's reach from
+it, so that a turn and a slide that move the part's points as fast weigh the same. A fixed
+part's sensor reads one resultant, so a part's contacts are read, and their rows turn, about
+their centre (:meth:`ContactDrivenController.centres`): a turn between two contacts on one part
+is the course's, one between contacts on two parts is force-controlled.
 
 The pairs that name a vertex–vertex contact (:meth:`~hds_tasks.planar.cell.PlanarCell.
 corner_pairs`) have no normal to hold or press along: the course carries them. The heading
@@ -83,6 +92,7 @@ from hds_tasks.planar.feature_frame import (
     fixed_part_of_features,
     in_frame,
 )
+from hds_tasks.planar.free_route import free_route
 from hds_tasks.planar.logs import LOG_RATE_HZ
 from hds_tasks.planar.passage import crowded, near_samples, shift
 from hds_tasks.planar.replay import TRACKING_GAIN_PER_S
@@ -160,8 +170,10 @@ class ContactSplit:
 @dataclass
 class _Rows:
     """The force-controlled directions of one step and their data: orthonormal rows in the
-    command's ``(x, y, θ)``, each a contact's generalised direction (its normal, and the rate at
-    which a turn moves the contact point along it)."""
+    DEC's command units (:meth:`ContactDrivenController.units`: the velocity of the turn's
+    centre, and the turn as the speed of a point the moving part's reach L from it), each a
+    contact's generalised direction (its normal, and the rate at which a turn moves the
+    contact point along it)."""
 
     rows: list[Array] = field(default_factory=list)
     targets: list[float] = field(default_factory=list)
@@ -175,6 +187,9 @@ class _Rows:
     """The contacts each row holds or makes."""
     kinds: list[str] = field(default_factory=list)
     """``kept``, ``made`` or ``felt`` (a load no contact of the belief explains), per row."""
+    centres: dict[str, Array] = field(default_factory=dict)
+    """Per fixed part with kept contacts, the point its load is read at (world): the centre of
+    those contacts (:meth:`ContactDrivenController.centres`)."""
 
     def add(
         self,
@@ -205,7 +220,7 @@ class _Rows:
         return None if norm < ALIGNED else direction / norm
 
     def tangent(self, velocity: Array) -> Array:
-        """``velocity`` ``(vx, vy, ω)`` without its components along the rows."""
+        """``velocity`` (the DEC's units) without its components along the rows."""
         for row in self.rows:
             velocity = velocity - row * float(row @ velocity)
         return velocity
@@ -293,6 +308,12 @@ class _Course:
     uncertainty (:meth:`ContactDrivenController._passage`)."""
     shifted_by_s: float = 0.0
     """The course time by which the shift is in place (it grows in from the entry)."""
+    waiting: bool = False
+    """In free motion: the course waits for the robot to come onto it
+    (:meth:`ContactDrivenController.advance`)."""
+    route: list[Array] | None = None
+    """While it waits: the points (world x, y) the robot passes on its way round the parts to
+    the course (:func:`~hds_tasks.planar.free_route.free_route`), those reached dropped."""
 
 
 @dataclass
@@ -354,7 +375,15 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             self.candidates.setdefault(segment.transition, []).append(segment)
         self.schedule = list(schedule)
         self.model = model
-        self.controller = controller
+        self.length_m = model.cell.moving_radius_m
+        """The moving part's reach: a turn is stated as the speed ``ω · length_m`` of a point
+        that far out (the metric of :class:`_Rows`)."""
+        self.controller = controller.in_units(np.array([1.0, 1.0, self.length_m]))
+        """The QP, in the DEC's units (:meth:`units`)."""
+        self.about: Array | None = None
+        """The point the step's turn is about (world; :meth:`turn_centre`), None: the origin."""
+        self._previous = np.zeros(3)
+        """The last command, in the stage's units."""
         self.max_velocity = np.asarray(max_velocity, dtype=np.float64)
         self.gain_per_s = gain_per_s
         self.refinements = tuple(refinements)
@@ -530,10 +559,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                 reached = np.interp(now, segment.time_s, effort) + PACE_SPEED_FRACTION * step
                 fast = float(np.interp(reached, effort, segment.time_s))
                 ahead = max(ahead, min(fast, end))
+        course.waiting = False
         if context.formation.is_free and now < segment.event_s:
             reach = clearance if clearance is not None else self._room()
             if off_course > reach:
                 ahead = now  # the course waits for the robot to come onto it
+                course.waiting = True
         course.time_s, course.at_s = ahead, context.time_s
         return ahead, (ahead - now) / step if step > 0 else 1.0
 
@@ -620,22 +651,101 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         forces = [observation.forces_n[name] for name in sorted(parts)]
         return np.asarray(np.sum(forces, axis=0) if forces else np.zeros(2), dtype=np.float64)
 
-    def _demonstrated_load(self, segment: FeatureSegment, parts: set[str]) -> Array:
-        """T × 2: the demonstrator's load over the segment on fixed parts ``parts`` (N)."""
-        columns = [k for k, name in enumerate(segment.part_names) if name in parts]
-        load: Array = segment.loads_n[:, columns].sum(axis=1)
-        return load
+    def _part(self, pair: ContactPair) -> str | None:
+        """The fixed part contact ``pair`` touches."""
+        return next((self.part_of[label] for label in sorted(pair) if label in self.part_of), None)
+
+    def centres(self, observation: PlanarSample, pairs: Sequence[ContactPair]) -> dict[str, Array]:
+        """Per fixed part, the centre of the believed points of its contacts among ``pairs``
+        (world): a part's sensor reads one resultant, so a turn between two contacts on one
+        part is no direction its force tells apart (it is left to the course), while one
+        between contacts on two parts is (each part's load is read)."""
+        grouped: dict[str, list[Array]] = {}
+        for pair, point in zip(pairs, self.model.cell.pair_points(observation, pairs), strict=True):
+            part = self._part(pair)
+            if part is not None:
+                grouped.setdefault(part, []).append(point)
+        return {part: np.mean(points, axis=0) for part, points in grouped.items()}
+
+    def turn_centre(
+        self, observation: PlanarSample, kept: Sequence[ContactPair], made: Sequence[ContactPair]
+    ) -> Array:
+        """The point a step's turn is about (world): the centre of the ``kept`` contacts'
+        points, else of the ``made`` ones', else the moving part's origin. About it a part's
+        own rows are translations and the turn is left to the course, and a contact another
+        part closes by a turn is closed by turning about what holds the part."""
+        for pairs in (kept, made):
+            if pairs:
+                centre: Array = np.mean(self.model.cell.pair_points(observation, pairs), axis=0)
+                return centre
+        return np.array([observation.pose.x_m, observation.pose.y_m])
+
+    def units(self, observation: PlanarSample) -> Array:
+        """The DEC's command units over the stage's (3 × 3): ``(v_c, ω·L)``, the velocity of
+        the turn's centre :attr:`about` and the turn as the speed of a point ``L`` (the part's
+        reach) from it, of the stage's ``(v, ω)`` at the part's origin; so that a turn and a
+        slide that move the part's points as fast weigh the same."""
+        arm = self._about(observation) - np.array([observation.pose.x_m, observation.pose.y_m])
+        return np.array([[1.0, 0.0, -arm[1]], [0.0, 1.0, arm[0]], [0.0, 0.0, self.length_m]])
+
+    def _about(self, observation: PlanarSample) -> Array:
+        if self.about is None:
+            return np.array([observation.pose.x_m, observation.pose.y_m])
+        return self.about
+
+    def wrench(self, loads: Array, points: dict[str, Array], observation: PlanarSample) -> Array:
+        """``(Fx, Fy, τ/L)`` of part loads ``loads`` (… × parts × 2, in the order of
+        ``points``' keys), each applied at its part's point, the moment about the turn's centre:
+        the load in the DEC's units, whose product with a row is the force along it."""
+        arms = np.array(list(points.values())).reshape(-1, 2) - self._about(observation)
+        moments = arms[:, 0] * loads[..., 1] - arms[:, 1] * loads[..., 0]
+        total: Array = np.concatenate(
+            [loads.sum(axis=-2), moments.sum(axis=-1, keepdims=True) / self.length_m], axis=-1
+        )
+        return total
+
+    def load_at(self, observation: PlanarSample, points: dict[str, Array]) -> Array:
+        """The load the sensors read on the parts of ``points``, as :meth:`wrench`."""
+        loads = np.array([observation.forces_n[name] for name in points]).reshape(-1, 2)
+        return self.wrench(loads, points, observation)
+
+    def demonstrated_at(
+        self, segment: FeatureSegment, points: dict[str, Array], observation: PlanarSample
+    ) -> Array:
+        """T × 3: the demonstrator's load over the segment on the parts of ``points``, as
+        :meth:`wrench` (read at the points the robot's contacts are at now)."""
+        names = list(segment.part_names)
+        present = {name: point for name, point in points.items() if name in names}
+        loads = segment.loads_n[:, [names.index(name) for name in present]]
+        return self.wrench(loads, present, observation)
 
     def generalised(
-        self, observation: PlanarSample, pairs: Sequence[ContactPair], directions: Array
+        self,
+        observation: PlanarSample,
+        pairs: Sequence[ContactPair],
+        directions: Array,
+        centres: dict[str, Array] | None = None,
     ) -> Array:
-        """Per pair, its direction in the plane ``d`` as a unit row of the command ``(vx, vy,
-        ω)``: ``(d, (r × d)_z)`` normalised, with ``r`` from the moving part's origin to the
-        contact point, so that the row times the command is how fast the moving part's point
-        there moves along ``d`` (a turn sweeps a contact too)."""
-        origin = np.array([observation.pose.x_m, observation.pose.y_m])
-        arms = np.array(self.model.cell.pair_points(observation, pairs)) - origin
-        moment = arms[:, 0] * directions[:, 1] - arms[:, 1] * directions[:, 0]
+        """Per pair, its direction in the plane ``d`` as a unit row of the DEC's command
+        (:meth:`units`): ``(d, (r × d)_z / L)`` normalised, with ``r`` from the turn's centre
+        to the contact point (to its part's entry of ``centres`` where it has one, the point
+        that part's load is read at), so that the row times the command is how fast the
+        moving part's point there moves along ``d`` (a turn sweeps a contact too). With ``L``
+        the part's reach the turn's share is the lever's share of the part: a contact on
+        another part that only a turn about a kept one closes (a stepped part set down on two
+        pins of different height, the tall one met first) is a direction of its own, not one
+        the kept contact holds, as it was with the turn in rad/s (a share of the lever in
+        metres, 0.05)."""
+        origin = self._about(observation)
+        centres = centres or {}
+        points = [
+            centres.get(self._part(pair) or "", point)
+            for pair, point in zip(
+                pairs, self.model.cell.pair_points(observation, pairs), strict=True
+            )
+        ]
+        arms = np.array(points).reshape(-1, 2) - origin
+        moment = (arms[:, 0] * directions[:, 1] - arms[:, 1] * directions[:, 0]) / self.length_m
         rows = np.column_stack([directions, moment])
         unit: Array = rows / np.linalg.norm(rows, axis=1)[:, None]
         return unit
@@ -665,13 +775,12 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         if not normals:
             return
         planar = np.array(normals)
-        stacked = self.generalised(observation, pairs, planar)
+        rows.centres = centres = self.centres(observation, pairs)
+        stacked = self.generalised(observation, pairs, planar, centres)
         parts = self._touched(pairs)
-        demonstrated = np.hstack(
-            [self._demonstrated_load(segment, parts), np.zeros((len(segment.time_s), 1))]
-        )
+        demonstrated = self.demonstrated_at(segment, centres, observation)
         now = np.array([np.interp(time_s, segment.time_s, column) for column in demonstrated.T])
-        load = np.array([*self._load_on(observation, parts), 0.0])
+        load = self.load_at(observation, centres)
         stiffness = np.array(
             [
                 self.pair_stiffness(pair, normal, observation)
@@ -727,19 +836,21 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         uncertainty = {name: self.model.uncertainty_m(name) for name in cell.fixed_names}
         pairs = sorted(made, key=sorted)
         gaps = cell.gaps(observation, pairs, uncertainty)
+        # each part's load read at the centre of its kept contacts, else of its made ones
+        points = {**self.centres(observation, pairs), **rows.centres}
         normals = self.generalised(
-            observation, pairs, np.array(cell.press_directions(observation, pairs))
+            observation, pairs, np.array(cell.press_directions(observation, pairs)), points
         )
-        approach = self.generalised(observation, pairs, np.array([d for _, d, _ in gaps]))
+        approach = self.generalised(observation, pairs, np.array([d for _, d, _ in gaps]), points)
         kept = np.array(rows.rows) if rows.rows else np.zeros((0, 3))
-        push = np.array([*segment.loads_n[segment.event_index].sum(axis=0), 0.0])  # at the event
+        push = self.demonstrated_at(segment, points, observation)[segment.event_index]
         candidates = []
         for (gap, _, part), direction, normal, pair in zip(
             gaps, approach, normals, pairs, strict=True
         ):
             if not pressing and gap > uncertainty[part]:
                 continue  # far: the course brings it closer
-            load = np.array([*self._load_on(observation, {part}), 0.0])
+            load = self.load_at(observation, {part: points[part]})
             friction = self.model.friction * float(np.linalg.norm(kept @ load))
             felt = pair in seen
             # approached towards the point aimed at, pressed along the normal once felt
@@ -787,10 +898,10 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             return True
         kept = [] if free else sorted(split.kept, key=sorted)
         kept = [pair for pair, on in zip(kept, cell.facing(observation, kept), strict=True) if on]
-        held = _Rows()
+        held = _Rows(centres=self.centres(observation, kept))
         if kept:
             normals = np.array(cell.press_directions(observation, kept))
-            for row in self.generalised(observation, kept, normals):
+            for row in self.generalised(observation, kept, normals, held.centres):
                 free_row = held.free(row)
                 if free_row is not None:
                     held.rows.append(free_row)
@@ -798,9 +909,10 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         directions = cell.press_directions(observation, made)
         if not directions:
             return False
+        points = {**self.centres(observation, made), **held.centres}
         return any(
             held.free(row) is not None
-            for row in self.generalised(observation, made, np.array(directions))
+            for row in self.generalised(observation, made, np.array(directions), points)
         )
 
     def felt_rows(
@@ -838,7 +950,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
     def leave_broken(
         self, broken: frozenset[ContactPair], observation: PlanarSample, velocity: Array
     ) -> Array:
-        """``velocity`` ``(vx, vy, ω)`` with no component pressing into a broken contact."""
+        """``velocity`` (the DEC's units) with no component pressing into a broken contact."""
         pairs = sorted(broken, key=sorted)
         directions = self.model.cell.press_directions(observation, pairs)
         if not directions:
@@ -854,7 +966,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         course = self.course(context, observation)
         if course is None:
             context.course_error_m = None
-            self.controller.previous = np.zeros(3)
+            self.controller.previous = self._previous = np.zeros(3)
             return np.zeros(3)
         segment = course.segment
         state = self.state_vector(observation, segment.frame)
@@ -862,6 +974,15 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         time_s, pace = self.advance(context, course, state)
         split = self.split(context, segment, time_s)
         seen = self._seen(observation)
+        kept = [] if context.formation.is_free else sorted(split.kept, key=sorted)
+        facing = self.model.cell.facing(observation, kept)
+        self.about = self.turn_centre(
+            observation,
+            [pair for pair, on in zip(kept, facing, strict=True) if on],
+            sorted(split.made, key=sorted),
+        )
+        units = self.units(observation)
+        self.controller.previous = units @ self._previous
         made_one = bool(split.made & seen)  # the event has begun: close the rest
         pressing = (
             bool(split.made)
@@ -880,11 +1001,14 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             pace = 0.0
             if course.pressing_from_s is None:
                 course.pressing_from_s = context.time_s
-        feedforward, correction = self._tracking(course, time_s, pace, observation)
+        feedforward, correction = self._tracking(
+            course, time_s, pace, observation, self._way_round(course, time_s, observation)
+        )
         if pressing:
             flush = self.model.cell.flush_turn(observation, self._target_pairs(context))
             if flush is not None:  # a face the event makes: laid flush as the robot believes
                 correction[2] = self.gain_per_s * flush
+        feedforward, correction = units @ feedforward, units @ correction
         tracking = feedforward + correction
         rows = _Rows()
         if not context.formation.is_free:
@@ -902,7 +1026,9 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         nominal = velocity
         total = np.array([*self._load_on(observation, set(observation.forces_n)), 0.0])
         applied = rows.sensed(total)
-        command = self.controller(rows.reference(nominal), applied, context.time_s)
+        wanted = self.controller(rows.reference(nominal), applied, context.time_s)
+        command = np.asarray(np.linalg.solve(units, wanted), dtype=np.float64)
+        self._previous = command
         self._remember(context, course, time_s, split, rows, seen, command)
         return command
 
@@ -949,22 +1075,53 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
                     log_time_s,
                 )
 
+    def _course_pose(self, course: _Course, time_s: float) -> Pose2:
+        """Where the course is at ``time_s`` (world; shifted to pass the parts)."""
+        segment = course.segment
+        pose, _ = segment.pose_at(time_s)
+        target = segment.frame.pose(self.model.cell).compose(Pose2(*pose))
+        shift = self._shift(course, time_s)
+        return Pose2(target.x_m + shift[0], target.y_m + shift[1], target.theta_rad)
+
+    def _way_round(self, course: _Course, time_s: float, observation: PlanarSample) -> Array | None:
+        """While the course waits for the robot in free motion: the next point (world x, y) of
+        the way round the parts to it, when the straight way runs through one (the route
+        found once per wait, keeping the belief's uncertainty and ψ's tolerance from the parts;
+        a point is passed within the belief's uncertainty); None otherwise."""
+        if not course.waiting:
+            course.route = None
+            return None
+        cell = self.model.cell
+        if course.route is None:
+            margin = self._room() + max(cell.contact_tolerance_m(name) for name in cell.fixed_names)
+            route = free_route(cell, observation.pose, self._course_pose(course, time_s), margin)
+            course.route = route[:-1] if route else []  # the last point is the course itself
+        position = np.array([observation.pose.x_m, observation.pose.y_m])
+        while course.route and np.linalg.norm(course.route[0] - position) <= self._room():
+            course.route.pop(0)
+        return course.route[0] if course.route else None
+
     def _tracking(
-        self, course: _Course, time_s: float, pace: float, observation: PlanarSample
+        self,
+        course: _Course,
+        time_s: float,
+        pace: float,
+        observation: PlanarSample,
+        aim: Array | None = None,
     ) -> tuple[Array, Array]:
         """The course's rate at ``time_s`` (times ``pace``) and the correction ``gain ×
-        (course − pose)``, both in the world frame (the course shifted to pass the parts)."""
+        (course − pose)``, both in the world frame (the course shifted to pass the parts); the
+        position's correction towards ``aim`` (world x, y) instead when given."""
         segment = course.segment
         placed = segment.frame.pose(self.model.cell)
-        pose, rate = segment.pose_at(time_s)
-        target = placed.compose(Pose2(*pose))
-        turn = placed.rotation()
-        feedforward = np.array([*(turn @ rate[:2]), rate[2]]) * pace
-        shift = self._shift(course, time_s)
+        _, rate = segment.pose_at(time_s)
+        feedforward = np.array([*(placed.rotation() @ rate[:2]), rate[2]]) * pace
+        target = self._course_pose(course, time_s)
+        towards = np.array([target.x_m, target.y_m]) if aim is None else aim
         error = np.array(
             [
-                target.x_m + shift[0] - observation.pose.x_m,
-                target.y_m + shift[1] - observation.pose.y_m,
+                towards[0] - observation.pose.x_m,
+                towards[1] - observation.pose.y_m,
                 math.remainder(target.theta_rad - observation.pose.theta_rad, math.tau),
             ]
         )
