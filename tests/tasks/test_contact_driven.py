@@ -19,8 +19,8 @@ from hds_tasks.planar.contact_driven import (
     ContactSplit,
     _Rows,
 )
-from hds_tasks.planar.force_replay import planar_force_controller
 from hds_tasks.planar.passage import Near, crowded, near_samples, shift
+from planar_dec import contact_dec
 
 from hds.automaton import Automaton
 from hds.contacts import ContactFormation, ContactPair
@@ -98,16 +98,33 @@ def test_a_vertex_vertex_contact_has_no_normal_to_hold_and_is_left_to_the_course
     assert split.made == _pairs(("B", "5"))
 
 
-def _controller(spec: TaskSpec) -> ContactDrivenController:
-    scene = spec.scene
-    assert scene is not None
-    limits = np.array([0.08, 0.08, 1.0])
-    return ContactDrivenController(
-        [],
-        model=CellModel(scene, {}),
-        controller=planar_force_controller(limits, 1 / 240, 30.0, scene.contact_stiffness_n_m),
-        max_velocity=limits,
+def test_a_contact_the_event_drops_is_held_while_the_demonstrator_holds_it() -> None:
+    """The bar's end at the slot's corner g (s4) leaves it as the far end lands: while the
+    demonstrator still pressed on that corner, the contact is held like a kept one (a contact
+    broken by sliding off its edge's end is pressed on until it drops off); from the moment
+    the demonstration let go of it, it is broken."""
+    spec = _spec()
+    automaton = Automaton.from_spec(spec)
+    context = SimpleNamespace(
+        desired_event=(4, 3), automaton=automaton, formation=automaton.state(4).formation
     )
+    corner, floor = _pairs(("g", "s4")), _pairs(("A", "5"))
+    segment = SimpleNamespace(
+        held=(floor | corner, floor | corner, floor, floor | _pairs(("B", "5"))),
+        time_s=np.array([0.0, 0.1, 0.2, 0.3]),
+        event_index=3,
+        index_at=lambda time_s: int(np.searchsorted([0.0, 0.1, 0.2, 0.3], time_s, "right")) - 1,
+    )
+    cell = PlanarCell(spec.scene, {})  # type: ignore[arg-type]
+    held = ContactSplit.of(context, cell, segment, 0.15)  # type: ignore[arg-type]
+    assert held.kept == floor | corner and held.broken == frozenset()
+    left = ContactSplit.of(context, cell, segment, 0.25)  # type: ignore[arg-type]
+    assert left.kept == floor and left.broken == corner
+
+
+def _controller(spec: TaskSpec) -> ContactDrivenController:
+    assert spec.scene is not None
+    return contact_dec(spec.scene)
 
 
 def test_a_contacts_row_moves_its_point_along_the_normal_a_turn_included() -> None:
@@ -293,6 +310,37 @@ goal: 3
 """
 """A 60 mm bar (vertices A–D) set down on two pins of different height, each its own part
 (the tall one's top edge 3, 4 mm above the short one's, 7)."""
+
+
+def test_a_broken_contact_holds_the_motion_back_only_while_psi_reads_it() -> None:
+    """The bar's end A broken from the tall pin's top 3: moving down into it is taken out of
+    the command while ψ reads the contact; once it no longer does (A slid off the top's end),
+    the bar goes down past the pin (a tee's stem dropping into the gap beside a block)."""
+    dec = _controller(parse_task(BAR_ON_TWO_PINS).spec)
+    broken = frozenset({frozenset({"A", "3"})})
+    down = np.array([0.0, -0.01, 0.0])
+    over = PlanarSample(0.0, Pose2(0.0, 0.004, 0.0), 0.0)  # A at x = -0.030, on the top
+    dec.about = None
+    (into,) = dec.generalised(over, sorted(broken, key=sorted), np.array([[0.0, -1.0]]))
+    assert into @ down > 1e-3  # the command would move A down into the top
+    held = dec.leave_broken(broken, broken, over, down)
+    assert into @ held == pytest.approx(0.0, abs=1e-12)
+    assert dec.leave_broken(broken, frozenset(), over, down) == pytest.approx(down)
+
+
+def test_a_face_is_laid_flush_by_a_turn_only_where_one_of_its_ends_is_on_its_edge() -> None:
+    """The bar tilted with its corner A on the slot floor: turning it lays its underside
+    flush, B onto the floor, so a press can close the face; the same tilt 2 mm above the floor
+    is reached along the course, not by turning (a stepped pin's head above the step it
+    seats on)."""
+    dec = _controller(_spec())
+    face = _pairs(("A", "5"), ("B", "5"))
+    tilt = 0.05
+    lift = 0.0339 * math.sin(tilt) + 0.0037 * math.cos(tilt)
+    on_corner = PlanarSample(0.0, Pose2(0.0, -0.0023 + lift, tilt), 0.0)
+    above = PlanarSample(0.0, Pose2(0.0, 0.0 + lift, tilt), 0.0)
+    assert dec.turns_flush(on_corner, face)
+    assert not dec.turns_flush(above, face)
 
 
 def test_a_contact_only_a_turn_about_a_kept_one_closes_is_pressed_when_on_another_part() -> None:

@@ -10,11 +10,10 @@ from types import SimpleNamespace
 
 import numpy as np
 import shapely
-from hds_tasks.planar.calibration import CellModel
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
-from hds_tasks.planar.contact_driven import ContactDrivenController, _Course
-from hds_tasks.planar.force_replay import planar_force_controller
+from hds_tasks.planar.contact_driven import _Course
 from hds_tasks.planar.free_route import free_route, grown_parts
+from planar_dec import contact_dec
 
 from hds.planar import Pose2
 from hds.spec import parse_task, read_task
@@ -91,14 +90,7 @@ def test_a_course_waiting_in_free_motion_is_reached_round_the_parts() -> None:
     course waits it aims at the route's points in turn, not straight at the seat, and once the
     course runs again it aims at the course."""
     cell = _cell()
-    scene = cell.scene
-    limits = np.array([0.08, 0.08, 1.0])
-    dec = ContactDrivenController(
-        [],
-        model=CellModel(scene, {}),
-        controller=planar_force_controller(limits, 1 / 240, 30.0, scene.contact_stiffness_n_m),
-        max_velocity=limits,
-    )
+    dec = contact_dec(cell.scene)
     entry = np.array([IN_THE_SEAT.x_m, IN_THE_SEAT.y_m, 0.0])
     segment = SimpleNamespace(
         pose_at=lambda _t: (entry, np.zeros(3)),

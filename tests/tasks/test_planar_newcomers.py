@@ -37,6 +37,8 @@ def _successes(name: str, folder: Path, seed: int) -> int:
     "name",
     [
         pytest.param("two_pins.yaml", id="stepped-part-on-two-pins-of-different-height"),
+        pytest.param("tee_between_blocks.yaml", id="tee-slid-off-a-block-into-the-gap-beside-it"),
+        pytest.param("wall_then_pocket.yaml", id="block-slid-along-a-face-over-a-pocket-s-edge"),
         pytest.param(
             "gap_then_seat.yaml",
             marks=pytest.mark.xfail(

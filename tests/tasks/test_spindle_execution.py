@@ -105,20 +105,7 @@ def test_replay_segment_offsets_and_rate() -> None:
     assert segment.push_at(0.2, 1.0) == pytest.approx([2.0, 0.0])  # the nearest firm push
 
 
-@pytest.mark.parametrize(
-    "dec",
-    [
-        "feature",
-        pytest.param(
-            "contact",
-            marks=pytest.mark.xfail(
-                strict=True,
-                reason="the contact-driven DEC loses tilt-in's plunger contacts in 4·c1 → 5·c1 "
-                "(d-p3 read on and off while the spindle's tip D-4 is made) and meets 9·c1",
-            ),
-        ),
-    ],
-)
+@pytest.mark.parametrize("dec", ["feature", "contact"])
 def test_a_demonstration_copied_on_its_own_cell_reaches_the_goal(table, dec: str) -> None:
     rows = table[4]
     row = _row(rows, "tilt-in-seed0")

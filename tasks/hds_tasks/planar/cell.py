@@ -463,6 +463,15 @@ class PlanarCell:
         name: two vertices of one part on one edge of the other are a face on that edge, and
         the part must turn until the face is parallel to the edge. None when no two pairs name
         a face; the mean turn when several do."""
+        turns = [turn for _, _, turn in self.face_turns(sample, pairs)]
+        return None if not turns else float(np.mean(turns))
+
+    def face_turns(
+        self, sample: PlanarSample, pairs: Iterable[frozenset[str]]
+    ) -> list[tuple[str, tuple[str, ...], float]]:
+        """Per face ``pairs`` name (vertices of one part on one edge of the other, at least
+        two): the edge, the vertices, and the turn of the moving part that lays the face flush
+        (as :meth:`flush_turn`)."""
         parts = [*self.fixed, *self.moving_parts(sample.pose, sample.compression_m)]
         moving = set(self.scene.moving_names())
         owner = {
@@ -475,8 +484,8 @@ class PlanarCell:
             edge = next((label for label in pair if _is_edge(owner, label)), None)
             if edge is not None:
                 by_edge.setdefault(edge, set()).update(pair - {edge})
-        turns = []
-        for edge, vertices in by_edge.items():
+        faces = []
+        for edge, vertices in sorted(by_edge.items()):
             if len(vertices) < 2:
                 continue
             edge_part = owner[edge]
@@ -485,8 +494,10 @@ class PlanarCell:
                 continue
             edge_angle = _edge_angle(edge_part, edge)
             turn = math.remainder(edge_angle - face, math.pi)
-            turns.append(turn if edge_part.name not in moving else -turn)
-        return None if not turns else float(np.mean(turns))
+            faces.append(
+                (edge, tuple(sorted(vertices)), turn if edge_part.name not in moving else -turn)
+            )
+        return faces
 
     @staticmethod
     def channels(sample: PlanarSample) -> dict[str, float | tuple[float, float]]:

@@ -24,7 +24,9 @@ is what the controller does, whatever the shape:
   belief's uncertainty inside the ends of the edge it closes on; once the robot's belief puts it
   in touch, it is pressed with the push the demonstrator applied from the event on (at least
   ``HOLD_FLOOR_N``). Past the demonstrated event time every made contact is approached so;
-- a **broken** contact is left along its normal: the motion never presses into it.
+- a **broken** contact is held as a kept one for as long as the demonstrator held it (one
+  slid off its edge's end is pressed on until it drops off, as demonstrated), then left along
+  its normal: the motion never presses into it while ψ still reads it.
 
 A made contact no press can close — its direction among those the kept contacts hold (a key
 slid under a lip while it is held on the floor) and no new face to lay flush — is left to the
@@ -145,7 +147,11 @@ class ContactSplit:
         of the event, the formation reached so far), against j's.
         A contact of i that the demonstrator of the event's ``segment`` still held at the event
         is kept (a state names fewer contacts than there were: a goal named by its declared
-        contacts keeps the wall slid down to reach it); made ones are j's alone (ψ's tolerance
+        contacts keeps the wall slid down to reach it), and so is one j drops for as long as the
+        demonstrator held it, ``time_s`` into the segment: a contact broken by sliding off
+        its edge's end is pressed on until then, as the demonstrator pressed (a tee slid along
+        one block's top until its stem drops into the gap beside it), one lifted off is left
+        where the demonstrator left it; made ones are j's alone (ψ's tolerance
         names pairs near the event that no force closed). Pairs of
         vertex–vertex contacts (:meth:`PlanarCell.corner_pairs`) are left out: no normal to
         hold or press along, the course carries them — but a pair i names at a corner that the
@@ -164,6 +170,7 @@ class ContactSplit:
         plain_now = now - cell.corner_pairs(now)
         plain_source = source - (cell.corner_pairs(source) - plain_now)
         plain_target = target - cell.corner_pairs(target)
+        held = held | plain_now
         return cls(plain_source & held, plain_target - source, plain_source - held)
 
 
@@ -888,13 +895,13 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
     ) -> bool:
         """Whether a press can close the made contacts: one of them along a direction the kept
         contacts do not hold (within ``ALIGNED``, as :meth:`made_rows` adds them), or a face
-        the target formation has flush and the ``source`` formation has not (laid flush by
-        turning). A contact made opposite the kept ones (a key slid under a lip while held on
-        the floor) cannot be pressed closed without leaving them: the course makes it, and goes
-        on past the demonstrated event to where the demonstrator went."""
+        the target formation has flush and the ``source`` formation has not, which a turn lays
+        flush (:meth:`turns_flush`). A contact made opposite the kept ones (a key slid under a
+        lip while held on the floor) cannot be pressed closed without leaving them: the course
+        makes it, and goes on past the demonstrated event to where the demonstrator went."""
         cell = self.model.cell
         new_face = cell.flush_turn(observation, source) is None
-        if new_face and cell.flush_turn(observation, target) is not None:
+        if new_face and self.turns_flush(observation, target):
             return True
         kept = [] if free else sorted(split.kept, key=sorted)
         kept = [pair for pair, on in zip(kept, cell.facing(observation, kept), strict=True) if on]
@@ -914,6 +921,31 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             held.free(row) is not None
             for row in self.generalised(observation, made, np.array(directions), points)
         )
+
+    def turns_flush(self, observation: PlanarSample, target: frozenset[ContactPair]) -> bool:
+        """Whether a turn lays a face of ``target`` flush (:meth:`PlanarCell.face_turns`): one
+        of its vertices on its edge (within the belief's uncertainty of the part), the others
+        no farther from it than the turn that lays the face flush brings them (a bar pivoted
+        about its corner on a slot's floor). A face all of whose vertices are farther off is
+        reached along the course, not by turning (a stepped pin's head still 2 mm above the
+        step it seats on, the course's event at the edge of the goal pose's tolerance)."""
+        cell = self.model.cell
+        for edge, vertices, turn in cell.face_turns(observation, target):
+            pairs = [frozenset({vertex, edge}) for vertex in vertices]
+            gaps = cell.gaps(observation, pairs)
+            points = cell.pair_points(observation, pairs)
+            order = np.argsort([gap for gap, _, _ in gaps], kind="stable")
+            nearest, part = gaps[order[0]][0], gaps[order[0]][2]
+            room = self.model.uncertainty_m(part)
+            if nearest > room:
+                continue
+            pivot = points[order[0]]
+            if all(
+                gaps[k][0] <= abs(turn) * float(np.linalg.norm(points[k] - pivot)) + room
+                for k in order[1:]
+            ):
+                return True
+        return False
 
     def felt_rows(
         self, rows: _Rows, observation: PlanarSample, holding: frozenset[ContactPair]
@@ -948,11 +980,20 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
             progress.gap_m, progress.at_s = gap_m, context.time_s
 
     def leave_broken(
-        self, broken: frozenset[ContactPair], observation: PlanarSample, velocity: Array
+        self,
+        broken: frozenset[ContactPair],
+        seen: frozenset[ContactPair],
+        observation: PlanarSample,
+        velocity: Array,
     ) -> Array:
-        """``velocity`` (the DEC's units) with no component pressing into a broken contact."""
-        pairs = sorted(broken, key=sorted)
-        directions = self.model.cell.press_directions(observation, pairs)
+        """``velocity`` (the DEC's units) with no component pressing into a ``broken`` contact
+        while ψ reads it (``seen``): one slid off its edge's end holds nothing back (the stem of
+        a tee slid off a block's top drops into the gap beside it), one still read is not
+        pressed into before it is left (a block slid over a pocket's edge drops only once its
+        corner is past it)."""
+        cell = self.model.cell
+        pairs = sorted(broken & seen, key=sorted)
+        directions = cell.press_directions(observation, pairs)
         if not directions:
             return velocity
         stacked = self.generalised(observation, pairs, np.array(directions))
@@ -1020,7 +1061,7 @@ class ContactDrivenController(DiscreteEventController[PlanarSample, Array]):
         self.felt_rows(rows, observation, split.kept & seen)
         velocity = rows.tangent(tracking)
         if split.broken:
-            velocity = self.leave_broken(split.broken, observation, velocity)
+            velocity = self.leave_broken(split.broken, seen, observation, velocity)
         for row, along in zip(rows.rows, rows.nominal, strict=True):
             velocity = velocity + row * along
         nominal = velocity
