@@ -75,6 +75,29 @@ def test_regions_name_free_space() -> None:
     assert str(free.refined(["above"])) == "{}·above"
 
 
+def test_overlapping_regions_keep_the_one_the_part_is_in() -> None:
+    spec = RefinementSpec.model_validate(
+        {
+            "channel": "region",
+            "regions": {
+                "left": {"x_m": [-0.1, 0.02], "y_m": [0.0, 0.1]},
+                "right": {"x_m": [-0.02, 0.1], "y_m": [0.0, 0.1]},
+            },
+            "margin_m": 0.01,
+        }
+    )
+    refiner = Refiner([spec])
+    free = ContactFormation.free()
+
+    def bands(xs: list[float]) -> list[str]:
+        refiner.reset()
+        return [refiner.refine(free, {"position": (x, 0.05)}).bands[0] for x in xs]
+
+    assert bands([0.0]) == ["left"]  # from outside, the first listed that holds it
+    assert bands([-0.05, 0.0, 0.025, 0.035]) == ["left", "left", "left", "right"]
+    assert bands([0.05, 0.0, -0.025, -0.035]) == ["right", "right", "right", "left"]
+
+
 def test_refined_states_are_states_of_their_own() -> None:
     text = """
 hds: 1

@@ -81,7 +81,10 @@ class RefinementSpec(BaseModel):
         2.0, description="theta: how far past a boundary the band changes (°)."
     )
     regions: dict[RegionName, BoxSpec] | None = Field(
-        None, description="region: named boxes of the moving part's position."
+        None,
+        description="region: named boxes of the moving part's position. Boxes may overlap: "
+        "the part stays in the box it is in until margin_m outside it, and from outside every "
+        "box it enters the first listed that holds it.",
     )
     margin_m: NonNegative = Field(
         0.002, description="region: a position stays in its region until this far outside it (m)."

@@ -210,10 +210,18 @@ def bind(task_file: Path) -> TaskPlugin:
     def discover(
         budget_s: float, seed: int, logs: Sequence[Path], progress: Callable[[float], None]
     ) -> tuple[TaskSpec, str]:
+        from hds.errors import NoPathError
+        from hds_tasks.planar.blunt_corners import blunted_corners
         from hds_tasks.planar.discovery import discovered_spec, explore
 
+        blunted = blunted_corners(spec.scene)
         found = explore(spec, budget_s, seed, progress=progress)
-        return discovered_spec(spec, found, budget_s), found.report()
+        try:
+            discovered = discovered_spec(spec, found, budget_s)
+        except NoPathError as error:  # a blunted corner may be why: say it with the error
+            raise NoPathError("; ".join([str(error), *blunted])) from None
+        warnings = [f"warning: {text}" for text in blunted]
+        return discovered, "\n".join([found.report(), *warnings])
 
     def run(request: RunRequest, runner: Runner) -> Mapping[str, Any]:
         from hds_tasks.planar.run import run_plan

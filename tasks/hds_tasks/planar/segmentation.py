@@ -157,11 +157,32 @@ def short_of_goal(log: PlanarLog, spec: PlanarSpec, reached_m: float) -> list[st
         gap = math.hypot(pose.x_m - last.x_m, pose.y_m - last.y_m)
         if gap > reached_m:
             text += (
-                f"; it stalled {1000 * gap:.1f} mm short of its last waypoint (sliding along a "
-                "contact, the stage pushes with what the friction leaves of force_n): give the "
-                "last waypoints more force_n, or put the last one past the goal along the slide"
+                f"; it stalled {1000 * gap:.1f} mm short of its last waypoint{_stopped(log)} (a "
+                "segment ends once the motion stalls against a contact; sliding along one, the "
+                "stage pushes with what the friction leaves of force_n): give the waypoint it "
+                "was heading for more force_n, or put the last one past the goal along the slide"
             )
     return [text]
+
+
+def _stopped(log: PlanarLog) -> str:
+    """Where a recording's motion stopped for good: the last moment the part moved faster
+    than a stall (``STALL_SPEED_M_S``), the waypoint it was heading for then, and the pose."""
+    from hds_tasks.planar.waypoints import STALL_SPEED_M_S
+
+    starts = log.metadata.get("waypoint_starts_s")
+    if not isinstance(starts, list) or len(log.time_s) < 2:
+        return ""
+    speeds = np.linalg.norm(np.diff(log.pose[:, :2], axis=0), axis=1) / np.diff(log.time_s)
+    moving = np.nonzero(speeds >= STALL_SPEED_M_S)[0]
+    index = int(moving[-1]) + 1 if len(moving) else 0
+    time_s = float(log.time_s[index])
+    heading = sum(1 for start in starts if start <= time_s + 1e-9)  # 1: the second waypoint
+    x, y = log.pose[index, :2]
+    return (
+        f"; the motion stopped for good at t = {time_s:.2f} s, at ({x:.4g}, {y:.4g}) m, on its "
+        f"way to waypoint {heading + 1} of {len(starts) + 1}"
+    )
 
 
 def unseen_loads(
