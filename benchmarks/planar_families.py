@@ -27,6 +27,10 @@ family the tasks and those that succeeded per DEC, the overall percentage and th
         [--json OUT]
 
 ``--write DIR`` only writes the tasks, as ``DIR/FAMILY/NAME.yaml``, for inspection.
+``--files FILE ...`` takes task files a person wrote instead of generated tasks (each file's
+folder its family), through the same steps on every seed of ``--seeds``:
+``benchmarks/data/newcomer_files/`` holds files written from the docs alone, as a newcomer
+would.
 """
 
 from __future__ import annotations
@@ -1146,6 +1150,14 @@ class GeneratedTask:
         )
 
 
+def written(paths: Sequence[Path]) -> list[GeneratedTask]:
+    """Task files a person wrote, as tasks: each file's folder is its family."""
+    return [
+        GeneratedTask(path.resolve().parent.name, path.stem, yaml.safe_load(path.read_text()))
+        for path in paths
+    ]
+
+
 def generate(seed: int, per_family: int = PER_FAMILY) -> list[GeneratedTask]:
     """``per_family`` tasks of every family, deterministic for ``seed`` (task ``k`` of family
     ``i`` draws from ``numpy.random.default_rng([seed, i, k])``)."""
@@ -1294,6 +1306,9 @@ def main() -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--write", type=Path, help="only write the tasks as DIR/FAMILY/NAME.yaml")
     parser.add_argument("--json", type=Path, help="write every result to this JSON file")
+    parser.add_argument(
+        "--files", type=Path, nargs="+", help="task files to take instead of generated tasks"
+    )
     args = parser.parse_args()
     families, decs = args.families.split(","), args.decs.split(",")
     if unknown := [f for f in families if f not in FAMILIES]:
@@ -1306,8 +1321,8 @@ def main() -> None:
     tasks = [
         (task, seed)
         for seed in args.seeds
-        for task in generate(seed, args.per_family)
-        if task.family in families
+        for task in (generate(seed, args.per_family) if args.files is None else written(args.files))
+        if args.files is not None or task.family in families
     ]
     if args.write is not None:
         for task, _ in tasks:
@@ -1318,6 +1333,7 @@ def main() -> None:
         return
     settings = {
         "seeds": args.seeds,
+        **({"files": [str(path) for path in args.files]} if args.files else {}),
         "per_family": args.per_family,
         "families": families,
         "decs": decs,

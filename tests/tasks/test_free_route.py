@@ -18,7 +18,10 @@ from planar_dec import contact_dec
 from hds.planar import Pose2
 from hds.spec import parse_task, read_task
 
-GAP_THEN_SEAT = Path(__file__).resolve().parents[1] / "data" / "newcomers" / "gap_then_seat.yaml"
+GAP_THEN_SEAT = (
+    Path(__file__).resolve().parents[2]
+    / "benchmarks/data/newcomer_files/developed-on/gap_then_seat.yaml"
+)
 MARGIN_M = 0.0011
 ABOVE = Pose2(0.0, 0.08, 0.0)
 IN_THE_SEAT = Pose2(0.027, 0.003, 0.0)  # the block's underside 2 mm into the 4 mm seat

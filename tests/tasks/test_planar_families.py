@@ -47,6 +47,18 @@ def test_every_family_writes_valid_task_files_the_same_for_a_seed() -> None:
     assert [task.text() for task in families.generate(1)] != [task.text() for task in tasks]
 
 
+def test_task_files_people_wrote_are_taken_as_they_are_by_folder() -> None:
+    folder = BENCHMARK.parent / "data" / "newcomer_files"
+    paths = sorted(folder.glob("*/*.yaml"))
+    tasks = families.written(paths)
+    assert {task.family for task in tasks} == {"developed-on", "held-out"}
+    assert len(tasks) == len(paths) >= 26
+    for task, path in zip(tasks, paths, strict=True):
+        spec = parse_task(task.text(), path.name).spec
+        assert task.name == path.stem and spec.scene is not None and spec.demonstrations
+        assert not spec.states  # as written: discover fills in the automaton
+
+
 def test_the_tutorials_generated_task_is_the_generators() -> None:
     """The page on one's own DEC shows the first corner task of seed 1 as generated."""
     page = (BENCHMARK.parents[1] / "docs/pages/tutorials/your-own-dec.md").read_text()

@@ -14,7 +14,7 @@ from typer.testing import CliRunner
 
 from hds.cli import app
 
-NEWCOMERS = Path(__file__).resolve().parents[1] / "data" / "newcomers"
+NEWCOMERS = Path(__file__).resolve().parents[2] / "benchmarks/data/newcomer_files/developed-on"
 
 
 def _successes(name: str, folder: Path, seed: int) -> int:
