@@ -1140,7 +1140,14 @@ def demonstrate(
             show_default=False,
         ),
     ] = None,
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the demonstrator's variation.")] = 0,
+    seed: Annotated[
+        int,
+        typer.Option(
+            "--seed",
+            help="Seed of a plugin's scripted demonstrator's variation (a task file's waypoint "
+            "demonstrations are recorded on the nominal cell, the same for every seed).",
+        ),
+    ] = 0,
 ) -> None:
     """Record (scripted) demonstrations of a task as log files."""
     import difflib

@@ -638,3 +638,12 @@ def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
     assert planned.exit_code != 0
     assert "the demonstrations end pushed-into-the-face in " in planned.output
     assert "none in 5: record one that ends there" in planned.output
+
+
+def test_a_task_files_recording_is_the_same_for_every_demonstrator_seed() -> None:
+    """``hds demonstrate --seed`` varies a plugin's scripted demonstrator; a task file's
+    waypoints are recorded on the nominal cell, as its help says."""
+    spec = read_task(EXAMPLES / "block_in_corner.yaml")
+    first, other = (record(spec, spec.demonstrations[0], seed) for seed in (0, 7))
+    assert np.array_equal(first.pose, other.pose)
+    assert np.array_equal(first.forces_n, other.forces_n)
