@@ -1331,11 +1331,14 @@ def main() -> None:
             path.write_text(task.text())
         print(f"wrote {len(tasks)} tasks to {args.write}")
         return
+    chosen: dict[str, Any] = (
+        {"per_family": args.per_family, "families": families}
+        if args.files is None
+        else {"files": [str(path) for path in args.files]}
+    )
     settings = {
         "seeds": args.seeds,
-        **({"files": [str(path) for path in args.files]} if args.files else {}),
-        "per_family": args.per_family,
-        "families": families,
+        **chosen,
         "decs": decs,
         "trials": args.trials,
         "budget_s": args.budget_s,

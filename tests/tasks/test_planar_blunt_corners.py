@@ -6,10 +6,19 @@ from pathlib import Path
 
 import pytest
 from hds_tasks.planar.blunt_corners import blunted_corners
+from hds_tasks.planar.waypoints import record
 
 from hds.spec import parse_task, read_task
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+NEWCOMER_FILES = Path(__file__).resolve().parents[2] / "benchmarks" / "data" / "newcomer_files"
+SLIDE_TO_THE_RAMP = """demonstrations:
+  - name: slide
+    waypoints:
+      - {x_m: -0.08, y_m: 0.04}
+      - {x_m: -0.08, y_m: 0.0085, speed_m_s: 0.02, force_n: 4}
+      - {x_m: 0.0, y_m: 0.0085, speed_m_s: 0.01, force_n: 8}
+"""
 
 RAMP = """
 hds: 1
@@ -52,14 +61,30 @@ def test_a_ramp_of_its_own_sunk_into_the_floor_loses_nothing_a_part_meets() -> N
     )
     assert "name: ramp" in sunk
     assert blunted_corners(parse_task(sunk).spec.scene) == []  # type: ignore[arg-type]
+    ends = {}
+    for name, text in (("one polygon", RAMP), ("sunk", sunk)):
+        spec = parse_task(text + SLIDE_TO_THE_RAMP).spec
+        log = record(spec, spec.demonstrations[0])
+        ends[name] = float(log.pose[-1, 0])
+    assert ends["one polygon"] < -0.028  # its front face 7 mm up the slope from the foot
+    assert ends["sunk"] > -0.01  # over the crest
     shallow = sunk.replace("[-0.03, -0.003], [0.006, -0.003]", "[-0.03, -0.0005], [0.006, -0.0005]")
     warned = blunted_corners(parse_task(shallow).spec.scene)  # type: ignore[arg-type]
     assert len(warned) == 1 and warned[0].startswith("part 'ramp': ")  # not sunk far enough
 
 
-@pytest.mark.parametrize("example", ["peg_in_slot.yaml", "block_in_corner.yaml"])
-def test_boxes_and_right_angled_or_chamfered_pieces_draw_no_warning(example: str) -> None:
-    assert blunted_corners(read_task(EXAMPLES / example).scene) == []  # type: ignore[arg-type]
+@pytest.mark.parametrize(
+    "example",
+    [
+        EXAMPLES / "peg_in_slot.yaml",
+        EXAMPLES / "block_in_corner.yaml",
+        # a slot inclined at 30°: its 60° corners, drawn to four digits, lose the margin, no more
+        NEWCOMER_FILES / "developed-on" / "inclined_slot.yaml",
+    ],
+    ids=lambda path: path.stem,
+)
+def test_boxes_and_right_angled_or_chamfered_pieces_draw_no_warning(example: Path) -> None:
+    assert blunted_corners(read_task(example).scene) == []  # type: ignore[arg-type]
 
 
 def test_discover_says_it_before_any_demonstration(tmp_path: Path) -> None:

@@ -59,6 +59,20 @@ def test_task_files_people_wrote_are_taken_as_they_are_by_folder() -> None:
         assert not spec.states  # as written: discover fills in the automaton
 
 
+def test_the_benchmark_takes_the_files_given_on_its_command_line(tmp_path: Path) -> None:
+    folder = BENCHMARK.parent / "data" / "newcomer_files" / "held-out"
+    files = sorted(folder.glob("*.yaml"))[:2]
+    words = [sys.executable, str(BENCHMARK), "--files", *map(str, files), "--write", str(tmp_path)]
+    ran = subprocess.run(words, capture_output=True, text=True, check=False)
+    assert ran.returncode == 0, ran.stderr
+    assert f"wrote 2 tasks to {tmp_path}" in ran.stdout
+    written = sorted(tmp_path.glob("held-out/*.yaml"))
+    assert [path.name for path in written] == [path.name for path in files]
+    assert (
+        parse_task(written[0].read_text()).spec.name == parse_task(files[0].read_text()).spec.name
+    )
+
+
 def test_the_tutorials_generated_task_is_the_generators() -> None:
     """The page on one's own DEC shows the first corner task of seed 1 as generated."""
     page = (BENCHMARK.parents[1] / "docs/pages/tutorials/your-own-dec.md").read_text()

@@ -615,6 +615,11 @@ def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
         "    waypoints:\n"
         "      - {x_m: -0.045, y_m: 0.025}\n"
         "      - {x_m: -0.045, y_m: -0.004, speed_m_s: 0.03, force_n: 3.0}\n"
+        "  - name: pushed-then-held\n"
+        "    waypoints:\n"
+        "      - {x_m: -0.045, y_m: 0.025}\n"
+        "      - {x_m: -0.045, y_m: -0.004, speed_m_s: 0.03, force_n: 3.0}\n"
+        "      - {x_m: -0.045, y_m: -0.004, duration_s: 0.5, force_n: 3.0}\n"
         "  - name: one-long-push\n",
     )
     task = tmp_path / "pocket.yaml"
@@ -626,6 +631,8 @@ def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
     assert "not in the goal 5; it stalled " in short.output and "more force_n" in short.output
     assert "; the motion stopped for good at t = " in short.output
     assert "on its way to waypoint 2 of 2" in short.output  # where, not only how far
+    held = runner.invoke(app, ["demonstrate", str(task), "-s", "pushed-then-held"])
+    assert "on its way to waypoint 2 of 3" in held.output, held.output  # not the last one
     whole = runner.invoke(app, ["demonstrate", str(task), "-s", "slide-then-drop"])
     assert whole.exit_code == 0 and "warning" not in whole.output, whole.output
     document = yaml.safe_load(text)

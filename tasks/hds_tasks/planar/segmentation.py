@@ -28,6 +28,7 @@ from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
 from hds_tasks.planar.spec import PlanarSpec
+from hds_tasks.planar.waypoints import STALL_SPEED_M_S
 
 UNSEEN_LOAD_N = 0.5
 """A fixed part's sensor reading above this where ψ sees no contact with the part is a load ψ
@@ -168,8 +169,6 @@ def short_of_goal(log: PlanarLog, spec: PlanarSpec, reached_m: float) -> list[st
 def _stopped(log: PlanarLog) -> str:
     """Where a recording's motion stopped for good: the last moment the part moved faster
     than a stall (``STALL_SPEED_M_S``), the waypoint it was heading for then, and the pose."""
-    from hds_tasks.planar.waypoints import STALL_SPEED_M_S
-
     starts = log.metadata.get("waypoint_starts_s")
     if not isinstance(starts, list) or len(log.time_s) < 2:
         return ""
