@@ -112,6 +112,15 @@ class Polygon:
         n = len(self.vertices)
         return [(i, (i + 1) % n) for i in range(n)]
 
+    @property
+    def convex_vertices(self) -> tuple[bool, ...]:
+        """Per vertex, whether the polygon's interior angle there is under 180° (a corner that
+        sticks out; a reflex one is an inside corner, a seat)."""
+        v = self.vertices
+        before, after = v - np.roll(v, 1, axis=0), np.roll(v, -1, axis=0) - v
+        turns = before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0]
+        return tuple(bool(turn > 0) for turn in turns)
+
     def self_intersecting(self) -> bool:
         """Whether two non-adjacent edges cross."""
         v = self.vertices

@@ -304,7 +304,10 @@ class GoalSpec(_Strict):
     pose: PoseSpec | None = Field(
         None,
         description="The goal pose of the moving part, resting against a fixed part: any "
-        "formation in contact with the pose within the tolerance is the goal.",
+        "formation in contact with the pose within the tolerance is the goal. The pose is "
+        "written in the nominal cell; where the parts it rests against are placed otherwise "
+        "(a randomised cell), it moves with them: across each face it rests on with that "
+        "face's part, otherwise with the parts it touches.",
     )
     tolerance_m: Positive = Field(0.002, description="Position tolerance of a pose goal (m).")
     tolerance_deg: Positive = Field(3.0, description="Heading tolerance of a pose goal (°).")

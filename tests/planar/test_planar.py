@@ -118,3 +118,10 @@ def test_detector_uses_pose_and_forces_only() -> None:
     )
     event = detector(observation, RunContext.starting(automaton, "free", "flat"))
     assert event is not None and automaton.by_formation(event.formation).id == "flat"
+
+
+def test_a_polygons_corners_that_stick_out_are_told_from_its_inside_corners() -> None:
+    ell = Polygon(np.array([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]], dtype=float))
+    assert ell.convex_vertices == (True, True, True, False, True, True)
+    clockwise = Polygon(np.array([[0, 2], [1, 2], [1, 1], [2, 1], [2, 0], [0, 0]], dtype=float))
+    assert clockwise.convex_vertices == (True, True, True, False, True, True)  # reordered

@@ -1,6 +1,7 @@
 """The contact-driven DEC's rules, each on a small case: the split of an event's contacts, the
 generalised rows, the guarded speed, the stiffness met through a compliant joint, the passage
-shift of a free course, and the belief's reading of which contacts carry a load."""
+shift of a free course, the belief's reading of which contacts carry a load, and which
+formations ψ counts only once they last (a corner passing over a corner)."""
 
 from __future__ import annotations
 
@@ -96,6 +97,21 @@ def test_a_vertex_vertex_contact_has_no_normal_to_hold_and_is_left_to_the_course
     split = _split(spec, 5, 3)
     assert split.kept == frozenset() and split.broken == frozenset()
     assert split.made == _pairs(("B", "5"))
+
+
+def test_a_corner_on_a_corner_that_sticks_out_is_only_passed_through() -> None:
+    """ψ counts a visit of free motion or of a convex corner on a convex corner only once it
+    has lasted the passing dwell (both parts' faces are clear of each other there); a corner
+    seated in an inside corner, or on a face, is a state like any other."""
+    cell = PlanarCell(_spec().scene, {})  # type: ignore[arg-type]
+    on_mouth = ContactFormation(_pairs(("A", "6"), ("A", "7"), ("g", "s1"), ("g", "s4")))
+    assert cell.vertex_contacts(on_mouth.pairs) == {("A", "g"), ("g", "A")}
+    assert cell.passing(on_mouth)  # A over the slot's top corner g
+    assert cell.passing(ContactFormation.free())
+    assert not cell.passing(ContactFormation(_pairs(("A", "5"), ("A", "6"), ("f", "s1"))))
+    assert not cell.passing(ContactFormation(_pairs(("A", "5"), ("g", "s4"))))
+    with_floor = on_mouth.pairs | _pairs(("B", "3"))
+    assert cell.passing(ContactFormation(with_floor))  # whatever else holds meanwhile
 
 
 def test_a_contact_the_event_drops_is_held_while_the_demonstrator_holds_it() -> None:

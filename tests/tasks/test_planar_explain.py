@@ -193,6 +193,18 @@ def test_a_goal_formation_reached_off_the_goal_pose_moves_the_goal_pose() -> Non
     assert "move the goal pose to x_m: 0.0000, y_m: 0.0014" in explanation.change
 
 
+def test_the_seat_is_measured_from_the_goal_pose_where_the_trials_cell_put_it() -> None:
+    """The plate placed 1 mm to the right: the final check's goal pose is 1 mm right of the
+    declared one, the distance is from there, and the pose to write is in the nominal cell."""
+    spec = _spec("pose: {x_m: 0.0025, y_m: 0.0014, theta_deg: 0}")
+    seated = Pose2(0.001, 0.0014, 0.0)
+    failure = _failure(spec, "goal-pose", state=3, path=(3,), pose=seated)
+    off = replace(failure, goal_pose=Pose2(0.0035, 0.0014, 0.0))
+    explanation = _explained(off, spec)
+    assert "2.50 mm from the goal pose" in explanation.what
+    assert "move the goal pose to x_m: 0.0000, y_m: 0.0014" in explanation.change
+
+
 def test_a_part_stopped_short_of_a_pose_goal_on_the_way_in_asks_for_clearance() -> None:
     """The bar 3.6 mm above its seat, the goal pose along the demonstrations' last direction of
     travel (down): jammed on the way in, not resting in a seat the goal pose misses."""

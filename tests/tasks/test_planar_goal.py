@@ -61,6 +61,36 @@ def test_a_pose_goal_is_every_formation_in_contact_within_its_tolerance() -> Non
     assert placed.goal_formation() == goal  # the same whatever the cell's placements
 
 
+def test_a_pose_goal_moves_with_the_part_it_rests_against() -> None:
+    """The block's goal in the corner part's seat: with the part shifted (and turned), the goal
+    pose is where the seat went, and a block resting there is at the goal."""
+    cell = _cell(EXAMPLES / "block_in_corner.yaml")
+    declared = cell.goal_pose()
+    assert (declared.x_m, declared.y_m) == (0.02, 0.015)
+    shifted = type(cell)(cell.scene, {"corner": (0.0007, -0.0009)})
+    goal = shifted.goal_pose()
+    assert (goal.x_m, goal.y_m, goal.theta_rad) == pytest.approx((0.0207, 0.0141, 0.0))
+    assert shifted.at_goal_pose(Pose2(0.0207 + 0.0015, 0.0141 - 0.0013, 0.0))
+    assert not cell.at_goal_pose(Pose2(0.0207 + 0.0015, 0.0141 - 0.0013, 0.0))
+    turned = type(cell)(cell.scene, {"corner": (0.0, 0.0, 0.02)})
+    moved = turned.placement("corner").apply(np.array([[0.02, 0.015]]))[0]
+    goal = turned.goal_pose()
+    assert (goal.x_m, goal.y_m, goal.theta_rad) == pytest.approx(
+        (*moved, 0.02), abs=1e-5
+    )  # linearised
+
+
+def test_a_pose_goal_in_a_corner_of_two_parts_follows_each_across_its_face() -> None:
+    """A block down a column onto a floor plate, the two placed independently: the goal moves
+    in x with the column its side rests on and in y with the plate it stands on."""
+    path = Path(__file__).resolve().parents[2] / "benchmarks/data/newcomer_files/developed-on"
+    cell = _cell(path / "block_down_wall.yaml")
+    assert [part.name for part in cell.fixed] == ["column", "floor-plate"]
+    placed = type(cell)(cell.scene, {"column": (0.0005, -0.0009), "floor-plate": (-0.0007, 0.0003)})
+    goal = placed.goal_pose()
+    assert (goal.x_m, goal.y_m, goal.theta_rad) == pytest.approx((-0.0145, 0.0103, 0.0))
+
+
 def test_discover_names_the_formations_closest_to_a_missed_contacts_goal() -> None:
     from hds_tasks.planar.discovery import Discovery, discovered_spec
     from hds_tasks.planar.spec import planar_spec

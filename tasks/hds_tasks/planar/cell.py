@@ -13,7 +13,7 @@ from __future__ import annotations
 import functools
 import itertools
 import math
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -25,6 +25,7 @@ from hds.planar import Part, PlanarContact, Polygon, Pose2, classify, formation_
 from hds.planar.decompose import as_rectangle, convex_pieces
 from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
+from hds_tasks.planar.principal_contacts import principal_contacts
 
 Array = NDArray[np.float64]
 
@@ -135,8 +136,10 @@ class PlanarCell:
         self.fixed_names = [part.name for part in self.fixed]
         self._frames: dict[tuple[str, str], Pose2] = {}
         self._goal: ContactFormation | None = None
+        self._goal_pose: Pose2 | None = None
         self._fixed_shape: shapely.Geometry | None = None
         self._ends: dict[str, tuple[str, str]] | None = None
+        self._convex: dict[str, bool] | None = None
         self._moving: tuple[tuple[float, float, float, float], list[Part]] | None = None
         self._labels: (
             tuple[
@@ -170,11 +173,9 @@ class PlanarCell:
         points = np.vstack([shape.vertices for shape in shapes])
         return float(np.max(np.linalg.norm(points, axis=1)))
 
-    def corner_pairs(self, pairs: Iterable[frozenset[str]]) -> frozenset[frozenset[str]]:
-        """The pairs of ``pairs`` that name a vertex–vertex contact: a vertex on two adjacent
-        edges of another part (at the corner they share), and that corner on the vertex's two
-        edges. Such a contact is one point whose normal is no edge's: any direction between the
-        two parts' faces there (a bar pivoting about its corner on a slot's edge)."""
+    def vertex_contacts(self, pairs: Iterable[frozenset[str]]) -> set[tuple[str, str]]:
+        """The vertex–vertex contacts ``pairs`` name, as ``(vertex, corner)``: a vertex on two
+        adjacent edges of another part, at the corner they share."""
         ends = self._edge_ends()
         touched: dict[str, set[str]] = {}
         for pair in pairs:
@@ -182,17 +183,87 @@ class PlanarCell:
             if edge is not None and len(pair) == 2:
                 (vertex,) = pair - {edge}
                 touched.setdefault(vertex, set()).add(edge)
-        corners: set[frozenset[str]] = set()
-        for vertex, edges in touched.items():
-            for first, second in itertools.combinations(sorted(edges), 2):
-                for shared in set(ends[first]) & set(ends[second]):
-                    corners |= {frozenset({vertex, first}), frozenset({vertex, second})}
-                    corners |= {
-                        frozenset({shared, edge})
-                        for edge in touched.get(shared, ())
-                        if vertex in ends[edge]
-                    }
-        return frozenset(corners & {frozenset(pair) for pair in pairs})
+        return {
+            (vertex, shared)
+            for vertex, edges in touched.items()
+            for first, second in itertools.combinations(sorted(edges), 2)
+            for shared in set(ends[first]) & set(ends[second])
+        }
+
+    def corner_pairs(self, pairs: Iterable[frozenset[str]]) -> frozenset[frozenset[str]]:
+        """The pairs of ``pairs`` that name a vertex–vertex contact
+        (:meth:`vertex_contacts`): the vertex on the corner's two edges, and the corner on the
+        vertex's two edges. Such a contact is one point whose normal is no edge's: any
+        direction between the two parts' faces there (a bar pivoting about its corner on a
+        slot's edge)."""
+        ends = self._edge_ends()
+        by_edge = {
+            frozenset(pair): (edge, *(pair - {edge}))
+            for pair in pairs
+            if len(pair) == 2 and (edge := next((x for x in pair if x in ends), None))
+        }
+        meeting = self.vertex_contacts(by_edge)
+        return frozenset(
+            pair
+            for pair, (edge, point) in by_edge.items()
+            for vertex, corner in meeting
+            if (point, corner) in ((vertex, ends[edge][0]), (vertex, ends[edge][1]))
+            or (point, vertex) in ((corner, ends[edge][0]), (corner, ends[edge][1]))
+        )
+
+    def passing(self, formation: ContactFormation) -> bool:
+        """Whether ``formation`` is one the moving part only passes through: free motion, or a
+        corner of one part on a corner of another with both corners sticking out (two convex
+        corners meet at one point, where neither part's face can hold the other: a corner
+        slid off a block's edge over its corner). A visit of one counts after
+        ``PASSING_DWELL_S`` (:mod:`hds_tasks.planar.segmentation`)."""
+        if formation.is_free:
+            return True
+        convex = self._convex_corners()
+        return any(
+            convex.get(vertex, False) and convex.get(corner, False)
+            for vertex, corner in self.vertex_contacts(formation.pairs)
+        )
+
+    def _convex_corners(self) -> dict[str, bool]:
+        """Every vertex label of the scene with whether its corner sticks out."""
+        if self._convex is None:
+            polygons = [part.polygon for part in self.fixed] + [self.body]
+            polygons += [] if self.compliant is None else [self.compliant]
+            self._convex = {
+                label: convex
+                for polygon in polygons
+                for label, convex in zip(
+                    polygon.vertex_labels, polygon.convex_vertices, strict=True
+                )
+            }
+        return self._convex
+
+    def named_alike(
+        self, seen: ContactFormation, names: Iterable[ContactFormation]
+    ) -> ContactFormation:
+        """``seen`` (a formation ψ reads), or the first formation of ``names`` that holds the
+        same contacts named by other pairs (a face slid along a face, a corner on a corner:
+        :func:`~hds_tasks.planar.principal_contacts.principal_contacts`); ``names``
+        unrefined."""
+        names = tuple(names)
+        if seen.is_free or seen in names:
+            return seen
+        ends = self._edge_ends()
+        together = self._together(seen)
+        held = principal_contacts(seen.pairs, ends, together)
+        if held == seen.pairs:  # every pair a contact of its own: no other names
+            return seen
+        return next(
+            (name for name in names if principal_contacts(name.pairs, ends, together) == held),
+            seen,
+        )
+
+    def _together(self, seen: ContactFormation) -> Callable[[str, str], bool]:
+        """Whether two vertices are at one place as ψ reads ``seen``: one of them on both
+        edges of the other's corner (:meth:`vertex_contacts`)."""
+        corners = self.vertex_contacts(seen.pairs)
+        return lambda a, b: (a, b) in corners or (b, a) in corners
 
     def _edge_ends(self) -> dict[str, tuple[str, str]]:
         """Every edge label of the scene with its two end vertices' labels."""
@@ -557,6 +628,11 @@ class PlanarCell:
         goal = self.scene.goal
         if goal.contacts is not None:
             return ContactFormation.of(goal.pairs())
+        return formation_of(self._pose_goal_contacts()[1])
+
+    def _pose_goal_contacts(self) -> tuple[PlanarCell, list[PlanarContact]]:
+        """The nominal cell and a pose goal's contacts in it (:meth:`goal_formation`)."""
+        goal = self.scene.goal
         if goal.pose is None:
             raise ValueError("a goal is contacts or a pose (validated on load)")
         pose = Pose2(*goal.pose.as_tuple())
@@ -567,20 +643,76 @@ class PlanarCell:
             for contact in classify(part, nominal.fixed, goal.tolerance_m)
         ]
         if not near:
-            return ContactFormation.free()
+            return nominal, []
         closest = min(contact.distance_m for contact in near)
-        return formation_of([c for c in near if c.distance_m <= closest + nominal.tolerance_of(c)])
+        return nominal, [c for c in near if c.distance_m <= closest + nominal.tolerance_of(c)]
+
+    def goal_pose(self) -> Pose2 | None:
+        """A pose goal where this cell's parts are (None for a contacts goal): the declared
+        pose, which rests against fixed parts of the nominal cell, moved as those parts are
+        displaced here. Each goal contact keeps its depth (the moving part moves along the
+        contact's normal as the fixed part does at the contact); along what no contact fixes
+        it moves with the mean motion of the parts it touches, so a goal against one part
+        moves rigidly with that part, and one in a corner of two independently placed parts
+        follows each part across its own face (to first order in the parts' turns)."""
+        goal = self.scene.goal.pose
+        if goal is None:
+            return None
+        declared = Pose2(*goal.as_tuple())
+        if self._goal_pose is None:
+            self._goal_pose = self._displaced(declared)
+        return self._goal_pose
+
+    def _displaced(self, declared: Pose2) -> Pose2:
+        nominal, contacts = self._pose_goal_contacts()
+        moving = set(self.scene.moving_names())
+        touched = sorted(
+            {c.edge_part if c.vertex_part in moving else c.vertex_part for c in contacts}
+        )
+        if not touched:
+            return declared
+        centre = np.array([declared.x_m, declared.y_m])
+        motions = [self.placement(name) for name in touched]
+        prior = np.array(
+            [
+                *np.mean([motion.apply(centre[None, :])[0] - centre for motion in motions], 0),
+                np.mean([motion.theta_rad for motion in motions]) * self.moving_radius_m,
+            ]
+        )
+        vertices, edges = nominal._labelled(PlanarSample(0.0, declared, 0.0))
+        rows, depths = [], []
+        for contact in contacts:
+            part, index = edges[contact.edge]
+            i, j = part.polygon.edges[index]
+            along = part.world_vertices()[j] - part.world_vertices()[i]
+            normal = np.array([-along[1], along[0]]) / np.linalg.norm(along)
+            point = vertices[contact.vertex]
+            fixed = contact.edge_part if contact.vertex_part in moving else contact.vertex_part
+            shift = self.placement(fixed).apply(point[None, :])[0] - point
+            arm = point - centre
+            turn = float(normal @ np.array([-arm[1], arm[0]])) / self.moving_radius_m
+            rows.append([normal[0], normal[1], turn])
+            depths.append(float(normal @ shift))
+        matrix = np.array(rows)
+        correction = np.linalg.lstsq(matrix, np.array(depths) - matrix @ prior, rcond=None)[0]
+        dx, dy, turn = prior + correction
+        return Pose2(
+            declared.x_m + float(dx),
+            declared.y_m + float(dy),
+            declared.theta_rad + float(turn) / self.moving_radius_m,
+        )
 
     def at_goal_pose(self, pose: Pose2) -> bool:
-        """Whether ``pose`` is within a pose goal's tolerance (always true for a formation)."""
-        goal = self.scene.goal
-        if goal.pose is None:
+        """Whether ``pose`` is within a pose goal's tolerance of :meth:`goal_pose` (always
+        true for a formation)."""
+        goal = self.goal_pose()
+        if goal is None:
             return True
-        x, y, theta = goal.pose.as_tuple()
-        heading = math.remainder(pose.theta_rad - theta, math.tau)
+        tolerance = self.scene.goal
+        heading = math.remainder(pose.theta_rad - goal.theta_rad, math.tau)
         return (
-            math.hypot(pose.x_m - x, pose.y_m - y) <= goal.tolerance_m
-            and abs(math.degrees(heading)) <= goal.tolerance_deg
+            math.hypot(pose.x_m - goal.x_m, pose.y_m - goal.y_m) <= tolerance.tolerance_m
+            and abs(math.degrees(heading)) <= tolerance.tolerance_deg
         )
 
 

@@ -35,7 +35,7 @@ from hds.spec.models import TaskSpec, WaypointSpec
 from hds.spec.scene import pose_text
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
-from hds_tasks.planar.segmentation import debounce, free_dwell
+from hds_tasks.planar.segmentation import debounce, passing_dwell
 from hds_tasks.planar.spec import PlanarSpec
 from hds_tasks.planar.waypoints import Segment, follow, segments
 from hds_tasks.planar.world import PlanarWorld, start_poses
@@ -123,12 +123,12 @@ def discovery_refiner(spec: PlanarSpec) -> Refiner:
 
 class _Recorder:
     """Confirms (refined) formations with the debounce rule of segmentation
-    (:func:`free_dwell`), so that a demonstration explored here and its recorded log name the
+    (:func:`passing_dwell`), so that a demonstration explored here and its recorded log name the
     same transitions."""
 
     def __init__(self, world: PlanarWorld, found: Discovery, refiner: Refiner) -> None:
         self.world, self.found, self.refiner = world, found, refiner
-        self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
+        self.debouncer = Debouncer(passing_dwell(world.cell.passing))
         self.samples = 0
         self.in_contact = 0
 
@@ -154,7 +154,7 @@ class _Recorder:
 
     def forget(self) -> None:
         """After a teleport: the next formation starts a new chain of transitions."""
-        self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
+        self.debouncer = Debouncer(passing_dwell(self.world.cell.passing))
         self.refiner.reset()
 
 
@@ -308,7 +308,7 @@ def _read_log(world: PlanarWorld, recorder: _Recorder, log: PlanarLog) -> None:
     samples = log.samples()
     recorder.refiner.reset()
     formations = [cell.formation(sample, recorder.refiner) for sample in samples]
-    visits = debounce(formations, [s.time_s for s in samples], lambda f: f.is_free)
+    visits = debounce(formations, [s.time_s for s in samples], cell.passing)
     found = recorder.found
     previous = None
     for visit in visits:

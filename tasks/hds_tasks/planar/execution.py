@@ -313,6 +313,7 @@ class TrialCell:
                 plant.peak_force_n,
                 plant.limit_n,
                 trial.max_time_s,
+                self.world.cell.goal_pose(),
             )
             explanation = explain(failure, self.inputs.spec, waypoint_starts_s or {})
         return Execution(

@@ -24,6 +24,7 @@ import shapely
 
 from hds.automaton import StateId
 from hds.contacts import ContactPair
+from hds.planar import Pose2
 from hds.runtime import NO_PATH, TIMEOUT, UNEXPECTED_EVENT, UNKNOWN_FORMATION, RunResult
 from hds.spec.models import TaskSpec
 from hds_tasks.planar.calibration import GATE_SIGMAS, LOADED_N, CellModel
@@ -79,6 +80,9 @@ class Failure:
     limit_n: float = math.inf
     max_time_s: float = math.inf
     """The trial's time limit."""
+    goal_pose: Pose2 | None = None
+    """A pose goal where the trial's cell put it (the final check's), if known; else where the
+    robot believes it is."""
 
 
 def _pair_text(pair: ContactPair) -> str:
@@ -205,15 +209,18 @@ def _where(failure: Failure) -> str:
 
 
 def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
-    """The goal's contacts reached away from a pose goal: short of it on the way in (jammed),
-    or beside it (the goal pose off the seat)."""
-    goal = None if spec.scene is None else spec.scene.goal.pose
+    """The goal's contacts reached away from a pose goal (where the trial's cell put it,
+    :meth:`~hds_tasks.planar.cell.PlanarCell.goal_pose`): short of it on the way in (jammed), or
+    beside it (the goal pose off the seat; the pose to write instead given in the task file's
+    nominal cell)."""
+    declared = None if spec.scene is None else spec.scene.goal.pose
+    placed = failure.goal_pose or failure.model.cell.goal_pose()
     last = failure.last
-    if goal is None or last is None:
+    if declared is None or placed is None or last is None:
         return Explanation(
             "goal-pose-off-seat", f"ended away from the goal pose {_where(failure)}", ""
         )
-    x, y, _ = goal.as_tuple()
+    x, y = placed.x_m, placed.y_m
     off = math.hypot(last.pose.x_m - x, last.pose.y_m - y)
     way_in = _way_in(spec)
     if way_in is not None and off > 0.0:
@@ -232,12 +239,15 @@ def _off_seat(failure: Failure, spec: TaskSpec) -> Explanation:
                 "guide it in, or, for a fixture the robot knows better, a smaller "
                 "calibration_error_m",
             )
+    nominal_x = last.pose.x_m + declared.x_m - x
+    nominal_y = last.pose.y_m + declared.y_m - y
+    nominal_theta = last.pose.theta_rad + declared.theta - placed.theta_rad
     return Explanation(
         "goal-pose-off-seat",
         f"reached the goal's contacts {_mm(off)} from the goal pose {_where(failure)}",
         "if the part rests in the seat there, the goal pose is off it: move the goal pose to "
-        f"x_m: {last.pose.x_m:.4f}, y_m: {last.pose.y_m:.4f}, theta_deg: "
-        f"{math.degrees(last.pose.theta_rad):.1f}, or give tolerance_m: "
+        f"x_m: {nominal_x:.4f}, y_m: {nominal_y:.4f}, theta_deg: "
+        f"{math.degrees(nominal_theta):.1f}, or give tolerance_m: "
         f"{math.ceil(off * 1e4 + 1) / 1e4:g}",
     )
 

@@ -19,7 +19,7 @@ from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
 from hds_tasks.planar.calibration import CellModel
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
-from hds_tasks.planar.segmentation import free_dwell
+from hds_tasks.planar.segmentation import passing_dwell
 
 if TYPE_CHECKING:
     from hds.context import RunContext
@@ -31,8 +31,10 @@ OFF_PLAN_DWELL_S = 0.25
 class PlanarDetector(EventDetector[PlanarSample]):
     """ψ: the debounced (refined) formation, read from every ``sample_every``-th observation.
 
-    Formations that are not states of ``automaton`` are transients (skipped, as on logs); a
-    return to free motion counts once it has lasted the segmentation's free dwell. During a run
+    Formations that are not states of ``automaton`` are transients (skipped, as on logs); one
+    the part only passes through (free motion, a corner on a corner:
+    :meth:`~hds_tasks.planar.cell.PlanarCell.passing`) counts once it has lasted the
+    segmentation's passing dwell. During a run
     the monitor knows the plan σ: a formation of a state on the plan counts after the debounce;
     one off the plan only after ``OFF_PLAN_DWELL_S`` (a brief touch the plan did not ask for is
     no event, as for the paper's human monitor, who entered the states he was watching for),
@@ -52,7 +54,7 @@ class PlanarDetector(EventDetector[PlanarSample]):
         self.model = cell if isinstance(cell, CellModel) else CellModel.known(cell)
         self.refiner = refiner
         self.sample_every = sample_every
-        self.debouncer = Debouncer(free_dwell(lambda formation: formation.is_free))
+        self.debouncer = Debouncer(passing_dwell(self.model.cell.passing))
         self.observations = 0
 
     @property
@@ -63,7 +65,7 @@ class PlanarDetector(EventDetector[PlanarSample]):
         """Use the dwell rule of a run (on-plan formations after the debounce, free ones after
         the free dwell, off-plan ones after ``OFF_PLAN_DWELL_S``, grazes after the scene's
         ``graze_dwell_s``)."""
-        on_plan = free_dwell(lambda formation: formation.is_free)
+        on_plan = passing_dwell(self.model.cell.passing)
         scene = self.scene
 
         def dwell_s(formation: ContactFormation) -> float:
@@ -85,20 +87,33 @@ class PlanarDetector(EventDetector[PlanarSample]):
         if self.debouncer.current is None:  # the run starts in the context's state
             self.debouncer.current = context.formation
             self.watch(context)
-        held = context.formation.unrefined.pairs
+        current = context.formation.unrefined
+        desired = context.desired_event
+        names: tuple[ContactFormation, ...] = (current,)
+        if desired is not None:
+            names = (current, self.automaton.state(desired[1]).formation.unrefined)
         visit = self.debouncer.update(
-            self.known_formation(observation, held), observation.time_s, index
+            self.known_formation(observation, current.pairs, names), observation.time_s, index
         )
         return None if visit is None else visit.item
 
     def known_formation(
-        self, observation: PlanarSample, held: frozenset[frozenset[str]] = frozenset()
+        self,
+        observation: PlanarSample,
+        held: frozenset[frozenset[str]] = frozenset(),
+        names: tuple[ContactFormation, ...] = (),
     ) -> ContactFormation | None:
         """The (refined) formation in one observation, or None when it is no state of the
         automaton; the belief refined first, ``held`` the contacts of the state the run is in
-        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`)."""
+        (:meth:`~hds_tasks.planar.calibration.CellModel.observe`). Online, ``names`` are the
+        state the run is in and the desired event's target: the contacts either holds, named by
+        other pairs (a face slid along a face, a corner on a corner:
+        :meth:`~hds_tasks.planar.cell.PlanarCell.named_alike`), are read as that state's
+        (while they stay the current state's, no event)."""
         self.model.observe(observation, held)
-        formation = self.model.cell.formation(observation, self.refiner)
+        cell = self.model.cell
+        seen = cell.named_alike(cell.contact_formation(observation), names)
+        formation = cell.as_state(seen, observation, self.refiner)
         return formation if self.automaton.by_formation(formation) is not None else None
 
     def update(self, observation: PlanarSample, index: int) -> Visit | None:

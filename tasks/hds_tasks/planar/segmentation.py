@@ -3,7 +3,9 @@ with durations, by ψ (the formation from pose, compression and forces) then α 
 state with that formation).
 
 A state counts once its formation has been read in ``hds.debounce.DEBOUNCE_SAMPLES``
-consecutive samples, and a return to free motion once it has lasted ``FREE_DWELL_S``;
+consecutive samples, and a formation the part only passes through (free motion, a corner on a
+corner: :meth:`~hds_tasks.planar.cell.PlanarCell.passing`) once it has lasted
+``PASSING_DWELL_S``;
 formations that are not states of the automaton are transients, skipped and counted. The
 duration of a transition i → j is the time from entering i to entering j. The same procedure
 on the simulator's ground-truth formations gives the reference path the segmentation's accuracy
@@ -36,10 +38,13 @@ missed (a firmer gate than ψ's own, so that it is a touch and not noise)."""
 UNSEEN_SAMPLES = 5
 NEAREST_M = 0.005
 """How far the nearest feature pair is looked for when ψ missed a load."""
-FREE_DWELL_S = 0.3
+PASSING_DWELL_S = 0.3
 """A return to free motion shorter than this is a contact blip, not a state of the path (the
 contact formation does not record a compliant joint's compression, so a blip would otherwise
-yield transitions out of the free state that only work while compressed)."""
+yield transitions out of the free state that only work while compressed); so is a corner
+passing over a corner (a demonstration's corner slid off a block's edge meets the block's corner
+for a tenth of a second, a trial's for one control step: as a state of the path, it is one no
+trial reproduces)."""
 
 
 @dataclass(frozen=True)
@@ -63,16 +68,18 @@ def parse_formation(text: str) -> ContactFormation:
     return ContactFormation.of(tuple(pair.split("-", 1)) for pair in inner.split(", "))
 
 
-def free_dwell(is_free: Callable[[Any], bool]) -> Callable[[Any], float]:
-    """The dwell rule of logs: ``FREE_DWELL_S`` for a return to free motion, else none."""
-    return lambda item: FREE_DWELL_S if is_free(item) else 0.0
+def passing_dwell(is_passing: Callable[[Any], bool]) -> Callable[[Any], float]:
+    """The dwell rule of logs: ``PASSING_DWELL_S`` for a formation the part only passes
+    through (``is_passing``), else none."""
+    return lambda item: PASSING_DWELL_S if is_passing(item) else 0.0
 
 
 def debounce(
-    items: Sequence[Hashable | None], times: Sequence[float], is_free: Callable[[Any], bool]
+    items: Sequence[Hashable | None], times: Sequence[float], is_passing: Callable[[Any], bool]
 ) -> list[Visit]:
-    """The visits of a sampled sequence under the :class:`Debouncer` rule with the free dwell."""
-    debouncer = Debouncer(free_dwell(is_free))
+    """The visits of a sampled sequence under the :class:`Debouncer` rule with the passing
+    dwell."""
+    debouncer = Debouncer(passing_dwell(is_passing))
     updates = (
         debouncer.update(item, time_s, index)
         for index, (item, time_s) in enumerate(zip(items, times, strict=True))
@@ -91,12 +98,12 @@ def flush_consistent(geometric: ContactFormation, truth: ContactFormation) -> bo
 
 
 def _states(
-    formations: list[ContactFormation], times: list[float], spec: TaskSpec
+    formations: list[ContactFormation], times: list[float], spec: TaskSpec, cell: PlanarCell
 ) -> tuple[list[int | str], list[float], int]:
     by_formation = {state.formation: state.id for state in spec.states}
     ids = [by_formation.get(formation) for formation in formations]
-    free = {state.id for state in spec.states if state.formation.is_free}
-    visits = debounce(ids, times, lambda state: state in free)
+    passing = {state.id for state in spec.states if cell.passing(state.formation)}
+    visits = debounce(ids, times, lambda state: state in passing)
     entries = [visit.entry_s for visit in visits]
     durations = [b - a for a, b in itertools.pairwise(entries)]
     return [visit.item for visit in visits], durations, ids.count(None)
@@ -119,7 +126,7 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
     refiner = task_refiner(spec)
     observed = [cell.as_state(f, s, refiner) for f, s in zip(seen, samples, strict=True)]
     times = [sample.time_s for sample in samples]
-    path, durations, unknown = _states(observed, times, spec)
+    path, durations, unknown = _states(observed, times, spec, cell)
     if len(path) < 2:
         raise PlanarLogError(
             f"{log.metadata.get('source', 'log')}: the log visits fewer than two states of the "
@@ -127,7 +134,7 @@ def segment(log: PlanarLog, spec: PlanarSpec) -> Segmentation:
         )
     true = [parse_formation(text) for text in log.truth] if all(log.truth) else seen
     truth = [cell.as_state(f, s, refiner) for f, s in zip(true, samples, strict=True)]
-    truth_path, _, _ = _states(truth, times, spec)
+    truth_path, _, _ = _states(truth, times, spec, cell)
     loaded = [i for i, s in enumerate(samples) if max(s.support_forces_n.values()) > 0.05]
     contacts = [(seen[i], true[i]) for i in loaded]
     exact = sum(a == b for a, b in contacts) / max(len(loaded), 1)
