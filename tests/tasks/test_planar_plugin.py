@@ -628,7 +628,8 @@ def test_a_recording_that_ends_short_of_the_goal_is_named_when_it_is_made(
     short = runner.invoke(app, ["demonstrate", str(task), "-s", "pushed-into-the-face"])
     assert short.exit_code == 0, short.output
     assert "pushed-into-the-face.npz: the recording ends in state " in short.output
-    assert "not in the goal 5; it stalled " in short.output and "more force_n" in short.output
+    assert "not in the goal 5; it stalled " in short.output
+    assert "into the contact 7-A 0° off its normal, inside its friction angle" in short.output
     assert "; the motion stopped for good at t = " in short.output
     assert "on its way to waypoint 2 of 2" in short.output  # where, not only how far
     held = runner.invoke(app, ["demonstrate", str(task), "-s", "pushed-then-held"])

@@ -1,0 +1,52 @@
+"""Why a demonstration's motion stalled, from the friction cones of the contacts it rests in:
+a push inside one contact's cone, one wedged between several, one that no cone holds."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.stall import stall_cause
+
+from hds.planar import Pose2
+from hds.spec import read_task
+
+POCKET = Path(__file__).resolve().parents[1] / "data" / "refine" / "wall_then_pocket.yaml"
+
+
+@pytest.fixture(scope="module")
+def in_the_corner() -> tuple[PlanarCell, PlanarSample]:
+    """The block resting in the pocket's lower-left corner, on its floor and against its wall."""
+    spec = read_task(POCKET)
+    assert spec.scene is not None
+    sample = PlanarSample(0.0, Pose2(-0.001, -0.001, 0.0), 0.0, {"plate": (1.0, 1.0)})
+    return PlanarCell(spec.scene, {}), sample
+
+
+def test_a_push_inside_a_faces_friction_angle_is_steered_along_the_face(
+    in_the_corner: tuple[PlanarCell, PlanarSample],
+) -> None:
+    cell, sample = in_the_corner
+    cause = stall_cause(cell, sample, np.array([-0.3, -1.0]))  # 17° off the floor's normal
+    assert "into the contact 5-A 17° off its normal, inside its friction angle (27°" in cause
+    assert "steer the line more along that face" in cause and "force_n" not in cause
+
+
+def test_a_push_between_two_faces_is_wedged(
+    in_the_corner: tuple[PlanarCell, PlanarSample],
+) -> None:
+    cell, sample = in_the_corner
+    cause = stall_cause(cell, sample, np.array([-1.0, -1.0]))  # 45° off both, into the corner
+    assert cause.startswith("the part is wedged") and "5-A" in cause and "6-A" in cause
+
+
+def test_a_push_no_contact_holds_asks_for_more_force(
+    in_the_corner: tuple[PlanarCell, PlanarSample],
+) -> None:
+    cell, sample = in_the_corner
+    cause = stall_cause(cell, sample, np.array([1.0, -0.1]))  # out of the corner, along the floor
+    assert "more force_n" in cause
+    free = PlanarSample(0.0, Pose2(-0.001, 0.02, 0.0), 0.0, {"plate": (0.0, 0.0)})
+    assert stall_cause(cell, free, np.array([0.0, -1.0])) == ""
