@@ -45,8 +45,9 @@ def _successes(name: str, folder: Path, seed: int) -> int:
                 strict=True,
                 raises=AssertionError,
                 reason="both demonstrations stall on the floor 1.5 mm short of the seat (a "
-                "slide pushes with what the friction leaves of force_n), so no demonstration "
-                "reaches the goal and the plan has no path; hds demonstrate says so",
+                "waypoint held 3 mm below a floor is followed along it only to within μ × 3 "
+                "mm), so discover does not reach the goal; it says so and by how much to move "
+                "the waypoint",
             ),
             id="block-through-a-gap-along-the-floor-into-a-seat",
         ),

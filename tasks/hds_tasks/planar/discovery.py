@@ -33,11 +33,12 @@ from hds.planning.weights import PAPER_DISPOSITIONS
 from hds.refinement import Refiner, state_id
 from hds.spec.models import TaskSpec, WaypointSpec
 from hds.spec.scene import pose_text
-from hds_tasks.planar.cell import PlanarCell, PlanarSample
+from hds_tasks.planar.cell import Array, PlanarCell, PlanarSample
 from hds_tasks.planar.logs import LOG_RATE_HZ, PlanarLog
 from hds_tasks.planar.segmentation import debounce, passing_dwell
 from hds_tasks.planar.spec import PlanarSpec
-from hds_tasks.planar.waypoints import Segment, follow, segments
+from hds_tasks.planar.stall import stalled_short
+from hds_tasks.planar.waypoints import REACHED_M, Segment, follow, segments
 from hds_tasks.planar.world import PlanarWorld, start_poses
 
 SAMPLE_PERIOD_S = 1 / LOG_RATE_HZ
@@ -69,6 +70,9 @@ class Discovery:
     """For a pose goal: the in-contact pose that came nearest it (in units of the goal's
     tolerances: the larger of the position and heading errors over their tolerances), with its
     formation."""
+    stalls: dict[str, str] = field(default_factory=dict)
+    """For each waypoint demonstration that, run as written, stalled short of its last
+    waypoint: where and why (:func:`~hds_tasks.planar.stall.stalled_short`)."""
 
     def note_pose(self, cell: PlanarCell, pose: Pose2, formation: ContactFormation) -> None:
         """Keep ``pose`` if it is the in-contact pose nearest a pose goal so far."""
@@ -267,7 +271,8 @@ def _scripted_sweep(
         recorder.forget()
         _follow_sampled(world, recorder, plan)
         return
-    programs = [demo.waypoints for demo in spec.demonstrations if demo.waypoints]
+    demonstrations = [demo for demo in spec.demonstrations if demo.waypoints]
+    programs = [demo.waypoints for demo in demonstrations if demo.waypoints]
     if scene.goal.pose is not None:
         start = _free_start(world, rng, spread=True)
         goal = scene.goal.pose
@@ -282,19 +287,34 @@ def _scripted_sweep(
     waypoints = program if episode < len(programs) else _jittered(program, rng)
     world.reset(Pose2(*waypoints[0].as_tuple()), 0.0)
     recorder.forget()
-    _follow_sampled(world, recorder, segments(scene, waypoints))
+    run = _follow_sampled(world, recorder, segments(scene, waypoints))
+    if episode < len(demonstrations):  # as hds demonstrate records it
+        times, poses, starts, end = run
+        stalled = stalled_short(world.cell, times, poses, starts, end, waypoints, REACHED_M)
+        if stalled is not None:
+            recorder.found.stalls[demonstrations[episode].name] = stalled
 
 
-def _follow_sampled(world: PlanarWorld, recorder: _Recorder, plan: list[Segment]) -> None:
+def _follow_sampled(
+    world: PlanarWorld, recorder: _Recorder, plan: list[Segment]
+) -> tuple[Array, Array, list[float], PlanarSample]:
+    """Follow ``plan``, ψ reading every sample at the log rate; the samples' times and poses,
+    when each segment set off, and the last sample."""
     every = max(1, round(SAMPLE_PERIOD_S / world.sim.dt_s))
     steps = [0]
+    times: list[float] = []
+    poses: list[Array] = []
 
     def sample_now(sample: PlanarSample) -> None:
         steps[0] += 1
         if steps[0] % every == 0:
             recorder.observe(sample)
+            times.append(sample.time_s)
+            poses.append(sample.pose_vector())
 
-    follow(world, plan, sample_now)
+    starts: list[float] = []
+    end = follow(world, plan, sample_now, starts)
+    return np.array(times), np.array(poses).reshape(-1, 3), starts, end
 
 
 Sweep = Callable[[np.random.Generator, int], tuple[Pose2, list[Segment]]]
@@ -374,10 +394,14 @@ def discovered_spec(spec: PlanarSpec, found: Discovery, budget_s: float) -> Task
     cell = PlanarCell(spec.scene)
     goal = found.goal(cell)
     if goal is None:
+        stalls = "".join(
+            f"; demonstration {name!r}, run as written, {text}"
+            for name, text in found.stalls.items()
+        )
         raise NoPathError(
             f"exploration did not reach {_goal_text(cell, found)} within {budget_s:g} "
             "simulated seconds; give a larger --budget-s, or a waypoint demonstration that "
-            f"reaches the goal"
+            f"reaches the goal{stalls}"
         )
     start_pose = start_poses(spec.scene, np.random.default_rng(0), 1)[0]
     start = _start_formation(cell, start_pose, found, discovery_refiner(spec))

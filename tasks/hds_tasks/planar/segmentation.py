@@ -30,8 +30,7 @@ from hds.spec.models import TaskSpec
 from hds_tasks.planar.cell import PlanarCell, PlanarSample
 from hds_tasks.planar.logs import PlanarLog, PlanarLogError
 from hds_tasks.planar.spec import PlanarSpec
-from hds_tasks.planar.stall import stall_cause
-from hds_tasks.planar.waypoints import STALL_SPEED_M_S
+from hds_tasks.planar.stall import stalled_short
 
 UNSEEN_LOAD_N = 0.5
 """A fixed part's sensor reading above this where ψ sees no contact with the part is a load ψ
@@ -162,47 +161,19 @@ def short_of_goal(log: PlanarLog, spec: PlanarSpec, reached_m: float) -> list[st
     name = log.metadata.get("demonstration")
     demo = next((d for d in spec.demonstrations if d.name == name), None)
     if demo is not None and demo.waypoints:
-        last, pose = demo.waypoints[-1], log.samples()[-1].pose
-        gap = math.hypot(pose.x_m - last.x_m, pose.y_m - last.y_m)
-        if gap > reached_m:
-            stop = _stop(log)
-            where = "" if stop is None else _stopped(log, *stop, len(demo.waypoints))
-            heading = demo.waypoints[-1 if stop is None else stop[1]]
-            push = np.array([heading.x_m - pose.x_m, heading.y_m - pose.y_m])
-            cause = (
-                stall_cause(PlanarCell(spec.scene, log.offsets_m), log.samples()[-1], push)
-                if np.linalg.norm(push) > 0
-                else ""
-            )
-            text += (
-                f"; it stalled {1000 * gap:.1f} mm short of its last waypoint{where} (a "
-                "segment ends once the motion stalls against a contact)"
-                + (f": {cause}" if cause else "")
-            )
+        starts = log.metadata.get("waypoint_starts_s")
+        stalled = stalled_short(
+            PlanarCell(spec.scene, log.offsets_m),
+            log.time_s,
+            log.pose,
+            starts if isinstance(starts, list) else None,
+            log.samples()[-1],
+            demo.waypoints,
+            reached_m,
+        )
+        if stalled is not None:
+            text += f"; {stalled}"
     return [text]
-
-
-def _stop(log: PlanarLog) -> tuple[int, int] | None:
-    """Where a recording's motion stopped for good: the sample of the last moment the part
-    moved faster than a stall (``STALL_SPEED_M_S``) and the index of the waypoint it was
-    heading for then (None without the recording's waypoint start times)."""
-    starts = log.metadata.get("waypoint_starts_s")
-    if not isinstance(starts, list) or len(log.time_s) < 2:
-        return None
-    speeds = np.linalg.norm(np.diff(log.pose[:, :2], axis=0), axis=1) / np.diff(log.time_s)
-    moving = np.nonzero(speeds >= STALL_SPEED_M_S)[0]
-    index = int(moving[-1]) + 1 if len(moving) else 0
-    time_s = float(log.time_s[index])
-    return index, sum(1 for start in starts if start <= time_s + 1e-9)  # 1: the second
-
-
-def _stopped(log: PlanarLog, index: int, heading: int, waypoints: int) -> str:
-    """The words for where a recording's motion stopped for good (:func:`_stop`)."""
-    x, y = log.pose[index, :2]
-    return (
-        f"; the motion stopped for good at t = {float(log.time_s[index]):.2f} s, at "
-        f"({x:.4g}, {y:.4g}) m, on its way to waypoint {heading + 1} of {waypoints}"
-    )
 
 
 def unseen_loads(
