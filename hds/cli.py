@@ -1320,8 +1320,8 @@ def discover(
         out.print(
             f"dead-end states: {', '.join(map(str, dead_ends))} (formations the exploration "
             "entered but never saw left; a trial that reaches one fails unless replanning "
-            "finds a way on, and a longer --budget-s or a demonstration through it may find "
-            "its exits; "
+            "finds a way on, so one beside a demonstrated path matters and a demonstration "
+            "through it records its exits, one far from every demonstration does no harm; "
             "hds validate lists them, no other command repeats this)",
             markup=False,
         )

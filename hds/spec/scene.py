@@ -119,12 +119,16 @@ class _Outline(_Strict):
         min_length=3, description="Vertices [x, y] (m) in order around the polygon."
     )
     vertex_labels: list[Label] | None = Field(
-        None, description="One feature label per vertex (default: generated)."
+        None,
+        description="One feature label per vertex (default: generated in the order the "
+        "vertices are written: a, b, c, … over the fixed parts in the order of fixed, one "
+        "part's on from the last's; A, B, C, … on the moving part; hds render FILE draws them).",
     )
     edge_labels: list[Label] | None = Field(
         None,
         description="One label per edge; edge k runs from vertex k to vertex k + 1 "
-        "(default: generated).",
+        "(default: generated in the same order: 1, 2, 3, … over the fixed parts, s1, s2, … on "
+        "the moving part; a goal's contacts name these).",
     )
 
     @field_validator("vertices")
