@@ -3,9 +3,13 @@
 PyBullet collides convex shapes only, so a non-convex part is built from convex pieces. The
 polygon is cut at a reflex vertex along the extension of one of its two edges (the shorter cut),
 and each side is cut again until every piece is convex; a rectilinear outline (a support with a
-recess, a slot) falls into rectangles this way. Rectangles become exact box primitives; other
-pieces become convex meshes, shrunk by the simulator's collision margin so that their faces lie
-where the polygon's edges are (see :func:`inset`).
+recess, a slot) falls into rectangles this way. A cut along an edge leaves a corner of the
+reflex angle less 180° at the vertex, so where that would be sharper than
+``SHARPEST_CUT_CORNER_RAD`` (a shallow ramp rising from a floor, a curve drawn as short edges)
+the cut runs along the reflex angle's bisector instead, leaving two corners of half of it.
+Rectangles become exact box primitives; other pieces become convex meshes, shrunk by the
+simulator's collision margin so that their faces lie where the polygon's edges are (see
+:func:`inset`).
 """
 
 from __future__ import annotations
@@ -19,6 +23,11 @@ Array = NDArray[np.float64]
 
 EPSILON_M = 1e-9
 RIGHT_ANGLE_TOLERANCE = 1e-7
+SHARPEST_CUT_CORNER_RAD = np.pi / 3
+"""The sharpest corner a cut along an edge may leave at a reflex vertex: a simulator that rounds
+convex pieces by a radius r cuts a corner of angle α back by r × (1 / sin(α/2) − 1), more than
+r itself under 60° (a ramp rising 14° from a floor would begin 7 mm up its slope). Sharper, the
+cut runs along the bisector."""
 
 
 def _cross(a: Array, b: Array) -> float:
@@ -109,12 +118,20 @@ def convex_pieces(vertices: Array) -> list[Array]:
     if reflex is None:
         return [polygon]
     n = len(polygon)
+    along_in = polygon[reflex] - polygon[reflex - 1]  # the edges' extensions past the vertex
+    along_out = polygon[reflex] - polygon[(reflex + 1) % n]
+    along_in_unit = along_in / np.linalg.norm(along_in)
+    along_out_unit = along_out / np.linalg.norm(along_out)
+    # the corner an edge cut leaves is the reflex angle less 180°, π less the extensions' angle
+    left_by_edge_cut = np.pi - np.arccos(np.clip(float(along_in_unit @ along_out_unit), -1, 1))
+    directions = (
+        [along_in, along_out]
+        if left_by_edge_cut >= SHARPEST_CUT_CORNER_RAD
+        else [along_in_unit + along_out_unit]  # the bisector
+    )
     cuts = [
         hit
-        for direction in (
-            polygon[reflex] - polygon[reflex - 1],
-            polygon[reflex] - polygon[(reflex + 1) % n],
-        )
+        for direction in directions
         if (hit := _ray_hit(polygon, reflex, direction / np.linalg.norm(direction))) is not None
     ]
     _, edge, point = min(cuts, key=lambda hit: hit[0])

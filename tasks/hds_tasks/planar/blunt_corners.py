@@ -6,8 +6,10 @@ convex mesh, inset by the collision margin that PyBullet dilates it by again
 (:data:`~hds_tasks.planar.world.MESH_INSET_M`, 1 mm). Faces come back where the polygon has
 them, but every corner of such a piece is rounded by the margin, and a corner of angle α loses
 ``margin × (1 / sin(α/2) − 1)`` of its tip: 0.41 mm at 90° (ψ allows for that), 1 mm at 60°,
-7.2 mm at 14° — a ramp rising 14° from a floor, whose foot the cut makes a corner of its own
-piece, begins 7 mm up the ramp as a step, and a block slid along the floor stalls on it.
+7.2 mm at 14°. The pieces are cut along an inside corner's bisector where a cut along an edge
+would leave a corner under 60° (:data:`hds.planar.decompose.SHARPEST_CUT_CORNER_RAD`: a shallow
+ramp rising from a floor is simulated as drawn), so the sharp corners left are a part's own (a
+wedge's tip, a knife edge) or where a cut meets the outline at a sharp angle.
 :func:`blunted_corners` names every exposed piece corner that loses more than the margin
 itself, so that ``hds discover`` can say so before a demonstration stalls there for no visible
 reason.
@@ -98,11 +100,9 @@ def blunted_corners(scene: SceneSpec) -> list[str]:
                 f"{math.degrees(corner.angle_rad):.0f}° corner at {at} loses {lost} mm of "
                 "its tip: a part moving over it meets the "
                 "face that far from where the file has it, as a step. Corners under 60° lose "
-                "more than 1 mm, and a face meeting another at an inside corner under 240° is "
-                "cut off as a piece with such a corner (a shallow ramp rising from a floor): "
-                "give the faces there 60° or more between them, or make the sharp piece a "
-                "fixed part of its own whose tip lies inside another for "
+                "more than 1 mm: give the faces there 60° or more between them, or make the "
+                "sharp piece a fixed part of its own whose tip lies inside another for "
                 f"{1000 * corner.reach_m:.1f} mm along both its faces (fixed parts may overlap: "
-                "a ramp sunk into the floor)"
+                "a wedge sunk into the floor)"
             )
     return found
