@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from hds.contacts import ContactFormation
-from hds.planar.geometry import Part
+from hds.planar.geometry import Part, interior_angles
 
 Array = NDArray[np.float64]
 
@@ -66,22 +66,11 @@ def _cross(a: Array, b: Array) -> float:
     return float(a[0] * b[1] - a[1] * b[0])
 
 
-def _interior_angles(vertices: Array) -> tuple[Array, Array]:
-    """Each vertex's interior angle in a counter-clockwise polygon, and whether it is convex."""
-    before = vertices - np.roll(vertices, 1, axis=0)
-    after = np.roll(vertices, -1, axis=0) - vertices
-    turn = np.arctan2(
-        before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0],
-        np.einsum("vk,vk->v", before, after),
-    )
-    return np.pi - turn, turn > 0.0
-
-
 def corner_sinks(vertices: Array, rounding_m: float) -> Array:
     """How deep each vertex of a counter-clockwise polygon may lie inside another part while its
     corner, rounded by ``rounding_m``, touches it: r (1/sin(θ/2) − 1) at a convex vertex of
     interior angle θ, 0 at a reflex one (a reflex corner is not rounded away)."""
-    interior, convex = _interior_angles(vertices)
+    interior, convex = interior_angles(vertices)
     sinks: Array = np.where(convex, rounding_m * (1.0 / np.sin(interior / 2) - 1.0), 0.0)
     return sinks
 
@@ -91,7 +80,7 @@ def corner_sink_towards(vertices: Array, index: int, direction: Array, rounding_
     along unit ``direction`` (in the polygon's frame) when its corner is rounded by r:
     r (cos α / sin(θ/2) − 1), α between ``direction`` and the corner's bisector, where the
     corner is the polygon's support in that direction (0 elsewhere, and at a reflex vertex)."""
-    interior, convex = _interior_angles(vertices)
+    interior, convex = interior_angles(vertices)
     if not convex[index]:
         return 0.0
     vertex = vertices[index]
@@ -113,7 +102,7 @@ def edge_end_dips(
     (edges × points, ``along_m`` from the edge's start): a convex corner of interior angle θ
     rounded by r leaves its edges r/tan(θ/2) from it, the arc dipping r − √(r² − u²) at u past
     that tangent point."""
-    interior, convex = _interior_angles(vertices)
+    interior, convex = interior_angles(vertices)
     tangent = np.where(convex, r / np.tan(interior / 2), 0.0)
     starts = np.array([i for i, _ in edges])
     ends = np.array([j for _, j in edges])

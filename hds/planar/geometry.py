@@ -15,6 +15,17 @@ from hds.planar.decompose import signed_area
 Array = NDArray[np.float64]
 
 
+def interior_angles(vertices: Array) -> tuple[Array, Array]:
+    """Each vertex's interior angle in a counter-clockwise polygon, and whether it is convex."""
+    before = vertices - np.roll(vertices, 1, axis=0)
+    after = np.roll(vertices, -1, axis=0) - vertices
+    turn = np.arctan2(
+        before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0],
+        np.einsum("vk,vk->v", before, after),
+    )
+    return np.pi - turn, turn > 0.0
+
+
 @dataclass(frozen=True)
 class Pose2:
     """A planar pose: position (m) and heading (rad) of a body frame in the world."""
@@ -116,10 +127,7 @@ class Polygon:
     def convex_vertices(self) -> tuple[bool, ...]:
         """Per vertex, whether the polygon's interior angle there is under 180° (a corner that
         sticks out; a reflex one is an inside corner, a seat)."""
-        v = self.vertices
-        before, after = v - np.roll(v, 1, axis=0), np.roll(v, -1, axis=0) - v
-        turns = before[:, 0] * after[:, 1] - before[:, 1] * after[:, 0]
-        return tuple(bool(turn > 0) for turn in turns)
+        return tuple(bool(convex) for convex in interior_angles(self.vertices)[1])
 
     def self_intersecting(self) -> bool:
         """Whether two non-adjacent edges cross."""

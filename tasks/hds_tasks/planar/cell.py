@@ -25,7 +25,7 @@ from hds.planar import Part, PlanarContact, Polygon, Pose2, classify, formation_
 from hds.planar.decompose import as_rectangle, convex_pieces
 from hds.refinement import Refiner
 from hds.spec.scene import SceneSpec
-from hds_tasks.planar.principal_contacts import principal_contacts
+from hds_tasks.planar.principal_contacts import Features, features_of, principal_contacts
 
 Array = NDArray[np.float64]
 
@@ -138,7 +138,7 @@ class PlanarCell:
         self._goal: ContactFormation | None = None
         self._goal_pose: Pose2 | None = None
         self._fixed_shape: shapely.Geometry | None = None
-        self._ends: dict[str, tuple[str, str]] | None = None
+        self._features: Features | None = None
         self._convex: dict[str, bool] | None = None
         self._moving: tuple[tuple[float, float, float, float], list[Part]] | None = None
         self._labels: (
@@ -176,7 +176,7 @@ class PlanarCell:
     def vertex_contacts(self, pairs: Iterable[frozenset[str]]) -> set[tuple[str, str]]:
         """The vertex–vertex contacts ``pairs`` name, as ``(vertex, corner)``: a vertex on two
         adjacent edges of another part, at the corner they share."""
-        ends = self._edge_ends()
+        ends = self._feature_map().ends
         touched: dict[str, set[str]] = {}
         for pair in pairs:
             edge = next((label for label in pair if label in ends), None)
@@ -196,7 +196,7 @@ class PlanarCell:
         vertex's two edges. Such a contact is one point whose normal is no edge's: any
         direction between the two parts' faces there (a bar pivoting about its corner on a
         slot's edge)."""
-        ends = self._edge_ends()
+        ends = self._feature_map().ends
         by_edge = {
             frozenset(pair): (edge, *(pair - {edge}))
             for pair in pairs
@@ -249,13 +249,13 @@ class PlanarCell:
         names = tuple(names)
         if seen.is_free or seen in names:
             return seen
-        ends = self._edge_ends()
+        features = self._feature_map()
         together = self._together(seen)
-        held = principal_contacts(seen.pairs, ends, together)
+        held = principal_contacts(seen.pairs, features, together)
         if held == seen.pairs:  # every pair a contact of its own: no other names
             return seen
         return next(
-            (name for name in names if principal_contacts(name.pairs, ends, together) == held),
+            (name for name in names if principal_contacts(name.pairs, features, together) == held),
             seen,
         )
 
@@ -265,20 +265,23 @@ class PlanarCell:
         corners = self.vertex_contacts(seen.pairs)
         return lambda a, b: (a, b) in corners or (b, a) in corners
 
-    def _edge_ends(self) -> dict[str, tuple[str, str]]:
-        """Every edge label of the scene with its two end vertices' labels."""
-        if self._ends is None:
+    def _feature_map(self) -> Features:
+        """Every edge label of the scene with its two end vertices' labels, and every vertex
+        label with its edges' (once per cell)."""
+        if self._features is None:
             polygons = [part.polygon for part in self.fixed] + [self.body]
             polygons += [] if self.compliant is None else [self.compliant]
-            self._ends = {
-                polygon.edge_labels[k]: (
-                    polygon.vertex_labels[i],
-                    polygon.vertex_labels[j],
-                )
-                for polygon in polygons
-                for k, (i, j) in enumerate(polygon.edges)
-            }
-        return self._ends
+            self._features = features_of(
+                {
+                    polygon.edge_labels[k]: (
+                        polygon.vertex_labels[i],
+                        polygon.vertex_labels[j],
+                    )
+                    for polygon in polygons
+                    for k, (i, j) in enumerate(polygon.edges)
+                }
+            )
+        return self._features
 
     def contact_tolerance_m(self, fixed: str, moving: str | None = None) -> float:
         """ψ's tolerance between fixed part ``fixed`` and moving part ``moving`` (the largest

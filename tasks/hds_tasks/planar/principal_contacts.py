@@ -25,23 +25,37 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Iterable, Mapping
+from typing import NamedTuple
 
 ContactPair = frozenset[str]
 
 
-def principal_contacts(
-    pairs: Iterable[ContactPair],
-    ends: Mapping[str, tuple[str, str]],
-    together: Callable[[str, str], bool],
-) -> frozenset[ContactPair]:
-    """The contacts ``pairs`` hold, faces on faces as ``{edge, edge}`` and corners on corners
-    as ``{vertex, vertex}``; ``ends`` are every edge label's end vertices, ``together(a, b)``
-    whether vertices ``a`` and ``b`` are at one place."""
-    pairs = frozenset(pairs)
+class Features(NamedTuple):
+    """A scene's features by label: every edge's end vertices, every vertex's edges."""
+
+    ends: Mapping[str, tuple[str, str]]
+    edges_at: Mapping[str, tuple[str, ...]]
+
+
+def features_of(ends: Mapping[str, tuple[str, str]]) -> Features:
+    """The :class:`Features` of a scene whose edges end at ``ends``."""
     edges_at: dict[str, list[str]] = {}
     for edge, edge_ends in ends.items():
         for vertex in edge_ends:
             edges_at.setdefault(vertex, []).append(edge)
+    return Features(ends, {vertex: tuple(edges) for vertex, edges in edges_at.items()})
+
+
+def principal_contacts(
+    pairs: Iterable[ContactPair],
+    features: Features,
+    together: Callable[[str, str], bool],
+) -> frozenset[ContactPair]:
+    """The contacts ``pairs`` hold, faces on faces as ``{edge, edge}`` and corners on corners
+    as ``{vertex, vertex}``; ``features`` the scene's features by label, ``together(a, b)``
+    whether vertices ``a`` and ``b`` are at one place."""
+    pairs = frozenset(pairs)
+    ends, edges_at = features
     split = {pair: _vertex_edge(pair, ends) for pair in pairs}
     faces: dict[ContactPair, list[tuple[str, ContactPair]]] = {}
     corners: dict[ContactPair, list[ContactPair]] = {}
