@@ -362,6 +362,7 @@ def test_a_stall_caught_between_parts_the_cell_placed_closer_names_the_placement
     explanation = explain(failure, spec, {})
     assert explanation.kind == "passage-closed"
     assert "caught between 'floor' and 'shelf'" in explanation.what
+    assert "0.70 mm closer together across the passage" in explanation.what  # 0.4 + 0.3 in y
     assert "'floor' moved by (+0.20, +0.40) mm" in explanation.what
     assert "placement_error_m: 1.00 mm" in explanation.change and "2.00 mm" in explanation.change
     apart = replace(caught, forces_n={"floor": (0.0, -1.1), "shelf": (0.7, -0.4)})

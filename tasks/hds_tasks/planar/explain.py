@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import shapely
+import shapely.ops
 
 from hds.automaton import StateId
 from hds.contacts import ContactPair
@@ -353,10 +354,12 @@ def _held_unseen(failure: Failure) -> tuple[str, float, float] | None:
 
 def _squeezed(failure: Failure) -> tuple[str, str, float] | None:
     """Two fixed parts the part presses from opposite sides (their sensors loaded over
-    ``LOADED_N`` along directions more than 90° apart), and how much closer together along
-    those loads the robot's belief of this cell places them than the task declares them (m;
-    the most closed pair): a passage between independently placed parts that the placement
-    error closed."""
+    ``LOADED_N`` along directions more than 90° apart), and how much closer together across the
+    passage between them the robot's belief of this cell places them than the task declares
+    them (m; the most closed pair): a passage between independently placed parts that the
+    placement error closed. Across the passage is from the one part's nearest point to the
+    other's where they face the moving part (within ψ's tolerance of its nearest approach to
+    either), whatever direction the loads take (a corner on a corner pushes any way)."""
     last = failure.last
     if last is None:
         return None
@@ -365,13 +368,32 @@ def _squeezed(failure: Failure) -> tuple[str, str, float] | None:
         for name, force in last.forces_n.items()
         if math.hypot(*force) > LOADED_N
     }
+    cell = failure.model.cell
     offsets = {name: np.array(value[:2]) for name, value in failure.model.offsets_m().items()}
+    outlines = {part.name: shapely.Polygon(part.world_vertices()) for part in cell.fixed}
+    moving = shapely.union_all(
+        [
+            shapely.Polygon(part.world_vertices())
+            for part in cell.moving_parts(last.pose, last.compression_m)
+        ]
+    )
     closest: tuple[str, str, float] | None = None
     for first, second in itertools.combinations(sorted(loads), 2):
         if float(loads[first] @ loads[second]) >= 0.0:
             continue  # pressed the same way: no passage between them
-        across = loads[second] - loads[first]  # from the first part's side to the second's
-        across /= float(np.linalg.norm(across))
+        reach = max(
+            float(shapely.distance(moving, outlines[name])) + cell.contact_tolerance_m(name)
+            for name in (first, second)
+        )
+        near = moving.buffer(reach)
+        facing = [outlines[name].intersection(near) for name in (first, second)]
+        if any(side.is_empty for side in facing):
+            continue
+        start, end = (np.array(point.coords[0]) for point in shapely.ops.nearest_points(*facing))
+        width = float(np.linalg.norm(end - start))
+        if width == 0.0:
+            continue  # the parts touch there: no passage between them
+        across = (end - start) / width  # from the first part's side to the second's
         closed = float((offsets[first] - offsets[second]) @ across)
         if closed > 0.0 and (closest is None or closed > closest[2]):
             closest = (first, second, closed)
@@ -415,8 +437,9 @@ def _stalled(
         }
         what += (
             f"; the part is caught between {first!r} and {second!r}, which this cell places "
-            f"{_mm(closed)} closer together along the loads on them than the task file declares "
-            f"them ({first!r} moved by ({moved[first]}) mm, {second!r} by ({moved[second]}) mm)"
+            f"{_mm(closed)} closer together across the passage between them than the task file "
+            f"declares them ({first!r} moved by ({moved[first]}) mm, {second!r} by "
+            f"({moved[second]}) mm)"
         )
         change = (
             "the passage between them leaves less room than their placement error takes away "
