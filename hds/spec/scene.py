@@ -237,7 +237,9 @@ class CompliantSpec(_Outline):
 
 
 class MovingPartSpec(_Outline):
-    """The part the robot holds; its vertices are in its body frame (the commanded pose)."""
+    """The part the robot holds; its vertices are in its body frame, whose origin and heading
+    are the pose the stage commands, so the part turns about its origin (0, 0): put the origin
+    where a turn should pivot (the end a part is rotated down about)."""
 
     name: Label = Field("moving", description="Name of the moving part.")
     mass_kg: Positive = Field(0.2, description="Mass (kg).")
