@@ -51,8 +51,9 @@ def test_task_files_people_wrote_are_taken_as_they_are_by_folder() -> None:
     folder = BENCHMARK.parent / "data" / "newcomer_files"
     paths = sorted(folder.glob("*/*.yaml"))
     tasks = families.written(paths)
-    assert {task.family for task in tasks} == {"developed-on", "held-out", "held-out-2"}
-    assert len(tasks) == len(paths) >= 32
+    folders = {"developed-on", "held-out", "held-out-2", "held-out-3"}
+    assert {task.family for task in tasks} == folders
+    assert len(tasks) == len(paths) >= 38
     for task, path in zip(tasks, paths, strict=True):
         spec = parse_task(task.text(), path.name).spec
         assert task.name == path.stem and spec.scene is not None and spec.demonstrations
