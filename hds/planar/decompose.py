@@ -23,11 +23,12 @@ Array = NDArray[np.float64]
 
 EPSILON_M = 1e-9
 RIGHT_ANGLE_TOLERANCE = 1e-7
-SHARPEST_CUT_CORNER_RAD = np.pi / 3
+SHARPEST_CUT_CORNER_RAD = 2 * np.arcsin(0.5)
 """The sharpest corner a cut along an edge may leave at a reflex vertex: a simulator that rounds
-convex pieces by a radius r cuts a corner of angle α back by r × (1 / sin(α/2) − 1), more than
-r itself under 60° (a ramp rising 14° from a floor would begin 7 mm up its slope). Sharper, the
-cut runs along the bisector."""
+convex pieces by a radius r cuts a corner of angle α back by r × (1 / sin(α/2) − 1), which is r
+itself at α = 2 asin(1/2) = 60° and more below (the blunted-corner warning's criterion; a ramp
+rising 14° from a floor would begin 7 mm up its slope). Sharper, the cut runs along the
+bisector. Not a rule for one shape: every reflex vertex of every part is tested against it."""
 
 
 def _cross(a: Array, b: Array) -> float:

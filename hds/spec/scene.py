@@ -491,6 +491,11 @@ class SceneSpec(_Strict):
         """Vertex and edge labels of every part by name (generated where not given)."""
         return {part.name: (v, e) for part, _, v, e in self._outlines()}
 
+    def features_of(self, part: str) -> set[str]:
+        """Every feature label (vertices and edges) of the part named ``part``."""
+        vertices, edges = self.part_labels()[part]
+        return {*vertices, *edges}
+
     def _check_labels(self, errors: list[_Problem]) -> None:
         seen: dict[str, tuple[str | int, ...]] = {}
         names: dict[str, int] = {}

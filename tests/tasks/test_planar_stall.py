@@ -37,6 +37,19 @@ def test_a_push_inside_a_faces_friction_angle_is_steered_along_the_face(
     assert "farther along the face" in cause and "force_n" not in cause
 
 
+def test_the_friction_angle_is_the_pressed_parts_own(
+    in_the_corner: tuple[PlanarCell, PlanarSample],
+) -> None:
+    """The plate declared with μ = 0.2 of its own (11°): the same 17° push slides along it."""
+    cell, sample = in_the_corner
+    plate = cell.scene.fixed[0].model_copy(update={"friction": 0.2})
+    slippery = PlanarCell(cell.scene.model_copy(update={"fixed": [plate]}), {})
+    assert "inside its friction angle" not in stall_cause(slippery, sample, np.array([-0.3, -1.0]))
+    assert "inside its friction angle (11°, μ = 0.2)" in stall_cause(
+        slippery, sample, np.array([-0.1, -1.0])
+    )
+
+
 def test_a_push_between_two_faces_is_wedged(
     in_the_corner: tuple[PlanarCell, PlanarSample],
 ) -> None:

@@ -272,7 +272,7 @@ def _scripted_sweep(
         _follow_sampled(world, recorder, plan)
         return
     demonstrations = [demo for demo in spec.demonstrations if demo.waypoints]
-    programs = [demo.waypoints for demo in demonstrations if demo.waypoints]
+    programs = [list(demo.waypoints or ()) for demo in demonstrations]
     if scene.goal.pose is not None:
         start = _free_start(world, rng, spread=True)
         goal = scene.goal.pose

@@ -186,10 +186,9 @@ def unseen_loads(
     ``UNSEEN_SAMPLES`` of its ``samples`` where ψ saw no contact with them (``seen``: the
     contact formation of each): the parts rest farther apart there than ψ's tolerance, and the
     message says how far and what tolerance would do."""
-    labels = cell.scene.part_labels()
     found = []
     for part in cell.fixed:
-        own = {label for group in labels[part.name] for label in group}
+        own = cell.scene.features_of(part.name)
         missed = [
             index
             for index, sample in enumerate(samples)

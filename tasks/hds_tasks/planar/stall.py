@@ -29,12 +29,8 @@ def friction_of(cell: PlanarCell, pair: frozenset[str]) -> float:
     """The friction coefficient of the fixed part whose feature ``pair`` names (its own, or the
     scene's)."""
     scene = cell.scene
-    labels = scene.part_labels()
-    for part in scene.fixed:
-        own = {label for group in labels[part.name] for label in group}
-        if pair & own:
-            return part.friction if part.friction is not None else scene.friction
-    return scene.friction
+    part = next((part for part in scene.fixed if pair & scene.features_of(part.name)), None)
+    return part.friction if part is not None and part.friction is not None else scene.friction
 
 
 def _rotated(direction: Array, angle_rad: float) -> Array:
